@@ -1,0 +1,6 @@
+add_executable(mjrescue
+  mjrescue.cc
+  render_command.cc
+)
+target_compile_options(mjrescue PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(mjrescue PRIVATE mjrescue_sim CLI11::CLI11)

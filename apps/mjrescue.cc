@@ -1,0 +1,43 @@
+// mjrescue: the command-line tool. Parses arguments, runs one subcommand, prints one line
+// per error and exits non-zero on failure.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "apps/render_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mjrescue: search-and-rescue robot vision testbed on MuJoCo"};
+  app.require_subcommand(1);
+  std::vector<std::function<int()>> commands;
+  commands.push_back(mjr::app::AddRenderCommand(app));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "mjrescue: %s (see --help)\n", e.what());
+    return 2;
+  }
+  try {
+    for (auto& run : commands) {
+      const int rc = run();
+      if (rc >= 0) return rc;
+    }
+  } catch (const std::exception& e) {
+    std::string msg = e.what();
+    for (char& c : msg) {
+      if (c == '\n') c = ' ';
+    }
+    std::fprintf(stderr, "mjrescue: error: %s\n", msg.c_str());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,15 @@
+# sim: EGL context, MuJoCo model/data, renderer, ground-truth labels.
+add_library(mjrescue_sim
+  camera.cc
+  egl_context.cc
+  frame_io.cc
+  labels.cc
+  model.cc
+  mujoco_error.cc
+  renderer.cc
+)
+target_include_directories(mjrescue_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mjrescue_sim PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(mjrescue_sim
+  PUBLIC mujoco::mujoco Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json
+  PRIVATE OpenGL::EGL OpenGL::OpenGL opencv_imgproc opencv_imgcodecs)

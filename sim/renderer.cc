@@ -1,0 +1,231 @@
+#include "sim/renderer.h"
+
+#include <GL/gl.h>
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+#include "sim/check.h"
+#include "sim/mujoco_error.h"
+
+namespace mjr {
+
+void RendererOptions::Validate() const {
+  if (width <= 0 || height <= 0) {
+    throw std::invalid_argument("image size must be positive, got " + std::to_string(width) +
+                                "x" + std::to_string(height));
+  }
+  if (width > 16384 || height > 16384) {
+    throw std::invalid_argument("image size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " exceeds 16384 pixels per side");
+  }
+  if (max_geoms <= 0) {
+    throw std::invalid_argument("max_geoms must be positive, got " + std::to_string(max_geoms));
+  }
+}
+
+struct Renderer::GlState {
+  mjvScene scn;
+  mjrContext con;
+  mjvOption opt;
+  mjvCamera cam;
+  mjvPerturb pert;
+};
+
+Renderer::Renderer(const mjModel* m, const RendererOptions& options)
+    : model_(m), options_(options), gl_(std::make_unique<GlState>()) {
+  options_.Validate();
+  InstallMujocoErrorHandlers();
+  mjv_defaultScene(&gl_->scn);
+  mjr_defaultContext(&gl_->con);
+  mjv_defaultOption(&gl_->opt);
+  mjv_defaultCamera(&gl_->cam);
+  mjv_defaultPerturb(&gl_->pert);
+
+  // mjr_makeContext sizes the offscreen buffer from the model; a shallow copy of the model
+  // struct with larger offwidth/offheight avoids mutating the caller's model.
+  mjModel sized = *m;
+  sized.vis.global.offwidth = std::max(m->vis.global.offwidth, options_.width);
+  sized.vis.global.offheight = std::max(m->vis.global.offheight, options_.height);
+  mjv_makeScene(m, &gl_->scn, options_.max_geoms);
+  try {
+    mjr_makeContext(&sized, &gl_->con, mjFONTSCALE_100);
+  } catch (...) {
+    mjv_freeScene(&gl_->scn);
+    throw;
+  }
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
+  if (gl_->con.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&gl_->con);
+    mjv_freeScene(&gl_->scn);
+    throw std::runtime_error("MuJoCo's offscreen framebuffer is not available");
+  }
+}
+
+Renderer::~Renderer() {
+  mjr_freeContext(&gl_->con);
+  mjv_freeScene(&gl_->scn);
+}
+
+Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
+  const mjModel* m = model_;
+  GlState& g = *gl_;
+
+  // Camera: MuJoCo computes it (and the headlight) itself, from a fixed or free camera.
+  if (camera.name) {
+    const int id = mj_name2id(m, mjOBJ_CAMERA, camera.name->c_str());
+    if (id < 0) {
+      std::string known;
+      for (int i = 0; i < m->ncam; ++i) {
+        const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
+        known += (known.empty() ? "" : ", ") + std::string(n ? n : "<unnamed>");
+      }
+      throw std::invalid_argument("unknown camera '" + *camera.name + "' (model cameras: " +
+                                  (known.empty() ? "none" : known) + ")");
+    }
+    g.cam.type = mjCAMERA_FIXED;
+    g.cam.fixedcamid = id;
+  } else {
+    if (!(std::abs(camera.pitch_deg) < 90.0) || !std::isfinite(camera.yaw_deg) ||
+        !camera.p_WC.allFinite()) {
+      throw std::invalid_argument("camera pose must be finite with |pitch| < 90 degrees");
+    }
+    const double a = camera.yaw_deg * M_PI / 180.0, e = camera.pitch_deg * M_PI / 180.0;
+    const Eigen::Vector3d fwd(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    g.cam.type = mjCAMERA_FREE;
+    g.cam.distance = 1.0;
+    g.cam.azimuth = camera.yaw_deg;
+    g.cam.elevation = camera.pitch_deg;
+    for (int i = 0; i < 3; ++i) g.cam.lookat[i] = camera.p_WC[i] + fwd[i];
+  }
+  if (camera.fovy_deg && !(*camera.fovy_deg > 0.0 && *camera.fovy_deg < 180.0)) {
+    throw std::invalid_argument("vertical field of view must be in (0, 180) degrees, got " +
+                                std::to_string(*camera.fovy_deg));
+  }
+  mjv_updateScene(m, d, &g.opt, &g.pert, &g.cam, mjCAT_ALL, &g.scn);
+  if (camera.fovy_deg) {
+    for (auto& c : g.scn.camera) {
+      const float half = c.frustum_near * static_cast<float>(std::tan(0.5 * *camera.fovy_deg * M_PI / 180.0));
+      c.frustum_bottom = -half;
+      c.frustum_top = half;
+    }
+  }
+  all_geoms_.assign(g.scn.geoms, g.scn.geoms + g.scn.ngeom);
+
+  const mjvGLCamera glcam = mjv_averageCamera(&g.scn.camera[0], &g.scn.camera[1]);
+  Frame f;
+  f.X_WC = PoseFromGlCamera(glcam);
+  const double fovy = 2.0 * std::atan2(0.5 * (glcam.frustum_top - glcam.frustum_bottom),
+                                       glcam.frustum_near) * 180.0 / M_PI;
+  f.intrinsics = MakeIntrinsics(options_.width, options_.height, fovy, glcam.frustum_near,
+                                glcam.frustum_far);
+
+  const int w = options_.width, h = options_.height;
+  const mjrRect viewport{0, 0, w, h};
+  if (channels & (kRenderRgb | kRenderDepth)) {
+    g.scn.flags[mjRND_SHADOW] = options_.shadows ? 1 : 0;
+    g.scn.flags[mjRND_REFLECTION] = options_.reflections ? 1 : 0;
+    g.scn.flags[mjRND_SEGMENT] = 0;
+    g.scn.flags[mjRND_IDCOLOR] = 0;
+    glEnable(GL_MULTISAMPLE);
+    mjr_render(viewport, &g.scn, &g.con);
+    std::vector<unsigned char> rgb((channels & kRenderRgb) ? 3 * w * h : 0);
+    std::vector<float> depth((channels & kRenderDepth) ? w * h : 0);
+    mjr_readPixels(rgb.empty() ? nullptr : rgb.data(), depth.empty() ? nullptr : depth.data(),
+                   viewport, &g.con);
+    if (!rgb.empty()) {
+      cv::Mat up(h, w, CV_8UC3, rgb.data());
+      cv::flip(up, f.rgb, 0);  // MuJoCo reads bottom-up
+    }
+    if (!depth.empty()) {
+      // Linearise the [0,1] depth buffer with the frustum's near and far planes.
+      const double n = glcam.frustum_near, fa = glcam.frustum_far;
+      cv::Mat up(h, w, CV_32FC1);
+      for (int i = 0; i < w * h; ++i) {
+        const double z = depth[i];
+        up.at<float>(i) = z >= 1.0 ? 0.0f : static_cast<float>(n * fa / (fa - z * (fa - n)));
+      }
+      cv::flip(up, f.depth_m, 0);
+    }
+  }
+  if (channels & kRenderGeomIds) f.geom_ids = RenderIdPass();
+  return f;
+}
+
+cv::Mat Renderer::RenderIdPass() {
+  GlState& g = *gl_;
+  mjtByte saved[mjNRNDFLAG];
+  std::memcpy(saved, g.scn.flags, sizeof(saved));
+  g.scn.flags[mjRND_SEGMENT] = 1;
+  g.scn.flags[mjRND_IDCOLOR] = 1;
+  g.scn.flags[mjRND_SHADOW] = 0;
+  g.scn.flags[mjRND_REFLECTION] = 0;
+  g.scn.flags[mjRND_SKYBOX] = 0;
+  g.scn.flags[mjRND_FOG] = 0;
+  g.scn.flags[mjRND_HAZE] = 0;
+  g.scn.flags[mjRND_WIREFRAME] = 0;
+  const int w = options_.width, h = options_.height;
+  const mjrRect viewport{0, 0, w, h};
+  std::vector<unsigned char> rgb(3 * w * h);
+  glDisable(GL_MULTISAMPLE);  // never blend two ids at an edge
+  mjr_render(viewport, &g.scn, &g.con);
+  mjr_readPixels(rgb.data(), nullptr, viewport, &g.con);
+  glEnable(GL_MULTISAMPLE);
+  std::memcpy(g.scn.flags, saved, sizeof(saved));
+  return DecodeIds(rgb);
+}
+
+cv::Mat Renderer::DecodeIds(const std::vector<unsigned char>& rgb) const {
+  const int w = options_.width, h = options_.height;
+  const int nseg = static_cast<int>(all_geoms_.size());
+  std::vector<int> seg_to_geom(nseg, -1);
+  for (int i = 0; i < nseg; ++i) {
+    const mjvGeom& vg = all_geoms_[i];
+    if (vg.objtype == mjOBJ_GEOM && vg.segid >= 0 && vg.segid < nseg) {
+      seg_to_geom[vg.segid] = vg.objid;
+    }
+  }
+  cv::Mat ids(h, w, CV_32SC1);
+  for (int row = 0; row < h; ++row) {
+    const unsigned char* src = rgb.data() + 3 * w * (h - 1 - row);  // bottom-up
+    int* dst = ids.ptr<int>(row);
+    for (int col = 0; col < w; ++col) {
+      const int v = src[3 * col] | (src[3 * col + 1] << 8) | (src[3 * col + 2] << 16);
+      if (v == 0) {
+        dst[col] = -1;
+        continue;
+      }
+      MJR_CHECK_MSG(v - 1 < nseg, "pixel (" << col << "," << row << ") holds segmentation colour "
+                                            << v << " but the scene has " << nseg
+                                            << " geoms: ids were blended");
+      dst[col] = seg_to_geom[v - 1];
+    }
+  }
+  return ids;
+}
+
+std::vector<cv::Mat> Renderer::RenderIsolatedGeomIds(
+    const std::vector<std::vector<int>>& subsets) {
+  GlState& g = *gl_;
+  std::vector<cv::Mat> out;
+  out.reserve(subsets.size());
+  for (const auto& subset : subsets) {
+    const std::unordered_set<int> keep(subset.begin(), subset.end());
+    int n = 0;
+    for (const mjvGeom& vg : all_geoms_) {
+      if (vg.objtype == mjOBJ_GEOM && keep.count(vg.objid)) g.scn.geoms[n++] = vg;
+    }
+    g.scn.ngeom = n;
+    out.push_back(RenderIdPass());
+  }
+  std::copy(all_geoms_.begin(), all_geoms_.end(), g.scn.geoms);
+  g.scn.ngeom = static_cast<int>(all_geoms_.size());
+  return out;
+}
+
+}  // namespace mjr

@@ -1,0 +1,80 @@
+#pragma once
+// Off-screen MuJoCo renderer: RGB, metric planar depth and per-pixel geom ids.
+
+#include <mujoco/mujoco.h>
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <vector>
+
+#include "sim/camera.h"
+
+namespace mjr {
+
+/// Which images Render() produces (bit mask).
+enum RenderChannel : unsigned {
+  kRenderRgb = 1u << 0,
+  kRenderDepth = 1u << 1,
+  kRenderGeomIds = 1u << 2,
+  kRenderAll = kRenderRgb | kRenderDepth | kRenderGeomIds,
+};
+
+/// One rendered view. Images have row 0 at the top; empty when not requested.
+struct Frame {
+  CameraIntrinsics intrinsics;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose, OpenCV frame
+  cv::Mat rgb;       ///< CV_8UC3, channel order R, G, B
+  cv::Mat depth_m;   ///< CV_32FC1 planar depth (along the optical axis), metres; 0 = no hit
+  cv::Mat geom_ids;  ///< CV_32SC1 model geom id per pixel; -1 = background or decoration
+};
+
+/// Renderer options; the rest comes from the model's <visual> section.
+struct RendererOptions {
+  int width = 400;            ///< pixels, > 0
+  int height = 300;           ///< pixels, > 0
+  bool shadows = true;        ///< MuJoCo's shadow mapping (costly on llvmpipe)
+  bool reflections = true;    ///< planar reflections of reflective materials
+  int max_geoms = 10000;      ///< mjvScene capacity
+
+  /// Throws std::invalid_argument naming the offending value.
+  void Validate() const;
+};
+
+/// Renders one model with an OpenGL context that must be current on the calling thread
+/// (see EglContext). Owns mjvScene and mjrContext. Non-copyable.
+///
+/// Geom-id images are rendered in a separate pass with lighting, textures, shadows,
+/// reflections, skybox, fog and multisampling off, so each pixel holds exactly one id;
+/// a pixel whose colour is not a valid id is an error, never silently kept.
+class Renderer {
+ public:
+  /// Throws MujocoError if MuJoCo cannot build its GPU resources.
+  Renderer(const mjModel* m, const RendererOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Updates the scene from `d` and renders the channels in `channels` from `camera`.
+  /// Throws std::invalid_argument for an unknown camera name or a bad FOV.
+  Frame Render(mjData* d, const CameraSpec& camera, unsigned channels = kRenderAll);
+
+  /// Renders, from the camera of the last Render() call, geom-id images in which only the
+  /// geoms of one subset are drawn (nothing else occludes them). Returns one CV_32SC1 image
+  /// per subset, -1 where none of its geoms is visible.
+  std::vector<cv::Mat> RenderIsolatedGeomIds(const std::vector<std::vector<int>>& subsets);
+
+  const RendererOptions& options() const { return options_; }
+  const mjModel* model() const { return model_; }
+
+ private:
+  struct GlState;
+  cv::Mat RenderIdPass();
+  cv::Mat DecodeIds(const std::vector<unsigned char>& rgb) const;
+
+  const mjModel* model_;
+  RendererOptions options_;
+  std::unique_ptr<GlState> gl_;
+  std::vector<mjvGeom> all_geoms_;  // scene geoms of the last Render()
+};
+
+}  // namespace mjr
