@@ -1,5 +1,6 @@
 // mjrescue: the command-line tool. Parses arguments, runs one subcommand, prints one line
-// per error and exits non-zero on failure.
+// per error and exits non-zero on failure. Each subcommand lives in its own
+// apps/<name>_command.{h,cc} and registers itself below.
 
 #include <CLI/CLI.hpp>
 
@@ -14,8 +15,11 @@
 int main(int argc, char** argv) {
   CLI::App app{"mjrescue: search-and-rescue robot vision testbed on MuJoCo"};
   app.require_subcommand(1);
-  std::vector<std::function<int()>> commands;
-  commands.push_back(mjr::app::AddRenderCommand(app));
+  // Each Add*Command registers a subcommand and returns a runner that returns -1 when its
+  // subcommand was not the one chosen.
+  std::vector<std::function<int()>> commands = {
+      mjr::app::AddRenderCommand(app),
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

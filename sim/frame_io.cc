@@ -123,7 +123,9 @@ void AtomicFileSet::Abort() noexcept {
 
 void AtomicFileSet::Stage(const std::string& name, const std::vector<unsigned char>& bytes) {
   const std::filesystem::path final_path = dir_ / name;
-  const std::filesystem::path tmp = dir_ / ("." + name + ".tmp." + std::to_string(::getpid()));
+  const std::filesystem::path tmp =
+      final_path.parent_path() /
+      ("." + final_path.filename().string() + ".tmp." + std::to_string(::getpid()));
   std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
   if (f) f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   if (f) f.flush();

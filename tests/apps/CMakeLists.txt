@@ -1,0 +1,1 @@
+mjrescue_test(apps render_command_test LIBS mjrescue_sim nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -1,0 +1,3 @@
+mjrescue_test(sim model_test LIBS mjrescue_sim)
+mjrescue_test(sim renderer_test LIBS mjrescue_sim)
+mjrescue_test(sim labels_test LIBS mjrescue_sim)
