@@ -118,6 +118,7 @@ struct Projected {
   double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;  // unclipped box, continuous px
   Eigen::Vector3d lo_W = Eigen::Vector3d::Constant(1e300), hi_W = Eigen::Vector3d::Constant(-1e300);
   bool has_points = false;
+  double z1 = 0;  // farthest camera-frame depth of the sampled surface, metres
 };
 
 void ProjectGeoms(const mjModel* m, const mjData* d, const LabelIndex& index,
@@ -134,6 +135,7 @@ void ProjectGeoms(const mjModel* m, const mjData* d, const LabelIndex& index,
       out->lo_W = out->lo_W.cwiseMin(p_W);
       out->hi_W = out->hi_W.cwiseMax(p_W);
       const Eigen::Vector3d p_C = X_CW * p_W;
+      out->z1 = std::max(out->z1, p_C.z());
       if (p_C.z() <= k.near_m) {
         out->all_in_front = false;
         continue;
@@ -171,6 +173,71 @@ double Truncation(const Projected& p, const CameraIntrinsics& k) {
   const double iw = std::max(0.0, std::min(p.u1, double(k.width)) - std::max(p.u0, 0.0));
   const double ih = std::max(0.0, std::min(p.v1, double(k.height)) - std::max(p.v0, 0.0));
   return std::clamp(1.0 - iw * ih / area, 0.0, 1.0);
+}
+
+// A geom's local bounding box seen from the camera: for ray tests and screen bounds.
+struct GeomInCamera {
+  Eigen::Matrix3d R_GC;                           // camera to geom frame rotation
+  Eigen::Vector3d o_G = Eigen::Vector3d::Zero();  // camera centre in the geom frame
+  Eigen::Vector3d lo, hi;                         // box in the geom frame, grown by 1 mm
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;           // pixel bounds of the box (clipped)
+  bool in_front = true;                           // every box corner beyond the near plane
+
+  // Depth (camera z) at which the ray p = t * ray (ray.z() == 1) leaves the box, or
+  // -infinity when it misses.
+  double RayExitDepth(const Eigen::Vector3d& ray) const {
+    const Eigen::Vector3d dir = R_GC * ray;
+    double t0 = -1e300, t1 = 1e300;
+    for (int a = 0; a < 3; ++a) {
+      if (std::abs(dir[a]) < 1e-15) {
+        if (o_G[a] < lo[a] || o_G[a] > hi[a]) return -1e300;
+        continue;
+      }
+      double ta = (lo[a] - o_G[a]) / dir[a], tb = (hi[a] - o_G[a]) / dir[a];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    return t0 <= t1 ? t1 : -1e300;
+  }
+};
+
+GeomInCamera MakeGeomInCamera(const mjData* d, int g, const std::pair<Eigen::Vector3d, Eigen::Vector3d>& box,
+                              const Eigen::Isometry3d& X_CW, const CameraIntrinsics& k) {
+  GeomInCamera out;
+  Eigen::Matrix3d R_WG;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R_WG(r, c) = d->geom_xmat[9 * g + 3 * r + c];
+  const Eigen::Vector3d p_WG(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+  const Eigen::Matrix3d R_CG = X_CW.linear() * R_WG;
+  const Eigen::Vector3d p_CG = X_CW * p_WG;
+  out.R_GC = R_CG.transpose();
+  out.o_G = -(out.R_GC * p_CG);
+  out.lo = box.first - Eigen::Vector3d::Constant(1e-3);
+  out.hi = box.second + Eigen::Vector3d::Constant(1e-3);
+  if ((out.lo.array() > out.hi.array()).any()) return out;  // no points (infinite plane)
+  double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d c_G((i & 1) ? out.hi.x() : out.lo.x(), (i & 2) ? out.hi.y() : out.lo.y(),
+                              (i & 4) ? out.hi.z() : out.lo.z());
+    const Eigen::Vector3d c_C = p_CG + R_CG * c_G;
+    if (c_C.z() <= k.near_m) {
+      out.in_front = false;
+      continue;
+    }
+    const Eigen::Vector2d uv = k.Project(c_C);
+    u0 = std::min(u0, uv.x()), v0 = std::min(v0, uv.y());
+    u1 = std::max(u1, uv.x()), v1 = std::max(v1, uv.y());
+  }
+  if (!out.in_front) {
+    out.x0 = 0, out.y0 = 0, out.x1 = k.width - 1, out.y1 = k.height - 1;
+  } else {
+    out.x0 = std::max(0, static_cast<int>(std::floor(u0)) - 1);
+    out.y0 = std::max(0, static_cast<int>(std::floor(v0)) - 1);
+    out.x1 = std::min(k.width - 1, static_cast<int>(std::floor(u1)) + 1);
+    out.y1 = std::min(k.height - 1, static_cast<int>(std::floor(v1)) + 1);
+  }
+  return out;
 }
 
 PoseRecord PoseOf(const mjtNum* pos, const mjtNum* mat9) {
@@ -247,6 +314,9 @@ LabelIndex LabelIndex::Build(const mjModel* m, bool label_top_level_bodies) {
   std::map<std::pair<int, std::string>, int> part_of;  // (instance, name) -> part index
   for (int g = 0; g < m->ngeom; ++g) {
     idx.geom_points_[g] = SampleGeom(m, g);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+    for (const auto& p : idx.geom_points_[g]) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    idx.geom_box_.emplace_back(lo, hi);
     const int inst = owner[m->geom_bodyid[g]];
     if (inst < 0) continue;
     idx.geom_instance_[g] = inst;
@@ -281,29 +351,18 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
   out.X_WC = frame.X_WC;
   out.instance_ids = cv::Mat::zeros(H, W, CV_16UC1);
 
-  // Units: every part, plus per instance the geoms in no part ("rest"). An instance's
-  // amodal mask is the union of its units' masks. Unit u < np is part u; np + i is the
-  // rest of instance i.
-  const int nu = np + ni;
-  std::vector<std::vector<int>> unit_geoms(nu);
-  std::vector<int> unit_instance(nu);
-  for (int p = 0; p < np; ++p) {
-    unit_geoms[p] = parts[p].geoms;
-    unit_instance[p] = parts[p].instance;
-  }
-  for (int i = 0; i < ni; ++i) {
-    unit_instance[np + i] = i;
-    for (int g : instances[i].geoms) {
-      if (index_.geom_part(g) < 0) unit_geoms[np + i].push_back(g);
-    }
-  }
-  auto unit_of_geom = [&](int g) {
-    const int p = index_.geom_part(g);
-    return p >= 0 ? p : np + index_.geom_instance(g);
+  // Items: instances 0..ni-1, then parts ni..ni+np-1.
+  const int nitems = ni + np;
+  auto item_geoms = [&](int it) -> const std::vector<int>& {
+    return it < ni ? instances[it].geoms : parts[it - ni].geoms;
   };
+  auto item_owns = [&](int it, int g) {
+    return it < ni ? index_.geom_instance(g) == it : index_.geom_part(g) == it - ni;
+  };
+  auto item_instance = [&](int it) { return it < ni ? it : parts[it - ni].instance; };
 
   // Visible pixels from the occluded id image.
-  std::vector<BoxAcc> vis_unit(nu), vis_inst(ni);
+  std::vector<BoxAcc> vis(nitems);
   for (int y = 0; y < H; ++y) {
     const int* row = frame.geom_ids.ptr<int>(y);
     uint16_t* inst_row = out.instance_ids.ptr<uint16_t>(y);
@@ -313,99 +372,126 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
       const int i = index_.geom_instance(g);
       if (i < 0) continue;
       inst_row[x] = static_cast<uint16_t>(instances[i].instance_id);
-      vis_inst[i].Add(x, y);
-      vis_unit[unit_of_geom(g)].Add(x, y);
+      vis[i].Add(x, y);
+      const int p = index_.geom_part(g);
+      if (p >= 0) vis[ni + p].Add(x, y);
     }
   }
 
-  // Projection of every unit and instance.
-  std::vector<Projected> proj_unit(nu), proj_inst(ni);
-  for (int u = 0; u < nu; ++u) {
-    if (!unit_geoms[u].empty()) ProjectGeoms(m, d, index_, unit_geoms[u], X_CW, k, &proj_unit[u]);
+  // Projection of every item: unclipped box, world bounds, depth range.
+  std::vector<Projected> proj(nitems);
+  std::vector<char> report(nitems, 0);
+  for (int it = 0; it < nitems; ++it) {
+    report[it] = vis[it].count > 0 || options_.include_hidden;
+    if (it >= ni) report[it] = report[it] && report[item_instance(it)];
+    if (report[it]) ProjectGeoms(m, d, index_, item_geoms(it), X_CW, k, &proj[it]);
   }
-  for (int i = 0; i < ni; ++i) ProjectGeoms(m, d, index_, instances[i].geoms, X_CW, k, &proj_inst[i]);
 
-  // Which units need an amodal mask: those of instances that will be reported.
-  std::vector<char> report_inst(ni, 0);
-  for (int i = 0; i < ni; ++i) report_inst[i] = vis_inst[i].count > 0 || options_.include_hidden;
-  struct Candidate {
-    int unit, x0, y0, x1, y1;
+  // Amodal masks. An item is unoccluded, so that its amodal mask is its visible mask, when
+  // no pixel of its image region shows a surface that hides part of it: for every pixel
+  // showing something else, the pixel's ray must leave the item's geoms' bounding boxes
+  // before reaching that surface. Only the other items get an isolated pass, rendered over
+  // their region alone.
+  // The id pass's own depth, so that ids and depths agree on every pixel.
+  const bool have_depth = !frame.id_depth_m.empty();
+  std::vector<GeomInCamera> gcam(m->ngeom);
+  std::vector<char> gcam_done(m->ngeom, 0);
+  auto geom_in_camera = [&](int g) -> const GeomInCamera& {
+    if (!gcam_done[g]) {
+      gcam[g] = MakeGeomInCamera(d, g, index_.geom_box(g), X_CW, k);
+      gcam_done[g] = 1;
+    }
+    return gcam[g];
   };
-  std::vector<Candidate> cands;
-  for (int u = 0; u < nu; ++u) {
-    if (unit_geoms[u].empty() || !report_inst[unit_instance[u]]) continue;
-    Candidate c{u, 0, 0, 0, 0};
-    if (vis_unit[u].count > 0) {
-      // The mask is known to lie in the image; bounds from projection, grown to be safe
-      // against the sampled surface, and always covering the visible pixels.
-      if (!ClippedPixelBounds(proj_unit[u], k, 3, &c.x0, &c.y0, &c.x1, &c.y1)) {
-        c.x0 = 0, c.y0 = 0, c.x1 = W - 1, c.y1 = H - 1;
-      }
-      c.x0 = std::min(c.x0, vis_unit[u].x0);
-      c.y0 = std::min(c.y0, vis_unit[u].y0);
-      c.x1 = std::max(c.x1, vis_unit[u].x1);
-      c.y1 = std::max(c.y1, vis_unit[u].y1);
-    } else if (!ClippedPixelBounds(proj_unit[u], k, 3, &c.x0, &c.y0, &c.x1, &c.y1)) {
-      continue;  // entirely outside the view
+  struct Pending {
+    int item;
+    cv::Rect roi;
+  };
+  std::vector<Pending> pending;
+  for (int it = 0; it < nitems; ++it) {
+    if (!report[it]) continue;
+    int x0, y0, x1, y1;
+    if (!ClippedPixelBounds(proj[it], k, 3, &x0, &y0, &x1, &y1)) {
+      if (vis[it].count == 0) continue;  // outside the view: no pixels at all
+      x0 = 0, y0 = 0, x1 = W - 1, y1 = H - 1;
     }
-    cands.push_back(c);
+    if (vis[it].count > 0) {
+      x0 = std::min(x0, vis[it].x0), y0 = std::min(y0, vis[it].y0);
+      x1 = std::max(x1, vis[it].x1), y1 = std::max(y1, vis[it].y1);
+    }
+    bool occluded = !have_depth || !proj[it].all_in_front;
+    const double far_z = proj[it].z1 * 1.01 + 0.01;
+    std::vector<const GeomInCamera*> boxes;
+    for (int g : item_geoms(it)) {
+      const GeomInCamera& gc = geom_in_camera(g);
+      if (!gc.in_front) occluded = true;
+      if (gc.x0 <= gc.x1) boxes.push_back(&gc);
+    }
+    for (int y = y0; y <= y1 && !occluded; ++y) {
+      const int* ids = frame.geom_ids.ptr<int>(y);
+      const float* z = have_depth ? frame.id_depth_m.ptr<float>(y) : nullptr;
+      for (int x = x0; x <= x1 && !occluded; ++x) {
+        if (z[x] <= 0.0f || z[x] >= far_z) continue;  // background, or behind the item
+        if (ids[x] >= 0 && item_owns(it, ids[x])) continue;
+        const Eigen::Vector3d ray((x + 0.5 - k.cx) / k.fx, (y + 0.5 - k.cy) / k.fy, 1.0);
+        for (const GeomInCamera* gc : boxes) {
+          if (x < gc->x0 || x > gc->x1 || y < gc->y0 || y > gc->y1) continue;
+          if (gc->RayExitDepth(ray) > z[x] - 1e-4) {
+            occluded = true;
+            break;
+          }
+        }
+      }
+    }
+    if (occluded) pending.push_back({it, cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1)});
   }
 
-  // Greedy batching: units whose bounds do not overlap share an isolated pass.
-  std::vector<std::vector<int>> pass_units;
-  std::vector<std::vector<Candidate>> pass_boxes;
-  for (const Candidate& c : cands) {
-    size_t p = 0;
-    for (; p < pass_boxes.size(); ++p) {
+  // Batch items whose regions do not overlap when their joint region costs little more
+  // than the regions alone (a pass's cost grows with its area).
+  std::vector<std::vector<int>> batches;  // indices into pending
+  std::vector<cv::Rect> batch_roi;
+  std::vector<long> batch_area;
+  for (int q = 0; q < static_cast<int>(pending.size()); ++q) {
+    const cv::Rect& r = pending[q].roi;
+    size_t b = 0;
+    for (; b < batches.size(); ++b) {
       bool clash = false;
-      for (const Candidate& o : pass_boxes[p]) {
-        if (c.x0 <= o.x1 && o.x0 <= c.x1 && c.y0 <= o.y1 && o.y0 <= c.y1) {
-          clash = true;
-          break;
+      for (int o : batches[b]) clash |= (pending[o].roi & r).area() > 0;
+      if (!clash && (batch_roi[b] | r).area() <= 1.5 * (batch_area[b] + r.area()) + 4096) break;
+    }
+    if (b == batches.size()) {
+      batches.emplace_back();
+      batch_roi.push_back(r);
+      batch_area.push_back(0);
+    }
+    batches[b].push_back(q);
+    batch_roi[b] |= r;
+    batch_area[b] += r.area();
+  }
+  std::vector<Renderer::IsolatedPass> passes(batches.size());
+  for (size_t b = 0; b < batches.size(); ++b) {
+    passes[b].roi = batch_roi[b];
+    for (int q : batches[b]) {
+      const auto& geoms = item_geoms(pending[q].item);
+      passes[b].geoms.insert(passes[b].geoms.end(), geoms.begin(), geoms.end());
+    }
+  }
+  const std::vector<cv::Mat> isolated = renderer.RenderIsolatedGeomIds(passes);
+  out.isolated_passes = static_cast<int>(passes.size());
+  for (const auto& p : passes) out.isolated_pixels += p.roi.area();
+  std::vector<BoxAcc> full = vis;  // unoccluded items: amodal = visible
+  for (size_t b = 0; b < batches.size(); ++b) {
+    const cv::Rect& proi = passes[b].roi;
+    for (int q : batches[b]) {
+      const int it = pending[q].item;
+      const cv::Rect& r = pending[q].roi;
+      full[it] = BoxAcc();
+      for (int y = r.y; y < r.y + r.height; ++y) {
+        const int* row = isolated[b].ptr<int>(y - proi.y);
+        for (int x = r.x; x < r.x + r.width; ++x) {
+          const int g = row[x - proi.x];
+          if (g >= 0 && item_owns(it, g)) full[it].Add(x, y);
         }
-      }
-      if (!clash) break;
-    }
-    if (p == pass_boxes.size()) {
-      pass_boxes.emplace_back();
-      pass_units.emplace_back();
-    }
-    pass_boxes[p].push_back(c);
-    pass_units[p].push_back(c.unit);
-  }
-  std::vector<std::vector<int>> subsets(pass_units.size());
-  for (size_t p = 0; p < pass_units.size(); ++p) {
-    for (int u : pass_units[p]) {
-      subsets[p].insert(subsets[p].end(), unit_geoms[u].begin(), unit_geoms[u].end());
-    }
-  }
-  const std::vector<cv::Mat> isolated = renderer.RenderIsolatedGeomIds(subsets);
-
-  // Amodal masks: per unit from its pass (scanning only its bounds), per instance the union.
-  std::vector<BoxAcc> full_unit(nu), full_inst(ni);
-  std::vector<cv::Mat> inst_mask(ni);
-  for (size_t p = 0; p < pass_boxes.size(); ++p) {
-    for (const Candidate& c : pass_boxes[p]) {
-      const int i = unit_instance[c.unit];
-      if (inst_mask[i].empty()) inst_mask[i] = cv::Mat::zeros(H, W, CV_8UC1);
-      for (int y = c.y0; y <= c.y1; ++y) {
-        const int* row = isolated[p].ptr<int>(y);
-        uint8_t* mrow = inst_mask[i].ptr<uint8_t>(y);
-        for (int x = c.x0; x <= c.x1; ++x) {
-          const int g = row[x];
-          if (g < 0 || unit_of_geom(g) != c.unit) continue;
-          full_unit[c.unit].Add(x, y);
-          mrow[x] = 1;
-        }
-      }
-    }
-  }
-  for (int i = 0; i < ni; ++i) {
-    if (inst_mask[i].empty()) continue;
-    for (int y = 0; y < H; ++y) {
-      const uint8_t* mrow = inst_mask[i].ptr<uint8_t>(y);
-      for (int x = 0; x < W; ++x) {
-        if (mrow[x]) full_inst[i].Add(x, y);
       }
     }
   }
@@ -413,12 +499,14 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
   // Assemble, instances by id, each followed by its parts by name.
   std::vector<std::vector<int>> parts_of(ni);
   for (int p = 0; p < np; ++p) parts_of[parts[p].instance].push_back(p);
-  auto fill = [&](ObjectLabel& o, const BoxAcc& vis, const BoxAcc& full, const Projected& pr) {
-    o.visible_pixels = vis.count;
-    o.unoccluded_pixels = std::max(full.count, vis.count);
-    o.bbox_visible = vis.Box();
-    o.bbox_full = full.count > 0 ? full.Box() : vis.Box();
-    o.visible_fraction = o.unoccluded_pixels > 0 ? double(vis.count) / o.unoccluded_pixels : 0.0;
+  auto fill = [&](ObjectLabel& o, int it) {
+    const BoxAcc& v = vis[it];
+    const Projected& pr = proj[it];
+    o.visible_pixels = v.count;
+    o.unoccluded_pixels = std::max(full[it].count, v.count);
+    o.bbox_visible = v.Box();
+    o.bbox_full = full[it].count > 0 ? full[it].Box() : v.Box();
+    o.visible_fraction = o.unoccluded_pixels > 0 ? double(v.count) / o.unoccluded_pixels : 0.0;
     o.truncation = Truncation(pr, k);
     if (pr.has_points) {
       const Eigen::Vector3d centre_W = 0.5 * (pr.lo_W + pr.hi_W);
@@ -426,13 +514,13 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
     }
   };
   for (int i = 0; i < ni; ++i) {
-    if (!report_inst[i]) continue;
+    if (!report[i]) continue;
     const auto& inst = instances[i];
     ObjectLabel o;
     o.cls = inst.cls;
     o.instance_id = inst.instance_id;
     o.name = inst.name;
-    fill(o, vis_inst[i], full_inst[i], proj_inst[i]);
+    fill(o, i);
     o.pose_world = PoseOf(d->xpos + 3 * inst.body_id, d->xmat + 9 * inst.body_id);
     o.pose_camera = InCamera(o.pose_world, X_CW);
     out.objects.push_back(o);
@@ -440,20 +528,21 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
     std::sort(parts_of[i].begin(), parts_of[i].end(),
               [&](int a, int b) { return parts[a].name < parts[b].name; });
     for (int p : parts_of[i]) {
-      if (vis_unit[p].count == 0 && !options_.include_hidden) continue;
+      const int it = ni + p;
+      if (!report[it]) continue;
       ObjectLabel q;
       q.cls = inst.cls;
       q.instance_id = inst.instance_id;
       q.name = inst.name;
       q.part = parts[p].name;
-      fill(q, vis_unit[p], full_unit[p], proj_unit[p]);
+      fill(q, it);
       const int g0 = parts[p].geoms.front();
       q.pose_world = PoseOf(d->geom_xpos + 3 * g0, d->geom_xmat + 9 * g0);
       q.pose_camera = InCamera(q.pose_world, X_CW);
-      if (parts[p].name == "head" && proj_unit[p].has_points) {
+      if (parts[p].name == "head" && proj[it].has_points) {
         const int b = m->geom_bodyid[g0];
         const Eigen::Vector3d f_W(d->xmat[9 * b + 0], d->xmat[9 * b + 3], d->xmat[9 * b + 6]);
-        const Eigen::Vector3d centre_W = 0.5 * (proj_unit[p].lo_W + proj_unit[p].hi_W);
+        const Eigen::Vector3d centre_W = 0.5 * (proj[it].lo_W + proj[it].hi_W);
         q.face_yaw_deg = FaceYawDeg(X_CW.linear() * f_W, X_CW * centre_W);
       }
       out.objects.push_back(q);

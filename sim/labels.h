@@ -60,6 +60,8 @@ struct FrameLabels {
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   std::vector<ObjectLabel> objects;  ///< instances by id, each followed by its parts by name
   cv::Mat instance_ids;              ///< CV_16UC1 instance id per pixel, 0 = background
+  int isolated_passes = 0;           ///< diagnostics: isolated id passes rendered
+  long isolated_pixels = 0;          ///< diagnostics: pixels those passes covered
 };
 
 /// Options of the labeller.
@@ -96,12 +98,17 @@ class LabelIndex {
   int geom_part(int geom) const { return geom_part_[geom]; }
   /// Sample points on the surface of a geom in its own frame (empty for infinite planes).
   const std::vector<Eigen::Vector3d>& geom_points(int geom) const { return geom_points_[geom]; }
+  /// Box (lo, hi) around geom_points() in the geom's frame; lo > hi when there are none.
+  const std::pair<Eigen::Vector3d, Eigen::Vector3d>& geom_box(int geom) const {
+    return geom_box_[geom];
+  }
 
  private:
   std::vector<Instance> instances_;
   std::vector<Part> parts_;
   std::vector<int> geom_instance_, geom_part_;
   std::vector<std::vector<Eigen::Vector3d>> geom_points_;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> geom_box_;
 };
 
 /// Computes exact labels from a rendered frame. Occlusion comes from the geom-id image;

@@ -118,6 +118,8 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
   all_geoms_.assign(g.scn.geoms, g.scn.geoms + g.scn.ngeom);
 
   const mjvGLCamera glcam = mjv_averageCamera(&g.scn.camera[0], &g.scn.camera[1]);
+  near_m_ = glcam.frustum_near;
+  far_m_ = glcam.frustum_far;
   Frame f;
   f.X_WC = PoseFromGlCamera(glcam);
   const double fovy = 2.0 * std::atan2(0.5 * (glcam.frustum_top - glcam.frustum_bottom),
@@ -142,22 +144,28 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
       cv::Mat up(h, w, CV_8UC3, rgb.data());
       cv::flip(up, f.rgb, 0);  // MuJoCo reads bottom-up
     }
-    if (!depth.empty()) {
-      // Linearise the [0,1] depth buffer with the frustum's near and far planes.
-      const double n = glcam.frustum_near, fa = glcam.frustum_far;
-      cv::Mat up(h, w, CV_32FC1);
-      for (int i = 0; i < w * h; ++i) {
-        const double z = depth[i];
-        up.at<float>(i) = z >= 1.0 ? 0.0f : static_cast<float>(n * fa / (fa - z * (fa - n)));
-      }
-      cv::flip(up, f.depth_m, 0);
-    }
+    if (!depth.empty()) f.depth_m = LinearDepth(depth, w, h);
   }
-  if (channels & kRenderGeomIds) f.geom_ids = RenderIdPass();
+  if (channels & kRenderGeomIds) f.geom_ids = RenderIdPass(cv::Rect(0, 0, w, h), &f.id_depth_m);
   return f;
 }
 
-cv::Mat Renderer::RenderIdPass() {
+cv::Mat Renderer::LinearDepth(const std::vector<float>& buffer, int w, int h) const {
+  // Linearise the [0,1] depth buffer with the frustum's near and far planes; rows bottom-up.
+  const double n = near_m_, fa = far_m_;
+  cv::Mat out(h, w, CV_32FC1);
+  for (int row = 0; row < h; ++row) {
+    const float* src = buffer.data() + static_cast<size_t>(w) * (h - 1 - row);
+    float* dst = out.ptr<float>(row);
+    for (int col = 0; col < w; ++col) {
+      const double z = src[col];
+      dst[col] = z >= 1.0 ? 0.0f : static_cast<float>(n * fa / (fa - z * (fa - n)));
+    }
+  }
+  return out;
+}
+
+cv::Mat Renderer::RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m) {
   GlState& g = *gl_;
   mjtByte saved[mjNRNDFLAG];
   std::memcpy(saved, g.scn.flags, sizeof(saved));
@@ -169,19 +177,37 @@ cv::Mat Renderer::RenderIdPass() {
   g.scn.flags[mjRND_FOG] = 0;
   g.scn.flags[mjRND_HAZE] = 0;
   g.scn.flags[mjRND_WIREFRAME] = 0;
-  const int w = options_.width, h = options_.height;
-  const mjrRect viewport{0, 0, w, h};
-  std::vector<unsigned char> rgb(3 * w * h);
+
+  // Narrow the frustum to the roi: pixel size at the near plane is unchanged, so roi pixel
+  // (i, j) sees exactly what full-image pixel (roi.x + i, roi.y + j) sees.
+  const int W = options_.width, H = options_.height;
+  const bool full = roi == cv::Rect(0, 0, W, H);
+  mjvGLCamera saved_cam[2] = {g.scn.camera[0], g.scn.camera[1]};
+  if (!full) {
+    for (mjvGLCamera& c : g.scn.camera) {
+      const double top = c.frustum_top, bottom = c.frustum_bottom;
+      const double ph = (top - bottom) / H;           // pixel size at the near plane
+      const double left = c.frustum_center - 0.5 * W * ph;
+      c.frustum_top = static_cast<float>(top - roi.y * ph);
+      c.frustum_bottom = static_cast<float>(top - (roi.y + roi.height) * ph);
+      c.frustum_center = static_cast<float>(left + (roi.x + 0.5 * roi.width) * ph);
+    }
+  }
+  const mjrRect viewport{0, 0, roi.width, roi.height};
+  std::vector<unsigned char> rgb(3 * roi.width * roi.height);
+  std::vector<float> depth(depth_m ? roi.width * roi.height : 0);
   glDisable(GL_MULTISAMPLE);  // never blend two ids at an edge
   mjr_render(viewport, &g.scn, &g.con);
-  mjr_readPixels(rgb.data(), nullptr, viewport, &g.con);
+  mjr_readPixels(rgb.data(), depth_m ? depth.data() : nullptr, viewport, &g.con);
+  if (depth_m) *depth_m = LinearDepth(depth, roi.width, roi.height);
   glEnable(GL_MULTISAMPLE);
   std::memcpy(g.scn.flags, saved, sizeof(saved));
-  return DecodeIds(rgb);
+  g.scn.camera[0] = saved_cam[0];
+  g.scn.camera[1] = saved_cam[1];
+  return DecodeIds(rgb, roi.width, roi.height);
 }
 
-cv::Mat Renderer::DecodeIds(const std::vector<unsigned char>& rgb) const {
-  const int w = options_.width, h = options_.height;
+cv::Mat Renderer::DecodeIds(const std::vector<unsigned char>& rgb, int w, int h) const {
   const int nseg = static_cast<int>(all_geoms_.size());
   std::vector<int> seg_to_geom(nseg, -1);
   for (int i = 0; i < nseg; ++i) {
@@ -209,19 +235,22 @@ cv::Mat Renderer::DecodeIds(const std::vector<unsigned char>& rgb) const {
   return ids;
 }
 
-std::vector<cv::Mat> Renderer::RenderIsolatedGeomIds(
-    const std::vector<std::vector<int>>& subsets) {
+std::vector<cv::Mat> Renderer::RenderIsolatedGeomIds(const std::vector<IsolatedPass>& passes) {
   GlState& g = *gl_;
+  const cv::Rect image(0, 0, options_.width, options_.height);
   std::vector<cv::Mat> out;
-  out.reserve(subsets.size());
-  for (const auto& subset : subsets) {
-    const std::unordered_set<int> keep(subset.begin(), subset.end());
+  out.reserve(passes.size());
+  for (const IsolatedPass& pass : passes) {
+    if (pass.roi.empty() || (pass.roi & image) != pass.roi) {
+      throw std::invalid_argument("isolated pass region is empty or outside the image");
+    }
+    const std::unordered_set<int> keep(pass.geoms.begin(), pass.geoms.end());
     int n = 0;
     for (const mjvGeom& vg : all_geoms_) {
       if (vg.objtype == mjOBJ_GEOM && keep.count(vg.objid)) g.scn.geoms[n++] = vg;
     }
     g.scn.ngeom = n;
-    out.push_back(RenderIdPass());
+    out.push_back(RenderIdPass(pass.roi));
   }
   std::copy(all_geoms_.begin(), all_geoms_.end(), g.scn.geoms);
   g.scn.ngeom = static_cast<int>(all_geoms_.size());

@@ -26,6 +26,9 @@ struct Frame {
   cv::Mat rgb;       ///< CV_8UC3, channel order R, G, B
   cv::Mat depth_m;   ///< CV_32FC1 planar depth (along the optical axis), metres; 0 = no hit
   cv::Mat geom_ids;  ///< CV_32SC1 model geom id per pixel; -1 = background or decoration
+  /// CV_32FC1 planar depth of the geom-id pass (no multisampling), so that it agrees with
+  /// geom_ids on every pixel, including object edges; filled with geom_ids.
+  cv::Mat id_depth_m;
 };
 
 /// Renderer options; the rest comes from the model's <visual> section.
@@ -58,23 +61,33 @@ class Renderer {
   /// Throws std::invalid_argument for an unknown camera name or a bad FOV.
   Frame Render(mjData* d, const CameraSpec& camera, unsigned channels = kRenderAll);
 
+  /// One isolated id pass: only `geoms` (model geom ids) are drawn, and only the pixels of
+  /// `roi` (in full-image pixel coordinates, inside the image) are rendered.
+  struct IsolatedPass {
+    std::vector<int> geoms;
+    cv::Rect roi;
+  };
+
   /// Renders, from the camera of the last Render() call, geom-id images in which only the
-  /// geoms of one subset are drawn (nothing else occludes them). Returns one CV_32SC1 image
-  /// per subset, -1 where none of its geoms is visible.
-  std::vector<cv::Mat> RenderIsolatedGeomIds(const std::vector<std::vector<int>>& subsets);
+  /// geoms of each pass are drawn (nothing else occludes them). The frustum is narrowed to
+  /// the pass's roi so that its pixels coincide with the full image's. Returns one
+  /// CV_32SC1 image of roi size per pass, -1 where none of its geoms is seen.
+  std::vector<cv::Mat> RenderIsolatedGeomIds(const std::vector<IsolatedPass>& passes);
 
   const RendererOptions& options() const { return options_; }
   const mjModel* model() const { return model_; }
 
  private:
   struct GlState;
-  cv::Mat RenderIdPass();
-  cv::Mat DecodeIds(const std::vector<unsigned char>& rgb) const;
+  cv::Mat RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m = nullptr);
+  cv::Mat LinearDepth(const std::vector<float>& buffer, int w, int h) const;
+  cv::Mat DecodeIds(const std::vector<unsigned char>& rgb, int w, int h) const;
 
   const mjModel* model_;
   RendererOptions options_;
   std::unique_ptr<GlState> gl_;
   std::vector<mjvGeom> all_geoms_;  // scene geoms of the last Render()
+  double near_m_ = 0, far_m_ = 0;   // frustum of the last Render()
 };
 
 }  // namespace mjr

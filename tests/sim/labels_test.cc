@@ -247,3 +247,49 @@ TEST(LabelIndexTest, NamingConvention) {
 
 }  // namespace
 }  // namespace mjr
+
+namespace mjr {
+namespace {
+
+// The labeller skips isolated passes for items nothing can occlude and renders the others
+// over a region only. Brute force (one full-image isolated pass per item) must agree.
+TEST(LabelsTest, AmodalMasksMatchBruteForce) {
+  testing::Gl();
+  Simulation sim = LoadSimulation(std::string(MJRESCUE_SOURCE_DIR) + "/scenes/builtin/default.xml");
+  RendererOptions o;
+  o.shadows = false;
+  Renderer r(sim.model.get(), o);
+  Labeller lab(sim.model.get(), {});
+  for (const char* cam_name : {"robot", "overview"}) {
+    CameraSpec cam;
+    cam.name = cam_name;
+    const Frame f = r.Render(sim.data.get(), cam, kRenderAll);
+    const FrameLabels L = lab.Label(sim.data.get(), f, r);
+    ASSERT_GT(L.objects.size(), 10u);
+    int occluded = 0;
+    for (const ObjectLabel& obj : L.objects) {
+      // Geoms of this item, from the index.
+      std::vector<int> geoms;
+      for (const auto& inst : lab.index().instances()) {
+        if (inst.name != obj.name) continue;
+        if (!obj.part) geoms = inst.geoms;
+      }
+      for (const auto& p : lab.index().parts()) {
+        if (obj.part && p.name == *obj.part && lab.index().instances()[p.instance].name == obj.name) {
+          geoms = p.geoms;
+        }
+      }
+      ASSERT_FALSE(geoms.empty());
+      const cv::Mat ids = r.RenderIsolatedGeomIds({{geoms, cv::Rect(0, 0, o.width, o.height)}})[0];
+      long count = 0;
+      for (int i = 0; i < ids.rows * ids.cols; ++i) count += ids.at<int>(i) >= 0;
+      EXPECT_EQ(obj.unoccluded_pixels, count) << cam_name << " " << obj.name << " "
+                                              << obj.part.value_or("");
+      occluded += obj.visible_fraction < 1.0;
+    }
+    EXPECT_GT(occluded, 0) << cam_name;  // the scene does exercise occlusion
+  }
+}
+
+}  // namespace
+}  // namespace mjr

@@ -272,3 +272,26 @@ TEST(RendererTest, NamedCameraAndErrors) {
 
 }  // namespace
 }  // namespace mjr
+
+namespace mjr {
+namespace {
+
+TEST(RendererTest, RegionPassEqualsCropOfFullPass) {
+  testing::Gl();
+  auto m = LoadModelFromString(kBoxAndSphere);
+  auto d = MakeData(m.get());
+  Renderer r = MakeRenderer(m.get());
+  r.Render(d.get(), Origin(), kRenderGeomIds);
+  const cv::Rect roi(131, 97, 173, 88);
+  const auto out = r.RenderIsolatedGeomIds({{{0, 1}, cv::Rect(0, 0, kW, kH)}, {{0, 1}, roi}});
+  ASSERT_EQ(out[1].size(), roi.size());
+  EXPECT_EQ(cv::norm(out[0](roi), out[1], cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::countNonZero(out[1] >= 0), 1000);
+  // Only the requested geoms are drawn.
+  const auto only_ball = r.RenderIsolatedGeomIds({{{1}, cv::Rect(0, 0, kW, kH)}})[0];
+  EXPECT_EQ(cv::countNonZero(only_ball == 0), 0);
+  EXPECT_THROW(r.RenderIsolatedGeomIds({{{1}, cv::Rect(390, 0, 20, 10)}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mjr
