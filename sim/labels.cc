@@ -179,7 +179,7 @@ double Truncation(const Projected& p, const CameraIntrinsics& k) {
 struct GeomInCamera {
   Eigen::Matrix3d R_GC;                           // camera to geom frame rotation
   Eigen::Vector3d o_G = Eigen::Vector3d::Zero();  // camera centre in the geom frame
-  Eigen::Vector3d lo, hi;                         // box in the geom frame, grown by 1 mm
+  Eigen::Vector3d lo, hi;                         // box in the geom frame, grown slightly
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;           // pixel bounds of the box (clipped)
   bool in_front = true;                           // every box corner beyond the near plane
 
@@ -213,9 +213,23 @@ GeomInCamera MakeGeomInCamera(const mjData* d, int g, const std::pair<Eigen::Vec
   const Eigen::Vector3d p_CG = X_CW * p_WG;
   out.R_GC = R_CG.transpose();
   out.o_G = -(out.R_GC * p_CG);
-  out.lo = box.first - Eigen::Vector3d::Constant(1e-3);
-  out.hi = box.second + Eigen::Vector3d::Constant(1e-3);
-  if ((out.lo.array() > out.hi.array()).any()) return out;  // no points (infinite plane)
+  if ((box.first.array() > box.second.array()).any()) {  // no points (infinite plane)
+    out.lo = box.first, out.hi = box.second;
+    return out;
+  }
+  // Grow the box by 1/256 of a pixel at its far side: the rasteriser snaps vertices to
+  // sub-pixel positions, so a drawn shape may reach that far beyond the exact one. (Rendered
+  // primitives are otherwise inside their exact shape: MuJoCo's tessellations are inscribed.)
+  double z_far = 0;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d c_G((i & 1) ? box.second.x() : box.first.x(),
+                              (i & 2) ? box.second.y() : box.first.y(),
+                              (i & 4) ? box.second.z() : box.first.z());
+    z_far = std::max(z_far, (p_CG + R_CG * c_G).z());
+  }
+  const double eps = z_far / (256.0 * k.fy) + 1e-6;
+  out.lo = box.first - Eigen::Vector3d::Constant(eps);
+  out.hi = box.second + Eigen::Vector3d::Constant(eps);
   double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d c_G((i & 1) ? out.hi.x() : out.lo.x(), (i & 2) ? out.hi.y() : out.lo.y(),
@@ -238,6 +252,31 @@ GeomInCamera MakeGeomInCamera(const mjData* d, int g, const std::pair<Eigen::Vec
     out.y1 = std::min(k.height - 1, static_cast<int>(std::floor(v1)) + 1);
   }
   return out;
+}
+
+// True when occluder `o` cannot hide any part of the item whose box corners (camera frame)
+// are `corners`: one face plane of o's box (or o's plane) has the camera and every corner
+// on its outer side, so a ray from the camera that reaches o never comes back out to the
+// item. Corners may lie up to `tol` inside the plane (resting contact).
+bool Separated(const GeomInCamera& o, bool is_plane, const std::vector<Eigen::Vector3d>& corners,
+               double tol) {
+  for (int a = 0; a < 3; ++a) {
+    for (int side : {+1, -1}) {
+      if (is_plane && !(a == 2 && side == +1)) continue;
+      const double face = side > 0 ? (is_plane ? 0.0 : o.hi[a]) : o.lo[a];
+      if ((o.o_G[a] - face) * side <= 0) continue;  // camera not outside this face
+      bool all_out = true;
+      for (const Eigen::Vector3d& p_C : corners) {
+        const Eigen::Vector3d p_G = o.R_GC * p_C + o.o_G;
+        if ((p_G[a] - face) * side < -tol) {
+          all_out = false;
+          break;
+        }
+      }
+      if (all_out) return true;
+    }
+  }
+  return false;
 }
 
 PoseRecord PoseOf(const mjtNum* pos, const mjtNum* mat9) {
@@ -422,21 +461,44 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
     bool occluded = !have_depth || !proj[it].all_in_front;
     const double far_z = proj[it].z1 * 1.01 + 0.01;
     std::vector<const GeomInCamera*> boxes;
+    std::vector<Eigen::Vector3d> corners;  // the item's geom boxes, camera frame
     for (int g : item_geoms(it)) {
       const GeomInCamera& gc = geom_in_camera(g);
       if (!gc.in_front) occluded = true;
-      if (gc.x0 <= gc.x1) boxes.push_back(&gc);
+      if (gc.x0 > gc.x1) continue;
+      boxes.push_back(&gc);
+      const Eigen::Matrix3d R_CG = gc.R_GC.transpose();
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d c_G((i & 1) ? gc.hi.x() : gc.lo.x(), (i & 2) ? gc.hi.y() : gc.lo.y(),
+                                  (i & 4) ? gc.hi.z() : gc.lo.z());
+        corners.push_back(R_CG * (c_G - gc.o_G));
+      }
     }
+    // Per occluder geom: 0 unknown, 1 cannot occlude this item, 2 might.
+    std::vector<std::pair<int, char>> verdicts;
+    auto might_occlude = [&](int g) {
+      if (g < 0) return true;  // decoration: test its pixels by ray
+      for (const auto& [og, v] : verdicts) {
+        if (og == g) return v == 2;
+      }
+      const bool plane = m->geom_type[g] == mjGEOM_PLANE;
+      const GeomInCamera& oc = geom_in_camera(g);
+      const bool box_ok = plane || !(oc.lo.array() > oc.hi.array()).any();
+      const bool sep = box_ok && Separated(oc, plane, corners, 1e-4);
+      verdicts.emplace_back(g, sep ? 1 : 2);
+      return !sep;
+    };
     for (int y = y0; y <= y1 && !occluded; ++y) {
       const int* ids = frame.geom_ids.ptr<int>(y);
       const float* z = have_depth ? frame.id_depth_m.ptr<float>(y) : nullptr;
       for (int x = x0; x <= x1 && !occluded; ++x) {
         if (z[x] <= 0.0f || z[x] >= far_z) continue;  // background, or behind the item
         if (ids[x] >= 0 && item_owns(it, ids[x])) continue;
+        if (!might_occlude(ids[x])) continue;
         const Eigen::Vector3d ray((x + 0.5 - k.cx) / k.fx, (y + 0.5 - k.cy) / k.fy, 1.0);
         for (const GeomInCamera* gc : boxes) {
           if (x < gc->x0 || x > gc->x1 || y < gc->y0 || y > gc->y1) continue;
-          if (gc->RayExitDepth(ray) > z[x] - 1e-4) {
+          if (gc->RayExitDepth(ray) > z[x] * (1 + 1e-6)) {
             occluded = true;
             break;
           }
