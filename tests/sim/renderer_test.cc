@@ -26,12 +26,32 @@ CameraSpec Origin() {
   return c;
 }
 
-Renderer MakeRenderer(const mjModel* m) {
+RendererOptions TestOptions() {
   RendererOptions o;
   o.width = kW;
   o.height = kH;
   o.shadows = false;
-  return Renderer(m, o);
+  return o;
+}
+
+Renderer MakeRenderer(const mjModel* m) { return Renderer(m, TestOptions()); }
+
+// A model with its data, rendered once from the origin camera.
+struct Scene {
+  MjModelPtr m;
+  MjDataPtr d;
+  std::unique_ptr<Renderer> r;
+  Frame f;
+};
+
+Scene RenderScene(const char* xml, unsigned channels = kRenderAll) {
+  testing::Gl();
+  Scene s;
+  s.m = LoadModelFromString(xml);
+  s.d = MakeData(s.m.get());
+  s.r = std::make_unique<Renderer>(s.m.get(), TestOptions());
+  s.f = s.r->Render(s.d.get(), Origin(), channels);
+  return s;
 }
 
 // A box (half sizes 0.5, 0.4, 0.3) and a sphere (r 0.4) in front of the camera, nothing
@@ -56,13 +76,12 @@ std::pair<double, double> SphereExtent(double c_axis, double c_z, double r) {
 }
 
 TEST(RendererTest, VisibleBoxesMatchPinholeProjection) {
-  testing::Gl();
-  auto m = LoadModelFromString(kBoxAndSphere);
-  auto d = MakeData(m.get());
-  Renderer r = MakeRenderer(m.get());
-  Labeller lab(m.get(), {});
-  const Frame f = r.Render(d.get(), Origin(), kRenderAll);
-  const FrameLabels L = lab.Label(d.get(), f, r);
+  Scene s = RenderScene(kBoxAndSphere, kRenderAll);
+  const mjModel* m = s.m.get();
+  const mjData* d = s.d.get();
+  const Frame& f = s.f;
+  Labeller lab(m, {});
+  const FrameLabels L = lab.Label(d, f, *s.r);
   const double fy = 0.5 * kH / std::tan(kFovy / 2 * M_PI / 180), fx = fy;
   EXPECT_NEAR(f.intrinsics.fy, fy, 1e-3);
   EXPECT_NEAR(f.intrinsics.cx, 200.0, 1e-9);
@@ -113,11 +132,8 @@ constexpr char kWallAndBox[] = R"(
 </mujoco>)";
 
 TEST(RendererTest, PlanarDepthAtKnownDistance) {
-  testing::Gl();
-  auto m = LoadModelFromString(kWallAndBox);
-  auto d = MakeData(m.get());
-  Renderer r = MakeRenderer(m.get());
-  const Frame f = r.Render(d.get(), Origin(), kRenderDepth);
+  Scene s = RenderScene(kWallAndBox, kRenderDepth);
+  const Frame& f = s.f;
   ASSERT_EQ(f.depth_m.type(), CV_32FC1);
   // Centre pixel sees the wall's face at x = 4: planar depth 4 m.
   EXPECT_NEAR(f.depth_m.at<float>(kH / 2, kW / 2 + 150), 4.0, 0.01);
@@ -147,21 +163,20 @@ int ExpectedGeom(const mjModel* m, const mjData* d, double u, double v, double f
 }
 
 TEST(RendererTest, GeomIdsCorrectOnEveryPixel) {
-  testing::Gl();
-  auto m = LoadModelFromString(kWallAndBox);
-  auto d = MakeData(m.get());
-  Renderer r = MakeRenderer(m.get());
-  const Frame f = r.Render(d.get(), Origin(), kRenderGeomIds);
+  Scene s = RenderScene(kWallAndBox, kRenderGeomIds);
+  const mjModel* m = s.m.get();
+  const mjData* d = s.d.get();
+  const Frame& f = s.f;
   const double fx = f.intrinsics.fx, fy = f.intrinsics.fy;
   int checked = 0, box_pixels = 0;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
       // Pixels whose centre lies within 0.02 px of an edge are ambiguous; skip them.
       const double u = x + 0.5, v = y + 0.5;
-      const int e = ExpectedGeom(m.get(), d.get(), u, v, fx, fy);
+      const int e = ExpectedGeom(m, d, u, v, fx, fy);
       bool ambiguous = false;
       for (auto [du, dv] : {std::pair{0.02, 0.0}, {-0.02, 0.0}, {0.0, 0.02}, {0.0, -0.02}}) {
-        ambiguous |= ExpectedGeom(m.get(), d.get(), u + du, v + dv, fx, fy) != e;
+        ambiguous |= ExpectedGeom(m, d, u + du, v + dv, fx, fy) != e;
       }
       if (ambiguous) continue;
       ++checked;
@@ -174,13 +189,12 @@ TEST(RendererTest, GeomIdsCorrectOnEveryPixel) {
 }
 
 TEST(RendererTest, InstanceIdsMatchGeomIds) {
-  testing::Gl();
-  auto m = LoadModelFromString(kWallAndBox);
-  auto d = MakeData(m.get());
-  Renderer r = MakeRenderer(m.get());
-  Labeller lab(m.get(), {});
-  const Frame f = r.Render(d.get(), Origin(), kRenderAll);
-  const FrameLabels L = lab.Label(d.get(), f, r);
+  Scene s = RenderScene(kWallAndBox, kRenderAll);
+  const mjModel* m = s.m.get();
+  const mjData* d = s.d.get();
+  const Frame& f = s.f;
+  Labeller lab(m, {});
+  const FrameLabels L = lab.Label(d, f, *s.r);
   ASSERT_EQ(L.instance_ids.type(), CV_16UC1);
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
@@ -204,11 +218,8 @@ TEST(RendererTest, BackgroundIsZeroAndIdsNeverBlend) {
 }
 
 TEST(RendererTest, RgbTopLeftOrigin) {
-  testing::Gl();
-  auto m = LoadModelFromString(kBoxAndSphere);
-  auto d = MakeData(m.get());
-  Renderer r = MakeRenderer(m.get());
-  const Frame f = r.Render(d.get(), Origin(), kRenderAll);
+  Scene s = RenderScene(kBoxAndSphere, kRenderAll);
+  const Frame& f = s.f;
   // The red box is up-left of the green sphere (higher z, larger y): check colours where
   // the id image says each object is.
   const cv::Vec3b box_px = f.rgb.at<cv::Vec3b>(140, 148);
