@@ -19,6 +19,7 @@ find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 set(MJRESCUE_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 

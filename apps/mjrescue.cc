@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apps/render_command.h"
+#include "apps/scenes_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"mjrescue: search-and-rescue robot vision testbed on MuJoCo"};
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   // subcommand was not the one chosen.
   std::vector<std::function<int()>> commands = {
       mjr::app::AddRenderCommand(app),
+      mjr::app::AddScenesCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -3,3 +3,12 @@ add_executable(render_bench render_bench.cc)
 target_compile_options(render_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_compile_definitions(render_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(render_bench PRIVATE mjrescue_sim)
+
+add_executable(scenes_bench scenes_bench.cc)
+target_compile_options(scenes_bench PRIVATE ${MJRESCUE_WARNINGS})
+target_compile_definitions(scenes_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(scenes_bench PRIVATE mjrescue_scenes mjrescue_sim)
+
+add_executable(face_cascade_bench face_cascade_bench.cc)
+target_compile_options(face_cascade_bench PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(face_cascade_bench PRIVATE mjrescue_scenes mjrescue_sim opencv_objdetect opencv_imgproc)

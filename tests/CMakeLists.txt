@@ -22,3 +22,4 @@ target_compile_definitions(mjrescue_test_support PRIVATE
 
 add_subdirectory(sim)
 add_subdirectory(apps)
+add_subdirectory(scenes)

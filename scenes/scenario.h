@@ -1,0 +1,63 @@
+#pragma once
+// Scenario files (YAML, see docs/scenes.md): a world and seed, extra objects at explicit
+// poses, world overrides, and sections kept raw for the robot, sensor and scoring issues.
+//
+//   world: office            # a name from ListWorlds()
+//   seed: 7                  # unsigned 64-bit integer
+//   world_options: {victims: 3, chairs: 6, plants: 2, clutter: 10, lighting: lamps,
+//                   time_of_day_h: 9.5, layout: cellular}
+//   objects:
+//     - {kind: victim, variant: lying_side, id: extra1, pose: {x: 2, y: 1, z: 0, yaw_deg: 90},
+//        head_yaw_deg: 20, head_pitch_deg: 0, params: {height_m: 1.7}}
+//   robots: [...]            # raw (issue 4)
+//   sensors: [...]           # raw
+//   corruptions: [...]       # raw (stage names and parameters)
+//   duration_s: 60
+//   expectations: {...}      # raw
+//
+// Unknown keys and bad values throw ScenarioError "file:line:column: message (value 'x')".
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scenes/world.h"
+
+namespace mjr::scenes {
+
+/// A malformed scenario; what() is "file:line:column: message (value 'x')".
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// "file:line:column" of a YAML node (1-based), or "file" when the node has no mark.
+std::string WhereInFile(const std::filesystem::path& file, const YAML::Node& node);
+
+/// A parsed scenario file.
+struct Scenario {
+  std::string file;             ///< path it was read from
+  std::string world;            ///< world template name
+  uint64_t seed = 0;            ///< world seed
+  WorldOptions world_options;   ///< overrides, and `fixed` = the objects list with poses
+  double duration_s = 60;       ///< simulated duration, seconds (> 0)
+  YAML::Node robots, sensors, expectations;  ///< kept raw for later issues, with their marks
+  YAML::Node corruptions;       ///< kept raw (camera corruption stages)
+  YAML::Node root;              ///< the whole document, for later sections' error marks
+};
+
+/// Reads and validates a scenario file. Throws ScenarioError.
+Scenario LoadScenario(const std::filesystem::path& file);
+
+/// Parses scenario text; `file` is used in messages only. Throws ScenarioError.
+Scenario ParseScenario(const std::string& yaml_text, const std::string& file);
+
+/// Builds the scenario's world with its extra objects. Throws ScenarioError (with the
+/// object's file:line:column) when an object cannot be placed as given.
+BuiltScene BuildScenario(const Scenario& scenario);
+
+}  // namespace mjr::scenes

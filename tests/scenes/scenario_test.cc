@@ -1,0 +1,157 @@
+// Scenario files: the format, its error messages (file:line:column and the value), and
+// building a scenario's world with hand-placed objects.
+
+#include "scenes/scenario.h"
+
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <algorithm>
+
+namespace mjr::scenes {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr const char* kGood = R"(world: office
+seed: 7
+world_options: {victims: 2, chairs: 3, plants: 1, clutter: 2, lighting: emergency, layout: open_plan}
+objects:
+  - kind: victim
+    variant: lying_back
+    id: v1
+    pose: {x: 1.5, y: -1.0, z: 0, yaw_deg: 45}
+    head_yaw_deg: 30
+robots: [{name: r1}]
+sensors: {camera: {rate_hz: 5}}
+corruptions: [{name: gaussian_noise, sigma: 0.02}]
+duration_s: 12.5
+expectations: {victims_found: 2}
+)";
+
+// Parses `text` expecting a ScenarioError; returns its message.
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseScenario(text, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ScenarioTest, ParsesEverySection) {
+  const Scenario s = ParseScenario(kGood, "good.yaml");
+  EXPECT_EQ(s.file, "good.yaml");
+  EXPECT_EQ(s.world, "office");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.world_options.victims, 2);
+  EXPECT_EQ(s.world_options.chairs, 3);
+  EXPECT_EQ(s.world_options.lighting, "emergency");
+  EXPECT_EQ(s.world_options.layout, "open_plan");
+  ASSERT_EQ(s.world_options.fixed.size(), 1u);
+  const FixedObject& v = s.world_options.fixed[0];
+  EXPECT_EQ(v.kind, "victim");
+  EXPECT_EQ(v.variant, "lying_back");
+  EXPECT_EQ(v.id, "v1");
+  EXPECT_DOUBLE_EQ(v.p_W.x(), 1.5);
+  EXPECT_DOUBLE_EQ(v.yaw_deg, 45);
+  EXPECT_DOUBLE_EQ(v.head_yaw_deg, 30);
+  EXPECT_EQ(v.where, "good.yaml:5:5");
+  EXPECT_DOUBLE_EQ(s.duration_s, 12.5);
+  // Raw sections keep their content and marks (1-based line 10 = robots).
+  ASSERT_TRUE(s.robots.IsSequence());
+  EXPECT_EQ(s.robots[0]["name"].as<std::string>(), "r1");
+  EXPECT_EQ(WhereInFile(s.file, s.robots), "good.yaml:10:9");
+  EXPECT_EQ(s.sensors["camera"]["rate_hz"].as<int>(), 5);
+  EXPECT_EQ(s.corruptions.size(), 1u);
+  EXPECT_EQ(s.expectations["victims_found"].as<int>(), 2);
+}
+
+TEST(ScenarioTest, UnknownKeyNamesLineColumnAndKey) {
+  EXPECT_EQ(ErrorOf("world: office\nseed: 1\nrobtos: []\n").substr(0, 16), "bad.yaml:3:1: sc");
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nrobtos: []\n"), HasSubstr("unknown key 'robtos'"));
+  // Inside an object's pose: line 4, column 43 is "yaw".
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: b, pose: {x: 1, y: 2, yaw: 3}}\n"),
+              HasSubstr("bad.yaml:4:43: pose: unknown key 'yaw'"));
+}
+
+TEST(ScenarioTest, WrongTypesAndBadNumbers) {
+  EXPECT_THAT(ErrorOf("world: office\nseed: [1, 2]\n"), HasSubstr("bad.yaml:2:7: expected an unsigned integer (value '<sequence>')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: -3\n"), HasSubstr("bad.yaml:2:7: expected an unsigned integer (value '-3')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nduration_s: 1O\n"),
+              HasSubstr("bad.yaml:3:13: expected a finite number (value '1O')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nduration_s: -2\n"), HasSubstr("bad.yaml:3:13: duration_s must be in (0, 86400]"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nworld_options: {victims: 2.5}\n"),
+              HasSubstr("bad.yaml:3:26: expected an integer (value '2.5')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects: {kind: box}\n"), HasSubstr("bad.yaml:3:10: objects must be a list"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: b, pose: {x: .nan, y: 0}}\n"),
+              HasSubstr("bad.yaml:4:34: expected a finite number (value '.nan')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nworld_options: {lighting: disco}\n"),
+              HasSubstr("bad.yaml:3:27: lighting must be sun, lamps or emergency (value 'disco')"));
+}
+
+TEST(ScenarioTest, UnknownWorldKindVariantAndMissingKeys) {
+  EXPECT_THAT(ErrorOf("world: atlantis\nseed: 1\n"), HasSubstr("bad.yaml:1:8: unknown world"));
+  EXPECT_THAT(ErrorOf("world: atlantis\nseed: 1\n"), HasSubstr("(value 'atlantis')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: dragon, id: d, pose: {x: 0, y: 0}}\n"),
+              HasSubstr("bad.yaml:4:12: unknown object kind"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: victim, variant: flying, id: d, pose: {x: 0, y: 0}}\n"),
+              HasSubstr("bad.yaml:4:29: unknown victim variant"));
+  EXPECT_THAT(ErrorOf("seed: 1\n"), HasSubstr("bad.yaml:1:1: scenario: missing required key 'world'"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: a, pose: {x: 0, y: 0}}\n  - {kind: box, id: a, pose: {x: 3, y: 0}}\n"),
+              HasSubstr("bad.yaml:5:21: duplicate object 'box:a'"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nworld_options: {layout: igloo}\n"), HasSubstr("bad.yaml:3:25: unknown layout"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\n  bad: [\n"), HasSubstr("bad.yaml:"));
+  EXPECT_THAT(ErrorOf(""), HasSubstr("bad.yaml:1:1: empty scenario file"));
+}
+
+TEST(ScenarioTest, LoadScenarioNamesAMissingFile) {
+  try {
+    LoadScenario("/nonexistent/x.yaml");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/x.yaml: cannot read"));
+  }
+}
+
+TEST(ScenarioTest, BuildPlacesFixedObjectsAtTheirPoses) {
+  const Scenario s = ParseScenario(kGood, "good.yaml");
+  const BuiltScene b = BuildScenario(s);
+  EXPECT_EQ(b.world, "office");
+  EXPECT_EQ(b.lighting, "emergency");
+  EXPECT_EQ(b.layout, "open_plan");
+  const auto it = std::find_if(b.doc.worldbody.children.begin(), b.doc.worldbody.children.end(),
+                               [](const Body& body) { return body.name == "victim:v1"; });
+  ASSERT_NE(it, b.doc.worldbody.children.end());
+  EXPECT_NEAR(it->pos.x(), 1.5, 1e-12);
+  EXPECT_NEAR(it->pos.y(), -1.0, 1e-12);
+  // Yaw 45 degrees about z.
+  EXPECT_NEAR(it->quat.w(), std::cos(M_PI / 8), 1e-12);
+  EXPECT_NEAR(it->quat.z(), std::sin(M_PI / 8), 1e-12);
+  EXPECT_EQ(std::count(b.labelled_bodies.begin(), b.labelled_bodies.end(), "victim:v1"), 1);
+}
+
+TEST(ScenarioTest, ObjectInAWallFailsWithItsLine) {
+  // x = 40 lies outside any office (at most 28 m wide).
+  const std::string text = "world: office\nseed: 3\nworld_options: {layout: open_plan}\nobjects:\n  - {kind: box, id: b, pose: {x: 0, y: 0}}\n"
+                           "  - {kind: barrel, id: far, pose: {x: 40, y: 0}}\n";
+  const Scenario s = ParseScenario(text, "wall.yaml");
+  try {
+    BuildScenario(s);
+    FAIL() << "no throw";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("wall.yaml:6:5: object 'barrel:far' at (40, 0, 0)"));
+  }
+  // Two objects at the same spot.
+  const std::string twice = "world: office\nseed: 3\nworld_options: {layout: open_plan}\nobjects:\n  - {kind: box, id: a, pose: {x: 0, y: 0}}\n"
+                            "  - {kind: box, id: b, pose: {x: 0.05, y: 0}}\n";
+  try {
+    BuildScenario(ParseScenario(twice, "twice.yaml"));
+    FAIL() << "no throw";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("twice.yaml:6:5: object 'box:b'"));
+  }
+}
+
+}  // namespace
+}  // namespace mjr::scenes
