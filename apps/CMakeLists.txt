@@ -2,7 +2,9 @@ add_executable(mjrescue
   mjrescue.cc
   render_command.cc
   scenes_command.cc
+  run_command.cc
 )
 target_compile_options(mjrescue PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue PRIVATE mjrescue_sim CLI11::CLI11)
+target_link_libraries(mjrescue PRIVATE mjrescue_sensor mjrescue_scenes)
 target_link_libraries(mjrescue PRIVATE mjrescue_scenes opencv_imgproc opencv_imgcodecs)

@@ -12,6 +12,7 @@
 
 #include "apps/render_command.h"
 #include "apps/scenes_command.h"
+#include "apps/run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"mjrescue: search-and-rescue robot vision testbed on MuJoCo"};
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   std::vector<std::function<int()>> commands = {
       mjr::app::AddRenderCommand(app),
       mjr::app::AddScenesCommand(app),
+      mjr::app::AddRunCommand(app),
   };
   try {
     app.parse(argc, argv);

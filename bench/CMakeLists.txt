@@ -12,3 +12,8 @@ target_link_libraries(scenes_bench PRIVATE mjrescue_scenes mjrescue_sim)
 add_executable(face_cascade_bench face_cascade_bench.cc)
 target_compile_options(face_cascade_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(face_cascade_bench PRIVATE mjrescue_scenes mjrescue_sim opencv_objdetect opencv_imgproc)
+
+add_executable(run_bench run_bench.cc)
+target_compile_options(run_bench PRIVATE ${MJRESCUE_WARNINGS})
+target_compile_definitions(run_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(run_bench PRIVATE mjrescue_sensor mjrescue_scenes mjrescue_sim)

@@ -18,6 +18,9 @@ add_library(mjrescue_scenes
   world.cc
   worlds_indoor.cc
   worlds_outdoor.cc
+  # Robots and the scenario's robots/sensors sections.
+  robot_asset.cc
+  robots_config.cc
 )
 target_include_directories(mjrescue_scenes PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(mjrescue_scenes PRIVATE ${MJRESCUE_WARNINGS})

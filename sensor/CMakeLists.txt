@@ -1,3 +1,11 @@
-# sensor: no sources yet; later issues fill it in.
-add_library(mjrescue_sensor INTERFACE)
-target_link_libraries(mjrescue_sensor INTERFACE mjrescue_sim)
+# sensor: the loop's sensors (camera, laser, VictimSensor, odometry) and run wiring.
+add_library(mjrescue_sensor
+  camera_sensor.cc
+  laser.cc
+  odometry.cc
+  scenario_run.cc
+  victim_sensor.cc
+)
+target_include_directories(mjrescue_sensor PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mjrescue_sensor PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(mjrescue_sensor PUBLIC mjrescue_sim mjrescue_scenes nlohmann_json::nlohmann_json)

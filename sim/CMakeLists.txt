@@ -7,6 +7,12 @@ add_library(mjrescue_sim
   model.cc
   mujoco_error.cc
   renderer.cc
+  # Robots, paths, the loop and its log.
+  path.cc
+  ray_cast.cc
+  robot.cc
+  run_log.cc
+  sim_loop.cc
 )
 target_include_directories(mjrescue_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(mjrescue_sim PRIVATE ${MJRESCUE_WARNINGS})

@@ -23,3 +23,4 @@ target_compile_definitions(mjrescue_test_support PRIVATE
 add_subdirectory(sim)
 add_subdirectory(apps)
 add_subdirectory(scenes)
+add_subdirectory(sensor)

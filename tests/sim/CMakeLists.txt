@@ -1,3 +1,7 @@
 mjrescue_test(sim model_test LIBS mjrescue_sim)
 mjrescue_test(sim renderer_test LIBS mjrescue_sim)
 mjrescue_test(sim labels_test LIBS mjrescue_sim)
+mjrescue_test(sim path_test LIBS mjrescue_sim)
+mjrescue_test(sim robot_test LIBS mjrescue_sim)
+mjrescue_test(sim sim_loop_test LIBS mjrescue_sim)
+mjrescue_test(sim run_log_test LIBS mjrescue_sim)

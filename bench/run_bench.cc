@@ -1,0 +1,77 @@
+// Real-time factor of the 20-minute two-robot outdoor scenario (section 6.8), measured in
+// one run: rendering off, both cameras rendering RGB at 10 Hz at 400x300, and rendering
+// with ground-truth labels. A shortened segment of the run is timed (simulated seconds
+// from the command line; default 60 s without rendering, 10 s with).
+//
+//   run_bench [scenario.yaml] [no_render_s] [render_s]
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "scenes/robots_config.h"
+#include "scenes/scenario.h"
+#include "sensor/scenario_run.h"
+#include "sim/egl_context.h"
+
+namespace {
+
+struct Figures {
+  double simulated_s, wall_s, rtf;
+};
+
+Figures Measure(const mjr::scenes::Scenario& scenario, double seconds, bool render, bool labels) {
+  mjr::sensor::RunSetup setup;
+  setup.scenario_file = scenario.file;
+  setup.world = scenario.world;
+  setup.seed = scenario.seed;
+  setup.duration_s = seconds;
+  setup.robots = mjr::scenes::ParseRobots(scenario.robots, scenario.file);
+  setup.sensors = mjr::scenes::ParseSensors(scenario.sensors, scenario.file);
+  if (setup.sensors.camera) setup.sensors.camera->labels = labels;
+  mjr::sensor::RunOptions options;
+  options.render = render;
+  mjr::scenes::BuiltScene scene = mjr::scenes::BuildScenario(scenario);
+  mjr::sensor::ScenarioRun run(std::move(scene.doc), setup, options);
+  const auto dir = std::filesystem::temp_directory_path() / "mjrescue_run_bench";
+  std::filesystem::remove_all(dir);
+  const mjr::sensor::RunOutcome out = run.Run(dir);
+  std::filesystem::remove_all(dir);
+  return {out.loop.simulated_s, out.wall_s, out.real_time_factor};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string file = argc > 1 ? argv[1]
+                                    : std::string(MJRESCUE_SOURCE_DIR) +
+                                          "/scenes/scenarios/outdoor_two_robots.yaml";
+  const double no_render_s = argc > 2 ? std::atof(argv[2]) : 60.0;
+  const double render_s = argc > 3 ? std::atof(argv[3]) : 10.0;
+  try {
+    const mjr::scenes::Scenario scenario = mjr::scenes::LoadScenario(file);
+    auto egl = mjr::EglContext::Create();
+    std::printf("scenario %s (%.0f s, %s); renderer %s\n", file.c_str(), scenario.duration_s,
+                scenario.world.c_str(), egl->description().c_str());
+    const Figures off = Measure(scenario, no_render_s, false, false);
+    std::printf("no rendering:              %6.1f s simulated in %7.2f s wall: real-time factor %7.2f\n",
+                off.simulated_s, off.wall_s, off.rtf);
+    const Figures rgb = Measure(scenario, render_s, true, false);
+    std::printf("2 cameras 10 Hz 400x300:   %6.1f s simulated in %7.2f s wall: real-time factor %7.2f\n",
+                rgb.simulated_s, rgb.wall_s, rgb.rtf);
+    const Figures lab = Measure(scenario, render_s, true, true);
+    std::printf("  + ground-truth labels:   %6.1f s simulated in %7.2f s wall: real-time factor %7.2f\n",
+                lab.simulated_s, lab.wall_s, lab.rtf);
+    std::printf("rendering costs x%.1f (RGB only) and x%.1f (with labels) in wall time per simulated second\n",
+                off.rtf / rgb.rtf, off.rtf / lab.rtf);
+    std::printf("projected wall time of the full %.0f s run: %.0f s without rendering, %.0f s with, %.0f s with labels\n",
+                scenario.duration_s, scenario.duration_s / off.rtf, scenario.duration_s / rgb.rtf,
+                scenario.duration_s / lab.rtf);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "run_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

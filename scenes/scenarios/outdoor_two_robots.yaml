@@ -1,0 +1,61 @@
+# The dissertation's section 6.8 experiment, rebuilt: two P2AT-like robots patrol a street
+# for 20 minutes (a RoboCup Rescue run), cameras on pan-tilt mounts sweeping the sidewalks,
+# with USARSim's VictimSensor (range 6 m) alongside. Seven victims, two of them lying down,
+# one standing behind a parked car so that only the head shows above it; parked cars, signs,
+# tyres and posters are the confusers along the way.
+description: Two robots, 20 minutes, seven victims on a street (dissertation section 6.8)
+world: street
+seed: 68
+world_options:
+  victims: 0
+  clutter: 0
+  layout: straight
+objects:
+  - {kind: victim, variant: standing, id: v1, pose: {x: -12, y: -5.6, yaw_deg: 90}}
+  - {kind: victim, variant: sitting, id: v2, pose: {x: -4, y: 6.2, yaw_deg: -90}}
+  - {kind: victim, variant: lying_back, id: v3, pose: {x: 4, y: -5.4, yaw_deg: 0}}
+  - {kind: victim, variant: lying_side, id: v4, pose: {x: 12.5, y: 5.8, yaw_deg: 180}}
+  # Behind a parked car: only the head is visible from the road.
+  - {kind: car, id: hide, pose: {x: -0.5, y: 2.7, yaw_deg: 0}}
+  - {kind: victim, variant: standing, id: v5, pose: {x: -0.5, y: 4.4, yaw_deg: -90}}
+  - {kind: victim, variant: kneeling, id: v6, pose: {x: 12, y: -5.6, yaw_deg: 100}}
+  - {kind: victim, variant: sitting, id: v7, pose: {x: -16, y: 5.6, yaw_deg: -80}}
+  - {kind: round_sign, id: s1, pose: {x: -8, y: -5.2}}
+  - {kind: tyre, id: t1, pose: {x: 8, y: 5.2}}
+  - {kind: ball, id: b1, pose: {x: 1.5, y: -5.0}}
+  - {kind: barrel, id: k1, pose: {x: -14, y: -5.2}}
+duration_s: 1200
+robots:
+  - name: r1
+    start: {x: -17.5, y: -0.7, heading_deg: 0}
+    camera: {height_m: 0.5, width: 400, height: 300, hfov_deg: 45}
+    path:
+      loop: true
+      turn_rate_deg_s: 30
+      waypoints:
+        - {x: 17.5, y: -0.7, speed_mps: 0.25, dwell_s: 10, heading_deg: 180}
+        - {x: -17.5, y: -0.7, speed_mps: 0.25, dwell_s: 10, heading_deg: 0}
+    pan_tilt:
+      repeat_s: 16
+      keys:
+        - {t_s: 0, pan_deg: -60, tilt_deg: 8}
+        - {t_s: 8, pan_deg: 60, tilt_deg: 8}
+  - name: r2
+    start: {x: 17.5, y: 0.7, heading_deg: 180}
+    camera: {height_m: 0.5, width: 400, height: 300, hfov_deg: 45}
+    path:
+      loop: true
+      turn_rate_deg_s: 30
+      waypoints:
+        - {x: -17.5, y: 0.7, speed_mps: 0.25, dwell_s: 10, heading_deg: 0}
+        - {x: 17.5, y: 0.7, speed_mps: 0.25, dwell_s: 10, heading_deg: 180}
+    pan_tilt:
+      repeat_s: 16
+      keys:
+        - {t_s: 0, pan_deg: 60, tilt_deg: 8}
+        - {t_s: 8, pan_deg: -60, tilt_deg: 8}
+sensors:
+  camera: {rate_hz: 10, labels: true}
+  laser: {rate_hz: 10, fov_deg: 180, step_deg: 1, max_range_m: 20, noise_sigma_m: 0.01}
+  victim_sensor: {range_m: 6}
+  odometry: {rate_hz: 10}

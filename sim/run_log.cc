@@ -1,0 +1,50 @@
+#include "sim/run_log.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "sim/check.h"
+#include "sim/frame_io.h"
+
+namespace mjr {
+
+RunLog::RunLog(const std::filesystem::path& file) : path_(file) {
+  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw OutputError(file.string() + ": cannot create run log: " + std::strerror(errno));
+  }
+}
+
+RunLog::~RunLog() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void RunLog::Write(const nlohmann::ordered_json& record) {
+  WriteLine(record.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
+}
+
+void RunLog::WriteLine(std::string line) {
+  MJR_CHECK(line.find('\n') == std::string::npos);
+  line.push_back('\n');
+  // One write() per line; a regular file takes it whole unless the disk is full.
+  const ssize_t n = ::write(fd_, line.data(), line.size());
+  if (n != static_cast<ssize_t>(line.size())) {
+    const std::string why = n < 0 ? std::strerror(errno) : "short write (disk full?)";
+    throw OutputError(path_.string() + ": cannot write run log: " + why);
+  }
+  ++lines_;
+  bytes_ += line.size();
+}
+
+double RoundTo(double v, double quantum) {
+  // Divide by the (integer) inverse so that e.g. 0.3 prints as 0.3, not 0.30000000000000004.
+  const double inverse = std::round(1.0 / quantum);
+  const double r = inverse >= 1 ? std::round(v * inverse) / inverse : std::round(v / quantum) * quantum;
+  return r == 0 ? 0.0 : r;  // no "-0"
+}
+
+}  // namespace mjr

@@ -1,0 +1,98 @@
+// `mjrescue run` end to end: outputs, determinism, error messages, clean interruption.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "tests/test_support.h"
+
+namespace mjr {
+namespace {
+
+const std::string kScenarios = std::string(MJRESCUE_SOURCE_DIR) + "/scenes/scenarios/";
+
+std::vector<nlohmann::json> Lines(const std::filesystem::path& p) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(testing::ReadFile(p));
+  std::string line;
+  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+TEST(RunCommandTest, CollisionScenarioWritesLogAndSummary) {
+  testing::TempDir dir;
+  const auto r = testing::RunMjrescue("run " + kScenarios + "car_park_collision.yaml --out " +
+                                      (dir / "out").string() + " --no-render --duration 30");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(testing::ReadFile(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["simulated_s"], 30.0);
+  ASSERT_EQ(summary["collisions"].size(), 1u);
+  EXPECT_EQ(summary["collisions"][0]["robot"], "c1");
+  EXPECT_TRUE(summary["robots"][0]["stopped_by_collision"].get<bool>());
+  const auto lines = Lines(dir / "out" / "log.jsonl");
+  EXPECT_EQ(lines.size(), summary["log_lines"].get<size_t>());
+  EXPECT_EQ(lines.front()["type"], "header");
+  EXPECT_EQ(lines.back()["type"], "end");
+  int poses = 0, odometry = 0, collisions = 0;
+  for (const auto& j : lines) {
+    poses += j["type"] == "pose";
+    odometry += j["type"] == "sensor" && j["kind"] == "odometry";
+    collisions += j["type"] == "event" && j["event"] == "collision";
+  }
+  EXPECT_EQ(poses, 301);  // 10 Hz over 30 s, from t = 0
+  EXPECT_EQ(odometry, 301);
+  EXPECT_EQ(collisions, 1);
+}
+
+TEST(RunCommandTest, SameScenarioAndSeedGiveIdenticalLogBytes) {
+  testing::TempDir dir;
+  for (const char* name : {"a", "b"}) {
+    const auto r = testing::RunMjrescue("run " + kScenarios + "outdoor_two_robots.yaml --out " +
+                                        (dir / name).string() + " --no-render --duration 8 --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const std::string a = testing::ReadFile(dir / "a" / "log.jsonl");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, testing::ReadFile(dir / "b" / "log.jsonl"));
+}
+
+TEST(RunCommandTest, MalformedRobotsFailWithFileAndLineAndNoOutput) {
+  testing::TempDir dir;
+  const auto yaml = dir / "bad.yaml";
+  {
+    std::ofstream f(yaml);
+    f << "world: office\nseed: 1\nrobots:\n  - name: r1\n    start: {x: 0, y: 0}\n"
+         "    path:\n      waypoints:\n        - {x: 2, y: 0, speed_mps: -1}\n";
+  }
+  const auto r = testing::RunMjrescue("run " + yaml.string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find(yaml.string() + ":8:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("speed_mps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'-1'"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(RunCommandTest, InterruptStopsCleanlyWithAValidLog) {
+  testing::TempDir dir;
+  const std::string out = (dir / "out").string();
+  const auto r = testing::RunShell(std::string("'") + MJRESCUE_BIN + "' run " + kScenarios +
+                                   "outdoor_two_robots.yaml --out " + out +
+                                   " --no-render --quiet > /dev/null & p=$!; "
+                                   "while [ ! -s " + out + "/log.jsonl ]; do sleep 0.1; done; sleep 1; "
+                                   "kill -INT $p; wait $p; echo rc=$?");
+  EXPECT_NE(r.output.find("rc=130"), std::string::npos) << r.output;
+  const auto lines = Lines(dir / "out" / "log.jsonl");  // every line parses
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_EQ(lines.back()["type"], "end");
+  EXPECT_TRUE(lines.back()["interrupted"].get<bool>());
+  const auto summary = nlohmann::json::parse(testing::ReadFile(dir / "out" / "summary.json"));
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  EXPECT_LT(summary["simulated_s"].get<double>(), 1200);
+}
+
+}  // namespace
+}  // namespace mjr

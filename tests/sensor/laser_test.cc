@@ -1,0 +1,82 @@
+#include "sensor/laser.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/model.h"
+#include "sim/mujoco_error.h"
+#include "sim/robot.h"
+#include "tests/sim/robot_fixture.h"
+
+namespace mjr::sensor {
+namespace {
+
+TEST(LaserTest, WallAtKnownDistanceIsMeasuredWithin3Sigma) {
+  InstallMujocoErrorHandlers();
+  // Robot at the origin facing +x, laser at x = 0.25; wall face at x = 4.25: 4 m ahead,
+  // 2 m to each side, so beams within atan(2/4) = 26.6 deg hit it at 4 / cos(a).
+  auto m = LoadModelFromString(testing::RobotWorldXml(
+      R"(<geom name="wall" type="box" pos="4.35 0 1" size="0.1 2 1"/>)"));
+  auto d = MakeData(m.get());
+  const RobotModel r = RobotModel::Find(m.get(), "r1");
+  mj_kinematics(m.get(), d.get());
+  scenes::LaserConfig c;
+  c.noise_sigma_m = 0.01;
+  LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(3));
+  EXPECT_EQ(laser.beams(), 181);
+  const LaserScan scan = laser.Scan(m.get(), d.get());
+  ASSERT_EQ(scan.ranges_m.size(), 181u);
+  EXPECT_EQ(scan.angle_min_deg, -90);
+  for (int i = 0; i < 181; ++i) {
+    const double a = (scan.angle_min_deg + i) * M_PI / 180;
+    if (std::abs(a) < 26 * M_PI / 180) {
+      EXPECT_NEAR(scan.ranges_m[i], 4.0 / std::cos(a), 3 * c.noise_sigma_m) << i;
+    } else if (std::abs(a) > 28 * M_PI / 180) {
+      EXPECT_EQ(scan.ranges_m[i], c.max_range_m) << i;  // no return within 20 m
+    }
+  }
+}
+
+TEST(LaserTest, NoiseHasTheConfiguredSpread) {
+  InstallMujocoErrorHandlers();
+  auto m = LoadModelFromString(testing::RobotWorldXml(
+      R"(<geom name="wall" type="box" pos="3.35 0 1" size="0.1 4 1"/>)"));
+  auto d = MakeData(m.get());
+  const RobotModel r = RobotModel::Find(m.get(), "r1");
+  mj_kinematics(m.get(), d.get());
+  scenes::LaserConfig c;
+  c.noise_sigma_m = 0.05;
+  c.fov_deg = 0;  // a single beam straight ahead, 3 m to the wall
+  LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(9));
+  double sum = 0, sum2 = 0;
+  const int n = 2000;
+  for (int i = 0; i < n; ++i) {
+    const double e = laser.Scan(m.get(), d.get()).ranges_m[0] - 3.0;
+    sum += e;
+    sum2 += e * e;
+  }
+  EXPECT_NEAR(sum / n, 0, 3 * 0.05 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.05, 0.005);
+}
+
+TEST(LaserTest, OwnRobotDoesNotBlockTheBeams) {
+  InstallMujocoErrorHandlers();
+  // The robot's own geoms never return a beam; the wall face is 2 m ahead of the laser.
+  auto m = LoadModelFromString(testing::RobotWorldXml(
+      R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>)"));
+  auto d = MakeData(m.get());
+  RobotModel r = RobotModel::Find(m.get(), "r1");
+  mj_kinematics(m.get(), d.get());
+  scenes::LaserConfig c;
+  c.noise_sigma_m = 0;
+  c.fov_deg = 0;
+  LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(1));
+  EXPECT_NEAR(laser.Scan(m.get(), d.get()).ranges_m[0], 2.0, 1e-9);
+  const auto out = laser.Update(m.get(), d.get(), 0.1);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].data["ranges_mm"][0], 2000);
+}
+
+}  // namespace
+}  // namespace mjr::sensor

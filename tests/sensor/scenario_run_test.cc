@@ -1,0 +1,168 @@
+#include "sensor/scenario_run.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+#include "scenes/robot_asset.h"
+#include "tests/test_support.h"
+
+namespace mjr::sensor {
+namespace {
+
+using scenes::Body;
+using scenes::Geom;
+
+Geom Box(const std::string& name, Eigen::Vector3d pos, std::vector<double> size) {
+  Geom g;
+  g.name = name;
+  g.type = "box";
+  g.pos = pos;
+  g.size = std::move(size);
+  return g;
+}
+
+// A floor, a wall across the far end, and a standing victim (prefixed part names).
+scenes::MjcfDocument Doc() {
+  scenes::MjcfDocument doc;
+  Geom floor;
+  floor.name = "floor";
+  floor.type = "plane";
+  floor.size = {20, 20, 0.1};
+  doc.worldbody.geoms.push_back(floor);
+  doc.worldbody.geoms.push_back(Box("wall", {8, 0, 1}, {0.1, 5, 1}));
+  Body v;
+  v.name = "victim:1";
+  v.pos = Eigen::Vector3d(4, 0.5, 0);
+  Geom head;
+  head.name = "victim:1/head";
+  head.type = "sphere";
+  head.size = {0.11};
+  head.pos = Eigen::Vector3d(0, 0, 1.1);
+  v.geoms.push_back(head);
+  v.geoms.push_back(Box("victim:1/chest", {0, 0, 0.78}, {0.12, 0.2, 0.23}));
+  v.geoms.push_back(Box("victim:1/pelvis", {0, 0, 0.45}, {0.12, 0.17, 0.1}));
+  doc.worldbody.children.push_back(v);
+  scenes::Light l;
+  l.name = "sun";
+  l.directional = true;
+  l.pos = Eigen::Vector3d(0, 0, 10);
+  doc.worldbody.lights.push_back(l);
+  return doc;
+}
+
+RunSetup TwoRobotSetup(double duration_s) {
+  RunSetup s;
+  s.scenario_file = "inline.yaml";
+  s.seed = 11;
+  s.duration_s = duration_s;
+  scenes::RobotConfig a;
+  a.name = "a";
+  a.start = {0, 0, 0};
+  a.path.waypoints = {{6, 0, {}, 0.5, 0}};  // stops 0.3 m short of the wall? no: 6 + 0.3 < 7.9
+  a.pan_tilt.keys = {{0, -10, 0}, {2, 10, 0}};
+  a.pan_tilt.repeat_s = 4;
+  scenes::RobotConfig b;
+  b.name = "b";
+  b.start = {0, 3, 0};
+  b.path.waypoints = {{9, 3, {}, 1.0, 0}};  // drives into the wall (face at x = 7.9)
+  s.robots = {a, b};
+  s.sensors.laser = scenes::LaserConfig{};
+  s.sensors.victim_sensor = scenes::VictimSensorConfig{};
+  s.sensors.odometry = scenes::OdometryConfig{};
+  s.sensors.camera = scenes::CameraSensorConfig{};
+  return s;
+}
+
+std::vector<nlohmann::json> Lines(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+TEST(ScenarioRunTest, LogsPosesSensorsAndCollisionsDeterministically) {
+  RunOptions o;
+  o.render = false;
+  testing::TempDir dir;
+  std::string first;
+  for (int rep = 0; rep < 2; ++rep) {
+    ScenarioRun run(Doc(), TwoRobotSetup(10), o);
+    const RunOutcome out = run.Run(dir / ("run" + std::to_string(rep)));
+    EXPECT_EQ(out.loop.steps, 500);
+    const std::string log = testing::ReadFile(dir / ("run" + std::to_string(rep)) / "log.jsonl");
+    if (rep == 0) {
+      first = log;
+      // Robot b hits the wall: hull front (0.3 m ahead) at the face x = 7.9.
+      ASSERT_EQ(out.loop.collisions.size(), 1u);
+      EXPECT_EQ(out.loop.collisions[0].robot, "b");
+      EXPECT_EQ(out.loop.collisions[0].other_geom, "wall");
+      EXPECT_NEAR(out.loop.robots[1].final_pose.x_m, 7.6, 0.03);
+      EXPECT_NEAR(out.loop.robots[0].final_pose.x_m, 5.0, 1e-6);  // 10 s at 0.5 m/s
+      EXPECT_FALSE(out.loop.robots[0].stopped);
+      // 10 Hz laser and odometry (101 updates), VictimSensor every 0.2 s with a report
+      // every fourth phase (51 phases, 12 reports).
+      EXPECT_EQ(out.loop.sensor_updates.at("a/laser"), 101);
+      EXPECT_EQ(out.loop.sensor_outputs.at("a/odometry"), 101);
+      EXPECT_EQ(out.loop.sensor_updates.at("a/victim_sensor"), 51);
+      EXPECT_EQ(out.loop.sensor_outputs.at("a/victim_sensor"), 12);
+      EXPECT_EQ(out.loop.sensor_updates.count("a/camera"), 0u);  // rendering off
+      const auto summary = nlohmann::json::parse(
+          testing::ReadFile(dir / "run0" / "summary.json"));
+      EXPECT_EQ(summary["collisions"].size(), 1u);
+      EXPECT_GT(summary["real_time_factor"].get<double>(), 0);
+      EXPECT_EQ(summary["log_lines"].get<size_t>(), out.log_lines);
+    } else {
+      EXPECT_EQ(log, first);  // same scenario and seed: identical bytes
+    }
+  }
+  const auto lines = Lines(first);
+  EXPECT_EQ(lines.front()["type"], "header");
+  EXPECT_EQ(lines.back()["type"], "end");
+  bool head_seen = false;
+  for (const auto& j : lines) {
+    if (j["type"] == "sensor" && j["kind"] == "victim_sensor" && j["robot"] == "a") {
+      EXPECT_EQ(j["text"].get<std::string>().rfind("SEN {Time ", 0), 0u);
+      for (const auto& p : j["data"]["parts"]) head_seen = head_seen || p["name"] == "Head";
+    }
+  }
+  EXPECT_TRUE(head_seen);  // robot a drives towards the victim 4 m ahead
+}
+
+TEST(ScenarioRunTest, CamerasRenderAtTenHertzWithLabels) {
+  auto& gl = testing::Gl();
+  (void)gl;
+  RunOptions o;
+  o.render = true;
+  o.save_every = 5;
+  testing::TempDir dir;
+  o.frames_dir = dir / "out" / "frames";
+  ScenarioRun run(Doc(), TwoRobotSetup(1.0), o);
+  const RunOutcome out = run.Run(dir / "out");
+  EXPECT_EQ(out.loop.sensor_updates.at("a/camera"), 11);  // t = 0, 0.1, ..., 1.0
+  EXPECT_EQ(out.loop.sensor_updates.at("b/camera"), 11);
+  // Frames 0, 5, 10 saved for each robot, 4 files each.
+  EXPECT_EQ(testing::CountFiles(dir / "out" / "frames" / "a"), 12);
+  bool head = false;
+  for (const auto& j : Lines(testing::ReadFile(dir / "out" / "log.jsonl"))) {
+    if (j["type"] != "sensor" || j["kind"] != "camera" || j["robot"] != "a") continue;
+    EXPECT_EQ(j["data"]["width"], 400);
+    for (const auto& obj : j["data"]["objects"]) {
+      head = head || (obj["name"] == "victim:1" && obj.value("part", "") == "head");
+    }
+  }
+  EXPECT_TRUE(head);  // the victim 4 m ahead is in view of robot a
+}
+
+TEST(ScenarioRunTest, BadPathThrowsBeforeAnyOutput) {
+  RunSetup s = TwoRobotSetup(1);
+  s.robots[0].path.waypoints[0].speed_mps = -1;
+  RunOptions o;
+  o.render = false;
+  EXPECT_THROW(ScenarioRun(Doc(), s, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mjr::sensor

@@ -1,0 +1,264 @@
+#include "sensor/victim_sensor.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "sim/model.h"
+#include "sim/mujoco_error.h"
+
+namespace mjr::sensor {
+namespace {
+
+// A fixed camera at (0, 0, 1.1) looking along +x (S: x forward, y right, z down), a floor,
+// and `extra` bodies. MuJoCo needs unique geom names, hence the "victim:N/" prefixes.
+std::string SceneXml(const std::string& extra) {
+  return R"(<mujoco><worldbody>
+    <geom name="floor" type="plane" size="30 30 0.1"/>
+    <camera name="cam" pos="0 0 1.1" xyaxes="0 -1 0 0 0 1"/>
+)" + extra + "</worldbody></mujoco>";
+}
+
+// A standing victim at (x, y) facing -x: head centred at camera height.
+std::string Standing(int id, double x, double y) {
+  const std::string n = "victim:" + std::to_string(id);
+  return "<body name=\"" + n + "\" pos=\"" + std::to_string(x) + " " + std::to_string(y) +
+         " 0\">\n"
+         "  <geom name=\"" + n + "/head\" type=\"sphere\" pos=\"0 0 1.1\" size=\"0.11\"/>\n"
+         "  <geom name=\"" + n + "/chest\" type=\"box\" pos=\"0 0 0.78\" size=\"0.12 0.2 0.23\"/>\n"
+         "  <geom name=\"" + n + "/pelvis\" type=\"box\" pos=\"0 0 0.45\" size=\"0.12 0.17 0.1\"/>\n"
+         "  <geom name=\"" + n + "/thigh_left\" type=\"capsule\" fromto=\"0 0.09 0.4 0 0.09 0.2\" size=\"0.07\"/>\n"
+         "  <geom name=\"" + n + "/calf_left\" type=\"capsule\" fromto=\"0 0.09 0.2 0 0.09 0.05\" size=\"0.06\"/>\n"
+         "</body>\n";
+}
+
+struct Fixture {
+  explicit Fixture(const std::string& extra, scenes::VictimSensorConfig c = {}, uint64_t seed = 1) {
+    InstallMujocoErrorHandlers();
+    model = LoadModelFromString(SceneXml(extra));
+    data = MakeData(model.get());
+    sensor = std::make_unique<VictimSensor>(model.get(), 0, std::vector<char>{}, "r1", c, Rng(seed));
+  }
+  VictimReport Cycle(double t = 0.8) {
+    for (int p = 0; p < 4; ++p) sensor->ScanPhase(model.get(), data.get(), p);
+    return sensor->FinishCycle(t);
+  }
+  MjModelPtr model;
+  MjDataPtr data;
+  std::unique_ptr<VictimSensor> sensor;
+};
+
+bool HasPart(const VictimReport& r, const std::string& name) {
+  for (const auto& p : r.parts) {
+    if (p.name == name) return true;
+  }
+  return false;
+}
+
+TEST(VictimSensorTest, PhasesFormThe21By21GridAt2Degrees) {
+  scenes::VictimSensorConfig c;
+  const size_t counts[4] = {121, 110, 100, 110};
+  std::set<std::pair<long, long>> all;
+  for (int p = 0; p < 4; ++p) {
+    const auto angles = VictimSensor::PhaseAngles(c, p);
+    EXPECT_EQ(angles.size(), counts[p]) << p;
+    for (const auto& [yaw, pitch] : angles) {
+      EXPECT_LE(std::abs(yaw), 20 + 1e-9);
+      EXPECT_LE(std::abs(pitch), 20 + 1e-9);
+      all.insert({std::lround(yaw * 10), std::lround(pitch * 10)});
+    }
+  }
+  EXPECT_EQ(all.size(), 441u);  // 21 x 21 distinct directions, 2 degrees apart
+  EXPECT_EQ(VictimSensor::PhaseAngles(c, 0).front(), std::make_pair(20.0, 20.0));
+}
+
+TEST(VictimSensorTest, VictimAt3mIsReportedWithItsHead) {
+  Fixture f(Standing(1, 3, 0));
+  const VictimReport r = f.Cycle();
+  EXPECT_TRUE(HasPart(r, "Head"));
+  EXPECT_TRUE(HasPart(r, "Chest"));
+  for (const auto& p : r.parts) {
+    if (p.name != "Head") continue;
+    // Head centre in S is (3, 0, 0); noise std 0.05 * 3 = 0.15 per axis (5 sigma bound).
+    EXPECT_NEAR(p.p_S.x(), 3, 0.75);
+    EXPECT_NEAR(p.p_S.y(), 0, 0.75);
+    EXPECT_NEAR(p.p_S.z(), 0, 0.75);
+  }
+}
+
+TEST(VictimSensorTest, VictimBehindAWallIsNotReported) {
+  Fixture f(Standing(1, 3, 0) +
+            R"(<geom name="wall" type="box" pos="1.5 0 1" size="0.05 3 2"/>)");
+  const VictimReport r = f.Cycle();
+  EXPECT_TRUE(r.parts.empty());
+  EXPECT_EQ(ToSenMessage(r), "SEN {Time 0.8} {Type VictSensor} {Status NoVictims}");
+}
+
+TEST(VictimSensorTest, VictimBeyondRangeIsNotReported) {
+  scenes::VictimSensorConfig c;
+  c.range_m = 6;
+  Fixture far(Standing(1, 7, 0), c);
+  EXPECT_TRUE(far.Cycle().parts.empty());
+  Fixture near(Standing(1, 5.5, 0), c);
+  EXPECT_TRUE(HasPart(near.Cycle(), "Head"));
+}
+
+TEST(VictimSensorTest, LyingVictimIsReported) {
+  // Lying on its back along y, 2.5 m ahead: the fan (pitch down to -20 deg) covers the floor
+  // from 3 m out at camera height 1.1 m.
+  const std::string lying = R"(<body name="victim:1" pos="3.2 0 0">
+      <geom name="victim:1/head" type="sphere" pos="0 -0.8 0.11" size="0.11"/>
+      <geom name="victim:1/chest" type="box" pos="0 -0.35 0.12" size="0.2 0.23 0.12"/>
+      <geom name="victim:1/pelvis" type="box" pos="0 0 0.11" size="0.17 0.1 0.11"/>
+      <geom name="victim:1/thigh_left" type="capsule" fromto="0.09 0.1 0.08 0.09 0.5 0.08" size="0.07"/>
+    </body>)";
+  Fixture f(lying);
+  const VictimReport r = f.Cycle();
+  EXPECT_FALSE(r.parts.empty());
+  EXPECT_TRUE(HasPart(r, "Chest") || HasPart(r, "Pelvis") || HasPart(r, "Head"));
+}
+
+TEST(VictimSensorTest, NoiseStdIsFivePercentOfRange) {
+  Fixture f(Standing(1, 3, 0));
+  // Head centre at r = 3 m: per-axis std 0.15 m. 500 cycles x 3 axes.
+  double sum2 = 0;
+  int n = 0;
+  for (int i = 0; i < 500; ++i) {
+    const VictimReport r = f.Cycle();
+    for (const auto& p : r.parts) {
+      if (p.name != "Head") continue;
+      const Eigen::Vector3d e = p.p_S - Eigen::Vector3d(3, 0, 0);
+      sum2 += e.squaredNorm();
+      n += 3;
+    }
+  }
+  ASSERT_EQ(n, 1500);
+  const double std = std::sqrt(sum2 / n);
+  EXPECT_NEAR(std, 0.15, 0.015);
+}
+
+TEST(VictimSensorTest, LimbHalvesAreAveragedAndSidesKeptApart) {
+  EXPECT_EQ(GenericPartName("upper_arm_left"), "Arm");
+  EXPECT_EQ(GenericPartName("lower_arm_r"), "Arm");
+  EXPECT_EQ(GenericPartName("thigh_right"), "Leg");
+  EXPECT_EQ(GenericPartName("calf_l"), "Leg");
+  EXPECT_EQ(GenericPartName("hand_left"), "Hand");
+  EXPECT_EQ(GenericPartName("foot_r"), "Foot");
+  EXPECT_EQ(GenericPartName("pelvis"), "Pelvis");
+  EXPECT_EQ(GenericPartName("hair"), "Unknown");
+  EXPECT_EQ(PartSide("thigh_left"), "left");
+  EXPECT_EQ(PartSide("calf_r"), "right");
+  EXPECT_EQ(PartSide("head"), "");
+  // A leg seen from close up: thigh and calf are both hit, giving one "Leg" entry.
+  scenes::VictimSensorConfig c;
+  c.sigma = 0;  // exact centres: the average is the midpoint of the two geom centres
+  InstallMujocoErrorHandlers();
+  const std::string leg = R"(<body name="victim:1" pos="1.2 0 0">
+      <geom name="victim:1/thigh_left" type="box" pos="0 0 1.2" size="0.1 0.3 0.2"/>
+      <geom name="victim:1/calf_left" type="box" pos="0 0 0.8" size="0.1 0.3 0.2"/>
+    </body>)";
+  Fixture f(leg, c);
+  const VictimReport r = f.Cycle();
+  ASSERT_EQ(r.parts.size(), 1u);
+  EXPECT_EQ(r.parts[0].name, "Leg");
+  // Centres in S: (1.2, 0, -0.1) and (1.2, 0, 0.3) -> mean (1.2, 0, 0.1).
+  EXPECT_NEAR(r.parts[0].p_S.x(), 1.2, 1e-9);
+  EXPECT_NEAR(r.parts[0].p_S.z(), 0.1, 1e-9);
+}
+
+// Fraction of phases in which a small false-alarm volume whose front face is at d is
+// reported; only the central ray of phase 1 hits it.
+double FalseAlarmRate(double d, int trials, double* expected, double* se) {
+  scenes::VictimSensorConfig c;
+  const std::string box = "<body name=\"false_alarm:Head:1\" pos=\"" + std::to_string(d + 0.02) +
+                          " 0 1.1\"><geom type=\"box\" size=\"0.02 0.02 0.02\"/></body>";
+  Fixture f(box, c, 7);
+  int reported = 0, hits = 0;
+  for (int i = 0; i < trials; ++i) {
+    f.sensor->ScanPhase(f.model.get(), f.data.get(), 0);
+    for (const auto& t : f.sensor->last_false_alarms()) {
+      ++hits;
+      EXPECT_NEAR(t.distance_m, d, 1e-6);
+      reported += t.reported;
+    }
+    f.sensor->FinishCycle(0);
+  }
+  EXPECT_EQ(hits, trials);
+  // P(report) = P(|Z| > R / (3 d)) = erfc(R / (3 d sqrt 2)).
+  const double p = std::erfc(c.range_m / (3 * d * std::sqrt(2.0)));
+  *expected = p;
+  *se = std::sqrt(p * (1 - p) / trials);
+  return static_cast<double>(reported) / trials;
+}
+
+TEST(VictimSensorTest, FalseAlarmFrequenciesFollowTheFormula) {
+  double p, se;
+  const double half = FalseAlarmRate(3.0, 2000, &p, &se);  // d = R/2: p = 0.505
+  EXPECT_NEAR(p, 0.505, 0.001);
+  EXPECT_NEAR(half, p, 3 * se);
+  const double sixth = FalseAlarmRate(1.0, 2000, &p, &se);  // d = R/6: p = 0.0455
+  EXPECT_NEAR(p, 0.0455, 0.0001);
+  EXPECT_NEAR(sixth, p, 3 * se);
+}
+
+TEST(VictimSensorTest, ReportedFalseAlarmCarriesItsTypeName) {
+  Fixture f(R"(<body name="false_alarm:Hand:1" pos="3 0 1.1"><geom type="box" size="0.3 0.3 0.3"/></body>)");
+  bool seen = false;
+  for (int i = 0; i < 20 && !seen; ++i) seen = HasPart(f.Cycle(), "Hand");
+  EXPECT_TRUE(seen);
+}
+
+TEST(VictimSensorTest, SedanQuirkIsOffByDefault) {
+  const std::string car = R"(<body name="car:1" pos="3 2 0"><geom type="box" pos="0 0 0.7" size="2 0.9 0.7"/></body>)";
+  Fixture off(car);
+  EXPECT_FALSE(HasPart(off.Cycle(), "Head"));
+  scenes::VictimSensorConfig c;
+  c.sedan_as_head = true;
+  Fixture on(car, c);
+  const VictimReport r = on.Cycle();
+  ASSERT_TRUE(HasPart(r, "Head"));
+  // Exact body position in S: forward 3, right -2 (it is to the left), down 1.1.
+  EXPECT_NEAR(r.parts[0].p_S.x(), 3, 1e-9);
+  EXPECT_NEAR(r.parts[0].p_S.y(), -2, 1e-9);
+  EXPECT_NEAR(r.parts[0].p_S.z(), 1.1, 1e-9);
+}
+
+TEST(VictimSensorTest, MessagesMatchUsarsimFormat) {
+  VictimReport r;
+  r.t_s = 12.4;
+  r.sensor_name = "VictimSensor";
+  r.parts = {{"Leg", {2.05, 0.33, 0.46}}, {"Head", {2.51, 0.44, 0.39}}};
+  EXPECT_EQ(ToSenMessage(r),
+            "SEN {Time 12.4} {Type VictSensor} {Name VictimSensor} {PartName Leg} "
+            "{Location 2.05,0.33,0.46} {PartName Head} {Location 2.51,0.44,0.39}");
+  VictimReport none;
+  none.t_s = 3370.4606;
+  EXPECT_EQ(ToSenMessage(none), "SEN {Time 3370.4606} {Type VictSensor} {Status NoVictims}");
+  scenes::VictimSensorConfig c;
+  c.range_m = 6;
+  EXPECT_EQ(ToConfMessage(c),
+            "CONF {Type VictSensor} {Name VictimSensor} {MaxRange 6} {HorizontalFOV 0.6981} "
+            "{VerticalFOV 0.6981}");
+  const auto j = ToJson(r);
+  EXPECT_EQ(j["status"], "Victims");
+  EXPECT_EQ(j["parts"][1]["name"], "Head");
+  EXPECT_FALSE(j.contains("id"));  // no victim ids, no status of the victim
+}
+
+TEST(VictimSensorTest, ReportsOncePerFourPhases) {
+  Fixture f(Standing(1, 3, 0));
+  int outputs = 0;
+  for (int i = 0; i < 8; ++i) {
+    const auto out = f.sensor->Update(f.model.get(), f.data.get(), 0.2 * i);
+    if (!out.empty()) {
+      ++outputs;
+      EXPECT_EQ(i % 4, 3);
+      EXPECT_EQ(out[0].text.rfind("SEN {Time ", 0), 0u);
+    }
+  }
+  EXPECT_EQ(outputs, 2);
+}
+
+}  // namespace
+}  // namespace mjr::sensor

@@ -1,0 +1,78 @@
+#include "sim/run_log.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <sstream>
+
+#include "sim/frame_io.h"
+#include "tests/test_support.h"
+
+namespace mjr {
+namespace {
+
+TEST(RunLogTest, WritesOneJsonObjectPerLine) {
+  testing::TempDir dir;
+  {
+    RunLog log(dir / "log.jsonl");
+    log.Write({{"type", "pose"}, {"x", 1.5}});
+    log.Write({{"text", "a\nb"}});  // newlines inside strings are escaped
+    EXPECT_EQ(log.lines(), 2u);
+  }
+  EXPECT_EQ(testing::ReadFile(dir / "log.jsonl"),
+            "{\"type\":\"pose\",\"x\":1.5}\n{\"text\":\"a\\nb\"}\n");
+}
+
+TEST(RunLogTest, KillNineLeavesOnlyWholeLines) {
+  testing::TempDir dir;
+  const auto file = dir / "log.jsonl";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    RunLog log(file);
+    const std::string pad(3000, 'x');  // long lines make a torn write likelier
+    // Bounded (about 60 MB) in case the parent never kills it.
+    for (long i = 0; i < 20000; ++i) log.Write({{"i", i}, {"pad", pad}});
+    ::_exit(0);
+  }
+  // Let it write a while, then kill it without warning.
+  // (Poll the size only: reading a file that grows as fast as it is read never ends.)
+  std::error_code ec;
+  while (!std::filesystem::exists(file, ec) || std::filesystem::file_size(file, ec) < 2'000'000) {
+    ::usleep(1000);
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const std::string text = testing::ReadFile(file);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  std::istringstream in(text);
+  std::string line;
+  long expected = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);  // throws on a torn line
+    EXPECT_EQ(j["i"].get<long>(), expected++);
+  }
+  EXPECT_GT(expected, 100);
+}
+
+TEST(RunLogTest, UnwritablePathThrowsNamingIt) {
+  try {
+    RunLog log("/nonexistent_dir_for_test/log.jsonl");
+    FAIL();
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_for_test/log.jsonl"), std::string::npos);
+  }
+}
+
+TEST(RunLogTest, RoundToGivesShortDecimals) {
+  EXPECT_EQ(nlohmann::json(RoundTo(0.30000000000000004, 1e-4)).dump(), "0.3");
+  EXPECT_EQ(nlohmann::json(RoundTo(-0.00001, 1e-4)).dump(), "0.0");
+  EXPECT_EQ(RoundTo(1.23456, 1e-4), 1.2346);
+}
+
+}  // namespace
+}  // namespace mjr
