@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scenes/scenario.h"
+#include "scenes/surface_textures.h"
 #include "scenes/worlds_internal.h"
 
 #ifndef MJRESCUE_SOURCE_DIR
@@ -304,13 +305,11 @@ void SiteBuilder::Patch(const std::string& name, const Aabb& xy, const std::stri
 }
 
 void SiteBuilder::StaticBox(const std::string& name, const Aabb& box, const std::string& material) {
-  Geom g;
+  // A textured box mesh, so that brick, tiles or concrete show on the vertical faces too
+  // (MuJoCo projects 2d textures of primitive boxes along z, streaking their sides).
+  Geom g = MakeSurfaceBox(doc(), material, box.size() / 2);
   g.name = name + "_" + std::to_string(static_count_++);
-  g.type = "box";
-  const Eigen::Vector3d s = box.size() / 2;
-  g.size = {s.x(), s.y(), s.z()};
   g.pos = box.centre();
-  g.material = material;
   doc().worldbody.geoms.push_back(g);
   placer_.AddObstacle(box);
   scene_.walls_W.push_back(box);
