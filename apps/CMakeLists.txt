@@ -1,5 +1,7 @@
 add_executable(mjrescue
   mjrescue.cc
+  generate_command.cc
+  dataset_command.cc
   render_command.cc
   scenes_command.cc
   run_command.cc
@@ -8,3 +10,4 @@ target_compile_options(mjrescue PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue PRIVATE mjrescue_sim CLI11::CLI11)
 target_link_libraries(mjrescue PRIVATE mjrescue_sensor mjrescue_scenes)
 target_link_libraries(mjrescue PRIVATE mjrescue_scenes opencv_imgproc opencv_imgcodecs)
+target_link_libraries(mjrescue PRIVATE mjrescue_training)

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/dataset_command.h"
+#include "apps/generate_command.h"
 #include "apps/render_command.h"
 #include "apps/scenes_command.h"
 #include "apps/run_command.h"
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
   // subcommand was not the one chosen.
   std::vector<std::function<int()>> commands = {
       mjr::app::AddRenderCommand(app),
+      mjr::app::AddGenerateCommand(app),
+      mjr::app::AddDatasetCommand(app),
       mjr::app::AddScenesCommand(app),
       mjr::app::AddRunCommand(app),
   };

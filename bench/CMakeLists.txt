@@ -9,6 +9,10 @@ target_compile_options(scenes_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_compile_definitions(scenes_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(scenes_bench PRIVATE mjrescue_scenes mjrescue_sim)
 
+add_executable(generate_bench generate_bench.cc)
+target_compile_options(generate_bench PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(generate_bench PRIVATE mjrescue_training mjrescue_sim opencv_imgcodecs)
+
 add_executable(face_cascade_bench face_cascade_bench.cc)
 target_compile_options(face_cascade_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(face_cascade_bench PRIVATE mjrescue_scenes mjrescue_sim opencv_objdetect opencv_imgproc)

@@ -1,0 +1,123 @@
+// generate_bench: labelled images per second of `mjrescue generate`'s image pipeline at
+// 400x300 (viewpoint sampling with retries, RGB + depth + geom ids, labels, filters, masks
+// and RLE, PNG encoding) and its ratio to bare RGB + depth rendering of the same accepted
+// viewpoints, measured in one run on the same scenes.
+//
+//   generate_bench [--count N] [--world NAME | --mjcf FILE] [--seed S]
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+
+#include "sim/egl_context.h"
+#include "training/dataset_config.h"
+#include "training/image_maker.h"
+#include "training/job_plan.h"
+#include "training/scene_source.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int count = 1000;
+  std::string world = "office", mjcf;
+  uint64_t seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--count")) count = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--world")) world = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--mjcf")) mjcf = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(argv[i + 1], nullptr, 10);
+    else {
+      std::fprintf(stderr, "usage: generate_bench [--count N] [--world NAME | --mjcf FILE] [--seed S]\n");
+      return 2;
+    }
+  }
+  using namespace mjr::training;
+  try {
+    auto egl = mjr::EglContext::Create();
+    // A mixed workload: a quarter each of frontal faces, chairs, whole victims, negatives.
+    DatasetConfig cfg;
+    cfg.name = "bench";
+    const std::string w = mjcf.empty() ? world : mjcf;
+    cfg.worlds = {w};
+    if (!mjcf.empty()) cfg.world_files[w] = std::filesystem::absolute(mjcf);
+    const int q = std::max(1, count / 4);
+    cfg.classes = {{"face_frontal", q, 0}, {"chair", q, 0}, {"victim", q, 0}, {"plant", 0, count - 3 * q}};
+    cfg.viewpoint.images_per_scene = 50;
+    cfg.Validate();
+    const auto source = MakeSceneSource(cfg.world_files);
+    const std::vector<Job> jobs = PlanJobs(cfg);
+    std::map<int, std::vector<const Job*>> batches;
+    for (const Job& j : jobs) batches[j.batch].push_back(&j);
+
+    double t_build = 0, t_labelled = 0, t_encode = 0, t_bare = 0, t_full = 0, t_label = 0;
+    long attempts = 0, renders = 0;
+    int made = 0;
+    for (const auto& [b, bj] : batches) {
+      auto t0 = Clock::now();
+      SceneInstance scene = source->Build(w, SceneSeed(seed, b));
+      ImageMaker maker(cfg, &scene, seed);
+      auto t1 = Clock::now();
+      t_build += Seconds(t0, t1);
+      for (const Job* j : bj) {
+        auto a = Clock::now();
+        ImageMaker::Made m = MakeImageWithFallback(cfg, *source, seed, *j, maker);
+        auto c = Clock::now();
+        std::vector<unsigned char> png;
+        cv::imencode(".png", m.bgr, png);
+        auto e = Clock::now();
+        t_labelled += Seconds(a, c);
+        t_encode += Seconds(c, e);
+        attempts += m.record.attempts;
+        renders += m.renders;
+        ++made;
+        // Bare rendering of the same viewpoint right after, so both see the same load.
+        mjr::CameraSpec cam;
+        cam.p_WC = m.record.p_WC;
+        cam.yaw_deg = m.record.yaw_deg;
+        cam.pitch_deg = m.record.pitch_deg;
+        cam.fovy_deg = m.record.fovy_deg;
+        auto f = Clock::now();
+        maker.renderer().Render(scene.data.get(), cam, mjr::kRenderRgb | mjr::kRenderDepth);
+        auto g = Clock::now();
+        t_bare += Seconds(f, g);
+        // Breakdown for one accepted view: all channels, then the labels.
+        const mjr::Frame full = maker.renderer().Render(scene.data.get(), cam, mjr::kRenderAll);
+        auto h = Clock::now();
+        maker.labeller().Label(scene.data.get(), full, maker.renderer());
+        t_full += Seconds(g, h);
+        t_label += Seconds(h, Clock::now());
+      }
+    }
+    const double labelled_rate = made / t_labelled;
+    const double written_rate = made / (t_labelled + t_encode);
+    const double bare_rate = made / t_bare;
+    std::printf("generate_bench: %d images at %dx%d, world %s, %zu scenes (%s)\n", made, cfg.width,
+                cfg.height, w.c_str(), batches.size(), egl->description().c_str());
+    std::printf("  scene builds:               %.2f s total, %.3f s per scene\n", t_build, t_build / batches.size());
+    std::printf("  viewpoints tried per image: %.2f, rendered+labelled per image: %.2f\n",
+                double(attempts) / made, double(renders) / made);
+    std::printf("  bare RGB+depth render:      %.1f images/s (%.1f ms each)\n", bare_rate, 1000 / bare_rate);
+    std::printf("  labelled (in memory):       %.1f images/s (%.1f ms each)\n", labelled_rate, 1000 / labelled_rate);
+    std::printf("  labelled + PNG encode:      %.1f images/s (%.1f ms each)\n", written_rate, 1000 / written_rate);
+    std::printf("  one accepted view: RGB+depth %.1f ms, +geom ids %.1f ms, labels %.1f ms\n",
+                1000 * t_bare / made, 1000 * t_full / made, 1000 * t_label / made);
+    std::printf("  ratio labelled / bare:      %.2f (target >= 0.7)\n", labelled_rate / bare_rate);
+    std::printf("  ratio labelled+PNG / bare:  %.2f\n", written_rate / bare_rate);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "generate_bench: error: %s\n", e.what());
+    return 1;
+  }
+}

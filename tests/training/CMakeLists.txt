@@ -1,0 +1,7 @@
+mjrescue_test(training training_box_test LIBS mjrescue_training)
+mjrescue_test(training rle_test LIBS mjrescue_training)
+mjrescue_test(training vec_file_test LIBS mjrescue_training)
+mjrescue_test(training dataset_config_test LIBS mjrescue_training)
+mjrescue_test(training sample_filters_test LIBS mjrescue_training)
+mjrescue_test(training generate_test LIBS mjrescue_training opencv_imgcodecs)
+mjrescue_test(training job_plan_test LIBS mjrescue_training)

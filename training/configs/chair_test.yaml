@@ -1,0 +1,20 @@
+# The dissertation's chair classifier, test set (Table 5.1: 200 positives,
+# 800 negatives): chairs, 2:3 training boxes, 20x30 samples. 400x300 images from the test worlds.
+# Generate: mjrescue generate training/configs/chair_test.yaml --out data/chair_test
+name: chair_test
+image: {width: 400, height: 300, fovy_deg: 45}
+worlds: [car_park, house, rubble]
+classes:
+  chair: {positives: 200, negatives: 800}
+viewpoint:
+  height_m: [0.3, 1.0]
+  min_distance_m: 0.4
+  max_box_fraction: 0.8
+  aim_jitter_deg: 6
+  clearance_m: 0.2
+  images_per_scene: 16
+  max_attempts: 300
+filters:
+  min_box_px: 20
+  min_visible_fraction: 0.9
+  max_truncation: 0.0

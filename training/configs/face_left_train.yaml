@@ -1,0 +1,20 @@
+# The dissertation's face_left classifier, train set (Table 5.1: 4000 positives,
+# 8000 negatives): left profiles, yaw in [60, 120] deg. 400x300 images from the train worlds.
+# Generate: mjrescue generate training/configs/face_left_train.yaml --out data/face_left_train
+name: face_left_train
+image: {width: 400, height: 300, fovy_deg: 45}
+worlds: [office, park, reactor_hall, street, warehouse]
+classes:
+  face_left: {positives: 4000, negatives: 8000}
+viewpoint:
+  height_m: [0.3, 1.0]
+  min_distance_m: 0.4
+  max_box_fraction: 0.8
+  aim_jitter_deg: 6
+  clearance_m: 0.2
+  images_per_scene: 16
+  max_attempts: 300
+filters:
+  min_box_px: 20
+  min_visible_fraction: 0.9
+  max_truncation: 0.0

@@ -1,0 +1,75 @@
+#pragma once
+// Makes one labelled image of a job from a built scene: re-randomises lights and colours,
+// draws viewpoints until one gives what the job needs (a positive with a sample of its
+// class that passes the filters, or a negative with no visible object of its class), and
+// returns the image with its record.
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <stdexcept>
+
+#include "sim/labels.h"
+#include "sim/renderer.h"
+#include "training/dataset_config.h"
+#include "training/image_record.h"
+#include "training/job_plan.h"
+#include "training/scene_randomiser.h"
+#include "training/scene_source.h"
+
+namespace mjr::training {
+
+/// A scene offers no viewpoint that gives what a job needs (or no object of its class).
+class NoViewpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Renders and labels the images of one scene. Needs a current GL context (EglContext).
+class ImageMaker {
+ public:
+  /// `scene` must outlive this object; its model's lights and colours are modified.
+  ImageMaker(const DatasetConfig& cfg, SceneInstance* scene, uint64_t run_seed);
+
+  /// An image and its record.
+  struct Made {
+    ImageRecord record;
+    cv::Mat bgr;  ///< CV_8UC3, B, G, R (as written to PNG)
+    cv::Mat depth_m;  ///< CV_32FC1 planar depth, metres
+    int renders = 0;  ///< frames rendered and labelled to get it (diagnostics)
+  };
+
+  /// Makes the image of `job` (which must belong to this scene's world). Depends only on
+  /// the run seed, the scene and the job number. Throws NoViewpointError naming the
+  /// world, seed and class when no viewpoint works within max_attempts.
+  Made Make(const Job& job);
+
+  Renderer& renderer() { return *renderer_; }
+  const Labeller& labeller() const { return *labeller_; }
+
+ private:
+  const DatasetConfig& cfg_;
+  SceneInstance* scene_;
+  uint64_t run_seed_;
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<Labeller> labeller_;
+  SceneRandomiser randomiser_;
+};
+
+/// Makes `job`'s image with `maker` (built on the job's batch scene). When that scene has
+/// no usable viewpoint (e.g. every victim lies down and the job wants a frontal face), the
+/// job's world is rebuilt from fallback seeds drawn from Rng::Derive(run_seed, "fallback",
+/// job) — up to kFallbackScenes of them — so the result still depends only on the job.
+/// Throws NoViewpointError when all fail.
+ImageMaker::Made MakeImageWithFallback(const DatasetConfig& cfg, const SceneSource& source,
+                                       uint64_t run_seed, const Job& job, ImageMaker& maker);
+
+/// Fallback scenes tried per job by MakeImageWithFallback.
+inline constexpr int kFallbackScenes = 6;
+
+/// The visible mask (CV_8UC1, 0/1) of object `o` of a frame: its instance's pixels, or
+/// the pixels of its part's geoms.
+cv::Mat VisibleMask(const ObjectLabel& o, const FrameLabels& labels, const Frame& frame,
+                    const LabelIndex& index);
+
+}  // namespace mjr::training

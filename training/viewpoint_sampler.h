@@ -1,0 +1,54 @@
+#pragma once
+// Camera viewpoints where a robot could be: on free floor, at camera heights in the
+// configured range, aimed (with jitter) at a target object from a distance that gives it
+// a wanted size in pixels, or (for negatives) looking in a random direction.
+
+#include <mujoco/mujoco.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/camera.h"
+#include "sim/labels.h"
+#include "sim/random.h"
+#include "training/classes.h"
+#include "training/dataset_config.h"
+#include "training/scene_source.h"
+
+namespace mjr::training {
+
+/// An object a positive view can be aimed at.
+struct Target {
+  std::string name;                  ///< instance name, e.g. "victim:2"
+  std::optional<std::string> part;   ///< part name, or none for the whole instance
+  std::vector<int> geoms;            ///< its model geoms
+  Eigen::Vector3d lo_W, hi_W;        ///< conservative bounds (geom bounding spheres), metres
+  Eigen::Vector3d centre_W;          ///< centre of its bounds, metres
+  double size_m = 0;                 ///< largest side of its bounds, metres
+  double heading_rad = 0;            ///< heads: heading of the face (+x of the head body)
+};
+
+/// The objects of class `spec` in the scene (positions from `d`).
+std::vector<Target> FindTargets(const mjModel* m, const mjData* d, const LabelIndex& index,
+                                const ClassSpec& spec);
+
+/// Draws a view of `t`: the wanted size is log-uniform between 1.15 x min_box_px and
+/// max_box_fraction x image height; for upright-head classes the camera's bearing from the
+/// face is drawn inside the yaw bin (face yaw equals that bearing, positive counter-
+/// clockwise seen from above), otherwise uniformly. None (no rendering needed) when the
+/// drawn spot is not free, the line of sight to the target's centre first hits another
+/// geom, the target's projected bounds are below min_box_px, or (with max_truncation 0)
+/// they leave the image by more than 10% of their size.
+std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
+                                           const SceneInstance& scene,
+                                           const Target& t, const ClassSpec& spec,
+                                           std::pair<double, double> yaw_bin,
+                                           const DatasetConfig& cfg, Rng& rng);
+
+/// Draws a free view for negatives: random free spot, random heading, pitch in [-20, 10]
+/// degrees. None when the drawn spot is not free.
+std::optional<CameraSpec> SampleFreeView(const SceneInstance& scene, const DatasetConfig& cfg,
+                                         Rng& rng);
+
+}  // namespace mjr::training
