@@ -31,7 +31,8 @@ void RendererOptions::Validate() const {
 
 struct Renderer::GlState {
   mjvScene scn;
-  mjrContext con;
+  mjrContext con;      // RGB and depth, with the model's multisampling
+  mjrContext con_ids;  // geom-id passes: no multisampling, so no resolve and no blending
   mjvOption opt;
   mjvCamera cam;
   mjvPerturb pert;
@@ -52,16 +53,25 @@ Renderer::Renderer(const mjModel* m, const RendererOptions& options)
   mjModel sized = *m;
   sized.vis.global.offwidth = std::max(m->vis.global.offwidth, options_.width);
   sized.vis.global.offheight = std::max(m->vis.global.offheight, options_.height);
+  mjModel single = sized;
+  single.vis.quality.offsamples = 0;
+  mjr_defaultContext(&gl_->con_ids);
   mjv_makeScene(m, &gl_->scn, options_.max_geoms);
   try {
     mjr_makeContext(&sized, &gl_->con, mjFONTSCALE_100);
+    mjr_makeContext(&single, &gl_->con_ids, mjFONTSCALE_100);
   } catch (...) {
+    mjr_freeContext(&gl_->con);
+    mjr_freeContext(&gl_->con_ids);
     mjv_freeScene(&gl_->scn);
     throw;
   }
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con_ids);
+  const bool ids_ok = gl_->con_ids.currentBuffer == mjFB_OFFSCREEN;
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
-  if (gl_->con.currentBuffer != mjFB_OFFSCREEN) {
+  if (gl_->con.currentBuffer != mjFB_OFFSCREEN || !ids_ok) {
     mjr_freeContext(&gl_->con);
+    mjr_freeContext(&gl_->con_ids);
     mjv_freeScene(&gl_->scn);
     throw std::runtime_error("MuJoCo's offscreen framebuffer is not available");
   }
@@ -69,6 +79,7 @@ Renderer::Renderer(const mjModel* m, const RendererOptions& options)
 
 Renderer::~Renderer() {
   mjr_freeContext(&gl_->con);
+  mjr_freeContext(&gl_->con_ids);
   mjv_freeScene(&gl_->scn);
 }
 
@@ -134,6 +145,7 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
     g.scn.flags[mjRND_REFLECTION] = options_.reflections ? 1 : 0;
     g.scn.flags[mjRND_SEGMENT] = 0;
     g.scn.flags[mjRND_IDCOLOR] = 0;
+    mjr_setBuffer(mjFB_OFFSCREEN, &g.con);
     glEnable(GL_MULTISAMPLE);
     mjr_render(viewport, &g.scn, &g.con);
     std::vector<unsigned char> rgb((channels & kRenderRgb) ? 3 * w * h : 0);
@@ -196,9 +208,10 @@ cv::Mat Renderer::RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m) {
   const mjrRect viewport{0, 0, roi.width, roi.height};
   std::vector<unsigned char> rgb(3 * roi.width * roi.height);
   std::vector<float> depth(depth_m ? roi.width * roi.height : 0);
-  glDisable(GL_MULTISAMPLE);  // never blend two ids at an edge
-  mjr_render(viewport, &g.scn, &g.con);
-  mjr_readPixels(rgb.data(), depth_m ? depth.data() : nullptr, viewport, &g.con);
+  mjr_setBuffer(mjFB_OFFSCREEN, &g.con_ids);
+  glDisable(GL_MULTISAMPLE);  // single-sample buffer; never blend two ids at an edge
+  mjr_render(viewport, &g.scn, &g.con_ids);
+  mjr_readPixels(rgb.data(), depth_m ? depth.data() : nullptr, viewport, &g.con_ids);
   if (depth_m) *depth_m = LinearDepth(depth, roi.width, roi.height);
   glEnable(GL_MULTISAMPLE);
   std::memcpy(g.scn.flags, saved, sizeof(saved));
