@@ -1,21 +1,21 @@
 # One robot patrols a loop through an open-plan office for three minutes, sweeping its
 # camera left and right; three random victims, chairs and plants as confusers.
-description: One robot on a 27 m loop through an open-plan office, camera sweeping
+description: One robot on a 29 m loop through an open-plan office, camera sweeping
 world: office
 seed: 7
 world_options: {victims: 3, layout: open_plan}
 duration_s: 180
 robots:
   - name: p1
-    start: {x: -9, y: -0.5, heading_deg: 90}
+    start: {x: -9, y: -1.5, heading_deg: 90}
     path:
       loop: true
       turn_rate_deg_s: 45
       waypoints:
         - {x: -9, y: 4, speed_mps: 0.3}
         - {x: 0, y: 4, speed_mps: 0.3, dwell_s: 3}
-        - {x: 0, y: -0.5, speed_mps: 0.3}
-        - {x: -9, y: -0.5, speed_mps: 0.3, dwell_s: 3}
+        - {x: 0, y: -1.5, speed_mps: 0.3}
+        - {x: -9, y: -1.5, speed_mps: 0.3, dwell_s: 3}
     pan_tilt:
       repeat_s: 10
       keys:
