@@ -48,21 +48,26 @@ int main(int argc, char** argv) {
       mjr::Labeller labeller(sim.model.get(), {});
       mjr::CameraSpec cam;
       cam.name = camera;
-      auto time_case = [&](unsigned channels, bool label) {
-        r.Render(sim.data.get(), cam, channels);  // warm-up
-        const auto t0 = Clock::now();
-        size_t objects = 0;
-        for (int i = 0; i < frames; ++i) {
-          const mjr::Frame f = r.Render(sim.data.get(), cam, channels);
-          if (label) objects += labeller.Label(sim.data.get(), f, r).objects.size();
+      // The four cases are interleaved frame by frame, so that drifts in machine load
+      // affect them alike and the ratios stay meaningful on a shared machine.
+      double secs[4] = {0, 0, 0, 0};
+      size_t labels = 0;
+      const unsigned channels[4] = {mjr::kRenderRgb, mjr::kRenderRgb | mjr::kRenderDepth,
+                                    mjr::kRenderAll, mjr::kRenderAll};
+      for (int i = -1; i < frames; ++i) {  // i = -1 warms up
+        for (int c = 0; c < 4; ++c) {
+          const auto t0 = Clock::now();
+          const mjr::Frame f = r.Render(sim.data.get(), cam, channels[c]);
+          if (c == 3) {
+            const size_t n = labeller.Label(sim.data.get(), f, r).objects.size();
+            if (i >= 0) labels += n;
+          }
+          if (i >= 0) secs[c] += std::chrono::duration<double>(Clock::now() - t0).count();
         }
-        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-        return std::pair{frames / s, objects};
-      };
-      const auto [rgb_fps, n0] = time_case(mjr::kRenderRgb, false);
-      const auto [rgbd_fps, n1] = time_case(mjr::kRenderRgb | mjr::kRenderDepth, false);
-      const auto [ids_fps, n3] = time_case(mjr::kRenderAll, false);
-      const auto [all_fps, n2] = time_case(mjr::kRenderAll, true);
+      }
+      const double rgb_fps = frames / secs[0], rgbd_fps = frames / secs[1];
+      const double ids_fps = frames / secs[2], all_fps = frames / secs[3];
+      const size_t n2 = labels;
       const double overhead = rgbd_fps / all_fps - 1.0;  // extra time per frame, relative
       std::printf("%4dx%-5d %12.1f %12.1f %16.1f %22.1f %15.1f%%   (%zu labels/frame)\n", w, h,
                   rgb_fps, rgbd_fps, ids_fps, all_fps, 100.0 * overhead, n2 / frames);

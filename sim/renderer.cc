@@ -177,7 +177,8 @@ cv::Mat Renderer::LinearDepth(const std::vector<float>& buffer, int w, int h) co
   return out;
 }
 
-cv::Mat Renderer::RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m) {
+cv::Mat Renderer::RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m, int tile_x, int tile_y,
+                               bool read) {
   GlState& g = *gl_;
   mjtByte saved[mjNRNDFLAG];
   std::memcpy(saved, g.scn.flags, sizeof(saved));
@@ -205,18 +206,19 @@ cv::Mat Renderer::RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m) {
       c.frustum_center = static_cast<float>(left + (roi.x + 0.5 * roi.width) * ph);
     }
   }
-  const mjrRect viewport{0, 0, roi.width, roi.height};
-  std::vector<unsigned char> rgb(3 * roi.width * roi.height);
-  std::vector<float> depth(depth_m ? roi.width * roi.height : 0);
+  const mjrRect viewport{tile_x, tile_y, roi.width, roi.height};
   mjr_setBuffer(mjFB_OFFSCREEN, &g.con_ids);
   glDisable(GL_MULTISAMPLE);  // single-sample buffer; never blend two ids at an edge
   mjr_render(viewport, &g.scn, &g.con_ids);
-  mjr_readPixels(rgb.data(), depth_m ? depth.data() : nullptr, viewport, &g.con_ids);
-  if (depth_m) *depth_m = LinearDepth(depth, roi.width, roi.height);
   glEnable(GL_MULTISAMPLE);
   std::memcpy(g.scn.flags, saved, sizeof(saved));
   g.scn.camera[0] = saved_cam[0];
   g.scn.camera[1] = saved_cam[1];
+  if (!read) return cv::Mat();
+  std::vector<unsigned char> rgb(3 * roi.width * roi.height);
+  std::vector<float> depth(depth_m ? roi.width * roi.height : 0);
+  mjr_readPixels(rgb.data(), depth_m ? depth.data() : nullptr, viewport, &g.con_ids);
+  if (depth_m) *depth_m = LinearDepth(depth, roi.width, roi.height);
   return DecodeIds(rgb, roi.width, roi.height);
 }
 
@@ -251,20 +253,65 @@ cv::Mat Renderer::DecodeIds(const std::vector<unsigned char>& rgb, int w, int h)
 std::vector<cv::Mat> Renderer::RenderIsolatedGeomIds(const std::vector<IsolatedPass>& passes) {
   GlState& g = *gl_;
   const cv::Rect image(0, 0, options_.width, options_.height);
-  std::vector<cv::Mat> out;
-  out.reserve(passes.size());
   for (const IsolatedPass& pass : passes) {
     if (pass.roi.empty() || (pass.roi & image) != pass.roi) {
       throw std::invalid_argument("isolated pass region is empty or outside the image");
     }
+  }
+  // Passes are packed side by side into the id buffer (shelves from the bottom) and read
+  // back with one glReadPixels per full buffer: a read-back stalls llvmpipe's pipeline,
+  // so one read for many small passes is much cheaper than one each.
+  const int bw = g.con_ids.offWidth, bh = g.con_ids.offHeight;
+  std::vector<cv::Mat> out(passes.size());
+  struct Tile {
+    size_t pass;
+    int x, y;
+  };
+  std::vector<Tile> tiles;
+  int cx = 0, cy = 0, shelf = 0;
+  auto flush = [&]() {
+    if (tiles.empty()) return;
+    int used_w = 0, used_h = 0;
+    for (const Tile& t : tiles) {
+      used_w = std::max(used_w, t.x + passes[t.pass].roi.width);
+      used_h = std::max(used_h, t.y + passes[t.pass].roi.height);
+    }
+    std::vector<unsigned char> all(3 * static_cast<size_t>(used_w) * used_h);
+    mjr_readPixels(all.data(), nullptr, mjrRect{0, 0, used_w, used_h}, &g.con_ids);
+    for (const Tile& t : tiles) {
+      const cv::Rect& r = passes[t.pass].roi;
+      std::vector<unsigned char> tile(3 * static_cast<size_t>(r.width) * r.height);
+      for (int row = 0; row < r.height; ++row) {  // both bottom-up
+        std::memcpy(tile.data() + 3 * static_cast<size_t>(r.width) * row,
+                    all.data() + 3 * (static_cast<size_t>(used_w) * (t.y + row) + t.x),
+                    3 * static_cast<size_t>(r.width));
+      }
+      out[t.pass] = DecodeIds(tile, r.width, r.height);
+    }
+    tiles.clear();
+    cx = cy = shelf = 0;
+  };
+  for (size_t i = 0; i < passes.size(); ++i) {
+    const IsolatedPass& pass = passes[i];
+    const int w = pass.roi.width, h = pass.roi.height;
+    if (cx + w > bw) {  // next shelf
+      cx = 0;
+      cy += shelf;
+      shelf = 0;
+    }
+    if (cy + h > bh) flush();
     const std::unordered_set<int> keep(pass.geoms.begin(), pass.geoms.end());
     int n = 0;
     for (const mjvGeom& vg : all_geoms_) {
       if (vg.objtype == mjOBJ_GEOM && keep.count(vg.objid)) g.scn.geoms[n++] = vg;
     }
     g.scn.ngeom = n;
-    out.push_back(RenderIdPass(pass.roi));
+    RenderIdPass(pass.roi, nullptr, cx, cy, /*read=*/false);
+    tiles.push_back({i, cx, cy});
+    cx += w;
+    shelf = std::max(shelf, h);
   }
+  flush();
   std::copy(all_geoms_.begin(), all_geoms_.end(), g.scn.geoms);
   g.scn.ngeom = static_cast<int>(all_geoms_.size());
   return out;

@@ -79,7 +79,10 @@ class Renderer {
 
  private:
   struct GlState;
-  cv::Mat RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m = nullptr);
+  // Renders an id pass of `roi` into the id buffer at (tile_x, tile_y) (GL coordinates,
+  // bottom-left); reads it back and decodes it unless `read` is false.
+  cv::Mat RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m = nullptr, int tile_x = 0,
+                       int tile_y = 0, bool read = true);
   cv::Mat LinearDepth(const std::vector<float>& buffer, int w, int h) const;
   cv::Mat DecodeIds(const std::vector<unsigned char>& rgb, int w, int h) const;
 
