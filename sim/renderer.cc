@@ -29,6 +29,50 @@ void RendererOptions::Validate() const {
   }
 }
 
+namespace {
+
+// Copies to `out` the geoms of `in` that can show in the view of `cam` over a viewport of
+// aspect `aspect` (width / height): those whose bounding sphere meets the view frustum.
+// Planes, geoms without a bounding radius and decorations are always kept. llvmpipe
+// spends about 10 us per drawn geom on vertex work, so culling the ones outside the view
+// saves much of a pass's cost without changing a single pixel. Returns the count.
+int CullToFrustum(const mjModel* m, const mjvGeom* in, int n, const mjvGLCamera& cam, double aspect,
+                  mjvGeom* out) {
+  const Eigen::Vector3d pos(cam.pos[0], cam.pos[1], cam.pos[2]);
+  const Eigen::Vector3d fwd = Eigen::Vector3d(cam.forward[0], cam.forward[1], cam.forward[2]).normalized();
+  const Eigen::Vector3d up = Eigen::Vector3d(cam.up[0], cam.up[1], cam.up[2]).normalized();
+  const Eigen::Vector3d right = fwd.cross(up);
+  const double near = cam.frustum_near, far = cam.frustum_far;
+  const double top = cam.frustum_top, bottom = cam.frustum_bottom;
+  const double half_w = 0.5 * aspect * (top - bottom);
+  const double left = cam.frustum_center - half_w, rgt = cam.frustum_center + half_w;
+  // Inward side-plane normals (camera frame: x right, y up, z forward), unit length.
+  const Eigen::Vector3d planes[4] = {
+      Eigen::Vector3d(near, 0, -left).normalized(),   // x >= left / near * z
+      Eigen::Vector3d(-near, 0, rgt).normalized(),    // x <= right / near * z
+      Eigen::Vector3d(0, near, -bottom).normalized(), // y >= bottom / near * z
+      Eigen::Vector3d(0, -near, top).normalized(),    // y <= top / near * z
+  };
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    const mjvGeom& g = in[i];
+    bool keep = true;
+    if (g.objtype == mjOBJ_GEOM && g.type != mjGEOM_PLANE && g.objid >= 0 && g.objid < m->ngeom &&
+        m->geom_rbound[g.objid] > 0) {
+      // A little margin for float rounding and mesh scaling.
+      const double r = 1.01 * m->geom_rbound[g.objid] + 1e-3;
+      const Eigen::Vector3d d = Eigen::Vector3d(g.pos[0], g.pos[1], g.pos[2]) - pos;
+      const Eigen::Vector3d c(d.dot(right), d.dot(up), d.dot(fwd));
+      keep = c.z() + r >= near && c.z() - r <= far;
+      for (const Eigen::Vector3d& p : planes) keep = keep && p.dot(c) >= -r;
+    }
+    if (keep) out[k++] = g;
+  }
+  return k;
+}
+
+}  // namespace
+
 struct Renderer::GlState {
   mjvScene scn;
   mjrContext con;      // RGB and depth, with the model's multisampling
@@ -145,6 +189,13 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
     g.scn.flags[mjRND_REFLECTION] = options_.reflections ? 1 : 0;
     g.scn.flags[mjRND_SEGMENT] = 0;
     g.scn.flags[mjRND_IDCOLOR] = 0;
+    // Culling is exact only when nothing outside the view shows in the image: no shadow
+    // maps (a geom outside the view can shade one inside) and no reflective surface.
+    bool cull = options_.frustum_culling && !options_.shadows;
+    for (const mjvGeom& vg : all_geoms_) cull = cull && !(options_.reflections && vg.reflectance > 0);
+    g.scn.ngeom = cull ? CullToFrustum(m, all_geoms_.data(), static_cast<int>(all_geoms_.size()), glcam,
+                                       double(w) / h, g.scn.geoms)
+                       : static_cast<int>(all_geoms_.size());
     mjr_setBuffer(mjFB_OFFSCREEN, &g.con);
     glEnable(GL_MULTISAMPLE);
     mjr_render(viewport, &g.scn, &g.con);
@@ -158,8 +209,14 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
     }
     if (!depth.empty()) f.depth_m = LinearDepth(depth, w, h);
   }
-  if (channels & kRenderGeomIds) f.geom_ids = RenderIdPass(cv::Rect(0, 0, w, h), &f.id_depth_m);
+  if (channels & kRenderGeomIds) f.geom_ids = RenderIdPass(all_geoms_, cv::Rect(0, 0, w, h), &f.id_depth_m);
+  RestoreSceneGeoms();
   return f;
+}
+
+void Renderer::RestoreSceneGeoms() {
+  std::copy(all_geoms_.begin(), all_geoms_.end(), gl_->scn.geoms);
+  gl_->scn.ngeom = static_cast<int>(all_geoms_.size());
 }
 
 cv::Mat Renderer::LinearDepth(const std::vector<float>& buffer, int w, int h) const {
@@ -177,8 +234,8 @@ cv::Mat Renderer::LinearDepth(const std::vector<float>& buffer, int w, int h) co
   return out;
 }
 
-cv::Mat Renderer::RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m, int tile_x, int tile_y,
-                               bool read) {
+cv::Mat Renderer::RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect& roi, cv::Mat* depth_m,
+                               int tile_x, int tile_y, bool read) {
   GlState& g = *gl_;
   mjtByte saved[mjNRNDFLAG];
   std::memcpy(saved, g.scn.flags, sizeof(saved));
@@ -207,6 +264,14 @@ cv::Mat Renderer::RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m, int tile_x
     }
   }
   const mjrRect viewport{tile_x, tile_y, roi.width, roi.height};
+  const mjvGLCamera glcam = mjv_averageCamera(&g.scn.camera[0], &g.scn.camera[1]);
+  if (options_.frustum_culling) {
+    g.scn.ngeom = CullToFrustum(model_, geoms.data(), static_cast<int>(geoms.size()), glcam,
+                                double(roi.width) / roi.height, g.scn.geoms);
+  } else {
+    std::copy(geoms.begin(), geoms.end(), g.scn.geoms);
+    g.scn.ngeom = static_cast<int>(geoms.size());
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &g.con_ids);
   glDisable(GL_MULTISAMPLE);  // single-sample buffer; never blend two ids at an edge
   mjr_render(viewport, &g.scn, &g.con_ids);
@@ -301,19 +366,17 @@ std::vector<cv::Mat> Renderer::RenderIsolatedGeomIds(const std::vector<IsolatedP
     }
     if (cy + h > bh) flush();
     const std::unordered_set<int> keep(pass.geoms.begin(), pass.geoms.end());
-    int n = 0;
+    std::vector<mjvGeom> kept;
     for (const mjvGeom& vg : all_geoms_) {
-      if (vg.objtype == mjOBJ_GEOM && keep.count(vg.objid)) g.scn.geoms[n++] = vg;
+      if (vg.objtype == mjOBJ_GEOM && keep.count(vg.objid)) kept.push_back(vg);
     }
-    g.scn.ngeom = n;
-    RenderIdPass(pass.roi, nullptr, cx, cy, /*read=*/false);
+    RenderIdPass(kept, pass.roi, nullptr, cx, cy, /*read=*/false);
     tiles.push_back({i, cx, cy});
     cx += w;
     shelf = std::max(shelf, h);
   }
   flush();
-  std::copy(all_geoms_.begin(), all_geoms_.end(), g.scn.geoms);
-  g.scn.ngeom = static_cast<int>(all_geoms_.size());
+  RestoreSceneGeoms();
   return out;
 }
 

@@ -38,6 +38,9 @@ struct RendererOptions {
   bool shadows = true;        ///< MuJoCo's shadow mapping (costly on llvmpipe)
   bool reflections = true;    ///< planar reflections of reflective materials
   int max_geoms = 10000;      ///< mjvScene capacity
+  /// Skip geoms whose bounding sphere is outside the view (never changes a pixel; the
+  /// RGB pass culls only without shadows and reflections, which can show such geoms).
+  bool frustum_culling = true;
 
   /// Throws std::invalid_argument naming the offending value.
   void Validate() const;
@@ -81,8 +84,12 @@ class Renderer {
   struct GlState;
   // Renders an id pass of `roi` into the id buffer at (tile_x, tile_y) (GL coordinates,
   // bottom-left); reads it back and decodes it unless `read` is false.
-  cv::Mat RenderIdPass(const cv::Rect& roi, cv::Mat* depth_m = nullptr, int tile_x = 0,
-                       int tile_y = 0, bool read = true);
+  // Only the geoms of `geoms` that can show in the roi's frustum are drawn.
+  cv::Mat RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect& roi,
+                       cv::Mat* depth_m = nullptr, int tile_x = 0, int tile_y = 0,
+                       bool read = true);
+  // Puts every geom of the last Render() back into the scene (passes draw subsets).
+  void RestoreSceneGeoms();
   cv::Mat LinearDepth(const std::vector<float>& buffer, int w, int h) const;
   cv::Mat DecodeIds(const std::vector<unsigned char>& rgb, int w, int h) const;
 

@@ -304,5 +304,48 @@ TEST(RendererTest, RegionPassEqualsCropOfFullPass) {
   EXPECT_THROW(r.RenderIsolatedGeomIds({{{1}, cv::Rect(390, 0, 20, 10)}}), std::invalid_argument);
 }
 
+// Frustum culling must never change a pixel: geoms of every kind around the camera, many
+// whose centres lie outside the view while part of them shows (long capsules, an
+// off-centre mesh, big boxes straddling the edges), from several directions.
+TEST(RendererTest, FrustumCullingChangesNoPixel) {
+  testing::Gl();
+  std::string xml = R"(<mujoco><visual><headlight ambient="0.5 0.5 0.5"/></visual>
+    <asset><mesh name="wedge" vertex="1 1 0  1.4 1 0  1 1.4 0  1 1 0.4"/></asset><worldbody>
+    <light pos="0 0 5" dir="0 0 -1"/><geom type="plane" size="10 10 0.1" pos="0 0 -1" rgba=".5 .5 .5 1"/>)";
+  const char* types[] = {"box", "sphere", "capsule", "cylinder", "ellipsoid"};
+  for (int i = 0; i < 40; ++i) {
+    const double a = i * 9.0 * M_PI / 180.0, r = 2.0 + 0.1 * (i % 5);
+    const std::string type = types[i % 5];
+    const std::string size = type == "capsule" ? "0.05 1.5" : type == "box" ? "0.6 0.1 0.3" : "0.2 0.3 0.25";
+    xml += "<geom type=\"" + type + "\" size=\"" + size + "\" pos=\"" + std::to_string(r * std::cos(a)) + " " +
+           std::to_string(r * std::sin(a)) + " " + std::to_string(0.2 * (i % 3) - 0.2) + "\" euler=\"" +
+           std::to_string(17 * i) + " 90 " + std::to_string(31 * i) + "\" rgba=\"" + std::to_string((i % 7) / 7.0) +
+           " 0.4 " + std::to_string((i % 3) / 3.0) + " 1\"/>";
+  }
+  xml += R"(<geom type="mesh" mesh="wedge" pos="0.5 -1.2 -0.2" rgba="0 0 1 1"/></worldbody></mujoco>)";
+  auto m = LoadModelFromString(xml);
+  auto d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  RendererOptions on = TestOptions(), off = TestOptions();
+  off.frustum_culling = false;
+  Renderer culled(m.get(), on), full(m.get(), off);
+  for (double yaw : {0.0, 37.0, 90.0, 181.0, -66.0}) {
+    CameraSpec c = Origin();
+    c.yaw_deg = yaw;
+    c.pitch_deg = yaw < 0 ? -25 : 5;
+    const Frame a = culled.Render(d.get(), c, kRenderAll);
+    const Frame b = full.Render(d.get(), c, kRenderAll);
+    EXPECT_EQ(cv::norm(a.rgb, b.rgb, cv::NORM_INF), 0.0) << "yaw " << yaw;
+    EXPECT_EQ(cv::norm(a.depth_m, b.depth_m, cv::NORM_INF), 0.0) << "yaw " << yaw;
+    EXPECT_EQ(cv::norm(a.geom_ids, b.geom_ids, cv::NORM_INF), 0.0) << "yaw " << yaw;
+    // Region passes too (their frustum is narrower, so they cull more).
+    std::vector<int> all(m->ngeom);
+    for (int g = 0; g < m->ngeom; ++g) all[g] = g;
+    const cv::Rect roi(0, 140, 90, 160);
+    EXPECT_EQ(cv::norm(culled.RenderIsolatedGeomIds({{all, roi}})[0], full.RenderIsolatedGeomIds({{all, roi}})[0],
+                       cv::NORM_INF), 0.0) << "yaw " << yaw;
+  }
+}
+
 }  // namespace
 }  // namespace mjr
