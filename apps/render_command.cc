@@ -71,7 +71,10 @@ int RunRender(const RenderArgs& a) {
   ScopedMujocoModelFile scope(a.model);
   auto egl = EglContext::Create();
   Renderer renderer(sim.model.get(), ro);
-  Labeller labeller(sim.model.get(), {a.include_hidden, a.label_bodies});
+  LabelOptions lo;
+  lo.include_hidden = a.include_hidden;
+  lo.label_top_level_bodies = a.label_bodies;
+  Labeller labeller(sim.model.get(), lo);
   const Frame frame = renderer.Render(sim.data.get(), cam, kRenderAll);
   const FrameLabels labels = labeller.Label(sim.data.get(), frame, renderer);
   WriteFrame(a.out, frame, labels);

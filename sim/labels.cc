@@ -373,7 +373,14 @@ LabelIndex LabelIndex::Build(const mjModel* m, bool label_top_level_bodies) {
 // ---------------------------------------------------------------- Labeller
 
 Labeller::Labeller(const mjModel* m, LabelOptions options)
-    : model_(m), options_(options), index_(LabelIndex::Build(m, options.label_top_level_bodies)) {}
+    : model_(m), options_(options), index_(LabelIndex::Build(m, options.label_top_level_bodies)) {
+  for (const auto& inst : index_.instances()) {
+    item_wanted_.push_back(!options_.wanted || options_.wanted(inst.cls, nullptr));
+  }
+  for (const auto& p : index_.parts()) {
+    item_wanted_.push_back(!options_.wanted || options_.wanted(index_.instances()[p.instance].cls, &p.name));
+  }
+}
 
 FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& renderer) const {
   MJR_CHECK_MSG(!frame.geom_ids.empty(), "Label() needs a frame rendered with kRenderGeomIds");
@@ -421,8 +428,8 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
   std::vector<Projected> proj(nitems);
   std::vector<char> report(nitems, 0);
   for (int it = 0; it < nitems; ++it) {
-    report[it] = vis[it].count > 0 || options_.include_hidden;
-    if (it >= ni) report[it] = report[it] && report[item_instance(it)];
+    report[it] = item_wanted_[it] && (vis[it].count > 0 || options_.include_hidden);
+    if (it >= ni) report[it] = report[it] && (vis[item_instance(it)].count > 0 || options_.include_hidden);
     if (report[it]) ProjectGeoms(m, d, index_, item_geoms(it), X_CW, k, &proj[it]);
   }
 
@@ -576,16 +583,17 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
     }
   };
   for (int i = 0; i < ni; ++i) {
-    if (!report[i]) continue;
     const auto& inst = instances[i];
-    ObjectLabel o;
-    o.cls = inst.cls;
-    o.instance_id = inst.instance_id;
-    o.name = inst.name;
-    fill(o, i);
-    o.pose_world = PoseOf(d->xpos + 3 * inst.body_id, d->xmat + 9 * inst.body_id);
-    o.pose_camera = InCamera(o.pose_world, X_CW);
-    out.objects.push_back(o);
+    if (report[i]) {
+      ObjectLabel o;
+      o.cls = inst.cls;
+      o.instance_id = inst.instance_id;
+      o.name = inst.name;
+      fill(o, i);
+      o.pose_world = PoseOf(d->xpos + 3 * inst.body_id, d->xmat + 9 * inst.body_id);
+      o.pose_camera = InCamera(o.pose_world, X_CW);
+      out.objects.push_back(o);
+    }
 
     std::sort(parts_of[i].begin(), parts_of[i].end(),
               [&](int a, int b) { return parts[a].name < parts[b].name; });

@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -70,6 +71,11 @@ struct LabelOptions {
   bool include_hidden = false;
   /// Label every top-level body (child of the world) not otherwise labelled as class "body".
   bool label_top_level_bodies = false;
+  /// When set, only the instances and parts for which it returns true are labelled
+  /// (`part` is null for a whole instance). The others still hide what is behind them but
+  /// are not listed and get no isolated pass, which saves time when only some classes
+  /// matter (dataset generation).
+  std::function<bool(const std::string& cls, const std::string* part)> wanted;
 };
 
 /// The labelled instances and parts of a model, found once from names.
@@ -129,6 +135,7 @@ class Labeller {
   const mjModel* model_;
   LabelOptions options_;
   LabelIndex index_;
+  std::vector<char> item_wanted_;  // per instance, then per part: options_.wanted
 };
 
 }  // namespace mjr

@@ -99,7 +99,9 @@ TEST(LabelsTest, FullyHiddenAndBehindCameraNotReportedByDefault) {
   EXPECT_EQ(Find(L, "box:3"), nullptr);
   EXPECT_EQ(L.objects.size(), 1u);
 
-  const FrameLabels all = LabelScene(s, {.include_hidden = true});
+  LabelOptions hidden_too;
+  hidden_too.include_hidden = true;
+  const FrameLabels all = LabelScene(s, hidden_too);
   const ObjectLabel* hidden = Find(all, "box:2");
   ASSERT_NE(hidden, nullptr);
   EXPECT_EQ(hidden->visible_fraction, 0.0);
@@ -178,6 +180,30 @@ TEST(LabelsTest, PartsAndInstanceOfVictim) {
   const ObjectLabel& inst = L.objects[0];
   EXPECT_LE(inst.bbox_visible.y, head->bbox_visible.y);
   EXPECT_GE(inst.bbox_visible.y + inst.bbox_visible.h, chest->bbox_visible.y + chest->bbox_visible.h);
+}
+
+TEST(LabelsTest, WantedFilterKeepsOnlyChosenItemsWithTheSameValues) {
+  Scene s = Load(Victim(180));
+  const FrameLabels all = LabelScene(s);
+  LabelOptions heads;
+  heads.wanted = [](const std::string& cls, const std::string* part) {
+    return cls == "victim" && part && *part == "head";
+  };
+  const FrameLabels L = LabelScene(s, heads);
+  // The head alone, though its instance is not wanted, with the unfiltered values.
+  ASSERT_EQ(L.objects.size(), 1u);
+  const ObjectLabel& h = L.objects[0];
+  const ObjectLabel* ref = Find(all, "victim:7", "head");
+  ASSERT_NE(ref, nullptr);
+  EXPECT_EQ(h.part, ref->part);
+  EXPECT_EQ(h.instance_id, ref->instance_id);
+  EXPECT_EQ(h.visible_pixels, ref->visible_pixels);
+  EXPECT_EQ(h.unoccluded_pixels, ref->unoccluded_pixels);
+  EXPECT_EQ(h.bbox_full.x, ref->bbox_full.x);
+  EXPECT_EQ(h.bbox_full.h, ref->bbox_full.h);
+  EXPECT_EQ(h.face_yaw_deg, ref->face_yaw_deg);
+  // Unwanted items still own their pixels in the instance image.
+  EXPECT_EQ(cv::norm(L.instance_ids, all.instance_ids, cv::NORM_INF), 0.0);
 }
 
 TEST(LabelsTest, FaceYawConvention) {
