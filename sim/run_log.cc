@@ -20,7 +20,13 @@ RunLog::RunLog(const std::filesystem::path& file) : path_(file) {
 }
 
 RunLog::~RunLog() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ < 0) return;
+  if (lines_ > 0) {
+    // The last line's newline (one byte: it cannot be torn). Nothing to report it to.
+    const ssize_t n = ::write(fd_, "\n", 1);
+    (void)n;
+  }
+  ::close(fd_);
 }
 
 void RunLog::Write(const nlohmann::ordered_json& record) {
@@ -29,15 +35,20 @@ void RunLog::Write(const nlohmann::ordered_json& record) {
 
 void RunLog::WriteLine(std::string line) {
   MJR_CHECK(line.find('\n') == std::string::npos);
-  line.push_back('\n');
-  // One write() per line; a regular file takes it whole unless the disk is full.
-  const ssize_t n = ::write(fd_, line.data(), line.size());
-  if (n != static_cast<ssize_t>(line.size())) {
+  // One write() per line, inside one page (see the header): [padding] [newline] line.
+  std::string out;
+  const size_t need = line.size() + (lines_ > 0 ? 1 : 0);
+  const size_t room = kPageBytes - bytes_ % kPageBytes;
+  if (need > room && need <= kPageBytes) out.append(room, ' ');
+  if (lines_ > 0) out.push_back('\n');
+  out += line;
+  const ssize_t n = ::write(fd_, out.data(), out.size());
+  if (n != static_cast<ssize_t>(out.size())) {
     const std::string why = n < 0 ? std::strerror(errno) : "short write (disk full?)";
     throw OutputError(path_.string() + ": cannot write run log: " + why);
   }
   ++lines_;
-  bytes_ += line.size();
+  bytes_ += out.size();
 }
 
 double RoundTo(double v, double quantum) {

@@ -1,7 +1,15 @@
 #pragma once
 // The run log: one JSON object per line, written so that the file is valid JSON lines at
-// every instant. Each record is formatted completely and written with a single write()
-// system call, so an interrupted or killed process (even kill -9) leaves only whole lines.
+// every instant, even after kill -9.
+//
+// Linux copies a write() into the page cache page by page and gives up between pages when
+// the process gets SIGKILL, so one write() that crosses a page boundary can be torn. So
+// each write() is kept inside one 4 KiB page: it carries the newline that ends the previous
+// line followed by the new line, and when that does not fit in the rest of the page, the
+// previous line is first padded with spaces (valid JSON whitespace) up to the page end.
+// A kill can then only stop the file after whole lines, the last one possibly without its
+// newline (which JSON lines allows). The destructor writes the final newline. Lines of
+// 4 KiB or more cannot fit a page; they are written whole but could be torn.
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +34,8 @@ class RunLog {
   void WriteLine(std::string line);
 
   size_t lines() const { return lines_; }
-  size_t bytes() const { return bytes_; }
+  size_t bytes() const { return bytes_; }  ///< written so far, padding included
+  static constexpr size_t kPageBytes = 4096;
   const std::filesystem::path& path() const { return path_; }
 
  private:

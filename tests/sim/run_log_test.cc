@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <sstream>
+#include <vector>
 
 #include "sim/frame_io.h"
 #include "tests/test_support.h"
@@ -32,7 +33,7 @@ TEST(RunLogTest, KillNineLeavesOnlyWholeLines) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     RunLog log(file);
-    const std::string pad(3000, 'x');  // long lines make a torn write likelier
+    const std::string pad(3000, 'x');  // lines that often cross a page boundary
     // Bounded (about 60 MB) in case the parent never kills it.
     for (long i = 0; i < 20000; ++i) log.Write({{"i", i}, {"pad", pad}});
     ::_exit(0);
@@ -48,7 +49,7 @@ TEST(RunLogTest, KillNineLeavesOnlyWholeLines) {
   ::waitpid(child, &status, 0);
   const std::string text = testing::ReadFile(file);
   ASSERT_FALSE(text.empty());
-  EXPECT_EQ(text.back(), '\n');
+  // Whole lines only; the last may lack its newline (the destructor never ran).
   std::istringstream in(text);
   std::string line;
   long expected = 0;
@@ -57,6 +58,40 @@ TEST(RunLogTest, KillNineLeavesOnlyWholeLines) {
     EXPECT_EQ(j["i"].get<long>(), expected++);
   }
   EXPECT_GT(expected, 100);
+}
+
+TEST(RunLogTest, NoLineCrossesAPageAndPaddingKeepsLinesValid) {
+  testing::TempDir dir;
+  const auto file = dir / "log.jsonl";
+  size_t lines = 0;
+  std::vector<std::pair<size_t, size_t>> writes;  // [begin, end) of each write
+  {
+    RunLog log(file);
+    for (int i = 0; i < 200; ++i) {
+      const size_t begin = log.bytes();
+      log.Write({{"i", i}, {"pad", std::string(37 * i % 1500, 'y')}});
+      writes.emplace_back(begin, log.bytes());
+    }
+    lines = log.lines();
+  }
+  const std::string text = testing::ReadFile(file);
+  EXPECT_EQ(text.back(), '\n');  // closed normally: the final newline is there
+  const size_t page = RunLog::kPageBytes;
+  int padded = 0;
+  for (const auto& [begin, end] : writes) {
+    if (begin / page == (end - 1) / page) continue;  // inside one page
+    // Otherwise only padding lies before the page boundary, and the rest fits the next page.
+    ++padded;
+    const size_t boundary = (begin / page + 1) * page;
+    EXPECT_EQ((end - 1) / page, begin / page + 1);
+    EXPECT_EQ(text.substr(begin, boundary - begin), std::string(boundary - begin, ' '));
+  }
+  EXPECT_GT(padded, 20);  // the lines really did reach many page ends
+  std::istringstream in(text);
+  std::string line;
+  int i = 0;
+  while (std::getline(in, line)) EXPECT_EQ(nlohmann::json::parse(line)["i"].get<int>(), i++);
+  EXPECT_EQ(static_cast<size_t>(i), lines);
 }
 
 TEST(RunLogTest, UnwritablePathThrowsNamingIt) {

@@ -15,14 +15,6 @@
 namespace mjr {
 namespace {
 
-std::vector<nlohmann::json> ReadLines(const std::filesystem::path& p) {
-  std::vector<nlohmann::json> out;
-  std::istringstream in(testing::ReadFile(p));
-  std::string line;
-  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
-  return out;
-}
-
 // A sensor that reports a noisy x position of the robot, to check rates and determinism.
 class NoisyX : public Sensor {
  public:
