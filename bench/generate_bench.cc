@@ -64,6 +64,13 @@ int main(int argc, char** argv) {
     double t_build = 0, t_labelled = 0, t_encode = 0, t_bare = 0, t_full = 0, t_label = 0;
     long attempts = 0, renders = 0;
     int made = 0;
+    // Per class: images, time, maker counters, fallback scenes.
+    struct PerClass {
+      int images = 0, fallbacks = 0;
+      double seconds = 0;
+      ImageMaker::Counters c;
+    };
+    std::map<std::string, PerClass> per_class;
     for (const auto& [b, bj] : batches) {
       auto t0 = Clock::now();
       SceneInstance scene = source->Build(w, SceneSeed(seed, b));
@@ -71,9 +78,20 @@ int main(int argc, char** argv) {
       auto t1 = Clock::now();
       t_build += Seconds(t0, t1);
       for (const Job* j : bj) {
+        const ImageMaker::Counters before = maker.counters();
         auto a = Clock::now();
         ImageMaker::Made m = MakeImageWithFallback(cfg, *source, seed, *j, maker);
         auto c = Clock::now();
+        PerClass& pc = per_class[std::string(j->positive ? "" : "negative ") + m.record.cls];
+        const ImageMaker::Counters& after = maker.counters();
+        ++pc.images;
+        pc.fallbacks += m.fallback_scenes;
+        pc.seconds += Seconds(a, c);
+        pc.c.views += after.views - before.views;
+        pc.c.views_rejected += after.views_rejected - before.views_rejected;
+        pc.c.renders += after.renders - before.renders;
+        pc.c.quick_rejected += after.quick_rejected - before.quick_rejected;
+        pc.c.label_rejected += after.label_rejected - before.label_rejected;
         std::vector<unsigned char> png;
         cv::imencode(".png", m.bgr, png);
         auto e = Clock::now();
@@ -92,8 +110,8 @@ int main(int argc, char** argv) {
         maker.renderer().Render(scene.data.get(), cam, mjr::kRenderRgb | mjr::kRenderDepth);
         auto g = Clock::now();
         t_bare += Seconds(f, g);
-        // Breakdown for one accepted view: all channels, then the labels.
-        const mjr::Frame full = maker.renderer().Render(scene.data.get(), cam, mjr::kRenderAll);
+        // Breakdown for one accepted view: the geom-id pass, then the labels.
+        const mjr::Frame full = maker.renderer().Render(scene.data.get(), cam, mjr::kRenderGeomIds);
         auto h = Clock::now();
         maker.labeller().Label(scene.data.get(), full, maker.renderer());
         t_full += Seconds(g, h);
@@ -111,8 +129,17 @@ int main(int argc, char** argv) {
     std::printf("  bare RGB+depth render:      %.1f images/s (%.1f ms each)\n", bare_rate, 1000 / bare_rate);
     std::printf("  labelled (in memory):       %.1f images/s (%.1f ms each)\n", labelled_rate, 1000 / labelled_rate);
     std::printf("  labelled + PNG encode:      %.1f images/s (%.1f ms each)\n", written_rate, 1000 / written_rate);
-    std::printf("  one accepted view: RGB+depth %.1f ms, +geom ids %.1f ms, labels %.1f ms\n",
+    std::printf("  one accepted view: RGB+depth %.1f ms, geom ids %.1f ms, labels %.1f ms\n",
                 1000 * t_bare / made, 1000 * t_full / made, 1000 * t_label / made);
+    std::printf("  per class (first scene's maker; fallback scenes not counted in views/renders):\n");
+    for (const auto& [name, pc] : per_class) {
+      std::printf("    %-22s %4d images %6.1f ms each; per image: views %.1f, rejected unrendered %.1f, "
+                  "renders %.2f, id-rejected %.2f, label-rejected %.2f, fallback scenes %.2f\n",
+                  name.c_str(), pc.images, 1000 * pc.seconds / pc.images, double(pc.c.views) / pc.images,
+                  double(pc.c.views_rejected) / pc.images, double(pc.c.renders) / pc.images,
+                  double(pc.c.quick_rejected) / pc.images, double(pc.c.label_rejected) / pc.images,
+                  double(pc.fallbacks) / pc.images);
+    }
     std::printf("  ratio labelled / bare:      %.2f (target >= 0.7)\n", labelled_rate / bare_rate);
     std::printf("  ratio labelled+PNG / bare:  %.2f\n", written_rate / bare_rate);
     return 0;

@@ -75,7 +75,21 @@ ImageMaker::ImageMaker(const DatasetConfig& cfg, SceneInstance* scene, uint64_t 
   ro.shadows = cfg.shadows;
   ro.Validate();
   renderer_ = std::make_unique<Renderer>(scene->model.get(), ro);
-  labeller_ = std::make_unique<Labeller>(scene->model.get(), LabelOptions{});
+  // Only what some configured class is made of needs labels (samples, and the test that
+  // a negative holds none of its class).
+  LabelOptions lo;
+  std::vector<const ClassSpec*> specs;
+  for (const auto& c : cfg.classes) specs.push_back(&ClassTable()[ClassIndex(c.name)]);
+  lo.wanted = [specs](const std::string& cls, const std::string* part) {
+    ObjectLabel probe;
+    probe.cls = cls;
+    if (part) probe.part = *part;
+    for (const ClassSpec* spec : specs) {
+      if (IsMaterialOf(probe, *spec)) return true;
+    }
+    return false;
+  };
+  labeller_ = std::make_unique<Labeller>(scene->model.get(), lo);
 }
 
 ImageMaker::Made ImageMaker::Make(const Job& job) {
@@ -123,12 +137,20 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     } else {
       cam = SampleFreeView(*scene_, cfg_, rng);
     }
-    if (!cam) continue;
+    ++counters_.views;
+    if (!cam) {
+      ++counters_.views_rejected;
+      continue;
+    }
     ++renders;
-    const Frame frame = renderer_->Render(d, *cam, kRenderAll);
+    ++counters_.renders;
+    // Geom ids first: most rejected views are rejected on them, and the RGB image is
+    // rendered only for the accepted one.
+    const Frame frame = renderer_->Render(d, *cam, kRenderGeomIds);
     // Cheap test on the geom ids before the full labels (which render isolated passes).
     if (!QuickCheck(frame, job.positive, job.positive ? target->geoms : material_geoms, m->ngeom,
                     cfg_.filters)) {
+      ++counters_.quick_rejected;
       continue;
     }
     const FrameLabels labels = labeller_->Label(d, frame, *renderer_);
@@ -143,8 +165,12 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
           target_sample = static_cast<int>(s);
         }
       }
-      if (target_sample < 0) continue;
+      if (target_sample < 0) {
+        ++counters_.label_rejected;
+        continue;
+      }
     } else if (ContainsMaterialOf(labels, spec)) {
+      ++counters_.label_rejected;
       continue;
     }
     // Accepted: the record.
@@ -182,8 +208,8 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
       sr.face_yaw_deg = o.face_yaw_deg;
       r.samples.push_back(sr);
     }
-    cv::cvtColor(frame.rgb, out.bgr, cv::COLOR_RGB2BGR);
-    out.depth_m = frame.depth_m;
+    const Frame rgb = renderer_->Render(d, *cam, kRenderRgb);
+    cv::cvtColor(rgb.rgb, out.bgr, cv::COLOR_RGB2BGR);
     out.renders = renders;
     return out;
   }
@@ -213,7 +239,9 @@ ImageMaker::Made MakeImageWithFallback(const DatasetConfig& cfg, const SceneSour
       }
       ImageMaker fallback(cfg, &*scene, run_seed);
       try {
-        return fallback.Make(job);
+        ImageMaker::Made made = fallback.Make(job);
+        made.fallback_scenes = k + 1;
+        return made;
       } catch (const NoViewpointError&) {
       }
     }

@@ -35,9 +35,19 @@ class ImageMaker {
   struct Made {
     ImageRecord record;
     cv::Mat bgr;  ///< CV_8UC3, B, G, R (as written to PNG)
-    cv::Mat depth_m;  ///< CV_32FC1 planar depth, metres
     int renders = 0;  ///< frames rendered and labelled to get it (diagnostics)
+    int fallback_scenes = 0;  ///< fallback scenes built to get it (diagnostics)
   };
+
+  /// Running totals over every Make() call of this maker, for benchmarks.
+  struct Counters {
+    long views = 0;           ///< viewpoints drawn
+    long views_rejected = 0;  ///< rejected before rendering
+    long renders = 0;         ///< id passes rendered
+    long quick_rejected = 0;  ///< rejected on the id image alone
+    long label_rejected = 0;  ///< rejected after labelling
+  };
+  const Counters& counters() const { return counters_; }
 
   /// Makes the image of `job` (which must belong to this scene's world). Depends only on
   /// the run seed, the scene and the job number. Throws NoViewpointError naming the
@@ -54,6 +64,7 @@ class ImageMaker {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<Labeller> labeller_;
   SceneRandomiser randomiser_;
+  Counters counters_;
 };
 
 /// Makes `job`'s image with `maker` (built on the job's batch scene). When that scene has

@@ -8,23 +8,40 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Target MakeTarget(const mjModel* m, const mjData* d, const std::string& name,
+Target MakeTarget(const mjModel* m, const mjData* d, const LabelIndex& index, const std::string& name,
                   std::optional<std::string> part, const std::vector<int>& geoms) {
   Target t;
   t.name = name;
   t.part = std::move(part);
   t.geoms = geoms;
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  // World corners of the geoms' boxes around their surface points (bounding spheres for
+  // geoms without points, such as planes).
   for (int g : geoms) {
     const Eigen::Vector3d p(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
-    const double r = m->geom_rbound[g] > 0 ? m->geom_rbound[g] : 0.05;
-    lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
-    hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = d->geom_xmat[9 * g + i];
+    auto [lo, hi] = index.geom_box(g);
+    if ((lo.array() > hi.array()).any()) {
+      const double r = m->geom_rbound[g] > 0 ? m->geom_rbound[g] : 0.05;
+      lo = Eigen::Vector3d::Constant(-r);
+      hi = Eigen::Vector3d::Constant(r);
+      R.setIdentity();
+    }
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d q((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(), (c & 4) ? hi.z() : lo.z());
+      t.corners_W.push_back(p + R * q);
+    }
+  }
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const Eigen::Vector3d& c : t.corners_W) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
   }
   t.lo_W = lo;
   t.hi_W = hi;
   t.centre_W = 0.5 * (lo + hi);
   t.size_m = (hi - lo).maxCoeff();
+  t.min_size_m = std::max((hi - lo).minCoeff(), 0.05 * t.size_m);
   const int b = m->geom_bodyid[geoms.front()];
   t.heading_rad = std::atan2(d->xmat[9 * b + 3], d->xmat[9 * b + 0]);
   return t;
@@ -38,7 +55,7 @@ std::vector<Target> FindTargets(const mjModel* m, const mjData* d, const LabelIn
   if (spec.source == ClassSource::kInstance) {
     for (const auto& inst : index.instances()) {
       if (inst.cls == spec.object_class && !inst.geoms.empty()) {
-        out.push_back(MakeTarget(m, d, inst.name, std::nullopt, inst.geoms));
+        out.push_back(MakeTarget(m, d, index, inst.name, std::nullopt, inst.geoms));
       }
     }
     return out;
@@ -48,8 +65,15 @@ std::vector<Target> FindTargets(const mjModel* m, const mjData* d, const LabelIn
     if (inst.cls != spec.object_class || p.geoms.empty()) continue;
     const bool head = p.name == "head";
     const bool hand = p.name.rfind("hand", 0) == 0;
-    if (spec.source == ClassSource::kHandPart ? hand : head) {
-      out.push_back(MakeTarget(m, d, inst.name, p.name, p.geoms));
+    bool wanted = spec.source == ClassSource::kHandPart ? hand : head;
+    if (wanted && head) {
+      // Only heads of the class's posture: an upright face class never aims at a lying head.
+      const int b = m->geom_bodyid[p.geoms.front()];
+      const double tilt = std::acos(std::clamp(static_cast<double>(d->xmat[9 * b + 8]), -1.0, 1.0)) / kDeg;
+      wanted = (spec.source == ClassSource::kHeadLying) == (tilt > kLyingTiltDeg);
+    }
+    if (wanted) {
+      out.push_back(MakeTarget(m, d, index, inst.name, p.name, p.geoms));
     }
   }
   return out;
@@ -63,8 +87,10 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
   const ViewpointOptions& v = cfg.viewpoint;
   // Distance for a wanted size in pixels.
   const double fy = 0.5 * cfg.height / std::tan(0.5 * cfg.fovy_deg * kDeg);
-  const double lo_px = 1.15 * cfg.filters.min_box_px;
-  const double hi_px = std::max(lo_px, v.max_box_fraction * cfg.height);
+  // The wanted size is that of the largest side; its lower end is raised so that the
+  // smallest side too clears the minimum box size.
+  const double hi_px = std::max(1.15 * cfg.filters.min_box_px, v.max_box_fraction * cfg.height);
+  const double lo_px = std::min(hi_px, 1.15 * cfg.filters.min_box_px * t.size_m / t.min_size_m);
   const double want_px = std::exp(rng.Uniform(std::log(lo_px), std::log(hi_px)));
   const double dist = std::max(fy * t.size_m / want_px, v.min_distance_m + 0.5 * t.size_m);
   // Bearing of the camera seen from the object.
@@ -102,6 +128,31 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
       return std::nullopt;
     }
   }
+  // Parts (heads, hands) are small and often half hidden: rays to 8 points around the
+  // centre, at 0.6 of the part's half size across the line of sight, estimate how much of
+  // it shows. A point is blocked when the first geom hit is another (not a floor plane)
+  // nearer than the part's centre. Views with more blocked points than the minimum visible
+  // fraction allows are skipped.
+  if (spec.source != ClassSource::kInstance) {
+    const Eigen::Vector3d fwd = dir.normalized();
+    Eigen::Vector3d side = fwd.cross(Eigen::Vector3d::UnitZ());
+    side = side.norm() > 1e-6 ? side.normalized() : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d up = side.cross(fwd);
+    const double off = 0.6 * 0.5 * t.size_m, D = dir.norm();
+    const int allowed = static_cast<int>(std::floor(8 * (1.0 - cfg.filters.min_visible_fraction) + 0.5));
+    int blocked = 0;
+    for (int i = 0; i < 8 && blocked <= allowed; ++i) {
+      const double a = i * M_PI / 4;
+      const Eigen::Vector3d q = t.centre_W + off * (std::cos(a) * side + std::sin(a) * up);
+      const Eigen::Vector3d v = (q - p).normalized();
+      int hit = -1;
+      const double dist = mj_ray(m, d, p.data(), v.data(), groups, 1, -1, &hit);
+      if (hit < 0 || m->geom_type[hit] == mjGEOM_PLANE) continue;
+      if (std::find(t.geoms.begin(), t.geoms.end(), hit) != t.geoms.end()) continue;
+      if (dist < D) ++blocked;
+    }
+    if (blocked > allowed) return std::nullopt;
+  }
   CameraSpec c;
   c.p_WC = p;
   c.yaw_deg = std::atan2(dir.y(), dir.x()) / kDeg + yaw_jit;
@@ -111,9 +162,7 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
   const Eigen::Isometry3d X_CW = FreeCameraPose(p, c.yaw_deg, c.pitch_deg).inverse();
   const CameraIntrinsics k = MakeIntrinsics(cfg.width, cfg.height, cfg.fovy_deg, 0.01, 100);
   double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d q_W((corner & 1) ? t.hi_W.x() : t.lo_W.x(), (corner & 2) ? t.hi_W.y() : t.lo_W.y(),
-                              (corner & 4) ? t.hi_W.z() : t.lo_W.z());
+  for (const Eigen::Vector3d& q_W : t.corners_W) {
     const Eigen::Vector3d q_C = X_CW * q_W;
     if (q_C.z() <= 0.01) return std::nullopt;
     const Eigen::Vector2d uv = k.Project(q_C);
@@ -122,9 +171,11 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
     u1 = std::max(u1, uv.x());
     v1 = std::max(v1, uv.y());
   }
-  if (std::max(u1 - u0, v1 - v0) < cfg.filters.min_box_px) return std::nullopt;
+  // The projected corners bound the object's image, so a box below the minimum size
+  // here is below it in the image too.
+  if (std::min(u1 - u0, v1 - v0) < cfg.filters.min_box_px) return std::nullopt;
   if (cfg.filters.max_truncation <= 0) {
-    const double mu = 0.1 * (u1 - u0), mv = 0.1 * (v1 - v0);
+    const double mu = 0.03 * (u1 - u0), mv = 0.03 * (v1 - v0);
     if (u0 < -mu || v0 < -mv || u1 > cfg.width + mu || v1 > cfg.height + mv) return std::nullopt;
   }
   return c;
