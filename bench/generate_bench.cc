@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     for (const Job& j : jobs) batches[j.batch].push_back(&j);
 
     double t_build = 0, t_labelled = 0, t_encode = 0, t_bare = 0, t_full = 0, t_label = 0;
-    long attempts = 0, renders = 0;
+    long attempts = 0, renders = 0, iso_passes = 0, iso_pixels = 0;
     int made = 0;
     // Per class: images, time, maker counters, fallback scenes.
     struct PerClass {
@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
         pc.c.renders += after.renders - before.renders;
         pc.c.quick_rejected += after.quick_rejected - before.quick_rejected;
         pc.c.label_rejected += after.label_rejected - before.label_rejected;
+        pc.c.id_pixels += after.id_pixels - before.id_pixels;
+        for (int k = 0; k < ImageMaker::Counters::kPhases; ++k) pc.c.seconds[k] += after.seconds[k] - before.seconds[k];
         std::vector<unsigned char> png;
         cv::imencode(".png", m.bgr, png);
         auto e = Clock::now();
@@ -113,7 +115,9 @@ int main(int argc, char** argv) {
         // Breakdown for one accepted view: the geom-id pass, then the labels.
         const mjr::Frame full = maker.renderer().Render(scene.data.get(), cam, mjr::kRenderGeomIds);
         auto h = Clock::now();
-        maker.labeller().Label(scene.data.get(), full, maker.renderer());
+        const mjr::FrameLabels fl = maker.labeller().Label(scene.data.get(), full, maker.renderer());
+        iso_passes += fl.isolated_passes;
+        iso_pixels += fl.isolated_pixels;
         t_full += Seconds(g, h);
         t_label += Seconds(h, Clock::now());
       }
@@ -131,6 +135,8 @@ int main(int argc, char** argv) {
     std::printf("  labelled + PNG encode:      %.1f images/s (%.1f ms each)\n", written_rate, 1000 / written_rate);
     std::printf("  one accepted view: RGB+depth %.1f ms, geom ids %.1f ms, labels %.1f ms\n",
                 1000 * t_bare / made, 1000 * t_full / made, 1000 * t_label / made);
+    std::printf("  isolated id passes per accepted view: %.2f, covering %.0f pixels\n", double(iso_passes) / made,
+                double(iso_pixels) / made);
     std::printf("  per class (first scene's maker; fallback scenes not counted in views/renders):\n");
     for (const auto& [name, pc] : per_class) {
       std::printf("    %-22s %4d images %6.1f ms each; per image: views %.1f, rejected unrendered %.1f, "
@@ -139,6 +145,12 @@ int main(int argc, char** argv) {
                   double(pc.c.views_rejected) / pc.images, double(pc.c.renders) / pc.images,
                   double(pc.c.quick_rejected) / pc.images, double(pc.c.label_rejected) / pc.images,
                   double(pc.fallbacks) / pc.images);
+      std::printf("    %-22s id pass region: %.0f%% of the image on average\n", "",
+                  100.0 * pc.c.id_pixels / std::max<long>(1, pc.c.renders) / (cfg.width * cfg.height));
+      std::printf("    %-22s ms per image: setup %.2f, sampling %.2f, id passes %.2f, labels %.2f, record %.2f, "
+                  "RGB %.2f\n", "", 1000 * pc.c.seconds[0] / pc.images, 1000 * pc.c.seconds[1] / pc.images,
+                  1000 * pc.c.seconds[2] / pc.images, 1000 * pc.c.seconds[3] / pc.images,
+                  1000 * pc.c.seconds[4] / pc.images, 1000 * pc.c.seconds[5] / pc.images);
     }
     std::printf("  ratio labelled / bare:      %.2f (target >= 0.7)\n", labelled_rate / bare_rate);
     std::printf("  ratio labelled+PNG / bare:  %.2f\n", written_rate / bare_rate);

@@ -382,6 +382,49 @@ Labeller::Labeller(const mjModel* m, LabelOptions options)
   }
 }
 
+Labeller::IdRegion Labeller::RegionForIds(const mjData* d, const Frame& frame) const {
+  const CameraIntrinsics& k = frame.intrinsics;
+  const cv::Rect image(0, 0, k.width, k.height);
+  const Eigen::Isometry3d X_CW = frame.X_WC.inverse();
+  const int ni = static_cast<int>(index_.instances().size());
+  IdRegion out;
+  bool whole = false;
+  for (size_t it = 0; it < item_wanted_.size(); ++it) {
+    if (!item_wanted_[it]) continue;
+    const auto& geoms = static_cast<int>(it) < ni ? index_.instances()[it].geoms : index_.parts()[it - ni].geoms;
+    for (int g : geoms) {
+      const auto& box = index_.geom_box(g);
+      if ((box.first.array() > box.second.array()).any()) return {image, HUGE_VAL};  // unbounded
+      // Corners behind the camera: all of them, the geom cannot show; some, it may
+      // cover anything.
+      Eigen::Matrix3d R_WG;
+      for (int i = 0; i < 9; ++i) R_WG(i / 3, i % 3) = d->geom_xmat[9 * g + i];
+      const Eigen::Vector3d p_WG(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+      int in_front = 0;
+      double z_max = 0;
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d c_G((i & 1) ? box.second.x() : box.first.x(), (i & 2) ? box.second.y() : box.first.y(),
+                                  (i & 4) ? box.second.z() : box.first.z());
+        const double z = (X_CW * (p_WG + R_WG * c_G)).z();
+        in_front += z > k.near_m;
+        z_max = std::max(z_max, z);
+      }
+      if (in_front == 0) continue;
+      // The occlusion proof's conservative pixel bounds (grown box, one pixel margin).
+      const GeomInCamera gc = MakeGeomInCamera(d, g, box, X_CW, k);
+      if (in_front == 8 && (gc.x0 > gc.x1 || gc.y0 > gc.y1)) continue;  // off the image
+      whole = whole || in_front < 8;  // crosses the camera plane: may cover anything
+      const cv::Rect r = in_front < 8 ? image : cv::Rect(gc.x0, gc.y0, gc.x1 - gc.x0 + 1, gc.y1 - gc.y0 + 1);
+      out.roi = out.roi.empty() ? r : (out.roi | r);
+      // A margin for the renderer's float arithmetic.
+      out.max_depth_m = std::max(out.max_depth_m, z_max * (1 + 1e-4) + 1e-3);
+    }
+  }
+  out.roi &= image;
+  if (whole) out.roi = image;
+  return out;
+}
+
 FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& renderer) const {
   MJR_CHECK_MSG(!frame.geom_ids.empty(), "Label() needs a frame rendered with kRenderGeomIds");
   const mjModel* m = model_;

@@ -128,6 +128,19 @@ class Labeller {
   /// `d`; the renderer's isolated passes reuse that frame's scene and camera.
   FrameLabels Label(const mjData* d, const Frame& frame, Renderer& renderer) const;
 
+  /// Where the geom ids must be rendered for the wanted items (LabelOptions::wanted) seen
+  /// from `frame`'s camera (only its pose and intrinsics are used): `roi`, the union of
+  /// their geoms' boxes projected, with a pixel of margin (the whole image when one
+  /// crosses the camera plane; empty when none can be seen), and `max_depth_m`, the
+  /// farthest camera depth of those boxes. Label() on a frame whose geom ids were rendered
+  /// with Renderer::RenderGeomIds(f, roi, max_depth_m) gives the same labels as on a full
+  /// id image, except that instance_ids holds only what that pass drew.
+  struct IdRegion {
+    cv::Rect roi;
+    double max_depth_m = 0;
+  };
+  IdRegion RegionForIds(const mjData* d, const Frame& frame) const;
+
   const LabelIndex& index() const { return index_; }
   const LabelOptions& options() const { return options_; }
 

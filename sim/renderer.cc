@@ -37,12 +37,12 @@ namespace {
 // spends about 10 us per drawn geom on vertex work, so culling the ones outside the view
 // saves much of a pass's cost without changing a single pixel. Returns the count.
 int CullToFrustum(const mjModel* m, const mjvGeom* in, int n, const mjvGLCamera& cam, double aspect,
-                  mjvGeom* out) {
+                  double max_depth, mjvGeom* out) {
   const Eigen::Vector3d pos(cam.pos[0], cam.pos[1], cam.pos[2]);
   const Eigen::Vector3d fwd = Eigen::Vector3d(cam.forward[0], cam.forward[1], cam.forward[2]).normalized();
   const Eigen::Vector3d up = Eigen::Vector3d(cam.up[0], cam.up[1], cam.up[2]).normalized();
   const Eigen::Vector3d right = fwd.cross(up);
-  const double near = cam.frustum_near, far = cam.frustum_far;
+  const double near = cam.frustum_near, far = std::min<double>(cam.frustum_far, max_depth);
   const double top = cam.frustum_top, bottom = cam.frustum_bottom;
   const double half_w = 0.5 * aspect * (top - bottom);
   const double left = cam.frustum_center - half_w, rgt = cam.frustum_center + half_w;
@@ -191,10 +191,10 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
     g.scn.flags[mjRND_IDCOLOR] = 0;
     // Culling is exact only when nothing outside the view shows in the image: no shadow
     // maps (a geom outside the view can shade one inside) and no reflective surface.
-    bool cull = options_.frustum_culling && !options_.shadows;
+    bool cull = options_.exact_shortcuts && !options_.shadows;
     for (const mjvGeom& vg : all_geoms_) cull = cull && !(options_.reflections && vg.reflectance > 0);
     g.scn.ngeom = cull ? CullToFrustum(m, all_geoms_.data(), static_cast<int>(all_geoms_.size()), glcam,
-                                       double(w) / h, g.scn.geoms)
+                                       double(w) / h, HUGE_VAL, g.scn.geoms)
                        : static_cast<int>(all_geoms_.size());
     mjr_setBuffer(mjFB_OFFSCREEN, &g.con);
     glEnable(GL_MULTISAMPLE);
@@ -212,6 +212,18 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
   if (channels & kRenderGeomIds) f.geom_ids = RenderIdPass(all_geoms_, cv::Rect(0, 0, w, h), &f.id_depth_m);
   RestoreSceneGeoms();
   return f;
+}
+
+void Renderer::RenderGeomIds(Frame* f, const cv::Rect& roi, double max_depth_m) {
+  const int w = options_.width, h = options_.height;
+  const cv::Rect r = roi & cv::Rect(0, 0, w, h);
+  f->geom_ids = cv::Mat(h, w, CV_32SC1, cv::Scalar(-1));
+  f->id_depth_m = cv::Mat::zeros(h, w, CV_32FC1);
+  if (r.empty()) return;
+  cv::Mat depth;
+  RenderIdPass(all_geoms_, r, &depth, 0, 0, true, max_depth_m).copyTo(f->geom_ids(r));
+  depth.copyTo(f->id_depth_m(r));
+  RestoreSceneGeoms();
 }
 
 void Renderer::RestoreSceneGeoms() {
@@ -235,7 +247,7 @@ cv::Mat Renderer::LinearDepth(const std::vector<float>& buffer, int w, int h) co
 }
 
 cv::Mat Renderer::RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect& roi, cv::Mat* depth_m,
-                               int tile_x, int tile_y, bool read) {
+                               int tile_x, int tile_y, bool read, double max_depth_m) {
   GlState& g = *gl_;
   mjtByte saved[mjNRNDFLAG];
   std::memcpy(saved, g.scn.flags, sizeof(saved));
@@ -265,12 +277,18 @@ cv::Mat Renderer::RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect
   }
   const mjrRect viewport{tile_x, tile_y, roi.width, roi.height};
   const mjvGLCamera glcam = mjv_averageCamera(&g.scn.camera[0], &g.scn.camera[1]);
-  if (options_.frustum_culling) {
+  if (options_.exact_shortcuts) {
     g.scn.ngeom = CullToFrustum(model_, geoms.data(), static_cast<int>(geoms.size()), glcam,
-                                double(roi.width) / roi.height, g.scn.geoms);
+                                double(roi.width) / roi.height, max_depth_m, g.scn.geoms);
   } else {
     std::copy(geoms.begin(), geoms.end(), g.scn.geoms);
     g.scn.ngeom = static_cast<int>(geoms.size());
+  }
+  // MuJoCo draws a finite plane as a grid of quads spaced size[2] apart, for per-vertex
+  // lighting; ids need no lighting, so one quad per quadrant covers the same pixels.
+  for (int i = 0; i < g.scn.ngeom && options_.exact_shortcuts; ++i) {
+    mjvGeom& vg = g.scn.geoms[i];
+    if (vg.type == mjGEOM_PLANE && vg.size[0] > 0 && vg.size[1] > 0) vg.size[2] = std::max(vg.size[0], vg.size[1]);
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &g.con_ids);
   glDisable(GL_MULTISAMPLE);  // single-sample buffer; never blend two ids at an edge

@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -38,9 +39,11 @@ struct RendererOptions {
   bool shadows = true;        ///< MuJoCo's shadow mapping (costly on llvmpipe)
   bool reflections = true;    ///< planar reflections of reflective materials
   int max_geoms = 10000;      ///< mjvScene capacity
-  /// Skip geoms whose bounding sphere is outside the view (never changes a pixel; the
-  /// RGB pass culls only without shadows and reflections, which can show such geoms).
-  bool frustum_culling = true;
+  /// Shortcuts that never change a pixel: skip geoms whose bounding sphere is outside the
+  /// view (the RGB pass only without shadows and reflections, which can show such geoms),
+  /// and draw finite planes in id passes as one quad per quadrant instead of MuJoCo's
+  /// lighting grid. Off only to test that they change nothing.
+  bool exact_shortcuts = true;
 
   /// Throws std::invalid_argument naming the offending value.
   void Validate() const;
@@ -64,6 +67,15 @@ class Renderer {
   /// Throws std::invalid_argument for an unknown camera name or a bad FOV.
   Frame Render(mjData* d, const CameraSpec& camera, unsigned channels = kRenderAll);
 
+  /// Geom ids (and their depth) of the last Render()'s view, rendered over `roi` only, into
+  /// `f` (which must come from that call): f->geom_ids is -1 and f->id_depth_m 0 outside
+  /// `roi`; an empty roi renders nothing. Render(d, camera, 0) gives a frame with only the
+  /// camera pose, to choose the roi from (Labeller::IdRegion) before any pixel is drawn.
+  /// Geoms wholly farther than `max_depth_m` along the optical axis are not drawn: pixels
+  /// they alone would cover read as background. (Nothing there can hide an object nearer
+  /// than that depth, so labels of such objects are unchanged.)
+  void RenderGeomIds(Frame* f, const cv::Rect& roi, double max_depth_m = HUGE_VAL);
+
   /// One isolated id pass: only `geoms` (model geom ids) are drawn, and only the pixels of
   /// `roi` (in full-image pixel coordinates, inside the image) are rendered.
   struct IsolatedPass {
@@ -85,9 +97,11 @@ class Renderer {
   // Renders an id pass of `roi` into the id buffer at (tile_x, tile_y) (GL coordinates,
   // bottom-left); reads it back and decodes it unless `read` is false.
   // Only the geoms of `geoms` that can show in the roi's frustum are drawn.
+  // Geoms whose bounding sphere lies wholly beyond max_depth_m (camera z) are skipped
+  // (only with exact_shortcuts).
   cv::Mat RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect& roi,
                        cv::Mat* depth_m = nullptr, int tile_x = 0, int tile_y = 0,
-                       bool read = true);
+                       bool read = true, double max_depth_m = HUGE_VAL);
   // Puts every geom of the last Render() back into the scene (passes draw subsets).
   void RestoreSceneGeoms();
   cv::Mat LinearDepth(const std::vector<float>& buffer, int w, int h) const;

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <chrono>
 #include <optional>
 #include <stdexcept>
 
@@ -38,6 +39,21 @@ cv::Mat VisibleMask(const ObjectLabel& o, const FrameLabels& labels, const Frame
 }
 
 namespace {
+
+// Adds the time since the last lap to one of the counters' phases.
+class Stopwatch {
+ public:
+  explicit Stopwatch(ImageMaker::Counters* c) : c_(c), last_(std::chrono::steady_clock::now()) {}
+  void Lap(int phase) {
+    const auto now = std::chrono::steady_clock::now();
+    c_->seconds[phase] += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  ImageMaker::Counters* c_;
+  std::chrono::steady_clock::time_point last_;
+};
 
 // Positives: the target's visible pixels span at least min_box_px on both sides and (with
 // max_truncation 0) do not touch the image border. Negatives: no pixel of `geoms`.
@@ -97,6 +113,7 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
   mjData* d = scene_->data.get();
   const ClassSpec& spec = ClassTable()[job.class_index];
   const auto yaw_bin = cfg_.YawBin(spec.name);
+  Stopwatch watch(&counters_);
   Rng rng = Rng::Derive(run_seed_, "image", static_cast<uint64_t>(job.index));
   const uint64_t image_seed = Rng(rng).NextU64();
 
@@ -128,6 +145,7 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     }
   }
   int renders = 0;
+  watch.Lap(Counters::kSetup);
   for (int attempt = 1; attempt <= cfg_.viewpoint.max_attempts; ++attempt) {
     std::optional<CameraSpec> cam;
     const Target* target = nullptr;
@@ -138,15 +156,21 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
       cam = SampleFreeView(*scene_, cfg_, rng);
     }
     ++counters_.views;
+    watch.Lap(Counters::kSampling);
     if (!cam) {
       ++counters_.views_rejected;
       continue;
     }
     ++renders;
     ++counters_.renders;
-    // Geom ids first: most rejected views are rejected on them, and the RGB image is
-    // rendered only for the accepted one.
-    const Frame frame = renderer_->Render(d, *cam, kRenderGeomIds);
+    // Geom ids first, and only over the region where objects of the configured classes
+    // can show (all that the labels need): most rejected views are rejected on them, and
+    // the RGB image is rendered only for the accepted one.
+    Frame frame = renderer_->Render(d, *cam, 0);
+    const Labeller::IdRegion region = labeller_->RegionForIds(d, frame);
+    counters_.id_pixels += region.roi.area();
+    renderer_->RenderGeomIds(&frame, region.roi, region.max_depth_m);
+    watch.Lap(Counters::kIds);
     // Cheap test on the geom ids before the full labels (which render isolated passes).
     if (!QuickCheck(frame, job.positive, job.positive ? target->geoms : material_geoms, m->ngeom,
                     cfg_.filters)) {
@@ -155,6 +179,7 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     }
     const FrameLabels labels = labeller_->Label(d, frame, *renderer_);
     const std::vector<Sample> samples = SelectSamples(labels, cfg_, m, d, index);
+    watch.Lap(Counters::kLabels);
     int target_sample = -1;
     if (job.positive) {
       // Prefer the aimed-at object; any sample of the class will do.
@@ -208,8 +233,10 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
       sr.face_yaw_deg = o.face_yaw_deg;
       r.samples.push_back(sr);
     }
+    watch.Lap(Counters::kRecord);
     const Frame rgb = renderer_->Render(d, *cam, kRenderRgb);
     cv::cvtColor(rgb.rgb, out.bgr, cv::COLOR_RGB2BGR);
+    watch.Lap(Counters::kRgb);
     out.renders = renders;
     return out;
   }

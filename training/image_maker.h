@@ -46,6 +46,11 @@ class ImageMaker {
     long renders = 0;         ///< id passes rendered
     long quick_rejected = 0;  ///< rejected on the id image alone
     long label_rejected = 0;  ///< rejected after labelling
+    long id_pixels = 0;       ///< pixels of the id passes' regions
+    /// Wall time per phase, seconds: lights and targets, viewpoint sampling, id passes,
+    /// labels and filters, masks and record, the RGB image.
+    enum Phase { kSetup, kSampling, kIds, kLabels, kRecord, kRgb, kPhases };
+    double seconds[kPhases] = {};
   };
   const Counters& counters() const { return counters_; }
 

@@ -317,5 +317,70 @@ TEST(LabelsTest, AmodalMasksMatchBruteForce) {
   }
 }
 
+// Labels from geom ids rendered over RegionForIds() only (and only up to its depth) equal
+// those from a full id image,
+// for a filter that wants some classes, from the scene's cameras and free views.
+TEST(LabelsTest, IdRegionGivesTheSameLabelsAsTheFullImage) {
+  testing::Gl();
+  Simulation sim = LoadSimulation(std::string(MJRESCUE_SOURCE_DIR) + "/scenes/builtin/default.xml");
+  RendererOptions o;
+  o.shadows = false;
+  Renderer r(sim.model.get(), o);
+  LabelOptions lo;
+  lo.wanted = [](const std::string& cls, const std::string* part) {
+    return cls == "chair" || (cls == "victim" && (!part || *part == "head"));
+  };
+  Labeller lab(sim.model.get(), lo);
+  std::vector<CameraSpec> cams(2);
+  cams[0].name = "robot";
+  cams[1].name = "overview";
+  for (double yaw : {0.0, 60.0, 150.0, -120.0}) {
+    CameraSpec c;
+    c.p_WC = Eigen::Vector3d(0.2, -0.3, 0.6);
+    c.yaw_deg = yaw;
+    c.pitch_deg = -10;
+    cams.push_back(c);
+  }
+  int smaller = 0, labelled = 0;
+  for (const CameraSpec& cam : cams) {
+    const Frame full = r.Render(sim.data.get(), cam, kRenderGeomIds);
+    const FrameLabels a = lab.Label(sim.data.get(), full, r);
+    Frame part = r.Render(sim.data.get(), cam, 0);
+    const Labeller::IdRegion region = lab.RegionForIds(sim.data.get(), part);
+    const cv::Rect roi = region.roi;
+    r.RenderGeomIds(&part, roi, region.max_depth_m);
+    const FrameLabels b = lab.Label(sim.data.get(), part, r);
+    smaller += roi.area() < o.width * o.height;
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    labelled += static_cast<int>(a.objects.size());
+    for (size_t i = 0; i < a.objects.size(); ++i) {
+      const ObjectLabel &x = a.objects[i], &y = b.objects[i];
+      EXPECT_EQ(x.name, y.name);
+      EXPECT_EQ(x.part, y.part);
+      EXPECT_EQ(x.visible_pixels, y.visible_pixels) << x.name;
+      EXPECT_EQ(x.unoccluded_pixels, y.unoccluded_pixels) << x.name;
+      EXPECT_EQ(x.bbox_visible.x, y.bbox_visible.x);
+      EXPECT_EQ(x.bbox_visible.w, y.bbox_visible.w);
+      EXPECT_EQ(x.bbox_full.y, y.bbox_full.y);
+      EXPECT_EQ(x.bbox_full.h, y.bbox_full.h);
+      EXPECT_EQ(x.truncation, y.truncation);
+      EXPECT_EQ(x.face_yaw_deg, y.face_yaw_deg);
+    }
+    // Every pixel of a wanted item lies in the region.
+    for (int yy = 0; yy < full.geom_ids.rows; ++yy) {
+      for (int xx = 0; xx < full.geom_ids.cols; ++xx) {
+        const int g = full.geom_ids.at<int>(yy, xx);
+        if (g < 0 || lab.index().geom_instance(g) < 0) continue;
+        const std::string& cls = lab.index().instances()[lab.index().geom_instance(g)].cls;
+        if (cls == "chair" || cls == "victim") {
+          ASSERT_TRUE(roi.contains(cv::Point(xx, yy))) << xx << "," << yy;
+        }
+      }
+    }
+  }
+  EXPECT_GT(labelled, 4);
+  EXPECT_GT(smaller, 1);  // the region does save pixels
+}
+
 }  // namespace
 }  // namespace mjr

@@ -287,6 +287,29 @@ TEST(RendererTest, NamedCameraAndErrors) {
 namespace mjr {
 namespace {
 
+TEST(RendererTest, GeomIdsOverARegionEqualTheFullPassThere) {
+  testing::Gl();
+  auto m = LoadModelFromString(kBoxAndSphere);
+  auto d = MakeData(m.get());
+  Renderer r = MakeRenderer(m.get());
+  const Frame full = r.Render(d.get(), Origin(), kRenderGeomIds);
+  Frame part = r.Render(d.get(), Origin(), 0);
+  EXPECT_TRUE(part.geom_ids.empty());
+  EXPECT_TRUE(part.X_WC.isApprox(full.X_WC));
+  const cv::Rect roi(120, 60, 150, 130);
+  r.RenderGeomIds(&part, roi);
+  EXPECT_EQ(cv::norm(part.geom_ids(roi), full.geom_ids(roi), cv::NORM_INF), 0.0);
+  // Depths agree to the depth buffer's resolution (the narrowed frustum's projection
+  // rounds differently): 24 bits over these 5-6 m are below 1 mm.
+  EXPECT_LT(cv::norm(part.id_depth_m(roi), full.id_depth_m(roi), cv::NORM_INF), 1e-3);
+  cv::Mat outside = part.geom_ids.clone();
+  outside(roi).setTo(-1);
+  EXPECT_EQ(cv::countNonZero(outside != -1), 0);
+  EXPECT_GT(cv::countNonZero(part.geom_ids(roi) >= 0), 1000);  // the box is in the region
+  r.RenderGeomIds(&part, cv::Rect());
+  EXPECT_EQ(cv::countNonZero(part.geom_ids != -1), 0);
+}
+
 TEST(RendererTest, RegionPassEqualsCropOfFullPass) {
   testing::Gl();
   auto m = LoadModelFromString(kBoxAndSphere);
@@ -304,7 +327,7 @@ TEST(RendererTest, RegionPassEqualsCropOfFullPass) {
   EXPECT_THROW(r.RenderIsolatedGeomIds({{{1}, cv::Rect(390, 0, 20, 10)}}), std::invalid_argument);
 }
 
-// Frustum culling must never change a pixel: geoms of every kind around the camera, many
+// Frustum culling (and coarse plane grids in id passes) must never change a pixel: geoms of every kind around the camera, many
 // whose centres lie outside the view while part of them shows (long capsules, an
 // off-centre mesh, big boxes straddling the edges), from several directions.
 TEST(RendererTest, FrustumCullingChangesNoPixel) {
@@ -327,7 +350,7 @@ TEST(RendererTest, FrustumCullingChangesNoPixel) {
   auto d = MakeData(m.get());
   mj_forward(m.get(), d.get());
   RendererOptions on = TestOptions(), off = TestOptions();
-  off.frustum_culling = false;
+  off.exact_shortcuts = false;
   Renderer culled(m.get(), on), full(m.get(), off);
   for (double yaw : {0.0, 37.0, 90.0, 181.0, -66.0}) {
     CameraSpec c = Origin();
