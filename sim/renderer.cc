@@ -99,6 +99,13 @@ Renderer::Renderer(const mjModel* m, const RendererOptions& options)
   sized.vis.global.offheight = std::max(m->vis.global.offheight, options_.height);
   mjModel single = sized;
   single.vis.quality.offsamples = 0;
+  // No shadow map where none is drawn (MuJoCo allocates shadowsize^2 depth texels), and
+  // no textures in the id context, which never draws them: this halves the setup time.
+  if (!options_.shadows) sized.vis.quality.shadowsize = 0;
+  if (options_.exact_shortcuts) {
+    single.vis.quality.shadowsize = 0;
+    single.ntex = 0;
+  }
   mjr_defaultContext(&gl_->con_ids);
   mjv_makeScene(m, &gl_->scn, options_.max_geoms);
   try {

@@ -42,7 +42,8 @@ struct RendererOptions {
   /// Shortcuts that never change a pixel: skip geoms whose bounding sphere is outside the
   /// view (the RGB pass only without shadows and reflections, which can show such geoms),
   /// and draw finite planes in id passes as one quad per quadrant instead of MuJoCo's
-  /// lighting grid. Off only to test that they change nothing.
+  /// lighting grid, with no textures or shadow map in the id context. Off only to test
+  /// that they change nothing.
   bool exact_shortcuts = true;
 
   /// Throws std::invalid_argument naming the offending value.

@@ -327,13 +327,16 @@ TEST(RendererTest, RegionPassEqualsCropOfFullPass) {
   EXPECT_THROW(r.RenderIsolatedGeomIds({{{1}, cv::Rect(390, 0, 20, 10)}}), std::invalid_argument);
 }
 
-// Frustum culling (and coarse plane grids in id passes) must never change a pixel: geoms of every kind around the camera, many
+// The exact shortcuts (culling, coarse plane grids and no textures in id passes) must
+// never change a pixel: textured and plain geoms of every kind around the camera, many
 // whose centres lie outside the view while part of them shows (long capsules, an
 // off-centre mesh, big boxes straddling the edges), from several directions.
 TEST(RendererTest, FrustumCullingChangesNoPixel) {
   testing::Gl();
   std::string xml = R"(<mujoco><visual><headlight ambient="0.5 0.5 0.5"/></visual>
-    <asset><mesh name="wedge" vertex="1 1 0  1.4 1 0  1 1.4 0  1 1 0.4"/></asset><worldbody>
+    <asset><mesh name="wedge" vertex="1 1 0  1.4 1 0  1 1.4 0  1 1 0.4"/>
+      <texture name="check" type="2d" builtin="checker" width="64" height="64" rgb1="1 0 0" rgb2="0 1 0"/>
+      <material name="checked" texture="check" texrepeat="4 4"/></asset><worldbody>
     <light pos="0 0 5" dir="0 0 -1"/><geom type="plane" size="10 10 0.1" pos="0 0 -1" rgba=".5 .5 .5 1"/>)";
   const char* types[] = {"box", "sphere", "capsule", "cylinder", "ellipsoid"};
   for (int i = 0; i < 40; ++i) {
@@ -343,7 +346,7 @@ TEST(RendererTest, FrustumCullingChangesNoPixel) {
     xml += "<geom type=\"" + type + "\" size=\"" + size + "\" pos=\"" + std::to_string(r * std::cos(a)) + " " +
            std::to_string(r * std::sin(a)) + " " + std::to_string(0.2 * (i % 3) - 0.2) + "\" euler=\"" +
            std::to_string(17 * i) + " 90 " + std::to_string(31 * i) + "\" rgba=\"" + std::to_string((i % 7) / 7.0) +
-           " 0.4 " + std::to_string((i % 3) / 3.0) + " 1\"/>";
+           " 0.4 " + std::to_string((i % 3) / 3.0) + " 1\"" + (i % 4 == 0 ? " material=\"checked\"" : "") + "/>";
   }
   xml += R"(<geom type="mesh" mesh="wedge" pos="0.5 -1.2 -0.2" rgba="0 0 1 1"/></worldbody></mujoco>)";
   auto m = LoadModelFromString(xml);

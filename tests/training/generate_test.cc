@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -277,11 +278,15 @@ TEST_F(GenerateTest, ShardsMergeIntoTheUnshardedBytes) {
 }
 
 TEST_F(GenerateTest, KilledRunsResumeToTheSameBytes) {
-  // Kill -9 at random points (seeded), resume each time, until the run completes.
+  // How long a whole run takes here, to kill the others part way.
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(RunMjrescue(Gen("timed")).exit_code, 0);
+  const double whole_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Kill -9 at random points (seeded) within that time, resume each time, until done.
   Rng rng(11);
   int kills = 0;
-  for (int round = 0; round < 6 && !fs::exists(Dir("killed") / "manifest.json"); ++round) {
-    const double t = rng.Uniform(0.4, 2.5);
+  for (int round = 0; round < 8 && !fs::exists(Dir("killed") / "manifest.json"); ++round) {
+    const double t = rng.Uniform(0.3, 0.95) * whole_s;
     char cmd[64];
     std::snprintf(cmd, sizeof cmd, "timeout -s KILL %.2f ", t);
     const auto r = RunShell(std::string(cmd) + "'" + MJRESCUE_BIN + "' " + Gen("killed", "--resume"));
