@@ -154,6 +154,8 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
       cam = SampleTargetView(m, d, *scene_, *target, spec, yaw_bin, cfg_, rng);
     } else {
       cam = SampleFreeView(*scene_, cfg_, rng);
+      // A negative that certainly shows its class needs no rendering to be refused.
+      if (cam && SeesAnyGeomCentre(m, d, *cam, cfg_, material_geoms)) cam.reset();
     }
     ++counters_.views;
     watch.Lap(Counters::kSampling);

@@ -181,6 +181,31 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
   return c;
 }
 
+bool SeesAnyGeomCentre(const mjModel* m, const mjData* d, const CameraSpec& cam,
+                       const DatasetConfig& cfg, const std::vector<int>& geoms) {
+  const Eigen::Isometry3d X_CW = FreeCameraPose(cam.p_WC, cam.yaw_deg, cam.pitch_deg).inverse();
+  const CameraIntrinsics k = MakeIntrinsics(cfg.width, cfg.height, cfg.fovy_deg, 0.01, 100);
+  mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};
+  std::vector<std::pair<int, int>> tried;  // (body, rays cast)
+  for (int g : geoms) {
+    const int b = m->geom_bodyid[g];
+    auto it = std::find_if(tried.begin(), tried.end(), [b](const auto& t) { return t.first == b; });
+    if (it == tried.end()) it = tried.insert(tried.end(), {b, 0});
+    if (it->second >= 4) continue;
+    const Eigen::Vector3d c_W(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+    const Eigen::Vector3d c_C = X_CW * c_W;
+    if (c_C.z() <= 0.05) continue;
+    const Eigen::Vector2d uv = k.Project(c_C);
+    if (uv.x() < 0 || uv.y() < 0 || uv.x() >= cfg.width || uv.y() >= cfg.height) continue;
+    ++it->second;
+    const Eigen::Vector3d v = c_W - cam.p_WC;
+    int hit = -1;
+    mj_ray(m, d, cam.p_WC.data(), v.data(), groups, 1, -1, &hit);
+    if (hit == g) return true;
+  }
+  return false;
+}
+
 std::optional<CameraSpec> SampleFreeView(const SceneInstance& scene, const DatasetConfig& cfg,
                                          Rng& rng) {
   const ViewpointOptions& v = cfg.viewpoint;

@@ -51,6 +51,13 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
                                            std::pair<double, double> yaw_bin,
                                            const DatasetConfig& cfg, Rng& rng);
 
+/// True if a ray from `cam` to the centre of one of `geoms` (up to 4 per body, those
+/// whose centre projects into the image) hits that geom first: the view shows one of them
+/// (if perhaps smaller than a pixel), so it is refused as a negative without rendering.
+/// False proves nothing.
+bool SeesAnyGeomCentre(const mjModel* m, const mjData* d, const CameraSpec& cam,
+                       const DatasetConfig& cfg, const std::vector<int>& geoms);
+
 /// Draws a free view for negatives: random free spot, random heading, pitch in [-20, 10]
 /// degrees. None when the drawn spot is not free.
 std::optional<CameraSpec> SampleFreeView(const SceneInstance& scene, const DatasetConfig& cfg,
