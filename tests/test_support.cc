@@ -13,6 +13,14 @@
 
 namespace mjr::testing {
 
+RendererOptions NoShadows(int width, int height) {
+  RendererOptions o;
+  o.width = width;
+  o.height = height;
+  o.shadows = false;
+  return o;
+}
+
 EglContext& Gl() {
   static std::unique_ptr<EglContext> ctx = EglContext::Create();
   ctx->MakeCurrent();

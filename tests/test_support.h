@@ -6,11 +6,15 @@
 #include <string>
 
 #include "sim/egl_context.h"
+#include "sim/renderer.h"
 
 namespace mjr::testing {
 
 /// The process-wide EGL context, created on first use and current on the calling thread.
 EglContext& Gl();
+
+/// Renderer options of most tests: the given size, no shadows (exact, and fast on llvmpipe).
+RendererOptions NoShadows(int width = 400, int height = 300);
 
 /// Result of running a command line.
 struct CommandResult {

@@ -55,8 +55,7 @@ inline Loaded WriteAndLoad(const MjcfDocument& doc, const std::filesystem::path&
   Loaded s;
   s.m = LoadModelFromFile(dir / "scene.xml");
   s.d = MakeData(s.m.get());
-  RendererOptions o;
-  o.shadows = false;
+  RendererOptions o = mjr::testing::NoShadows();
   o.reflections = false;
   s.r = std::make_unique<Renderer>(s.m.get(), o);
   s.lab = std::make_unique<Labeller>(s.m.get(), LabelOptions{});

@@ -141,11 +141,7 @@ TEST_P(EveryWorldTest, VictimsChairsAndPlantsAreLabelledInRenders) {
   MjModelPtr m = Load(s, dir);
   MjDataPtr d = MakeData(m.get());
   mjr::testing::Gl();
-  RendererOptions ro;
-  ro.width = 200;
-  ro.height = 150;
-  ro.shadows = false;
-  Renderer r(m.get(), ro);
+  Renderer r(m.get(), mjr::testing::NoShadows(200, 150));
   Labeller lab(m.get(), {});
   Rng rng(42);
   for (const char* cls : {"victim", "chair", "plant"}) {

@@ -26,11 +26,7 @@ Scene Load(const std::string& xml) {
   Scene s;
   s.m = LoadModelFromString(xml);
   s.d = MakeData(s.m.get());
-  RendererOptions o;
-  o.width = kW;
-  o.height = kH;
-  o.shadows = false;
-  s.r = std::make_unique<Renderer>(s.m.get(), o);
+  s.r = std::make_unique<Renderer>(s.m.get(), testing::NoShadows(kW, kH));
   return s;
 }
 
@@ -282,8 +278,7 @@ namespace {
 TEST(LabelsTest, AmodalMasksMatchBruteForce) {
   testing::Gl();
   Simulation sim = LoadSimulation(std::string(MJRESCUE_SOURCE_DIR) + "/scenes/builtin/default.xml");
-  RendererOptions o;
-  o.shadows = false;
+  const RendererOptions o = testing::NoShadows();
   Renderer r(sim.model.get(), o);
   Labeller lab(sim.model.get(), {});
   for (const char* cam_name : {"robot", "overview"}) {
@@ -323,8 +318,7 @@ TEST(LabelsTest, AmodalMasksMatchBruteForce) {
 TEST(LabelsTest, IdRegionGivesTheSameLabelsAsTheFullImage) {
   testing::Gl();
   Simulation sim = LoadSimulation(std::string(MJRESCUE_SOURCE_DIR) + "/scenes/builtin/default.xml");
-  RendererOptions o;
-  o.shadows = false;
+  const RendererOptions o = testing::NoShadows();
   Renderer r(sim.model.get(), o);
   LabelOptions lo;
   lo.wanted = [](const std::string& cls, const std::string* part) {

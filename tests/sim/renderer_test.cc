@@ -26,13 +26,7 @@ CameraSpec Origin() {
   return c;
 }
 
-RendererOptions TestOptions() {
-  RendererOptions o;
-  o.width = kW;
-  o.height = kH;
-  o.shadows = false;
-  return o;
-}
+RendererOptions TestOptions() { return testing::NoShadows(kW, kH); }
 
 Renderer MakeRenderer(const mjModel* m) { return Renderer(m, TestOptions()); }
 

@@ -217,11 +217,7 @@ TEST_F(GenerateTest, NegativeImagesContainNoInstanceOfTheirClass) {
   (void)gl;
   auto m = LoadModelFromFile(Dir("room.xml"));
   auto d = MakeData(m.get());
-  RendererOptions ro;
-  ro.width = 200;
-  ro.height = 150;
-  ro.shadows = false;
-  Renderer r(m.get(), ro);
+  Renderer r(m.get(), mjr::testing::NoShadows(200, 150));
   Labeller lab(m.get(), {});
   int negatives = 0;
   for (const auto& e : fs::directory_iterator(Dir("base") / "records")) {
