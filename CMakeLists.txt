@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 
 set(MJRESCUE_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(scenes)
 add_subdirectory(sensor)

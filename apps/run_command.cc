@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "common/progress_bar.h"
 #include "scenes/robots_config.h"
 #include "scenes/scenario.h"
 #include "sensor/scenario_run.h"
@@ -29,18 +30,6 @@ struct RunArgs {
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop.store(true); }
-
-std::string Clock(double s) {
-  if (!(s >= 0) || s > 359999) return "--:--";
-  const long t = static_cast<long>(s + 0.5);
-  char buf[32];
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof(buf), "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-  } else {
-    std::snprintf(buf, sizeof(buf), "%02ld:%02ld", t / 60, t % 60);
-  }
-  return buf;
-}
 
 int RunRun(const RunArgs& a) {
   // Validate everything before touching the output folder.
@@ -76,29 +65,11 @@ int RunRun(const RunArgs& a) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
 
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last = t0 - std::chrono::seconds(10);
-  const bool tty = ::isatty(STDERR_FILENO);
-  const double total = setup.duration_s;
-  auto progress = [&](double t) {
-    const auto now = std::chrono::steady_clock::now();
-    if (a.quiet || (now - last < std::chrono::milliseconds(tty ? 200 : 5000) && t < total)) return;
-    last = now;
-    const double wall = std::chrono::duration<double>(now - t0).count();
-    const double rtf = wall > 0 ? t / wall : 0;
-    const double eta = rtf > 0 ? (total - t) / rtf : -1;
-    const int width = 30;
-    const int filled = total > 0 ? static_cast<int>(width * t / total) : width;
-    std::string bar(filled, '#');
-    bar += std::string(width - filled, '.');
-    std::fprintf(stderr, "%s[%s] %7.1f / %.1f s sim  %6.2fx real time  ETA %s%s", tty ? "\r" : "",
-                 bar.c_str(), t, total, rtf, Clock(eta).c_str(), tty ? "" : "\n");
-    std::fflush(stderr);
-  };
-  const sensor::RunOutcome out = run.Run(a.out, &g_stop, progress);
+  ProgressBar bar(setup.duration_s, 0, a.quiet ? nullptr : stderr, {"s sim", "x real time", 1, 30});
+  const sensor::RunOutcome out = run.Run(a.out, &g_stop, [&bar](double t) { bar.Update(t); });
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (!a.quiet && tty) std::fprintf(stderr, "\n");
+  bar.Finish();
   std::printf("%s %.1f s simulated in %.1f s (%.2fx real time), %zu log lines, %zu collisions: %s/log.jsonl, %s/summary.json\n",
               out.loop.interrupted ? "interrupted after" : "ran", out.loop.simulated_s, out.wall_s,
               out.real_time_factor, out.log_lines, out.loop.collisions.size(), a.out.c_str(),

@@ -12,6 +12,9 @@
 #include <string>
 #include <unistd.h>
 
+#include "common/file_io.h"
+#include "common/png.h"
+#include "scenes/mjcf.h"
 #include "scenes/placement.h"
 #include "scenes/scenario.h"
 #include "scenes/world.h"
@@ -19,7 +22,7 @@
 #include "sim/frame_io.h"
 #include "sim/model.h"
 #include "sim/mujoco_error.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "sim/renderer.h"
 
 namespace mjr::app {
@@ -114,21 +117,14 @@ int RunPreview(const ScenesArgs& a) {
   auto t0 = std::chrono::steady_clock::now();
   const scenes::BuiltScene scene = BuildSource(a);
   const double build_ms = Ms(t0);
-  // MuJoCo loads textures from files: write the scene to a private temporary folder.
-  const auto tmp = std::filesystem::temp_directory_path() /
-                   ("mjrescue_preview_" + std::to_string(getpid()) + "_" + scene.world);
-  std::filesystem::remove_all(tmp);
-  struct Cleanup {
-    std::filesystem::path p;
-    ~Cleanup() {
-      std::error_code ec;
-      std::filesystem::remove_all(p, ec);
-    }
-  } cleanup{tmp};
-  scene.doc.Write(tmp);
   t0 = std::chrono::steady_clock::now();
-  ScopedMujocoModelFile scope((tmp / "scene.xml").string());
-  Simulation sim = LoadSimulation(tmp / "scene.xml");
+  Simulation sim;
+  sim.source = scene.world;
+  sim.model = scenes::LoadDocument(scene.doc, scene.world);
+  {
+    ScopedMujocoModelFile scope(sim.source);
+    sim.data = MakeData(sim.model.get());
+  }
   const double load_ms = Ms(t0);
   auto egl = EglContext::Create();
   RendererOptions ro;
@@ -207,28 +203,8 @@ int RunPreview(const ScenesArgs& a) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
     tiles[i].copyTo(sheet(cv::Rect(c * a.tile_width, r * a.tile_height, a.tile_width, a.tile_height)));
   }
-  // Write-then-rename so a failed write leaves nothing behind.
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", sheet, png, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
-    throw OutputError(a.out + ": cannot encode PNG");
-  }
-  const std::filesystem::path out(a.out);
-  const std::filesystem::path part = out.string() + ".part";
-  {
-    std::ofstream os(part, std::ios::binary);
-    os.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    if (!os) {
-      std::error_code ec;
-      std::filesystem::remove(part, ec);
-      throw OutputError(a.out + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(part, out, ec);
-  if (ec) {
-    std::filesystem::remove(part, ec);
-    throw OutputError(a.out + ": cannot write (" + ec.message() + ")");
-  }
+  const std::string png = EncodePng(sheet, 9);
+  WriteFileAtomic(a.out, png);
   std::printf("wrote %s (%dx%d, %zu views, %zu bytes): world %s, seed %llu; build %.0f ms, load %.0f ms, "
               "render %.1f ms per view (%s)\n",
               a.out.c_str(), sheet.cols, sheet.rows, tiles.size(), png.size(), scene.world.c_str(),

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "scenes/mjcf.h"
-#include "sim/random.h"
+#include "common/random.h"
 
 namespace mjr::scenes {
 

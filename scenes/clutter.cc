@@ -279,7 +279,7 @@ Body MakeClutter(MjcfDocument& doc, const std::string& kind, const std::string& 
     b.geoms.push_back(g);
   } else if (kind == "round_sign") {
     const double r = rng.Uniform(0.25, 0.4);
-    const std::string mat = AddTexturedMaterial(doc, prefix + "_sign", EncodePng(PaintRoundSign(rng, 128)), 0.4, 0.4);
+    const std::string mat = AddTexturedMaterial(doc, prefix + "_sign", PaintRoundSign(rng, 128), 0.4, 0.4);
     const std::string mesh = AddMesh(doc, prefix + "_disc", MakeTexturedDisc(r, 0.01, 32));
     const double centre_z = variant == "pole" ? rng.Uniform(1.8, 2.4) : r;
     Geom g;
@@ -299,7 +299,7 @@ Body MakeClutter(MjcfDocument& doc, const std::string& kind, const std::string& 
     const double h = poster ? w * 1.41 : w * rng.Uniform(0.6, 1.4);
     const int tw = 128, th = std::max(32, static_cast<int>(std::lround(128 * h / w)));
     const cv::Mat img = poster ? PaintPoster(rng, tw, th) : PaintPicture(rng, variant, tw, th);
-    const std::string mat = AddTexturedMaterial(doc, prefix + "_image", EncodePng(img), 0.1, 0.1);
+    const std::string mat = AddTexturedMaterial(doc, prefix + "_image", img, 0.1, 0.1);
     const double t = poster ? 0.004 : rng.Uniform(0.015, 0.03);
     const std::string mesh = AddMesh(doc, prefix + "_plate", MakeTexturedPlate(w, h, t));
     Geom g;

@@ -362,12 +362,4 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
   return c.img;
 }
 
-std::string EncodePng(const cv::Mat& bgr) {
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", bgr, buf, {cv::IMWRITE_PNG_COMPRESSION, 6})) {
-    throw std::runtime_error("PNG encoding failed");
-  }
-  return std::string(buf.begin(), buf.end());
-}
-
 }  // namespace mjr::scenes

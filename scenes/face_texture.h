@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "sim/random.h"
+#include "common/random.h"
 
 namespace mjr::scenes {
 
@@ -53,8 +53,5 @@ cv::Mat PaintFaceTexture(const FaceStyle& style, int size = 256);
 /// A CV_32FC1 image of smooth random values in [-1, 1] varying over cells of about
 /// `cell_px` pixels, deterministic for `rng`'s state (skin and surface noise).
 cv::Mat SmoothNoise(Rng& rng, int width, int height, int cell_px);
-
-/// PNG bytes of a BGR image, deterministic for the same pixels.
-std::string EncodePng(const cv::Mat& bgr);
 
 }  // namespace mjr::scenes

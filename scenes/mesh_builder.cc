@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/png.h"
+
 namespace mjr::scenes {
 namespace {
 
@@ -161,10 +163,10 @@ std::string AddMesh(MjcfDocument& doc, const std::string& name, const TriMesh& m
   return name;
 }
 
-std::string AddTexturedMaterial(MjcfDocument& doc, const std::string& name, const std::string& png,
+std::string AddTexturedMaterial(MjcfDocument& doc, const std::string& name, const cv::Mat& bgr,
                                 double specular, double shininess) {
   const std::string file = "assets/" + name + ".png";
-  doc.AddFile(file, png);
+  doc.AddFile(file, EncodePng(bgr, 6));
   if (!doc.HasTexture(name)) {
     Texture t;
     t.name = name;

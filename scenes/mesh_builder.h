@@ -2,6 +2,7 @@
 // Triangle meshes with texture coordinates, written as OBJ and added to a document.
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include <string>
 #include <vector>
@@ -44,9 +45,9 @@ TriMesh MakeTexturedDisc(double radius_m, double thickness_m, int segments = 32)
 /// vertices kept for Bounds). Returns `name`.
 std::string AddMesh(MjcfDocument& doc, const std::string& name, const TriMesh& mesh);
 
-/// Adds a PNG texture "assets/<name>.png" (type 2d) and a material `name` using it.
-/// Returns `name`.
-std::string AddTexturedMaterial(MjcfDocument& doc, const std::string& name, const std::string& png,
+/// Adds `bgr` as the PNG texture "assets/<name>.png" (type 2d, zlib level 6) and a
+/// material `name` using it. Returns `name`.
+std::string AddTexturedMaterial(MjcfDocument& doc, const std::string& name, const cv::Mat& bgr,
                                 double specular = 0.2, double shininess = 0.2);
 
 }  // namespace mjr::scenes

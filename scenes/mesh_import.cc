@@ -166,7 +166,7 @@ Body ImportMesh(MjcfDocument& doc, const std::filesystem::path& file, const Impo
       cv::Mat tex = mat ? DiffuseTexture(scene, mat, file) : cv::Mat();
       if (!tex.empty()) {
         materials[p.material] =
-            AddTexturedMaterial(doc, prefix + "_tex" + std::to_string(p.material), EncodePng(tex), 0.2, 0.2);
+            AddTexturedMaterial(doc, prefix + "_tex" + std::to_string(p.material), tex, 0.2, 0.2);
       } else {
         colours[p.material] = mat ? DiffuseColour(mat) : Eigen::Vector4d(0.7, 0.7, 0.7, 1);
       }

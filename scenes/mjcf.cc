@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/frame_io.h"
+#include "common/file_io.h"
 
 namespace mjr::scenes {
 namespace {
@@ -273,6 +273,10 @@ std::string MjcfDocument::ToXml() const {
   w.Line(1, "</worldbody>");
   w.Line(0, "</mujoco>");
   return w.os.str();
+}
+
+MjModelPtr LoadDocument(const MjcfDocument& doc, const std::string& name) {
+  return LoadModelFromMemory(doc.ToXml(), doc.files(), name);
 }
 
 void MjcfDocument::Write(const std::filesystem::path& dir, const std::string& xml_name) const {

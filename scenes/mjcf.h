@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/model.h"
+
 namespace mjr::scenes {
 
 /// Axis-aligned box; empty when lo > hi.
@@ -169,6 +171,10 @@ class MjcfDocument {
  private:
   std::map<std::string, std::string> files_;
 };
+
+/// Loads `doc` into MuJoCo from memory, its files included (sim/model.h
+/// LoadModelFromMemory); `name` names it in errors. Throws ModelLoadError.
+MjModelPtr LoadDocument(const MjcfDocument& doc, const std::string& name);
 
 /// Formats a number for MJCF: at most 6 decimals, no trailing zeros, "-0" as "0".
 std::string Num(double v);

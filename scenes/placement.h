@@ -13,7 +13,7 @@
 
 #include "scenes/mjcf.h"
 #include "scenes/world.h"
-#include "sim/random.h"
+#include "common/random.h"
 
 namespace mjr::scenes {
 

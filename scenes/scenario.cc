@@ -10,8 +10,6 @@
 namespace mjr::scenes {
 namespace {
 
-using internal::YamlErrorKind;
-using internal::YamlReader;
 
 std::string Join(const std::vector<std::string>& v) {
   std::string out;
@@ -24,7 +22,7 @@ FixedObject ParseObject(const YamlReader& r, const YAML::Node& n, const std::vec
   r.CheckMap(n, {"kind", "variant", "id", "pose", "head_yaw_deg", "head_pitch_deg", "params"}, {"kind", "id", "pose"},
              "object");
   FixedObject f;
-  f.where = internal::WhereFromMark(r.file(), n.Mark());
+  f.where = WhereFromMark(r.file(), n.Mark());
   f.kind = r.String(n["kind"]);
   if (std::find(kinds.begin(), kinds.end(), f.kind) == kinds.end()) {
     r.Fail(n["kind"], "unknown object kind (known: " + Join(kinds) + ")");
@@ -69,19 +67,12 @@ FixedObject ParseObject(const YamlReader& r, const YAML::Node& n, const std::vec
 
 }  // namespace
 
-namespace internal {
-std::string WhereFromMark(const std::string& file, const YAML::Mark& mark) {
-  if (mark.is_null()) return file;
-  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-}
-}  // namespace internal
-
 std::string WhereInFile(const std::filesystem::path& file, const YAML::Node& node) {
-  return internal::WhereFromMark(file.string(), node.IsDefined() ? node.Mark() : YAML::Mark::null_mark());
+  return WhereFromMark(file.string(), node.IsDefined() ? node.Mark() : YAML::Mark::null_mark());
 }
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
-  const YamlReader r(file, YamlErrorKind::kScenario);
+  const YamlReader r = YamlReader::Throwing<ScenarioError>(file);
   const YAML::Node root = r.Parse(yaml_text);
   if (!root.IsDefined() || root.IsNull()) throw ScenarioError(file + ":1:1: empty scenario file");
   r.CheckMap(root,

@@ -166,7 +166,7 @@ std::string MakeSurfaceMaterial(MjcfDocument& doc, const std::string& kind, Rng&
   const std::string name = "surface_" + kind + "_" + hex;
   if (doc.HasMaterial(name)) return name;
   Rng paint_rng(seed);
-  AddTexturedMaterial(doc, name, EncodePng(Paint(kind, paint_rng)), kind == "tiles" ? 0.5 : 0.1,
+  AddTexturedMaterial(doc, name, Paint(kind, paint_rng), kind == "tiles" ? 0.5 : 0.1,
                       kind == "tiles" ? 0.5 : 0.1);
   for (Material& m : doc.materials) {
     if (m.name == name) {

@@ -289,7 +289,7 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
     head.name = prefix + "_head_frame";  // no ':' so it is not a labelled instance itself
     head.pos = W(head_c);
     head.quat = R_head.normalized();
-    const std::string tex = AddTexturedMaterial(doc, prefix + "_face", EncodePng(PaintFaceTexture(face)), 0.15, 0.2);
+    const std::string tex = AddTexturedMaterial(doc, prefix + "_face", PaintFaceTexture(face), 0.15, 0.2);
     // Head radii are proportional to the height, so victims share one OBJ (the head of a
     // 1.75 m person) per nose size, in steps of 0.05, scaled uniformly by the mesh's scale
     // attribute (uniform, so that MuJoCo's vertex normals stay right).

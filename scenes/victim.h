@@ -14,7 +14,7 @@
 
 #include "scenes/asset_factory.h"
 #include "scenes/mjcf.h"
-#include "sim/random.h"
+#include "common/random.h"
 
 namespace mjr::scenes {
 

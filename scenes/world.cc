@@ -17,113 +17,6 @@
 namespace mjr::scenes {
 namespace internal {
 
-// ---- YAML reading -----------------------------------------------------------------------
-
-std::string NodeText(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "<null>";
-  if (node.IsScalar()) return node.Scalar();
-  if (node.IsSequence()) return "<sequence>";
-  return "<map>";
-}
-
-void YamlReader::FailAt(const YAML::Mark& mark, const std::string& message) const {
-  std::string where = file_;
-  if (!mark.is_null()) where += ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-  const std::string text = where + ": " + message;
-  if (kind_ == YamlErrorKind::kScenario) throw ScenarioError(text);
-  throw WorldError(text);
-}
-
-void YamlReader::Fail(const YAML::Node& n, const std::string& message) const {
-  FailAt(n.IsDefined() ? n.Mark() : YAML::Mark::null_mark(), message + " (value '" + NodeText(n) + "')");
-}
-
-void YamlReader::CheckMap(const YAML::Node& n, const std::set<std::string>& allowed,
-                          const std::set<std::string>& required, const std::string& what) const {
-  if (!n.IsMap()) Fail(n, what + " must be a map");
-  std::set<std::string> seen;
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    const YAML::Node key = it->first;
-    if (!key.IsScalar()) Fail(key, what + ": keys must be plain names");
-    const std::string k = key.Scalar();
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      Fail(key, what + ": unknown key '" + k + "' (allowed: " + list + ")");
-    }
-    if (!seen.insert(k).second) Fail(key, what + ": duplicate key '" + k + "'");
-  }
-  for (const auto& r : required) {
-    if (!seen.count(r)) FailAt(n.Mark(), what + ": missing required key '" + r + "'");
-  }
-}
-
-std::string YamlReader::String(const YAML::Node& n) const {
-  if (!n.IsScalar() || n.Scalar().empty()) Fail(n, "expected a non-empty string");
-  return n.Scalar();
-}
-
-double YamlReader::Double(const YAML::Node& n) const {
-  if (!n.IsScalar()) Fail(n, "expected a number");
-  const std::string& s = n.Scalar();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) {
-    Fail(n, "expected a finite number");
-  }
-  return v;
-}
-
-int64_t YamlReader::Int(const YAML::Node& n) const {
-  if (!n.IsScalar()) Fail(n, "expected an integer");
-  const std::string& s = n.Scalar();
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) Fail(n, "expected an integer");
-  return v;
-}
-
-uint64_t YamlReader::Uint64(const YAML::Node& n) const {
-  if (!n.IsScalar()) Fail(n, "expected an unsigned integer");
-  const std::string& s = n.Scalar();
-  if (s.empty() || s.size() > 20 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-    Fail(n, "expected an unsigned integer");
-  }
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if (errno == ERANGE) Fail(n, "unsigned integer out of range (at most 18446744073709551615)");
-  return v;
-}
-
-std::vector<std::string> YamlReader::Strings(const YAML::Node& n) const {
-  if (!n.IsSequence() || n.size() == 0) Fail(n, "expected a non-empty list of names");
-  std::vector<std::string> out;
-  for (const auto& e : n) out.push_back(String(e));
-  return out;
-}
-
-std::pair<double, double> YamlReader::Range(const YAML::Node& n) const {
-  if (n.IsScalar()) {
-    const double v = Double(n);
-    return {v, v};
-  }
-  if (!n.IsSequence() || n.size() != 2) Fail(n, "expected [lo, hi]");
-  const double lo = Double(n[0]), hi = Double(n[1]);
-  if (lo > hi) Fail(n[1], "range [lo, hi] needs lo <= hi");
-  return {lo, hi};
-}
-
-YAML::Node YamlReader::Parse(const std::string& text) const {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    FailAt(e.mark, "YAML syntax error: " + e.msg);
-  }
-}
-
 // ---- Templates ------------------------------------------------------------------------
 
 WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
@@ -131,7 +24,7 @@ WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
   if (!in) throw WorldError(file.string() + ": cannot read world template");
   std::stringstream ss;
   ss << in.rdbuf();
-  const YamlReader r(file.string(), YamlErrorKind::kWorld);
+  const YamlReader r = YamlReader::Throwing<WorldError>(file.string());
   const YAML::Node root = r.Parse(ss.str());
   r.CheckMap(root,
              {"name", "split", "description", "layout", "variants", "size_m", "lighting", "time_of_day_h",

@@ -1,6 +1,6 @@
 #pragma once
-// Internal to scenes/: world template files, strict YAML reading helpers, and the site
-// builder that the layout functions (worlds_indoor.cc, worlds_outdoor.cc) use.
+// Internal to scenes/: world template files and the site builder that the layout
+// functions (worlds_indoor.cc, worlds_outdoor.cc) use.
 
 #include <yaml-cpp/yaml.h>
 
@@ -18,48 +18,10 @@
 #include "scenes/mjcf.h"
 #include "scenes/placement.h"
 #include "scenes/world.h"
-#include "sim/random.h"
+#include "common/random.h"
+#include "common/yaml_reader.h"
 
 namespace mjr::scenes::internal {
-
-// ---- Strict YAML reading ------------------------------------------------------------
-
-/// Which exception a YamlReader throws.
-enum class YamlErrorKind { kWorld, kScenario };
-
-/// "file:line:column" (1-based) of a mark, or "file" when it is null.
-std::string WhereFromMark(const std::string& file, const YAML::Mark& mark);
-
-/// The text of a node for messages: its scalar, or "<map>" / "<sequence>" / "<null>".
-std::string NodeText(const YAML::Node& node);
-
-/// Reads YAML values of one file strictly, throwing WorldError or ScenarioError with
-/// "file:line:column: message (value 'x')".
-class YamlReader {
- public:
-  YamlReader(std::string file, YamlErrorKind kind) : file_(std::move(file)), kind_(kind) {}
-  const std::string& file() const { return file_; }
-  /// Throws with the node's mark and text.
-  [[noreturn]] void Fail(const YAML::Node& n, const std::string& message) const;
-  /// Throws with a mark and no value.
-  [[noreturn]] void FailAt(const YAML::Mark& mark, const std::string& message) const;
-  /// Requires a map whose keys are all in `allowed` and include all of `required`.
-  void CheckMap(const YAML::Node& n, const std::set<std::string>& allowed,
-                const std::set<std::string>& required, const std::string& what) const;
-  std::string String(const YAML::Node& n) const;  ///< non-empty scalar
-  double Double(const YAML::Node& n) const;       ///< finite
-  int64_t Int(const YAML::Node& n) const;
-  uint64_t Uint64(const YAML::Node& n) const;
-  std::vector<std::string> Strings(const YAML::Node& n) const;  ///< non-empty sequence
-  /// [lo, hi] with lo <= hi, or a single number (lo = hi).
-  std::pair<double, double> Range(const YAML::Node& n) const;
-  /// Parses YAML text, turning syntax errors into this reader's error with line:column.
-  YAML::Node Parse(const std::string& text) const;
-
- private:
-  std::string file_;
-  YamlErrorKind kind_;
-};
 
 // ---- World templates ------------------------------------------------------------------
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "scenes/robots_config.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "sim/sensor.h"
 
 namespace mjr::sensor {

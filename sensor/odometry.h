@@ -8,7 +8,7 @@
 
 #include "scenes/robots_config.h"
 #include "sim/path.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "sim/robot.h"
 #include "sim/sensor.h"
 

@@ -14,7 +14,7 @@
 #include "sim/camera.h"
 #include "sim/frame_io.h"
 #include "sim/mujoco_error.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "sim/robot.h"
 
 namespace mjr::sensor {
@@ -48,30 +48,11 @@ void AddRobots(scenes::MjcfDocument& doc, const std::vector<scenes::RobotConfig>
   }
 }
 
-MjModelPtr LoadDocument(const scenes::MjcfDocument& doc, const std::string& name) {
-  static std::atomic<int> counter{0};
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("mjrescue_run_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::remove_all(dir);
-  doc.Write(dir);
-  MjModelPtr m;
-  try {
-    ScopedMujocoModelFile scope(name);
-    m = LoadModelFromFile(dir / "scene.xml");
-  } catch (...) {
-    std::filesystem::remove_all(dir);
-    throw;
-  }
-  std::filesystem::remove_all(dir);
-  return m;
-}
-
 ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions options)
     : setup_(std::move(setup)), options_(options) {
   InstallMujocoErrorHandlers();
   AddRobots(doc, setup_.robots);
-  model_ = LoadDocument(doc, setup_.scenario_file);
+  model_ = scenes::LoadDocument(doc, setup_.scenario_file);
   data_ = MakeData(model_.get());
 
   std::vector<Robot> robots;

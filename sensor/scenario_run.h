@@ -77,7 +77,5 @@ class ScenarioRun {
 /// Adds each robot's body (scenes/robot_asset.h) to `doc` at its start pose.
 void AddRobots(scenes::MjcfDocument& doc, const std::vector<scenes::RobotConfig>& robots);
 
-/// Loads a document into MuJoCo by writing it to a temporary folder (removed again).
-MjModelPtr LoadDocument(const scenes::MjcfDocument& doc, const std::string& name);
 
 }  // namespace mjr::sensor

@@ -22,7 +22,7 @@
 
 #include "scenes/robots_config.h"
 #include "sim/labels.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "sim/sensor.h"
 
 namespace mjr::sensor {

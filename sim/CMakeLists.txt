@@ -17,5 +17,5 @@ add_library(mjrescue_sim
 target_include_directories(mjrescue_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(mjrescue_sim PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_sim
-  PUBLIC mujoco::mujoco Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json
+  PUBLIC mjrescue_common mujoco::mujoco Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json
   PRIVATE OpenGL::EGL OpenGL::OpenGL opencv_imgproc opencv_imgcodecs)

@@ -1,13 +1,8 @@
 #include "sim/frame_io.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 
 namespace mjr {
 namespace {
@@ -87,83 +82,6 @@ cv::Mat DepthToMillimetres(const cv::Mat& depth_m) {
     }
   }
   return out;
-}
-
-AtomicFileSet::AtomicFileSet(std::filesystem::path dir) : dir_(std::move(dir)) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir_, ec)) {
-    if (!std::filesystem::is_directory(dir_, ec)) {
-      throw OutputError(dir_.string() + ": exists and is not a directory");
-    }
-  } else {
-    if (!std::filesystem::create_directories(dir_, ec) || ec) {
-      throw OutputError(dir_.string() + ": cannot create output folder (" +
-                        (ec ? ec.message() : std::string("unknown error")) + ")");
-    }
-    created_dir_ = true;
-  }
-  if (::access(dir_.c_str(), W_OK | X_OK) != 0) {
-    const std::string why = std::strerror(errno);
-    Abort();
-    throw OutputError(dir_.string() + ": output folder is not writable (" + why + ")");
-  }
-}
-
-AtomicFileSet::~AtomicFileSet() {
-  if (!committed_) Abort();
-}
-
-void AtomicFileSet::Abort() noexcept {
-  std::error_code ec;
-  for (const auto& [tmp, final_path] : staged_) std::filesystem::remove(tmp, ec);
-  staged_.clear();
-  if (created_dir_) std::filesystem::remove(dir_, ec);  // only succeeds if empty
-  created_dir_ = false;
-}
-
-void AtomicFileSet::Stage(const std::string& name, const std::vector<unsigned char>& bytes) {
-  const std::filesystem::path final_path = dir_ / name;
-  const std::filesystem::path tmp =
-      final_path.parent_path() /
-      ("." + final_path.filename().string() + ".tmp." + std::to_string(::getpid()));
-  std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-  if (f) f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (f) f.flush();
-  if (!f) {
-    const std::string why = std::strerror(errno);
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    Abort();
-    throw OutputError(final_path.string() + ": cannot write (" + why + ")");
-  }
-  staged_.emplace_back(tmp, final_path);
-}
-
-void AtomicFileSet::AddImage(const std::string& name, const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  const std::string ext = std::filesystem::path(name).extension().string();
-  if (!cv::imencode(ext, image, bytes)) {
-    Abort();
-    throw OutputError((dir_ / name).string() + ": cannot encode image");
-  }
-  Stage(name, bytes);
-}
-
-void AtomicFileSet::AddText(const std::string& name, const std::string& text) {
-  Stage(name, std::vector<unsigned char>(text.begin(), text.end()));
-}
-
-void AtomicFileSet::Commit() {
-  for (const auto& [tmp, final_path] : staged_) {
-    std::error_code ec;
-    std::filesystem::rename(tmp, final_path, ec);
-    if (ec) {
-      Abort();
-      throw OutputError(final_path.string() + ": cannot move into place (" + ec.message() + ")");
-    }
-  }
-  staged_.clear();
-  committed_ = true;
 }
 
 void WriteFrame(const std::filesystem::path& dir, const Frame& frame, const FrameLabels& labels) {

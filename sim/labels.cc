@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "sim/check.h"
+#include "common/check.h"
 
 namespace mjr {
 namespace {

@@ -37,6 +37,29 @@ MjModelPtr LoadWithVfs(const std::string& filename, const mjVFS* vfs, const std:
   return MjModelPtr(m);
 }
 
+// An owned mjVFS.
+class Vfs {
+ public:
+  Vfs() : vfs_(std::make_unique<mjVFS>()) { mj_defaultVFS(vfs_.get()); }
+  ~Vfs() { mj_deleteVFS(vfs_.get()); }
+  Vfs(const Vfs&) = delete;
+  Vfs& operator=(const Vfs&) = delete;
+
+  // Adds a file; throws ModelLoadError naming `model` when MuJoCo refuses it.
+  void Add(const std::string& file, std::string_view bytes, std::string_view model) {
+    if (mj_makeEmptyFileVFS(vfs_.get(), file.c_str(), static_cast<int>(bytes.size())) != 0) {
+      throw ModelLoadError(std::string(model) + ": cannot stage '" + file + "' in MuJoCo's VFS (" +
+                           std::to_string(vfs_->nfile) + " of " + std::to_string(mjMAXVFS) + " files used)");
+    }
+    const int idx = mj_findFileVFS(vfs_.get(), file.c_str());
+    if (!bytes.empty()) std::memcpy(vfs_->filedata[idx], bytes.data(), bytes.size());
+  }
+  const mjVFS* get() const { return vfs_.get(); }
+
+ private:
+  std::unique_ptr<mjVFS> vfs_;
+};
+
 }  // namespace
 
 MjModelPtr LoadModelFromFile(const std::filesystem::path& file) {
@@ -56,25 +79,30 @@ MjModelPtr LoadModelFromFile(const std::filesystem::path& file) {
 MjModelPtr LoadModelFromString(std::string_view xml, std::string_view name,
                                const std::filesystem::path& asset_dir) {
   // MuJoCo 2.2.2 loads XML only from files or a VFS; a VFS file named like a path inside
-  // asset_dir makes relative asset paths resolve there.
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
+  // asset_dir makes relative asset paths resolve there (on disk: they are not in the VFS).
   const std::filesystem::path dir = asset_dir.empty() ? std::filesystem::current_path() : asset_dir;
   const std::string vname = (dir / "__mjrescue_inline__.xml").string();
-  if (mj_makeEmptyFileVFS(vfs.get(), vname.c_str(), static_cast<int>(xml.size())) != 0) {
-    throw ModelLoadError(std::string(name) + ": cannot stage the model in MuJoCo's VFS");
+  Vfs vfs;
+  vfs.Add(vname, xml, name);
+  return LoadWithVfs(vname, vfs.get(), std::string(name));
+}
+
+MjModelPtr LoadModelFromMemory(std::string_view xml, const std::map<std::string, std::string>& files,
+                               std::string_view name) {
+  const std::string vname = "__mjrescue_model__.xml";
+  Vfs vfs;
+  vfs.Add(vname, xml, name);
+  std::map<std::string, std::string> by_name;  // VFS name -> path given
+  for (const auto& [path, bytes] : files) {
+    const std::string key = std::filesystem::path(path).filename().string();
+    const auto [it, fresh] = by_name.emplace(key, path);
+    if (!fresh) {
+      throw ModelLoadError(std::string(name) + ": files '" + it->second + "' and '" + path +
+                           "' share the name '" + key + "', which MuJoCo's VFS cannot tell apart");
+    }
+    vfs.Add(path, bytes, name);
   }
-  const int idx = mj_findFileVFS(vfs.get(), vname.c_str());
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
-  MjModelPtr m;
-  try {
-    m = LoadWithVfs(vname, vfs.get(), std::string(name));
-  } catch (...) {
-    mj_deleteVFS(vfs.get());
-    throw;
-  }
-  mj_deleteVFS(vfs.get());
-  return m;
+  return LoadWithVfs(vname, vfs.get(), std::string(name));
 }
 
 MjDataPtr MakeData(const mjModel* m) {

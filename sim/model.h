@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,13 @@ MjModelPtr LoadModelFromFile(const std::filesystem::path& file);
 /// relative path are resolved against `asset_dir` (the current directory when empty).
 MjModelPtr LoadModelFromString(std::string_view xml, std::string_view name = "<string>",
                                const std::filesystem::path& asset_dir = {});
+
+/// Loads MJCF held in memory with the files it references (path as written in the MJCF ->
+/// bytes) through MuJoCo's virtual file system: nothing touches the disk. MuJoCo 2.2.2 keys
+/// VFS files by their name without folders, so two files of one name in different folders
+/// throw ModelLoadError naming both. `name` is used in error messages.
+MjModelPtr LoadModelFromMemory(std::string_view xml, const std::map<std::string, std::string>& files,
+                               std::string_view name);
 
 /// Makes mjData for `m` and runs mj_forward so positions are valid. Throws MujocoError.
 MjDataPtr MakeData(const mjModel* m);

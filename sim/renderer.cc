@@ -10,7 +10,7 @@
 #include <string>
 #include <unordered_set>
 
-#include "sim/check.h"
+#include "common/check.h"
 #include "sim/mujoco_error.h"
 
 namespace mjr {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "sim/check.h"
-#include "sim/frame_io.h"
+#include "common/check.h"
+#include "common/file_io.h"
 
 namespace mjr {
 

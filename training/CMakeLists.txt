@@ -11,7 +11,6 @@ add_library(mjrescue_training
   image_record.cc
   job_plan.cc
   opencv_writer.cc
-  progress_bar.cc
   rle.cc
   sample_filters.cc
   scene_randomiser.cc

@@ -1,154 +1,81 @@
 #include "training/dataset_config.h"
 
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "common/yaml_reader.h"
 #include "training/classes.h"
 
 namespace mjr::training {
 namespace {
 
-// Parsing context: the file name for messages.
-struct Ctx {
-  std::string file;
-
-  std::string Where(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    if (m.line < 0) return file;
-    return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-  }
-  [[noreturn]] void Fail(const YAML::Node& n, const std::string& why) const {
-    throw ConfigError(Where(n) + ": " + why);
-  }
-  std::string Text(const YAML::Node& n) const {
-    if (n.IsScalar()) return "'" + n.Scalar() + "'";
-    return n.IsSequence() ? "a list" : "a map";
-  }
-
-  template <typename T>
-  T Get(const YAML::Node& n, const std::string& key, const char* what) const {
-    if (!n.IsScalar()) Fail(n, key + ": expected " + what + ", got " + Text(n));
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(n, key + ": expected " + what + ", got " + Text(n));
-    }
-  }
-  double Number(const YAML::Node& n, const std::string& key) const {
-    const double v = Get<double>(n, key, "a number");
-    if (!std::isfinite(v)) Fail(n, key + ": not a finite number: " + Text(n));
-    return v;
-  }
-  int Int(const YAML::Node& n, const std::string& key) const {
-    return Get<int>(n, key, "an integer");
-  }
-  bool Bool(const YAML::Node& n, const std::string& key) const {
-    return Get<bool>(n, key, "true or false");
-  }
-  std::string String(const YAML::Node& n, const std::string& key) const {
-    return Get<std::string>(n, key, "a string");
-  }
-  void RequireMap(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsMap()) Fail(n, key + ": expected a map, got " + Text(n));
-  }
-  // Throws for keys not in `allowed`.
-  void Keys(const YAML::Node& map, const std::string& section,
-            const std::set<std::string>& allowed) const {
-    for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Fail(kv.first, "unknown key '" + k + "' in " + section + " (expected one of: " + list +
-                           ")");
-      }
-    }
-  }
-  // Checks a value in the file's terms, so the message points at its line.
-  void Check(bool ok, const YAML::Node& n, const std::string& why) const {
-    if (!ok) Fail(n, why);
-  }
-};
-
-std::pair<double, double> Range(const Ctx& c, const YAML::Node& n, const std::string& key) {
-  if (!n.IsSequence() || n.size() != 2) c.Fail(n, key + ": expected [lo, hi], got " + c.Text(n));
-  const double lo = c.Number(n[0], key), hi = c.Number(n[1], key);
-  c.Check(lo <= hi, n, key + ": lower bound " + std::to_string(lo) + " above upper bound " +
-                            std::to_string(hi));
-  return {lo, hi};
-}
-
-void ParseViewpoint(const Ctx& c, const YAML::Node& n, ViewpointOptions* v) {
-  c.RequireMap(n, "viewpoint");
-  c.Keys(n, "viewpoint",
-         {"height_m", "min_distance_m", "max_box_fraction", "aim_jitter_deg", "clearance_m",
-          "images_per_scene", "max_attempts"});
+void ParseViewpoint(const YamlReader& c, const YAML::Node& n, ViewpointOptions* v) {
+  c.CheckMap(n, {"height_m", "min_distance_m", "max_box_fraction", "aim_jitter_deg", "clearance_m",
+          "images_per_scene", "max_attempts"}, {}, "viewpoint");
   if (n["height_m"]) {
-    const auto r = Range(c, n["height_m"], "viewpoint.height_m");
-    c.Check(r.first > 0, n["height_m"], "viewpoint.height_m: must be above 0 m");
+    const auto r = c.Range(n["height_m"], "viewpoint.height_m");
+    c.Require(r.first > 0, n["height_m"], "viewpoint.height_m: must be above 0 m");
     v->height_min_m = r.first;
     v->height_max_m = r.second;
   }
   if (const auto x = n["min_distance_m"]) {
-    v->min_distance_m = c.Number(x, "viewpoint.min_distance_m");
-    c.Check(v->min_distance_m > 0, x, "viewpoint.min_distance_m: must be > 0, got " + c.Text(x));
+    v->min_distance_m = c.Double(x, "viewpoint.min_distance_m");
+    c.Require(v->min_distance_m > 0, x, "viewpoint.min_distance_m: must be > 0");
   }
   if (const auto x = n["max_box_fraction"]) {
-    v->max_box_fraction = c.Number(x, "viewpoint.max_box_fraction");
-    c.Check(v->max_box_fraction > 0 && v->max_box_fraction <= 1, x,
-            "viewpoint.max_box_fraction: must be in (0, 1], got " + c.Text(x));
+    v->max_box_fraction = c.Double(x, "viewpoint.max_box_fraction");
+    c.Require(v->max_box_fraction > 0 && v->max_box_fraction <= 1, x,
+            "viewpoint.max_box_fraction: must be in (0, 1]");
   }
   if (const auto x = n["aim_jitter_deg"]) {
-    v->aim_jitter_deg = c.Number(x, "viewpoint.aim_jitter_deg");
-    c.Check(v->aim_jitter_deg >= 0 && v->aim_jitter_deg <= 45, x,
-            "viewpoint.aim_jitter_deg: must be in [0, 45], got " + c.Text(x));
+    v->aim_jitter_deg = c.Double(x, "viewpoint.aim_jitter_deg");
+    c.Require(v->aim_jitter_deg >= 0 && v->aim_jitter_deg <= 45, x,
+            "viewpoint.aim_jitter_deg: must be in [0, 45]");
   }
   if (const auto x = n["clearance_m"]) {
-    v->clearance_m = c.Number(x, "viewpoint.clearance_m");
-    c.Check(v->clearance_m >= 0, x, "viewpoint.clearance_m: must be >= 0, got " + c.Text(x));
+    v->clearance_m = c.Double(x, "viewpoint.clearance_m");
+    c.Require(v->clearance_m >= 0, x, "viewpoint.clearance_m: must be >= 0");
   }
   if (const auto x = n["images_per_scene"]) {
     v->images_per_scene = c.Int(x, "viewpoint.images_per_scene");
-    c.Check(v->images_per_scene >= 1, x,
-            "viewpoint.images_per_scene: must be >= 1, got " + c.Text(x));
+    c.Require(v->images_per_scene >= 1, x,
+            "viewpoint.images_per_scene: must be >= 1");
   }
   if (const auto x = n["max_attempts"]) {
     v->max_attempts = c.Int(x, "viewpoint.max_attempts");
-    c.Check(v->max_attempts >= 1, x, "viewpoint.max_attempts: must be >= 1, got " + c.Text(x));
+    c.Require(v->max_attempts >= 1, x, "viewpoint.max_attempts: must be >= 1");
   }
 }
 
-void ParseFilters(const Ctx& c, const YAML::Node& n, FilterOptions* f) {
-  c.RequireMap(n, "filters");
-  c.Keys(n, "filters", {"min_box_px", "min_visible_fraction", "max_truncation", "yaw_bins"});
+void ParseFilters(const YamlReader& c, const YAML::Node& n, FilterOptions* f) {
+  c.CheckMap(n, {"min_box_px", "min_visible_fraction", "max_truncation", "yaw_bins"}, {}, "filters");
   if (const auto x = n["min_box_px"]) {
     f->min_box_px = c.Int(x, "filters.min_box_px");
-    c.Check(f->min_box_px >= 1, x, "filters.min_box_px: must be >= 1, got " + c.Text(x));
+    c.Require(f->min_box_px >= 1, x, "filters.min_box_px: must be >= 1");
   }
   if (const auto x = n["min_visible_fraction"]) {
-    f->min_visible_fraction = c.Number(x, "filters.min_visible_fraction");
-    c.Check(f->min_visible_fraction >= 0 && f->min_visible_fraction <= 1, x,
-            "filters.min_visible_fraction: must be in [0, 1], got " + c.Text(x));
+    f->min_visible_fraction = c.Double(x, "filters.min_visible_fraction");
+    c.Require(f->min_visible_fraction >= 0 && f->min_visible_fraction <= 1, x,
+            "filters.min_visible_fraction: must be in [0, 1]");
   }
   if (const auto x = n["max_truncation"]) {
-    f->max_truncation = c.Number(x, "filters.max_truncation");
-    c.Check(f->max_truncation >= 0 && f->max_truncation <= 1, x,
-            "filters.max_truncation: must be in [0, 1], got " + c.Text(x));
+    f->max_truncation = c.Double(x, "filters.max_truncation");
+    c.Require(f->max_truncation >= 0 && f->max_truncation <= 1, x,
+            "filters.max_truncation: must be in [0, 1]");
   }
   if (const auto x = n["yaw_bins"]) {
-    c.RequireMap(x, "filters.yaw_bins");
+    if (!x.IsMap()) c.Fail(x, std::string("filters.yaw_bins") + " must be a map");
     for (const auto& kv : x) {
       const std::string k = kv.first.as<std::string>();
       const int ci = ClassIndex(k);
-      c.Check(ci >= 0 && ClassTable()[ci].source == ClassSource::kHeadUpright, kv.first,
+      c.Require(ci >= 0 && ClassTable()[ci].source == ClassSource::kHeadUpright, kv.first,
               "filters.yaw_bins: '" + k +
                   "' is not a face class with a yaw bin (face_frontal, face_left, face_right)");
-      const auto r = Range(c, kv.second, "filters.yaw_bins." + k);
-      c.Check(r.first >= -180 && r.second <= 180, kv.second,
+      const auto r = c.Range(kv.second, "filters.yaw_bins." + k);
+      c.Require(r.first >= -180 && r.second <= 180, kv.second,
               "filters.yaw_bins." + k + ": bounds must lie in [-180, 180] degrees");
       f->yaw_bins[k] = r;
     }
@@ -265,47 +192,38 @@ DatasetConfig DatasetConfig::FromJson(const nlohmann::json& j, const std::string
 
 DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& name,
                                  const std::filesystem::path& base_dir) {
-  Ctx c{name};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap()) throw ConfigError(name + ": expected a map at the top level");
-  c.Keys(root, "the top level",
-         {"name", "image", "worlds", "classes", "viewpoint", "filters", "randomise",
-          "negatives_dir"});
+  const YamlReader c = YamlReader::Throwing<ConfigError>(name);
+  const YAML::Node root = c.Parse(yaml);
+  c.CheckMap(root, {"name", "image", "worlds", "classes", "viewpoint", "filters", "randomise",
+          "negatives_dir"}, {}, "the top level");
   DatasetConfig cfg;
   if (const auto x = root["name"]) cfg.name = c.String(x, "name");
   if (const auto im = root["image"]) {
-    c.RequireMap(im, "image");
-    c.Keys(im, "image", {"width", "height", "fovy_deg", "shadows"});
+    c.CheckMap(im, {"width", "height", "fovy_deg", "shadows"}, {}, "image");
     if (const auto x = im["width"]) {
       cfg.width = c.Int(x, "image.width");
-      c.Check(cfg.width >= 16 && cfg.width <= 4096, x, "image.width: must be in 16..4096, got " + c.Text(x));
+      c.Require(cfg.width >= 16 && cfg.width <= 4096, x, "image.width: must be in 16..4096");
     }
     if (const auto x = im["height"]) {
       cfg.height = c.Int(x, "image.height");
-      c.Check(cfg.height >= 16 && cfg.height <= 4096, x, "image.height: must be in 16..4096, got " + c.Text(x));
+      c.Require(cfg.height >= 16 && cfg.height <= 4096, x, "image.height: must be in 16..4096");
     }
     if (const auto x = im["fovy_deg"]) {
-      cfg.fovy_deg = c.Number(x, "image.fovy_deg");
-      c.Check(cfg.fovy_deg > 1 && cfg.fovy_deg < 170, x, "image.fovy_deg: must be in (1, 170), got " + c.Text(x));
+      cfg.fovy_deg = c.Double(x, "image.fovy_deg");
+      c.Require(cfg.fovy_deg > 1 && cfg.fovy_deg < 170, x, "image.fovy_deg: must be in (1, 170)");
     }
     if (const auto x = im["shadows"]) cfg.shadows = c.Bool(x, "image.shadows");
   }
   // Worlds: a list of names / MJCF files.
   const auto w = root["worlds"];
   if (!w) throw ConfigError(name + ": missing 'worlds'");
-  if (!w.IsSequence() || w.size() == 0) c.Fail(w, "worlds: expected a non-empty list, got " + c.Text(w));
+  if (!w.IsSequence() || w.size() == 0) c.Fail(w, "worlds: expected a non-empty list");
   for (const auto& x : w) {
     const std::string s = c.String(x, "worlds");
-    c.Check(!s.empty(), x, "worlds: empty name");
+    c.Require(!s.empty(), x, "worlds: empty name");
     if (std::filesystem::path(s).extension() == ".xml") {
       std::filesystem::path p = std::filesystem::path(s).is_absolute() ? std::filesystem::path(s) : base_dir / s;
-      c.Check(std::filesystem::is_regular_file(p), x, "worlds: MJCF file not found: '" + p.string() + "'");
+      c.Require(std::filesystem::is_regular_file(p), x, "worlds: MJCF file not found: '" + p.string() + "'");
       cfg.world_files[s] = std::filesystem::absolute(p).lexically_normal();
     }
     cfg.worlds.push_back(s);
@@ -313,29 +231,27 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
   // Classes: a map name -> {positives, negatives}.
   const auto cl = root["classes"];
   if (!cl) throw ConfigError(name + ": missing 'classes'");
-  if (!cl.IsMap() || cl.size() == 0) c.Fail(cl, "classes: expected a non-empty map, got " + c.Text(cl));
+  if (!cl.IsMap() || cl.size() == 0) c.Fail(cl, "classes: expected a non-empty map");
   for (const auto& kv : cl) {
     ClassCounts cc;
     cc.name = kv.first.as<std::string>();
-    c.Check(ClassIndex(cc.name) >= 0, kv.first,
+    c.Require(ClassIndex(cc.name) >= 0, kv.first,
             "classes: unknown class '" + cc.name + "' (known: " + ClassNames() + ")");
-    c.RequireMap(kv.second, "classes." + cc.name);
-    c.Keys(kv.second, "classes." + cc.name, {"positives", "negatives"});
+    c.CheckMap(kv.second, {"positives", "negatives"}, {}, "classes." + cc.name);
     if (const auto x = kv.second["positives"]) {
       cc.positives = c.Int(x, "classes." + cc.name + ".positives");
-      c.Check(cc.positives >= 0, x, "classes." + cc.name + ".positives: must be >= 0, got " + c.Text(x));
+      c.Require(cc.positives >= 0, x, "classes." + cc.name + ".positives: must be >= 0");
     }
     if (const auto x = kv.second["negatives"]) {
       cc.negatives = c.Int(x, "classes." + cc.name + ".negatives");
-      c.Check(cc.negatives >= 0, x, "classes." + cc.name + ".negatives: must be >= 0, got " + c.Text(x));
+      c.Require(cc.negatives >= 0, x, "classes." + cc.name + ".negatives: must be >= 0");
     }
     cfg.classes.push_back(cc);
   }
   if (const auto x = root["viewpoint"]) ParseViewpoint(c, x, &cfg.viewpoint);
   if (const auto x = root["filters"]) ParseFilters(c, x, &cfg.filters);
   if (const auto r = root["randomise"]) {
-    c.RequireMap(r, "randomise");
-    c.Keys(r, "randomise", {"lighting", "colours"});
+    c.CheckMap(r, {"lighting", "colours"}, {}, "randomise");
     if (const auto x = r["lighting"]) cfg.randomise.lighting = c.Bool(x, "randomise.lighting");
     if (const auto x = r["colours"]) cfg.randomise.colours = c.Bool(x, "randomise.colours");
   }
@@ -343,7 +259,7 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     cfg.negatives_dir = c.String(x, "negatives_dir");
     std::filesystem::path p = cfg.negatives_dir;
     if (p.is_relative()) p = base_dir / p;
-    c.Check(std::filesystem::is_directory(p), x, "negatives_dir: not a folder: '" + p.string() + "'");
+    c.Require(std::filesystem::is_directory(p), x, "negatives_dir: not a folder: '" + p.string() + "'");
     cfg.negatives_dir = std::filesystem::absolute(p).lexically_normal().string();
   }
   cfg.Validate();

@@ -1,15 +1,15 @@
 #include "training/dataset_generator.h"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <map>
 #include <stdexcept>
 
-#include "sim/frame_io.h"
+#include "common/file_io.h"
+#include "common/png.h"
 #include "training/dataset_writer.h"
 #include "training/file_util.h"
 #include "training/image_maker.h"
-#include "training/progress_bar.h"
+#include "common/progress_bar.h"
 
 namespace mjr::training {
 
@@ -36,14 +36,14 @@ void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume
     if (!fs::exists(jj)) {
       throw std::runtime_error(dir.string() + ": not empty and has no job.json; not a dataset folder");
     }
-    if (internal::ReadFileBytes(jj) != job_json) {
+    if (ReadFileBytes(jj) != job_json) {
       throw std::runtime_error(jj.string() + ": was made with another configuration or seed; cannot resume");
     }
     internal::RemoveTemporaries(dir);
     return;
   }
   // job.json first: a folder without it was never started and is not resumable.
-  internal::WriteFileAtomic(jj, job_json);
+  WriteFileAtomic(jj, job_json);
   fs::create_directories(dir / "images");
   fs::create_directories(dir / "records");
 }
@@ -112,10 +112,8 @@ GenerateResult RunJobs(const DatasetConfig& cfg, const GenerateOptions& o, const
     for (const Job* j : batch_jobs) {
       ImageMaker::Made made = MakeImageWithFallback(cfg, *source, o.seed, *j, maker);
       // Image first, then its record: a record never names a missing image.
-      std::vector<unsigned char> png;
-      if (!cv::imencode(".png", made.bgr, png)) throw OutputError(made.record.image + ": cannot encode");
-      internal::WriteFileAtomic(o.out / "images" / made.record.image, std::string(png.begin(), png.end()));
-      internal::WriteFileAtomic(RecordPath(o.out, j->index), made.record.ToJson().dump(1) + "\n");
+      WriteFileAtomic(o.out / "images" / made.record.image, EncodePng(made.bgr));
+      WriteFileAtomic(RecordPath(o.out, j->index), made.record.ToJson().dump(1) + "\n");
       ++res.jobs_made;
       bar.Step();
     }
@@ -134,9 +132,9 @@ void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
   if (parts.empty()) throw std::runtime_error("dataset merge: no parts given");
   if (!IsEmptyDir(out)) throw std::runtime_error(out.string() + ": output folder is not empty");
   // Every part must come from the same config and seed.
-  const std::string job_json = internal::ReadFileBytes(parts.front() / "job.json");
+  const std::string job_json = ReadFileBytes(parts.front() / "job.json");
   for (const auto& p : parts) {
-    if (internal::ReadFileBytes(p / "job.json") != job_json) {
+    if (ReadFileBytes(p / "job.json") != job_json) {
       throw std::runtime_error((p / "job.json").string() + ": differs from " +
                                (parts.front() / "job.json").string() + " (another config or seed)");
     }
@@ -162,15 +160,15 @@ void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
   }
   fs::create_directories(out / "images");
   fs::create_directories(out / "records");
-  internal::WriteFileAtomic(out / "job.json", job_json);
+  WriteFileAtomic(out / "job.json", job_json);
   for (const auto& name : ListExternalNegatives(parts.front())) {
-    internal::WriteFileAtomic(out / "negatives" / name,
-                              internal::ReadFileBytes(parts.front() / "negatives" / name));
+    WriteFileAtomic(out / "negatives" / name,
+                              ReadFileBytes(parts.front() / "negatives" / name));
   }
   for (const Job& j : jobs) {
     const std::string img = ImageName(j.index);
-    internal::WriteFileAtomic(out / "images" / img, internal::ReadFileBytes(from[j.index] / "images" / img));
-    internal::WriteFileAtomic(RecordPath(out, j.index), internal::ReadFileBytes(RecordPath(from[j.index], j.index)));
+    WriteFileAtomic(out / "images" / img, ReadFileBytes(from[j.index] / "images" / img));
+    WriteFileAtomic(RecordPath(out, j.index), ReadFileBytes(RecordPath(from[j.index], j.index)));
   }
   FinaliseDataset(out, cfg, seed);
 }

@@ -11,7 +11,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/random.h"
+#include "common/file_io.h"
+#include "common/png.h"
+#include "common/random.h"
 #include "training/file_util.h"
 
 namespace mjr::training {
@@ -23,7 +25,7 @@ namespace {
 nlohmann::json ReadCoco(const fs::path& dir) {
   const fs::path file = dir / "coco.json";
   try {
-    return nlohmann::json::parse(internal::ReadFileBytes(file));
+    return nlohmann::json::parse(ReadFileBytes(file));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
   }
@@ -155,9 +157,7 @@ int WriteContactSheet(const fs::path& dir, const fs::path& png, int count, uint6
     cv::resize(img, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
     small.copyTo(sheet(cv::Rect((i % cols) * w, (i / cols) * h, w, h)));
   }
-  std::vector<unsigned char> bytes;
-  cv::imencode(".png", sheet, bytes);
-  internal::WriteFileAtomic(png, std::string(bytes.begin(), bytes.end()));
+  WriteFileAtomic(png, EncodePng(sheet));
   return n;
 }
 

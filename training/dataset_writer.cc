@@ -7,6 +7,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "common/file_io.h"
+#include "common/png.h"
 #include "training/classes.h"
 #include "training/coco_writer.h"
 #include "training/file_util.h"
@@ -18,7 +20,6 @@
 namespace mjr::training {
 
 namespace fs = std::filesystem;
-using internal::WriteFileAtomic;
 
 std::string SoftwareVersion() {
 #ifdef MJRESCUE_VERSION
@@ -56,7 +57,7 @@ std::vector<std::string> CopyExternalNegatives(const DatasetConfig& cfg, const f
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     const std::string name = buf + ext;
     const fs::path out = dir / "negatives" / name;
-    if (!fs::exists(out)) WriteFileAtomic(out, internal::ReadFileBytes(files[k]));
+    if (!fs::exists(out)) WriteFileAtomic(out, ReadFileBytes(files[k]));
     names.push_back(name);
   }
   return names;
@@ -126,9 +127,7 @@ void FinaliseDataset(const fs::path& dir, const DatasetConfig& cfg, uint64_t see
       const cv::Mat img = cv::imread((dir / "images" / r.image).string(), cv::IMREAD_COLOR);
       if (img.empty()) throw std::runtime_error((dir / "images" / r.image).string() + ": cannot read image");
       const cv::Mat s = NormalisedSample(img, r.samples[r.target].training_bbox, spec);
-      std::vector<unsigned char> png;
-      cv::imencode(".png", s, png);
-      WriteFileAtomic(dir / "samples" / cc.name / r.image, std::string(png.begin(), png.end()));
+      WriteFileAtomic(dir / "samples" / cc.name / r.image, EncodePng(s));
       samples.push_back(s);
     }
     WriteFileAtomic(cdir / (cc.name + ".vec"), EncodeVec(samples, spec.sample_w, spec.sample_h));

@@ -1,47 +1,10 @@
 #include "training/file_util.h"
 
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
 #include <vector>
 
-#include "sim/frame_io.h"
+#include "common/file_io.h"
 
 namespace mjr::training::internal {
-
-void WriteFileAtomic(const std::filesystem::path& file, const std::string& bytes) {
-  std::error_code ec;
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-  const std::filesystem::path tmp =
-      file.parent_path() / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (f) f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (f) f.flush();
-    if (!f) {
-      const std::string why = std::strerror(errno);
-      std::filesystem::remove(tmp, ec);
-      throw OutputError(file.string() + ": cannot write (" + why + ")");
-    }
-  }
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw OutputError(file.string() + ": cannot move into place (" + ec.message() + ")");
-  }
-}
-
-std::string ReadFileBytes(const std::filesystem::path& file) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file.string() + ": cannot read");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 void RemoveTemporaries(const std::filesystem::path& dir) {
   std::error_code ec;

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim/random.h"
+#include "common/random.h"
 #include "training/classes.h"
 
 namespace mjr::training {

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "sim/random.h"
+#include "common/random.h"
 
 namespace mjr::training {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sim/check.h"
+#include "common/check.h"
 
 namespace mjr::training {
 

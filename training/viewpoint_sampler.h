@@ -11,7 +11,7 @@
 
 #include "sim/camera.h"
 #include "sim/labels.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "training/classes.h"
 #include "training/dataset_config.h"
 #include "training/scene_source.h"

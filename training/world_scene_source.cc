@@ -1,8 +1,5 @@
 // The procedural-world scene source (scenes/world.h) and MakeSceneSource().
 
-#include <unistd.h>
-
-#include <atomic>
 #include <stdexcept>
 
 #include "scenes/world.h"
@@ -11,8 +8,7 @@
 namespace mjr::training {
 namespace {
 
-// Builds scenes/world.h worlds: the document is written to a private temporary folder,
-// loaded, and the folder removed.
+// Builds scenes/world.h worlds and loads them from memory.
 class WorldSceneSource : public SceneSource {
  public:
   explicit WorldSceneSource(std::map<std::string, std::filesystem::path> files)
@@ -31,24 +27,10 @@ class WorldSceneSource : public SceneSource {
   SceneInstance Build(const std::string& world, uint64_t seed) const override {
     if (files_.count(world)) return MjcfSceneSource(files_).Build(world, seed);
     scenes::BuiltScene built = scenes::BuildWorld(world, seed);
-    static std::atomic<int> counter{0};
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() /
-        ("mjrescue_world_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::remove_all(dir);
     SceneInstance s;
     s.world = world;
     s.seed = seed;
-    try {
-      built.doc.Write(dir);
-      s.model = LoadModelFromFile(dir / "scene.xml");
-    } catch (...) {
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);
-      throw;
-    }
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
+    s.model = scenes::LoadDocument(built.doc, world);
     s.data = MakeData(s.model.get());
     const scenes::FloorPlan floor = built.floor;
     s.is_free = [floor](double x, double y, double c) { return floor.IsFree(x, y, c); };

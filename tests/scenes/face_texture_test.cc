@@ -2,6 +2,8 @@
 
 #include "scenes/face_texture.h"
 
+#include "common/png.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -28,7 +30,7 @@ TEST(FaceTextureTest, SizeAndDeterminism) {
   EXPECT_EQ(a.rows, 128);
   EXPECT_EQ(a.type(), CV_8UC3);
   EXPECT_EQ(FrontDifference(a, b), 0.0);
-  EXPECT_EQ(EncodePng(a), EncodePng(b));
+  EXPECT_EQ(mjr::EncodePng(a), mjr::EncodePng(b));
   EXPECT_THROW(PaintFaceTexture(s1, 32), std::invalid_argument);
 }
 

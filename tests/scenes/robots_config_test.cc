@@ -70,7 +70,7 @@ TEST(RobotsConfigTest, MalformedSectionsFailWithFileAndLine) {
                     "    path:\n"
                     "      waypoints:\n"
                     "        - {x: 1, y: 0, speed_mps: fast}\n"),
-            "s.yaml:6:35: speed_mps must be a number (value 'fast')");
+            "s.yaml:6:35: speed_mps: expected a finite number (value 'fast')");
   // Unknown key in a waypoint.
   EXPECT_EQ(ErrorOf("robots:\n  - name: r1\n    start: {x: 0, y: 0}\n"
                     "    path: {waypoints: [{x: 1, y: 0, sped_mps: 1}]}\n")
@@ -92,10 +92,10 @@ TEST(RobotsConfigTest, MalformedSectionsFailWithFileAndLine) {
             std::string::npos);
   // Robots not a list; unknown sensor; bad sensor value.
   EXPECT_EQ(ErrorOf("robots: 3\n").rfind("s.yaml:1:9: robots must be a list", 0), 0u);
-  EXPECT_NE(ErrorOf("sensors: {sonar: {}}\n").find("s.yaml:1:11: unknown key in sensors"),
+  EXPECT_NE(ErrorOf("sensors: {sonar: {}}\n").find("s.yaml:1:11: sensors: unknown key 'sonar'"),
             std::string::npos);
   EXPECT_EQ(ErrorOf("sensors:\n  laser: {max_range_m: -2}\n"),
-            "s.yaml:2:24: max_range_m must be within [0.01, 1000] (value '-2')");
+            "s.yaml:2:24: max_range_m: must be within [0.01, 1000] (value '-2')");
 }
 
 }  // namespace

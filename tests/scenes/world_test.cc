@@ -15,7 +15,7 @@
 #include "scenes/placement.h"
 #include "sim/labels.h"
 #include "sim/model.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "sim/renderer.h"
 #include "tests/test_support.h"
 

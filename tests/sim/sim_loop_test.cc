@@ -8,7 +8,7 @@
 
 #include "sim/model.h"
 #include "sim/mujoco_error.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "tests/sim/robot_fixture.h"
 #include "tests/test_support.h"
 

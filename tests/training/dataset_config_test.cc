@@ -69,16 +69,16 @@ TEST(DatasetConfigTest, DefaultsAndOverrides) {
 TEST(DatasetConfigTest, ErrorsNameFileLineColumnAndValue) {
   // Unknown key on line 3, column 1.
   EXPECT_THAT(ErrorOf("worlds: [office]\nclasses: {chair: {positives: 1}}\ncolour: red\n"),
-              HasSubstr("bad.yaml:3:1: unknown key 'colour'"));
+              HasSubstr("bad.yaml:3:1: the top level: unknown key 'colour'"));
   // Negative count on line 4, column 31 (columns are 1-based).
   EXPECT_THAT(ErrorOf("worlds: [office]\nclasses:\n  chair:\n    {positives: 1, negatives: -3}\n"),
-              HasSubstr("bad.yaml:4:31: classes.chair.negatives: must be >= 0, got '-3'"));
+              HasSubstr("bad.yaml:4:31: classes.chair.negatives: must be >= 0 (value '-3')"));
   EXPECT_THAT(ErrorOf("worlds: [office]\nclasses:\n  dog: {positives: 1}\n"),
               HasSubstr("bad.yaml:3:3: classes: unknown class 'dog'"));
   EXPECT_THAT(ErrorOf("worlds: [office]\nclasses: {chair: {positives: 1}}\nimage: {width: wide}\n"),
-              HasSubstr("bad.yaml:3:16: image.width: expected an integer, got 'wide'"));
+              HasSubstr("bad.yaml:3:16: image.width: expected an integer (value 'wide')"));
   EXPECT_THAT(ErrorOf("worlds: [office]\nclasses: {chair: {positives: 1}}\nfilters: {min_visible_fraction: 1.5}\n"),
-              HasSubstr("bad.yaml:3:33: filters.min_visible_fraction: must be in [0, 1], got '1.5'"));
+              HasSubstr("bad.yaml:3:33: filters.min_visible_fraction: must be in [0, 1] (value '1.5')"));
   EXPECT_THAT(ErrorOf("worlds: [office\nclasses: {}\n"), HasSubstr("bad.yaml:"));
   EXPECT_THAT(ErrorOf("worlds: [missing.xml]\nclasses: {chair: {positives: 1}}\n"),
               HasSubstr("bad.yaml:1:10: worlds: MJCF file not found"));

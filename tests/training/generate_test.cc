@@ -12,7 +12,7 @@
 
 #include "sim/labels.h"
 #include "sim/model.h"
-#include "sim/random.h"
+#include "common/random.h"
 #include "sim/renderer.h"
 #include "tests/test_support.h"
 #include "tests/training/training_test_scene.h"
@@ -308,7 +308,7 @@ TEST_F(GenerateTest, BadConfigFailsWithFileAndLineAndWritesNothing) {
   std::ofstream(Dir("bad.yaml")) << "worlds: [room.xml]\nclasses:\n  chair: {positives: many}\n";
   const auto r = RunMjrescue("generate '" + Dir("bad.yaml").string() + "' --out '" + Dir("bad_out").string() + "'");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(r.output, HasSubstr("bad.yaml:3:22: classes.chair.positives: expected an integer, got 'many'"));
+  EXPECT_THAT(r.output, HasSubstr("bad.yaml:3:22: classes.chair.positives: expected an integer (value 'many')"));
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
   EXPECT_FALSE(fs::exists(Dir("bad_out")));
 }

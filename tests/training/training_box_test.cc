@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/random.h"
+#include "common/random.h"
 
 namespace mjr::training {
 namespace {

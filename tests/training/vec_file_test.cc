@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "sim/random.h"
+#include "common/random.h"
 #include "tests/test_support.h"
 
 namespace mjr::training {

@@ -1,0 +1,11 @@
+# common: the base below every module: seeded RNG, checks, atomic file writing, PNG
+# encoding, the strict YAML reader, the progress bar. No MuJoCo.
+add_library(mjrescue_common
+  file_io.cc
+  png.cc
+  progress_bar.cc
+  yaml_reader.cc
+)
+target_include_directories(mjrescue_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mjrescue_common PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(mjrescue_common PUBLIC opencv_core yaml-cpp PRIVATE opencv_imgcodecs)

@@ -1,0 +1,59 @@
+#pragma once
+// Writing outputs all or nothing: single files and sets of files written to temporary
+// names and renamed into place, so that a failure or a kill never leaves a partial file.
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace mjr {
+
+/// An output could not be written; what() names the path and the reason.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The temporary name a file is staged under before its rename: ".<name>.tmp.<pid>" in
+/// the same folder.
+std::filesystem::path TemporaryNameFor(const std::filesystem::path& file);
+
+/// Writes files into `dir` all or nothing: each is written to its temporary name first and
+/// renamed once every one succeeded; on failure the temporaries (and `dir`, if this set
+/// created it) are removed and OutputError is thrown. Non-copyable.
+class AtomicFileSet {
+ public:
+  /// Creates `dir` (and its parents) when missing. Throws OutputError.
+  explicit AtomicFileSet(std::filesystem::path dir);
+  ~AtomicFileSet();
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+
+  /// Stages an encoded image (format from the extension of `name`, OpenCV's defaults).
+  void AddImage(const std::string& name, const cv::Mat& image);
+  /// Stages bytes under `name`, a path relative to the folder whose parent folders exist.
+  void AddText(const std::string& name, std::string_view bytes);
+  /// Moves every staged file into place. Throws OutputError.
+  void Commit();
+
+ private:
+  void Abort() noexcept;
+  std::filesystem::path dir_;
+  bool created_dir_ = false;
+  bool committed_ = false;
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_;  // tmp, final
+};
+
+/// Writes `bytes` to `file` atomically (staged, then renamed), making parent folders.
+/// Throws OutputError naming the file.
+void WriteFileAtomic(const std::filesystem::path& file, std::string_view bytes);
+
+/// Reads a whole file. Throws std::runtime_error naming it.
+std::string ReadFileBytes(const std::filesystem::path& file);
+
+}  // namespace mjr
