@@ -29,6 +29,7 @@ add_subdirectory(scenes)
 add_subdirectory(sensor)
 add_subdirectory(training)
 add_subdirectory(mapping)
+add_subdirectory(run)
 add_subdirectory(apps)
 
 if(MJRESCUE_BUILD_TESTS)

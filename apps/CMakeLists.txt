@@ -8,6 +8,6 @@ add_executable(mjrescue
 )
 target_compile_options(mjrescue PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue PRIVATE mjrescue_sim CLI11::CLI11)
-target_link_libraries(mjrescue PRIVATE mjrescue_sensor mjrescue_scenes)
+target_link_libraries(mjrescue PRIVATE mjrescue_run mjrescue_sensor mjrescue_scenes)
 target_link_libraries(mjrescue PRIVATE mjrescue_scenes opencv_imgproc opencv_imgcodecs)
 target_link_libraries(mjrescue PRIVATE mjrescue_training)

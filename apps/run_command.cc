@@ -1,19 +1,13 @@
 #include "apps/run_command.h"
 
-#include <unistd.h>
-
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "common/progress_bar.h"
-#include "scenes/robots_config.h"
-#include "scenes/scenario.h"
-#include "sensor/scenario_run.h"
-#include "sim/egl_context.h"
+#include "run/scenario_run.h"
 
 namespace mjr::app {
 namespace {
@@ -28,48 +22,32 @@ struct RunArgs {
   bool quiet = false;
 };
 
+const ProgressStyle kSimProgress{"s sim", "x real time", 1, 30};
+
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop.store(true); }
 
 int RunRun(const RunArgs& a) {
-  // Validate everything before touching the output folder.
-  const scenes::Scenario scenario = scenes::LoadScenario(a.scenario);
-  sensor::RunSetup setup;
-  setup.scenario_file = scenario.file;
-  setup.world = scenario.world;
-  setup.seed = scenario.seed;
-  setup.duration_s = a.duration > 0 ? a.duration : scenario.duration_s;
-  setup.robots = scenes::ParseRobots(scenario.robots, scenario.file);
-  setup.sensors = scenes::ParseSensors(scenario.sensors, scenario.file);
-  if (setup.robots.empty()) {
-    throw scenes::ScenarioError(scenario.file + ": no robots: the scenario needs a robots: list");
-  }
-  scenes::BuiltScene scene = scenes::BuildScenario(scenario);
-  for (const scenes::RobotConfig& r : setup.robots) {
-    if (!scene.floor.IsFree(r.start.x_m, r.start.y_m, 0.3)) {
-      throw scenes::ScenarioError(r.where + ": robot '" + r.name + "' starts on an obstacle (value '" +
-                                  std::to_string(r.start.x_m) + ", " + std::to_string(r.start.y_m) + "')");
-    }
-  }
-  sensor::RunOptions options;
-  options.render = !a.no_render;
-  options.time_step_s = a.time_step;
-  options.save_every = a.save_every;
-  options.frames_dir = std::filesystem::path(a.out) / "frames";
-  std::unique_ptr<EglContext> egl;
-  if (options.render) egl = EglContext::Create();
-  sensor::ScenarioRun run(std::move(scene.doc), setup, options);
+  run::RunRequest request;
+  request.scenario = a.scenario;
+  request.out = a.out;
+  request.render = !a.no_render;
+  request.time_step_s = a.time_step;
+  if (a.duration > 0) request.duration_s = a.duration;
+  request.save_every = a.save_every;
 
   // Stop cleanly on SIGINT/SIGTERM: the loop finishes its step and writes the end record.
   g_stop.store(false);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-
-  ProgressBar bar(setup.duration_s, 0, a.quiet ? nullptr : stderr, {"s sim", "x real time", 1, 30});
-  const sensor::RunOutcome out = run.Run(a.out, &g_stop, [&bar](double t) { bar.Update(t); });
+  std::unique_ptr<ProgressBar> bar;
+  const run::RunOutcome out = run::RunScenarioFile(request, &g_stop, [&](double t, double total) {
+    if (!bar) bar = std::make_unique<ProgressBar>(total, 0, a.quiet ? nullptr : stderr, kSimProgress);
+    bar->Update(t);
+  });
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  bar.Finish();
+  if (bar) bar->Finish();
   std::printf("%s %.1f s simulated in %.1f s (%.2fx real time), %zu log lines, %zu collisions: %s/log.jsonl, %s/summary.json\n",
               out.loop.interrupted ? "interrupted after" : "ran", out.loop.simulated_s, out.wall_s,
               out.real_time_factor, out.log_lines, out.loop.collisions.size(), a.out.c_str(),

@@ -20,4 +20,4 @@ target_link_libraries(face_cascade_bench PRIVATE mjrescue_scenes mjrescue_sim op
 add_executable(run_bench run_bench.cc)
 target_compile_options(run_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_compile_definitions(run_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(run_bench PRIVATE mjrescue_sensor mjrescue_scenes mjrescue_sim)
+target_link_libraries(run_bench PRIVATE mjrescue_run mjrescue_scenes mjrescue_sim)

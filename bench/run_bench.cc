@@ -11,9 +11,8 @@
 #include <filesystem>
 #include <string>
 
-#include "scenes/robots_config.h"
+#include "run/scenario_run.h"
 #include "scenes/scenario.h"
-#include "sensor/scenario_run.h"
 #include "sim/egl_context.h"
 
 namespace {
@@ -22,22 +21,11 @@ struct Figures {
   double simulated_s, wall_s, rtf;
 };
 
-Figures Measure(const mjr::scenes::Scenario& scenario, double seconds, bool render, bool labels) {
-  mjr::sensor::RunSetup setup;
-  setup.scenario_file = scenario.file;
-  setup.world = scenario.world;
-  setup.seed = scenario.seed;
-  setup.duration_s = seconds;
-  setup.robots = mjr::scenes::ParseRobots(scenario.robots, scenario.file);
-  setup.sensors = mjr::scenes::ParseSensors(scenario.sensors, scenario.file);
-  if (setup.sensors.camera) setup.sensors.camera->labels = labels;
-  mjr::sensor::RunOptions options;
-  options.render = render;
-  mjr::scenes::BuiltScene scene = mjr::scenes::BuildScenario(scenario);
-  mjr::sensor::ScenarioRun run(std::move(scene.doc), setup, options);
+Figures Measure(const std::string& file, double seconds, bool render, bool labels) {
   const auto dir = std::filesystem::temp_directory_path() / "mjrescue_run_bench";
   std::filesystem::remove_all(dir);
-  const mjr::sensor::RunOutcome out = run.Run(dir);
+  const mjr::run::RunOutcome out = mjr::run::RunScenarioFile(
+      {.scenario = file, .out = dir, .render = render, .duration_s = seconds, .camera_labels = labels});
   std::filesystem::remove_all(dir);
   return {out.loop.simulated_s, out.wall_s, out.real_time_factor};
 }
@@ -55,13 +43,13 @@ int main(int argc, char** argv) {
     auto egl = mjr::EglContext::Create();
     std::printf("scenario %s (%.0f s, %s); renderer %s\n", file.c_str(), scenario.duration_s,
                 scenario.world.c_str(), egl->description().c_str());
-    const Figures off = Measure(scenario, no_render_s, false, false);
+    const Figures off = Measure(file, no_render_s, false, false);
     std::printf("no rendering:              %6.1f s simulated in %7.2f s wall: real-time factor %7.2f\n",
                 off.simulated_s, off.wall_s, off.rtf);
-    const Figures rgb = Measure(scenario, render_s, true, false);
+    const Figures rgb = Measure(file, render_s, true, false);
     std::printf("2 cameras 10 Hz 400x300:   %6.1f s simulated in %7.2f s wall: real-time factor %7.2f\n",
                 rgb.simulated_s, rgb.wall_s, rgb.rtf);
-    const Figures lab = Measure(scenario, render_s, true, true);
+    const Figures lab = Measure(file, render_s, true, true);
     std::printf("  + ground-truth labels:   %6.1f s simulated in %7.2f s wall: real-time factor %7.2f\n",
                 lab.simulated_s, lab.wall_s, lab.rtf);
     std::printf("rendering costs x%.1f (RGB only) and x%.1f (with labels) in wall time per simulated second\n",

@@ -2,6 +2,7 @@
 # encoding, the strict YAML reader, the progress bar. No MuJoCo.
 add_library(mjrescue_common
   file_io.cc
+  option_error.cc
   png.cc
   progress_bar.cc
   yaml_reader.cc

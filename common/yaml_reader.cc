@@ -178,6 +178,11 @@ double YamlMap::Double(const std::string& key, double fallback, double lo, doubl
   return reader_.DoubleIn(node_[key], lo, hi, key);
 }
 
+double YamlMap::Double(const std::string& key, double fallback) const {
+  if (!Has(key)) return fallback;
+  return reader_.Double(node_[key], key);
+}
+
 int YamlMap::Int(const std::string& key, int fallback, int lo, int hi) const {
   if (!Has(key)) return fallback;
   return static_cast<int>(reader_.IntIn(node_[key], lo, hi, key));

@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/option_error.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -108,9 +110,23 @@ class YamlMap {
   YAML::Node operator[](const std::string& key) const { return node_[key]; }
 
   double Double(const std::string& key, double fallback, double lo, double hi) const;
+  /// A finite number, unchecked beyond that (for options with their own Validate()).
+  double Double(const std::string& key, double fallback) const;
   int Int(const std::string& key, int fallback, int lo, int hi) const;
   bool Bool(const std::string& key, bool fallback) const;
   std::string String(const std::string& key, const std::string& fallback) const;
+
+  /// Runs `validate` (an options struct's Validate()); an OptionError it throws becomes this
+  /// reader's error at the offending key's value: "file:l:c: field: must be ... (value 'x')".
+  template <typename F>
+  void Validate(F&& validate) const {
+    try {
+      validate();
+    } catch (const OptionError& e) {
+      const YAML::Node n = node_[e.field()];
+      reader_.Fail(n.IsDefined() ? n : node_, e.field() + ": " + e.requirement());
+    }
+  }
 
  private:
   const YamlReader& reader_;

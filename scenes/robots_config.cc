@@ -79,12 +79,6 @@ PanTiltSchedule ParsePanTilt(const YamlReader& rd, const YAML::Node& node) {
 
 }  // namespace
 
-const std::vector<std::string>& SensorTypes() {
-  static const std::vector<std::string> kTypes = {"camera", "laser", "victim_sensor",
-                                                  "odometry"};
-  return kTypes;
-}
-
 std::vector<RobotConfig> ParseRobots(const YAML::Node& robots, const std::string& file) {
   std::vector<RobotConfig> out;
   const YamlReader rd = YamlReader::Throwing<ScenarioError>(file);
@@ -118,11 +112,8 @@ std::vector<RobotConfig> ParseRobots(const YAML::Node& robots, const std::string
       if (!list.IsSequence()) rd.Fail(list, "robot sensors must be a list of sensor types");
       std::vector<std::string> types;
       for (const YAML::Node& t : list) {
-        const std::string type = t.IsScalar() ? t.Scalar() : "";
-        bool known = false;
-        for (const auto& k : SensorTypes()) known = known || k == type;
-        if (!known) rd.Fail(t, "unknown sensor type (known: camera, laser, victim_sensor, odometry)");
-        types.push_back(type);
+        types.push_back(rd.String(t, "robot sensors"));
+        rc.sensor_wheres.push_back(rd.Where(t));
       }
       rc.sensors = types;
     }
@@ -131,79 +122,6 @@ std::vector<RobotConfig> ParseRobots(const YAML::Node& robots, const std::string
     }
     if (r.Has("pan_tilt")) rc.pan_tilt = ParsePanTilt(rd, r["pan_tilt"]);
     out.push_back(std::move(rc));
-  }
-  return out;
-}
-
-SensorsConfig ParseSensors(const YAML::Node& sensors, const std::string& file) {
-  SensorsConfig sc;
-  const YamlReader rd = YamlReader::Throwing<ScenarioError>(file);
-  if (!sensors.IsDefined() || sensors.IsNull()) return sc;
-  if (sensors.IsSequence() && sensors.size() == 0) return sc;  // "sensors: []"
-  const YamlMap top = rd.Map(sensors, "sensors", {"camera", "laser", "victim_sensor", "odometry"});
-  const auto body = [&](const std::string& key) {
-    YAML::Node n = top[key];
-    return n.IsNull() ? YAML::Node(YAML::NodeType::Map) : n;
-  };
-  if (top["camera"].IsDefined()) {
-    const YamlMap r = rd.Map(body("camera"), "sensors.camera", {"rate_hz", "labels", "shadows"});
-    CameraSensorConfig c;
-    c.rate_hz = r.Double("rate_hz", c.rate_hz, 1e-3, 1000);
-    c.labels = r.Bool("labels", c.labels);
-    c.shadows = r.Bool("shadows", c.shadows);
-    sc.camera = c;
-  }
-  if (top["laser"].IsDefined()) {
-    const YamlMap r = rd.Map(body("laser"), "sensors.laser", {"rate_hz", "fov_deg", "step_deg", "max_range_m", "noise_sigma_m"});
-    LaserConfig c;
-    c.rate_hz = r.Double("rate_hz", c.rate_hz, 1e-3, 1000);
-    c.fov_deg = r.Double("fov_deg", c.fov_deg, 0, 360);
-    c.step_deg = r.Double("step_deg", c.step_deg, 0.01, 360);
-    c.max_range_m = r.Double("max_range_m", c.max_range_m, 0.01, 1000);
-    c.noise_sigma_m = r.Double("noise_sigma_m", c.noise_sigma_m, 0, 10);
-    sc.laser = c;
-  }
-  if (top["victim_sensor"].IsDefined()) {
-    const YamlMap r = rd.Map(body("victim_sensor"), "sensors.victim_sensor", {"name", "range_m", "hfov_deg", "vfov_deg", "step_deg", "phase_period_s", "mean",
-              "sigma", "sedan_as_head"});
-    VictimSensorConfig c;
-    c.name = r.String("name", c.name);
-    c.range_m = r.Double("range_m", c.range_m, 0.01, 1000);
-    c.hfov_deg = r.Double("hfov_deg", c.hfov_deg, 0, 170);
-    c.vfov_deg = r.Double("vfov_deg", c.vfov_deg, 0, 170);
-    c.step_deg = r.Double("step_deg", c.step_deg, 0.01, 90);
-    c.phase_period_s = r.Double("phase_period_s", c.phase_period_s, 1e-3, 100);
-    c.mean = r.Double("mean", c.mean, -1, 1);
-    c.sigma = r.Double("sigma", c.sigma, 0, 1);
-    c.sedan_as_head = r.Bool("sedan_as_head", c.sedan_as_head);
-    sc.victim_sensor = c;
-  }
-  if (top["odometry"].IsDefined()) {
-    const YamlMap r = rd.Map(body("odometry"), "sensors.odometry", {"rate_hz", "trans_sigma_m_per_sqrt_m", "yaw_sigma_deg_per_sqrt_m",
-              "yaw_sigma_deg_per_sqrt_deg"});
-    OdometryConfig c;
-    c.rate_hz = r.Double("rate_hz", c.rate_hz, 1e-3, 1000);
-    c.trans_sigma_m_per_sqrt_m = r.Double("trans_sigma_m_per_sqrt_m", c.trans_sigma_m_per_sqrt_m, 0, 10);
-    c.yaw_sigma_deg_per_sqrt_m = r.Double("yaw_sigma_deg_per_sqrt_m", c.yaw_sigma_deg_per_sqrt_m, 0, 90);
-    c.yaw_sigma_deg_per_sqrt_deg =
-        r.Double("yaw_sigma_deg_per_sqrt_deg", c.yaw_sigma_deg_per_sqrt_deg, 0, 90);
-    sc.odometry = c;
-  }
-  return sc;
-}
-
-std::vector<std::string> MountedSensors(const RobotConfig& robot, const SensorsConfig& s) {
-  std::vector<std::string> out;
-  for (const std::string& type : SensorTypes()) {
-    bool mounted = (type == "camera" && s.camera) || (type == "laser" && s.laser) ||
-                   (type == "victim_sensor" && s.victim_sensor) ||
-                   (type == "odometry" && s.odometry);
-    // A robot's own list picks sensors (with default settings where not configured).
-    if (robot.sensors) {
-      mounted = false;
-      for (const auto& t : *robot.sensors) mounted = mounted || t == type;
-    }
-    if (mounted) out.push_back(type);
   }
   return out;
 }

@@ -1,9 +1,10 @@
-# sensor: the loop's sensors (camera, laser, VictimSensor, odometry) and run wiring.
+# sensor: the loop's sensors (camera, laser, VictimSensor, odometry), their options and
+# the registry of sensor types.
 add_library(mjrescue_sensor
   camera_sensor.cc
   laser.cc
   odometry.cc
-  scenario_run.cc
+  sensor_registry.cc
   victim_sensor.cc
 )
 target_include_directories(mjrescue_sensor PUBLIC ${PROJECT_SOURCE_DIR})

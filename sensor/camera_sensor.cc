@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/yaml_reader.h"
+#include "sim/camera.h"
 #include "sim/frame_io.h"
 #include "sim/run_log.h"
 
@@ -11,18 +13,79 @@ namespace {
 
 nlohmann::ordered_json Box(const PixelBox& b) { return {b.x, b.y, b.w, b.h}; }
 
+nlohmann::ordered_json FrameJson(const CameraFrame& f) {
+  nlohmann::ordered_json data = {
+      {"frame", f.index}, {"width", f.frame.intrinsics.width}, {"height", f.frame.intrinsics.height}};
+  if (!f.labels) return data;
+  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+  for (const ObjectLabel& o : f.labels->objects) {
+    // Instances, and the heads of victims (what a face detector should find).
+    if (o.part && *o.part != "head") continue;
+    nlohmann::ordered_json j = {{"name", o.name}};
+    if (o.part) j["part"] = *o.part;
+    j["bbox_visible"] = Box(o.bbox_visible);
+    j["visible_fraction"] = RoundTo(o.visible_fraction, 1e-4);
+    j["distance_m"] = RoundTo(o.distance_m, 1e-4);
+    if (o.face_yaw_deg) j["face_yaw_deg"] = RoundTo(*o.face_yaw_deg, 1e-2);
+    objects.push_back(std::move(j));
+  }
+  data["objects"] = std::move(objects);
+  if (!f.saved.empty()) data["saved"] = f.saved;
+  return data;
+}
+
 }  // namespace
+
+void CameraOptions::Validate() const { RequireWithin("rate_hz", rate_hz, 1e-3, 1000); }
+
+CameraOptions CameraOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
+  const YamlMap m = reader.Map(node, "sensors.camera", {"rate_hz", "labels", "shadows"});
+  CameraOptions o;
+  o.rate_hz = m.Double("rate_hz", o.rate_hz);
+  o.labels = m.Bool("labels", o.labels);
+  o.shadows = m.Bool("shadows", o.shadows);
+  m.Validate([&] { o.Validate(); });
+  return o;
+}
+
+SensorType CameraSensorType() {
+  SensorType t;
+  t.name = "camera";
+  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions { return CameraOptions::FromYaml(r, n); };
+  t.defaults = []() -> SensorOptions { return CameraOptions{}; };
+  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
+    if (!c.render) return nullptr;
+    CameraOutputOptions out;
+    out.save_every = c.save_every;
+    if (c.save_every > 0 && c.frames_dir.empty()) {
+      throw std::invalid_argument("saving camera frames needs a frames folder");
+    }
+    out.save_dir = c.frames_dir / c.config->name;
+    const scenes::RobotCameraConfig& cam = c.config->camera;
+    return std::make_unique<CameraSensor>(c.model, RobotNames::Camera(c.config->name), c.config->name, cam,
+                                          std::any_cast<CameraOptions>(o),
+                                          VerticalFovFromHorizontal(cam.hfov_deg, cam.width, cam.height), out);
+  };
+  t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
+    bus.Subscribe<CameraFrame>([sink](const SensorStamp& s, const CameraFrame& f) { sink(s, FrameJson(f), ""); });
+  };
+  return t;
+}
 
 CameraSensor::CameraSensor(const mjModel* m, std::string camera, std::string robot,
                            const scenes::RobotCameraConfig& camera_config,
-                           const scenes::CameraSensorConfig& config, double fovy_deg,
+                           const CameraOptions& options, double fovy_deg,
                            CameraOutputOptions output)
     : camera_(std::move(camera)),
       robot_(std::move(robot)),
-      config_(config),
+      config_(options),
       fovy_deg_(fovy_deg),
       output_(std::move(output)) {
-  if (!(config_.rate_hz > 0)) throw std::invalid_argument("camera: rate_hz must be > 0");
+  try {
+    config_.Validate();
+  } catch (const OptionError& e) {
+    throw std::invalid_argument("camera '" + name() + "': " + e.what());
+  }
   if (output_.save_every > 0 && !config_.labels) {
     throw std::invalid_argument("camera: saving frames needs labels: true");
   }
@@ -43,42 +106,25 @@ CameraSensor::CameraSensor(const mjModel* m, std::string camera, std::string rob
 
 CameraSensor::~CameraSensor() = default;
 
-std::vector<SensorOutput> CameraSensor::Update(const mjModel* m, const mjData* d, double t_s) {
+void CameraSensor::Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) {
   CameraSpec spec;
   spec.name = camera_;
   spec.fovy_deg = fovy_deg_;
   mjData* dm = const_cast<mjData*>(d);
   const unsigned channels = labeller_ ? kRenderAll : kRenderRgb;
-  const Frame frame = renderer_->Render(dm, spec, channels);
-  SensorOutput out;
-  out.kind = "camera";
-  out.robot = robot_;
-  out.data = {{"frame", frames_}, {"width", frame.intrinsics.width},
-              {"height", frame.intrinsics.height}};
+  CameraFrame f;
+  f.index = frames_++;
+  f.frame = renderer_->Render(dm, spec, channels);
   if (labeller_) {
-    const FrameLabels labels = labeller_->Label(d, frame, *renderer_);
-    nlohmann::ordered_json objects = nlohmann::ordered_json::array();
-    for (const ObjectLabel& o : labels.objects) {
-      // Instances, and the heads of victims (what a face detector should find).
-      if (o.part && *o.part != "head") continue;
-      nlohmann::ordered_json j = {{"name", o.name}};
-      if (o.part) j["part"] = *o.part;
-      j["bbox_visible"] = Box(o.bbox_visible);
-      j["visible_fraction"] = RoundTo(o.visible_fraction, 1e-4);
-      j["distance_m"] = RoundTo(o.distance_m, 1e-4);
-      if (o.face_yaw_deg) j["face_yaw_deg"] = RoundTo(*o.face_yaw_deg, 1e-2);
-      objects.push_back(std::move(j));
-    }
-    out.data["objects"] = std::move(objects);
-    if (output_.save_every > 0 && frames_ % output_.save_every == 0) {
+    f.labels = labeller_->Label(d, f.frame, *renderer_);
+    if (output_.save_every > 0 && f.index % output_.save_every == 0) {
       char dir[32];
-      std::snprintf(dir, sizeof(dir), "%06ld", frames_);
-      WriteFrame(output_.save_dir / dir, frame, labels);
-      out.data["saved"] = dir;
+      std::snprintf(dir, sizeof(dir), "%06ld", f.index);
+      WriteFrame(output_.save_dir / dir, f.frame, *f.labels);
+      f.saved = dir;
     }
   }
-  ++frames_;
-  return {out};
+  out.Publish(f);
 }
 
 }  // namespace mjr::sensor

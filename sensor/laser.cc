@@ -4,20 +4,69 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/yaml_reader.h"
 #include "sim/ray_cast.h"
 
 namespace mjr::sensor {
 
+void LaserOptions::Validate() const {
+  RequireWithin("rate_hz", rate_hz, 1e-3, 1000);
+  RequireWithin("fov_deg", fov_deg, 0, 360);
+  RequireWithin("step_deg", step_deg, 0.01, 360);
+  RequireWithin("max_range_m", max_range_m, 0.01, 1000);
+  RequireWithin("noise_sigma_m", noise_sigma_m, 0, 10);
+}
+
+LaserOptions LaserOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
+  const YamlMap m =
+      reader.Map(node, "sensors.laser", {"rate_hz", "fov_deg", "step_deg", "max_range_m", "noise_sigma_m"});
+  LaserOptions o;
+  o.rate_hz = m.Double("rate_hz", o.rate_hz);
+  o.fov_deg = m.Double("fov_deg", o.fov_deg);
+  o.step_deg = m.Double("step_deg", o.step_deg);
+  o.max_range_m = m.Double("max_range_m", o.max_range_m);
+  o.noise_sigma_m = m.Double("noise_sigma_m", o.noise_sigma_m);
+  m.Validate([&] { o.Validate(); });
+  return o;
+}
+
+SensorType LaserSensorType() {
+  SensorType t;
+  t.name = "laser";
+  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions { return LaserOptions::FromYaml(r, n); };
+  t.defaults = []() -> SensorOptions { return LaserOptions{}; };
+  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
+    return std::make_unique<LaserScanner>(c.model, c.robot->laser_site, c.robot->is_own, c.config->name,
+                                          std::any_cast<LaserOptions>(o),
+                                          Rng::Derive(c.seed, "laser/" + c.config->name));
+  };
+  t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
+    bus.Subscribe<LaserScan>([sink](const SensorStamp& s, const LaserScan& scan) {
+      std::vector<long> mm;
+      mm.reserve(scan.ranges_m.size());
+      for (double r : scan.ranges_m) mm.push_back(std::lround(r * 1000.0));
+      sink(s,
+           {{"angle_min_deg", scan.angle_min_deg},
+            {"angle_step_deg", scan.angle_step_deg},
+            {"max_range_m", scan.max_range_m},
+            {"ranges_mm", mm}},
+           "");
+    });
+  };
+  return t;
+}
+
 LaserScanner::LaserScanner(const mjModel* m, int site, std::vector<char> skip,
-                           std::string robot, scenes::LaserConfig config, Rng rng)
-    : site_(site), skip_(std::move(skip)), robot_(std::move(robot)), config_(config), rng_(rng) {
+                           std::string robot, LaserOptions options, Rng rng)
+    : site_(site), skip_(std::move(skip)), robot_(std::move(robot)), config_(options), rng_(rng) {
   if (site < 0 || site >= m->nsite) {
     throw std::invalid_argument("laser: site id " + std::to_string(site) +
                                 " is not a site of the model");
   }
-  if (!(config_.rate_hz > 0) || !(config_.step_deg > 0) || !(config_.fov_deg >= 0) ||
-      !(config_.max_range_m > 0) || !(config_.noise_sigma_m >= 0)) {
-    throw std::invalid_argument("laser: rate, step and range must be > 0, fov and noise >= 0");
+  try {
+    config_.Validate();
+  } catch (const OptionError& e) {
+    throw std::invalid_argument("laser '" + name() + "': " + e.what());
   }
   beams_ = static_cast<int>(std::floor(config_.fov_deg / config_.step_deg + 1e-9)) + 1;
 }
@@ -49,19 +98,8 @@ LaserScan LaserScanner::Scan(const mjModel* m, const mjData* d) {
   return scan;
 }
 
-std::vector<SensorOutput> LaserScanner::Update(const mjModel* m, const mjData* d, double t_s) {
-  const LaserScan scan = Scan(m, d);
-  std::vector<long> mm;
-  mm.reserve(scan.ranges_m.size());
-  for (double r : scan.ranges_m) mm.push_back(std::lround(r * 1000.0));
-  SensorOutput out;
-  out.kind = "laser";
-  out.robot = robot_;
-  out.data = {{"angle_min_deg", scan.angle_min_deg},
-              {"angle_step_deg", scan.angle_step_deg},
-              {"max_range_m", scan.max_range_m},
-              {"ranges_mm", mm}};
-  return {out};
+void LaserScanner::Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) {
+  out.Publish(Scan(m, d));
 }
 
 }  // namespace mjr::sensor

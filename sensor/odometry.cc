@@ -3,15 +3,58 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/yaml_reader.h"
 #include "sim/run_log.h"
 
 namespace mjr::sensor {
 
-Odometry::Odometry(const RobotModel& robot, scenes::OdometryConfig config, Rng rng)
-    : robot_(robot), config_(config), rng_(rng) {
-  if (!(config_.rate_hz > 0) || !(config_.trans_sigma_m_per_sqrt_m >= 0) ||
-      !(config_.yaw_sigma_deg_per_sqrt_m >= 0) || !(config_.yaw_sigma_deg_per_sqrt_deg >= 0)) {
-    throw std::invalid_argument("odometry: rate must be > 0 and noise levels >= 0");
+void OdometryOptions::Validate() const {
+  RequireWithin("rate_hz", rate_hz, 1e-3, 1000);
+  RequireWithin("trans_sigma_m_per_sqrt_m", trans_sigma_m_per_sqrt_m, 0, 10);
+  RequireWithin("yaw_sigma_deg_per_sqrt_m", yaw_sigma_deg_per_sqrt_m, 0, 90);
+  RequireWithin("yaw_sigma_deg_per_sqrt_deg", yaw_sigma_deg_per_sqrt_deg, 0, 90);
+}
+
+OdometryOptions OdometryOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
+  const YamlMap m = reader.Map(node, "sensors.odometry",
+                               {"rate_hz", "trans_sigma_m_per_sqrt_m", "yaw_sigma_deg_per_sqrt_m",
+                                "yaw_sigma_deg_per_sqrt_deg"});
+  OdometryOptions o;
+  o.rate_hz = m.Double("rate_hz", o.rate_hz);
+  o.trans_sigma_m_per_sqrt_m = m.Double("trans_sigma_m_per_sqrt_m", o.trans_sigma_m_per_sqrt_m);
+  o.yaw_sigma_deg_per_sqrt_m = m.Double("yaw_sigma_deg_per_sqrt_m", o.yaw_sigma_deg_per_sqrt_m);
+  o.yaw_sigma_deg_per_sqrt_deg = m.Double("yaw_sigma_deg_per_sqrt_deg", o.yaw_sigma_deg_per_sqrt_deg);
+  m.Validate([&] { o.Validate(); });
+  return o;
+}
+
+SensorType OdometrySensorType() {
+  SensorType t;
+  t.name = "odometry";
+  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions { return OdometryOptions::FromYaml(r, n); };
+  t.defaults = []() -> SensorOptions { return OdometryOptions{}; };
+  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
+    return std::make_unique<Odometry>(*c.robot, std::any_cast<OdometryOptions>(o),
+                                      Rng::Derive(c.seed, "odometry/" + c.config->name));
+  };
+  t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
+    bus.Subscribe<OdometryReading>([sink](const SensorStamp& s, const OdometryReading& r) {
+      sink(s,
+           {{"x", RoundTo(r.pose.x_m, 1e-4)},
+            {"y", RoundTo(r.pose.y_m, 1e-4)},
+            {"yaw_deg", RoundTo(r.pose.yaw_rad * 180.0 / M_PI, 1e-4)}},
+           "");
+    });
+  };
+  return t;
+}
+
+Odometry::Odometry(const RobotModel& robot, OdometryOptions options, Rng rng)
+    : robot_(robot), config_(options), rng_(rng) {
+  try {
+    config_.Validate();
+  } catch (const OptionError& e) {
+    throw std::invalid_argument("odometry '" + name() + "': " + e.what());
   }
 }
 
@@ -59,15 +102,8 @@ const PlanarPose& Odometry::Advance(const mjData* d) {
   return odom_;
 }
 
-std::vector<SensorOutput> Odometry::Update(const mjModel* m, const mjData* d, double t_s) {
-  const PlanarPose& p = Advance(d);
-  SensorOutput out;
-  out.kind = "odometry";
-  out.robot = robot_.name;
-  out.data = {{"x", RoundTo(p.x_m, 1e-4)},
-              {"y", RoundTo(p.y_m, 1e-4)},
-              {"yaw_deg", RoundTo(p.yaw_rad * 180.0 / M_PI, 1e-4)}};
-  return {out};
+void Odometry::Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) {
+  out.Publish(OdometryReading{Advance(d)});
 }
 
 }  // namespace mjr::sensor

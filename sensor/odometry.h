@@ -6,13 +6,36 @@
 
 #include <string>
 
-#include "scenes/robots_config.h"
-#include "sim/path.h"
 #include "common/random.h"
+#include "sensor/sensor_registry.h"
+#include "sim/path.h"
 #include "sim/robot.h"
 #include "sim/sensor.h"
 
 namespace mjr::sensor {
+
+/// Options of wheel odometry (`sensors: odometry:` in a scenario):
+///   odometry: {rate_hz: 10, trans_sigma_m_per_sqrt_m: 0.02,
+///              yaw_sigma_deg_per_sqrt_m: 0.5, yaw_sigma_deg_per_sqrt_deg: 0.1}
+struct OdometryOptions {
+  double rate_hz = 10;                      ///< updates per simulated second, [0.001, 1000]
+  double trans_sigma_m_per_sqrt_m = 0.02;   ///< position random walk: std after 1 m, [0, 10] m
+  double yaw_sigma_deg_per_sqrt_m = 0.5;    ///< heading drift per sqrt(metre driven), [0, 90] deg
+  double yaw_sigma_deg_per_sqrt_deg = 0.1;  ///< heading drift per sqrt(degree turned), [0, 90] deg
+
+  /// Throws OptionError naming the first bad value.
+  void Validate() const;
+  /// Reads the keys above from `node` (null = defaults) and validates them.
+  static OdometryOptions FromYaml(const YamlReader& reader, const YAML::Node& node);
+};
+
+/// One odometry reading: the drifting pose estimate in W.
+struct OdometryReading {
+  PlanarPose pose;
+};
+
+/// The registry entry "odometry"; logs {x, y, yaw_deg} (0.1 mm and 1e-4 degree steps).
+SensorType OdometrySensorType();
 
 /// Odometry of one robot. Starts at the robot's true pose at its first update. Each update
 /// takes the true motion since the last one, expressed in the previous true base frame
@@ -23,11 +46,14 @@ namespace mjr::sensor {
 /// independently of the update rate.
 class Odometry : public Sensor {
  public:
-  Odometry(const RobotModel& robot, scenes::OdometryConfig config, Rng rng);
+  Odometry(const RobotModel& robot, OdometryOptions options, Rng rng);
 
   std::string name() const override { return robot_.name + "/odometry"; }
+  std::string kind() const override { return "odometry"; }
+  std::string robot() const override { return robot_.name; }
   double period_s() const override { return 1.0 / config_.rate_hz; }
-  std::vector<SensorOutput> Update(const mjModel* m, const mjData* d, double t_s) override;
+  /// Publishes one OdometryReading.
+  void Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) override;
 
   /// Advances from the true base pose in d; returns the odometry pose.
   const PlanarPose& Advance(const mjData* d);
@@ -37,7 +63,7 @@ class Odometry : public Sensor {
 
  private:
   RobotModel robot_;
-  scenes::OdometryConfig config_;
+  OdometryOptions config_;
   Rng rng_;
   bool started_ = false;
   PlanarPose last_true_, odom_;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/yaml_reader.h"
 #include "sim/ray_cast.h"
 #include "sim/run_log.h"
 
@@ -82,7 +83,67 @@ std::string ToSenMessage(const VictimReport& r) {
   return s;
 }
 
-std::string ToConfMessage(const scenes::VictimSensorConfig& c) {
+void VictimSensorOptions::Validate() const {
+  if (name.empty()) throw OptionError("name", "", "must not be empty");
+  RequireWithin("range_m", range_m, 0.01, 1000);
+  RequireWithin("hfov_deg", hfov_deg, 0, 170);
+  RequireWithin("vfov_deg", vfov_deg, 0, 170);
+  RequireWithin("step_deg", step_deg, 0.01, 90);
+  RequireWithin("phase_period_s", phase_period_s, 1e-3, 100);
+  RequireWithin("mean", mean, -1, 1);
+  RequireWithin("sigma", sigma, 0, 1);
+}
+
+VictimSensorOptions VictimSensorOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
+  const YamlMap m = reader.Map(node, "sensors.victim_sensor",
+                               {"name", "range_m", "hfov_deg", "vfov_deg", "step_deg", "phase_period_s", "mean",
+                                "sigma", "sedan_as_head"});
+  VictimSensorOptions o;
+  o.name = m.String("name", o.name);
+  o.range_m = m.Double("range_m", o.range_m);
+  o.hfov_deg = m.Double("hfov_deg", o.hfov_deg);
+  o.vfov_deg = m.Double("vfov_deg", o.vfov_deg);
+  o.step_deg = m.Double("step_deg", o.step_deg);
+  o.phase_period_s = m.Double("phase_period_s", o.phase_period_s);
+  o.mean = m.Double("mean", o.mean);
+  o.sigma = m.Double("sigma", o.sigma);
+  o.sedan_as_head = m.Bool("sedan_as_head", o.sedan_as_head);
+  m.Validate([&] { o.Validate(); });
+  return o;
+}
+
+SensorType VictimSensorType() {
+  SensorType t;
+  t.name = "victim_sensor";
+  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions {
+    return VictimSensorOptions::FromYaml(r, n);
+  };
+  t.defaults = []() -> SensorOptions { return VictimSensorOptions{}; };
+  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
+    return std::make_unique<VictimSensor>(c.model, c.robot->camera, c.robot->is_own, c.config->name,
+                                          std::any_cast<VictimSensorOptions>(o),
+                                          Rng::Derive(c.seed, "victim_sensor/" + c.config->name));
+  };
+  t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
+    bus.Subscribe<VictimReport>([sink](const SensorStamp& s, const VictimReport& report) {
+      nlohmann::ordered_json j = ToJson(report);
+      const Eigen::Isometry3d& X_WS = report.X_WS;
+      const Eigen::Quaterniond q(X_WS.linear());
+      j["X_WS"] = {{"p", {RoundTo(X_WS.translation().x(), 1e-4), RoundTo(X_WS.translation().y(), 1e-4),
+                          RoundTo(X_WS.translation().z(), 1e-4)}},
+                   {"q_wxyz", {RoundTo(q.w(), 1e-6), RoundTo(q.x(), 1e-6), RoundTo(q.y(), 1e-6),
+                               RoundTo(q.z(), 1e-6)}}};
+      sink(s, std::move(j), ToSenMessage(report));
+    });
+  };
+  t.header = [](const SensorOptions& o) -> std::optional<std::pair<std::string, nlohmann::ordered_json>> {
+    return std::make_pair(std::string("victim_sensor_conf"),
+                          nlohmann::ordered_json(ToConfMessage(std::any_cast<VictimSensorOptions>(o))));
+  };
+  return t;
+}
+
+std::string ToConfMessage(const VictimSensorOptions& c) {
   return "CONF {Type VictSensor} {Name " + c.name + "} {MaxRange " + Fixed(c.range_m, 4) +
          "} {HorizontalFOV " + Fixed(c.hfov_deg * kDegToRad, 4) + "} {VerticalFOV " +
          Fixed(c.vfov_deg * kDegToRad, 4) + "}";
@@ -101,7 +162,7 @@ nlohmann::ordered_json ToJson(const VictimReport& r) {
 }
 
 VictimSensor::VictimSensor(const mjModel* m, int camera, std::vector<char> skip,
-                           std::string robot, scenes::VictimSensorConfig config, Rng rng)
+                           std::string robot, VictimSensorOptions config, Rng rng)
     : model_(m),
       camera_(camera),
       skip_(std::move(skip)),
@@ -113,10 +174,10 @@ VictimSensor::VictimSensor(const mjModel* m, int camera, std::vector<char> skip,
     throw std::invalid_argument("victim sensor: camera id " + std::to_string(camera) +
                                 " is not a camera of the model");
   }
-  if (!(config_.range_m > 0) || !(config_.step_deg > 0) || !(config_.phase_period_s > 0) ||
-      !(config_.sigma >= 0) || !(config_.hfov_deg >= 0) || !(config_.vfov_deg >= 0)) {
-    throw std::invalid_argument("victim sensor '" + config_.name +
-                                "': range, step and phase period must be > 0, sigma and FOVs >= 0");
+  try {
+    config_.Validate();
+  } catch (const OptionError& e) {
+    throw std::invalid_argument("victim sensor '" + config_.name + "': " + e.what());
   }
   // Classify instances, and name the victim parts once.
   const auto& inst = index_.instances();
@@ -148,7 +209,7 @@ std::string VictimSensor::name() const {
 }
 
 std::vector<std::pair<double, double>> VictimSensor::PhaseAngles(
-    const scenes::VictimSensorConfig& c, int phase) {
+    const VictimSensorOptions& c, int phase) {
   const bool yaw_shift = phase == 1 || phase == 2;
   const bool pitch_shift = phase == 2 || phase == 3;
   const double h = c.step_deg;
@@ -258,24 +319,14 @@ VictimReport VictimSensor::FinishCycle(double t_s) {
   return report;
 }
 
-std::vector<SensorOutput> VictimSensor::Update(const mjModel* m, const mjData* d, double t_s) {
+void VictimSensor::Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) {
   const int phase = static_cast<int>(phase_count_ % 4);
   ++phase_count_;
   ScanPhase(m, d, phase);
-  if (phase != 3) return {};
-  const VictimReport report = FinishCycle(t_s);
-  SensorOutput out;
-  out.kind = "victim_sensor";
-  out.robot = robot_;
-  out.data = ToJson(report);
-  const Eigen::Isometry3d X_WS = SensorPose(d);
-  const Eigen::Quaterniond q(X_WS.linear());
-  out.data["X_WS"] = {{"p", {RoundTo(X_WS.translation().x(), 1e-4), RoundTo(X_WS.translation().y(), 1e-4),
-                             RoundTo(X_WS.translation().z(), 1e-4)}},
-                      {"q_wxyz", {RoundTo(q.w(), 1e-6), RoundTo(q.x(), 1e-6), RoundTo(q.y(), 1e-6),
-                                  RoundTo(q.z(), 1e-6)}}};
-  out.text = ToSenMessage(report);
-  return {out};
+  if (phase != 3) return;
+  VictimReport report = FinishCycle(t_s);
+  report.X_WS = SensorPose(d);
+  out.Publish(report);
 }
 
 }  // namespace mjr::sensor

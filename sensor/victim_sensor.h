@@ -20,12 +20,33 @@
 #include <string>
 #include <vector>
 
-#include "scenes/robots_config.h"
-#include "sim/labels.h"
 #include "common/random.h"
+#include "sensor/sensor_registry.h"
+#include "sim/labels.h"
 #include "sim/sensor.h"
 
 namespace mjr::sensor {
+
+/// Options of USARSim's VictimSensor (`sensors: victim_sensor:` in a scenario;
+/// ../shared/reference/victim_sensor.md):
+///   victim_sensor: {range_m: 6, phase_period_s: 0.2, hfov_deg: 40, vfov_deg: 40,
+///                   step_deg: 4, mean: 0, sigma: 0.05, sedan_as_head: false}
+struct VictimSensorOptions {
+  std::string name = "VictimSensor";  ///< the {Name ...} of its messages, non-empty
+  double range_m = 6;          ///< ray length = maximum range, metres, [0.01, 1000] (USARSim: 4)
+  double hfov_deg = 40;        ///< horizontal extent of the fan, degrees, [0, 170]
+  double vfov_deg = 40;        ///< vertical extent, degrees, [0, 170]
+  double step_deg = 4;         ///< ray spacing within one phase, degrees, [0.01, 90]
+  double phase_period_s = 0.2; ///< time between phases, [0.001, 100] s; 4 phases make a report
+  double mean = 0;             ///< location noise mean, as a fraction of range r, [-1, 1]
+  double sigma = 0.05;         ///< location noise std, as a fraction of range r, [0, 1]
+  bool sedan_as_head = false;  ///< USARSim quirk: report every car as a Head
+
+  /// Throws OptionError naming the first bad value.
+  void Validate() const;
+  /// Reads the keys above from `node` (null = defaults) and validates them.
+  static VictimSensorOptions FromYaml(const YamlReader& reader, const YAML::Node& node);
+};
 
 /// One entry of a report: a generic part name and its noisy location.
 struct VictimPart {
@@ -38,6 +59,8 @@ struct VictimReport {
   double t_s = 0;                ///< simulation time of the cycle's last phase
   std::string sensor_name;       ///< {Name ...}
   std::vector<VictimPart> parts; ///< in the order first hit; empty = {Status NoVictims}
+  /// Pose of the sensor frame S in W at the report (true pose: what mapping localises from).
+  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
 };
 
 /// The USARSim message: "SEN {Time t} {Type VictSensor} {Name n} {PartName p}
@@ -47,7 +70,7 @@ std::string ToSenMessage(const VictimReport& report);
 
 /// The configuration message: "CONF {Type VictSensor} {Name n} {MaxRange R}
 /// {HorizontalFOV rad} {VerticalFOV rad}" (range in metres, FOVs in radians, 4 decimals).
-std::string ToConfMessage(const scenes::VictimSensorConfig& config);
+std::string ToConfMessage(const VictimSensorOptions& config);
 
 /// Structured form of a report for the run log.
 nlohmann::ordered_json ToJson(const VictimReport& report);
@@ -67,6 +90,10 @@ struct FalseAlarmTrial {
   bool reported = false;
 };
 
+/// The registry entry "victim_sensor": one sensor per robot on its pan-tilt camera; logs
+/// ToJson(report) with X_WS, and the SEN line as text. Its CONF line goes in the header.
+SensorType VictimSensorType();
+
 /// The sensor. Mounted on a MuJoCo camera (normally a robot's pan-tilt camera), so its
 /// fan points where the camera points.
 class VictimSensor : public Sensor {
@@ -74,13 +101,15 @@ class VictimSensor : public Sensor {
   /// `camera`: model camera id of the mount. `skip`: per model geom, 1 for geoms the rays
   /// pass through (the robot's own), or empty. `robot` names the robot in outputs.
   VictimSensor(const mjModel* m, int camera, std::vector<char> skip, std::string robot,
-               scenes::VictimSensorConfig config, Rng rng);
+               VictimSensorOptions config, Rng rng);
 
   std::string name() const override;
+  std::string kind() const override { return "victim_sensor"; }
+  std::string robot() const override { return robot_; }
   double period_s() const override { return config_.phase_period_s; }
-  /// Casts the next phase; after every fourth phase returns the cycle's report (one
-  /// output with the SEN text), otherwise nothing.
-  std::vector<SensorOutput> Update(const mjModel* m, const mjData* d, double t_s) override;
+  /// Casts the next phase; after every fourth phase publishes the cycle's VictimReport,
+  /// otherwise nothing.
+  void Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) override;
 
   /// Casts phase `phase` (0..3) into the current cycle.
   void ScanPhase(const mjModel* m, const mjData* d, int phase);
@@ -90,14 +119,14 @@ class VictimSensor : public Sensor {
   /// (yaw_deg, pitch_deg) of the rays of phase `phase` (0..3): yaw positive to the right,
   /// pitch positive up, phase 1 starting at (+hfov/2, +vfov/2); phases 2-4 shifted by half
   /// a step in yaw, in both, and in pitch (121, 110, 100, 110 rays with the defaults).
-  static std::vector<std::pair<double, double>> PhaseAngles(const scenes::VictimSensorConfig& c,
+  static std::vector<std::pair<double, double>> PhaseAngles(const VictimSensorOptions& c,
                                                             int phase);
   /// Pose of S in W from the mount camera in d.
   Eigen::Isometry3d SensorPose(const mjData* d) const;
 
   /// False-alarm decisions of the last ScanPhase().
   const std::vector<FalseAlarmTrial>& last_false_alarms() const { return last_false_alarms_; }
-  const scenes::VictimSensorConfig& config() const { return config_; }
+  const VictimSensorOptions& config() const { return config_; }
   const LabelIndex& index() const { return index_; }
 
  private:
@@ -115,7 +144,7 @@ class VictimSensor : public Sensor {
   int camera_;
   std::vector<char> skip_;
   std::string robot_;
-  scenes::VictimSensorConfig config_;
+  VictimSensorOptions config_;
   Rng rng_;
   LabelIndex index_;
   std::vector<int> instance_kind_;        // per instance: 0 other, 1 victim, 2 false alarm, 3 car

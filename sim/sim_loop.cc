@@ -104,23 +104,13 @@ bool SimLoop::CheckCollisions(double t_s, RunLog* log, LoopResult* result) {
   return any;
 }
 
-void SimLoop::UpdateSensors(long step, double t_s, RunLog* log, LoopResult* result) {
+void SimLoop::UpdateSensors(long step, double t_s, LoopResult* result) {
   for (Scheduled& s : sensors_) {
     if (step % s.steps_per_update != 0) continue;
-    const std::string name = s.sensor->name();
-    ++result->sensor_updates[name];
-    for (SensorOutput& out : s.sensor->Update(model_, data_, t_s)) {
-      ++result->sensor_outputs[name];
-      if (!log) continue;
-      nlohmann::ordered_json rec = {{"type", "sensor"},
-                                    {"t", RoundTo(t_s, kTimeQuantum)},
-                                    {"sensor", name},
-                                    {"kind", out.kind},
-                                    {"robot", out.robot},
-                                    {"data", std::move(out.data)}};
-      if (!out.text.empty()) rec["text"] = out.text;
-      log->Write(rec);
-    }
+    SensorOutputs out(bus_, {t_s, s.sensor->name(), s.sensor->kind(), s.sensor->robot()});
+    s.sensor->Update(model_, data_, t_s, out);
+    ++result->sensor_updates[out.stamp().sensor];
+    if (out.count() > 0) result->sensor_outputs[out.stamp().sensor] += out.count();
   }
 }
 
@@ -156,7 +146,7 @@ LoopResult SimLoop::Run(RunLog* log, const std::atomic<bool>* stop,
     UpdateKinematics();
   }
   WritePoses(0.0, log);
-  UpdateSensors(0, 0.0, log, &result);
+  UpdateSensors(0, 0.0, &result);
 
   std::vector<int> reached(robots_.size(), 0);
   long step = 0;
@@ -196,7 +186,7 @@ LoopResult SimLoop::Run(RunLog* log, const std::atomic<bool>* stop,
     for (const Robot& r : robots_) r.WriteTo(data_, false);
     UpdateKinematics();
     if (step % pose_steps == 0) WritePoses(t_next, log);
-    UpdateSensors(step, t_next, log, &result);
+    UpdateSensors(step, t_next, &result);
     if (progress) progress(t_next);
   }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The simulation loop: kinematic robots moved at a fixed time step, collisions detected
-// with MuJoCo's collision pipeline, sensors updated at their own rates, everything written
-// to a RunLog with simulation-time stamps.
+// with MuJoCo's collision pipeline, sensors updated at their own rates and publishing to the
+// loop's SensorBus; the loop's own records (poses, waypoints, collisions) go to a RunLog
+// with simulation-time stamps.
 
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
@@ -75,7 +76,11 @@ class SimLoop {
   /// period shorter than half a time step or a duplicate name.
   void AddSensor(std::unique_ptr<Sensor> sensor);
 
-  /// Runs from t = 0 to duration_s, writing records to `log` (may be null). Stops early,
+  /// The bus the sensors publish on; subscribe before Run().
+  SensorBus& bus() { return bus_; }
+
+  /// Runs from t = 0 to duration_s, writing the loop's records to `log` (may be null); the
+  /// sensors' values go to bus() subscribers. Stops early,
   /// cleanly, when `stop` becomes true; calls `progress(t_s)` after every step if set.
   LoopResult Run(RunLog* log, const std::atomic<bool>* stop = nullptr,
                  const std::function<void(double)>& progress = {});
@@ -87,7 +92,7 @@ class SimLoop {
   // Checks contacts of the robots' current configuration in d; stops and records robots
   // that penetrate something. Returns true if any robot was newly stopped.
   bool CheckCollisions(double t_s, RunLog* log, LoopResult* result);
-  void UpdateSensors(long step, double t_s, RunLog* log, LoopResult* result);
+  void UpdateSensors(long step, double t_s, LoopResult* result);
   void WritePoses(double t_s, RunLog* log) const;
 
   const mjModel* model_;
@@ -99,6 +104,7 @@ class SimLoop {
     long steps_per_update;
   };
   std::vector<Scheduled> sensors_;
+  SensorBus bus_;
 };
 
 }  // namespace mjr

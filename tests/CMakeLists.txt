@@ -22,6 +22,7 @@ target_compile_definitions(mjrescue_test_support PRIVATE
 
 add_subdirectory(sim)
 add_subdirectory(apps)
+add_subdirectory(run)
 add_subdirectory(scenes)
 add_subdirectory(sensor)
 add_subdirectory(training)

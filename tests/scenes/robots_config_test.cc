@@ -13,14 +13,13 @@ std::string ErrorOf(const std::string& yaml) {
   try {
     const YAML::Node root = YAML::Load(yaml);
     ParseRobots(root["robots"], "s.yaml");
-    ParseSensors(root["sensors"], "s.yaml");
   } catch (const ScenarioError& e) {
     return e.what();
   }
   return "";
 }
 
-TEST(RobotsConfigTest, ParsesRobotsAndSensors) {
+TEST(RobotsConfigTest, ParsesRobots) {
   const YAML::Node root = YAML::Load(R"(
 robots:
   - name: r1
@@ -34,10 +33,6 @@ robots:
         - {x: 4, y: 2, speed_mps: 0.3, dwell_s: 2}
         - {x: 1, y: 2, heading_deg: 90}
     pan_tilt: {repeat_s: 8, keys: [{t_s: 0, pan_deg: -30}, {t_s: 4, pan_deg: 30, tilt_deg: -5}]}
-sensors:
-  laser: {noise_sigma_m: 0.02}
-  victim_sensor: {range_m: 4}
-  camera:
 )");
   const auto robots = ParseRobots(root["robots"], "s.yaml");
   ASSERT_EQ(robots.size(), 1u);
@@ -53,13 +48,9 @@ sensors:
   EXPECT_EQ(*r.path.waypoints[1].heading_deg, 90);
   EXPECT_EQ(r.pan_tilt.keys.size(), 2u);
   EXPECT_EQ(r.where, "s.yaml:3:5");
-  const SensorsConfig s = ParseSensors(root["sensors"], "s.yaml");
-  ASSERT_TRUE(s.laser && s.victim_sensor && s.camera);
-  EXPECT_FALSE(s.odometry);
-  EXPECT_EQ(s.laser->noise_sigma_m, 0.02);
-  EXPECT_EQ(s.victim_sensor->range_m, 4);
-  EXPECT_EQ(s.victim_sensor->sigma, 0.05);
-  EXPECT_EQ(MountedSensors(r, s), (std::vector<std::string>{"laser", "victim_sensor"}));
+  ASSERT_TRUE(r.sensors.has_value());
+  EXPECT_EQ(*r.sensors, (std::vector<std::string>{"laser", "victim_sensor"}));
+  EXPECT_EQ(r.sensor_wheres, (std::vector<std::string>{"s.yaml:6:15", "s.yaml:6:22"}));
 }
 
 TEST(RobotsConfigTest, MalformedSectionsFailWithFileAndLine) {
@@ -90,12 +81,8 @@ TEST(RobotsConfigTest, MalformedSectionsFailWithFileAndLine) {
                     "    pan_tilt: {keys: [{t_s: 2}, {t_s: 1}]}\n")
                 .find("s.yaml:4:"),
             std::string::npos);
-  // Robots not a list; unknown sensor; bad sensor value.
+  // Robots not a list.
   EXPECT_EQ(ErrorOf("robots: 3\n").rfind("s.yaml:1:9: robots must be a list", 0), 0u);
-  EXPECT_NE(ErrorOf("sensors: {sonar: {}}\n").find("s.yaml:1:11: sensors: unknown key 'sonar'"),
-            std::string::npos);
-  EXPECT_EQ(ErrorOf("sensors:\n  laser: {max_range_m: -2}\n"),
-            "s.yaml:2:24: max_range_m: must be within [0.01, 1000] (value '-2')");
 }
 
 }  // namespace
@@ -104,8 +91,8 @@ TEST(RobotsConfigTest, MalformedSectionsFailWithFileAndLine) {
 namespace mjr::scenes {
 namespace {
 
-// Every shipped scenario's robots and sensors sections parse (Cartographer's habit of
-// testing each shipped configuration file).
+// Every shipped scenario's robots section parses (Cartographer's habit of testing each
+// shipped configuration file; tests/sensor/sensor_registry_test.cc does the sensors).
 TEST(RobotsConfigTest, ShippedScenariosParse) {
   int with_robots = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(MJRESCUE_SOURCE_DIR) +
@@ -113,7 +100,6 @@ TEST(RobotsConfigTest, ShippedScenariosParse) {
     if (e.path().extension() != ".yaml") continue;
     const Scenario s = LoadScenario(e.path());
     const auto robots = ParseRobots(s.robots, s.file);
-    ParseSensors(s.sensors, s.file);
     with_robots += !robots.empty();
   }
   EXPECT_GE(with_robots, 3);

@@ -21,7 +21,7 @@ TEST(LaserTest, WallAtKnownDistanceIsMeasuredWithin3Sigma) {
   auto d = MakeData(m.get());
   const RobotModel r = RobotModel::Find(m.get(), "r1");
   mj_kinematics(m.get(), d.get());
-  scenes::LaserConfig c;
+  LaserOptions c;
   c.noise_sigma_m = 0.01;
   LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(3));
   EXPECT_EQ(laser.beams(), 181);
@@ -45,7 +45,7 @@ TEST(LaserTest, NoiseHasTheConfiguredSpread) {
   auto d = MakeData(m.get());
   const RobotModel r = RobotModel::Find(m.get(), "r1");
   mj_kinematics(m.get(), d.get());
-  scenes::LaserConfig c;
+  LaserOptions c;
   c.noise_sigma_m = 0.05;
   c.fov_deg = 0;  // a single beam straight ahead, 3 m to the wall
   LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(9));
@@ -68,14 +68,22 @@ TEST(LaserTest, OwnRobotDoesNotBlockTheBeams) {
   auto d = MakeData(m.get());
   RobotModel r = RobotModel::Find(m.get(), "r1");
   mj_kinematics(m.get(), d.get());
-  scenes::LaserConfig c;
+  LaserOptions c;
   c.noise_sigma_m = 0;
   c.fov_deg = 0;
   LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(1));
   EXPECT_NEAR(laser.Scan(m.get(), d.get()).ranges_m[0], 2.0, 1e-9);
-  const auto out = laser.Update(m.get(), d.get(), 0.1);
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0].data["ranges_mm"][0], 2000);
+  // Update publishes the scan on the bus, stamped with the sensor and robot.
+  SensorBus bus;
+  std::vector<std::pair<SensorStamp, LaserScan>> got;
+  bus.Subscribe<LaserScan>([&](const SensorStamp& s, const LaserScan& v) { got.emplace_back(s, v); });
+  SensorOutputs out(bus, {0.1, laser.name(), laser.kind(), laser.robot()});
+  laser.Update(m.get(), d.get(), 0.1, out);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(out.count(), 1);
+  EXPECT_EQ(got[0].first.sensor, "r1/laser");
+  EXPECT_EQ(got[0].first.robot, "r1");
+  EXPECT_NEAR(got[0].second.ranges_m[0], 2.0, 1e-9);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ TEST(OdometryTest, WithoutNoiseItEqualsTheTruePose) {
   auto m = LoadModelFromString(testing::RobotWorldXml(""));
   auto d = MakeData(m.get());
   const RobotModel r = RobotModel::Find(m.get(), "r1");
-  scenes::OdometryConfig c;
+  OdometryOptions c;
   c.trans_sigma_m_per_sqrt_m = c.yaw_sigma_deg_per_sqrt_m = c.yaw_sigma_deg_per_sqrt_deg = 0;
   Odometry odo(r, c, Rng(1));
   for (int i = 0; i <= 50; ++i) {
@@ -42,7 +42,7 @@ TEST(OdometryTest, PositionDriftGrowsWithSqrtDistanceIndependentOfRate) {
   auto m = LoadModelFromString(testing::RobotWorldXml(""));
   auto d = MakeData(m.get());
   const RobotModel r = RobotModel::Find(m.get(), "r1");
-  scenes::OdometryConfig c;
+  OdometryOptions c;
   c.trans_sigma_m_per_sqrt_m = 0.02;
   c.yaw_sigma_deg_per_sqrt_m = c.yaw_sigma_deg_per_sqrt_deg = 0;
   // 4 m straight ahead: the along-track error has std 0.02 * sqrt(4) = 0.04 m, whether
@@ -68,7 +68,7 @@ TEST(OdometryTest, TurningDriftsTheHeading) {
   auto m = LoadModelFromString(testing::RobotWorldXml(""));
   auto d = MakeData(m.get());
   const RobotModel r = RobotModel::Find(m.get(), "r1");
-  scenes::OdometryConfig c;
+  OdometryOptions c;
   c.trans_sigma_m_per_sqrt_m = c.yaw_sigma_deg_per_sqrt_m = 0;
   c.yaw_sigma_deg_per_sqrt_deg = 0.5;
   // A quarter turn in 9 steps of 10 deg: heading std 0.5 * sqrt(90) = 4.74 deg.

@@ -34,7 +34,7 @@ std::string Standing(int id, double x, double y) {
 }
 
 struct Fixture {
-  explicit Fixture(const std::string& extra, scenes::VictimSensorConfig c = {}, uint64_t seed = 1) {
+  explicit Fixture(const std::string& extra, VictimSensorOptions c = {}, uint64_t seed = 1) {
     InstallMujocoErrorHandlers();
     model = LoadModelFromString(SceneXml(extra));
     data = MakeData(model.get());
@@ -57,7 +57,7 @@ bool HasPart(const VictimReport& r, const std::string& name) {
 }
 
 TEST(VictimSensorTest, PhasesFormThe21By21GridAt2Degrees) {
-  scenes::VictimSensorConfig c;
+  VictimSensorOptions c;
   const size_t counts[4] = {121, 110, 100, 110};
   std::set<std::pair<long, long>> all;
   for (int p = 0; p < 4; ++p) {
@@ -96,7 +96,7 @@ TEST(VictimSensorTest, VictimBehindAWallIsNotReported) {
 }
 
 TEST(VictimSensorTest, VictimBeyondRangeIsNotReported) {
-  scenes::VictimSensorConfig c;
+  VictimSensorOptions c;
   c.range_m = 6;
   Fixture far(Standing(1, 7, 0), c);
   EXPECT_TRUE(far.Cycle().parts.empty());
@@ -151,7 +151,7 @@ TEST(VictimSensorTest, LimbHalvesAreAveragedAndSidesKeptApart) {
   EXPECT_EQ(PartSide("calf_r"), "right");
   EXPECT_EQ(PartSide("head"), "");
   // A leg seen from close up: thigh and calf are both hit, giving one "Leg" entry.
-  scenes::VictimSensorConfig c;
+  VictimSensorOptions c;
   c.sigma = 0;  // exact centres: the average is the midpoint of the two geom centres
   InstallMujocoErrorHandlers();
   const std::string leg = R"(<body name="victim:1" pos="1.2 0 0">
@@ -170,7 +170,7 @@ TEST(VictimSensorTest, LimbHalvesAreAveragedAndSidesKeptApart) {
 // Fraction of phases in which a small false-alarm volume whose front face is at d is
 // reported; only the central ray of phase 1 hits it.
 double FalseAlarmRate(double d, int trials, double* expected, double* se) {
-  scenes::VictimSensorConfig c;
+  VictimSensorOptions c;
   const std::string box = "<body name=\"false_alarm:Head:1\" pos=\"" + std::to_string(d + 0.02) +
                           " 0 1.1\"><geom type=\"box\" size=\"0.02 0.02 0.02\"/></body>";
   Fixture f(box, c, 7);
@@ -213,7 +213,7 @@ TEST(VictimSensorTest, SedanQuirkIsOffByDefault) {
   const std::string car = R"(<body name="car:1" pos="3 2 0"><geom type="box" pos="0 0 0.7" size="2 0.9 0.7"/></body>)";
   Fixture off(car);
   EXPECT_FALSE(HasPart(off.Cycle(), "Head"));
-  scenes::VictimSensorConfig c;
+  VictimSensorOptions c;
   c.sedan_as_head = true;
   Fixture on(car, c);
   const VictimReport r = on.Cycle();
@@ -235,7 +235,7 @@ TEST(VictimSensorTest, MessagesMatchUsarsimFormat) {
   VictimReport none;
   none.t_s = 3370.4606;
   EXPECT_EQ(ToSenMessage(none), "SEN {Time 3370.4606} {Type VictSensor} {Status NoVictims}");
-  scenes::VictimSensorConfig c;
+  VictimSensorOptions c;
   c.range_m = 6;
   EXPECT_EQ(ToConfMessage(c),
             "CONF {Type VictSensor} {Name VictimSensor} {MaxRange 6} {HorizontalFOV 0.6981} "
@@ -249,15 +249,22 @@ TEST(VictimSensorTest, MessagesMatchUsarsimFormat) {
 TEST(VictimSensorTest, ReportsOncePerFourPhases) {
   Fixture f(Standing(1, 3, 0));
   int outputs = 0;
+  SensorBus bus;
+  std::vector<VictimReport> reports;
+  bus.Subscribe<VictimReport>([&](const SensorStamp&, const VictimReport& r) { reports.push_back(r); });
   for (int i = 0; i < 8; ++i) {
-    const auto out = f.sensor->Update(f.model.get(), f.data.get(), 0.2 * i);
-    if (!out.empty()) {
+    SensorOutputs out(bus, {0.2 * i, f.sensor->name(), f.sensor->kind(), f.sensor->robot()});
+    f.sensor->Update(f.model.get(), f.data.get(), 0.2 * i, out);
+    if (out.count() > 0) {
       ++outputs;
       EXPECT_EQ(i % 4, 3);
-      EXPECT_EQ(out[0].text.rfind("SEN {Time ", 0), 0u);
+      EXPECT_EQ(ToSenMessage(reports.back()).rfind("SEN {Time ", 0), 0u);
+      // The report carries the sensor's pose: S at the mount camera, x along its axis.
+      EXPECT_TRUE(reports.back().X_WS.isApprox(f.sensor->SensorPose(f.data.get()), 1e-12));
     }
   }
   EXPECT_EQ(outputs, 2);
+  EXPECT_EQ(reports.size(), 2u);
 }
 
 }  // namespace

@@ -20,9 +20,11 @@ class NoisyX : public Sensor {
  public:
   NoisyX(int qpos, uint64_t seed) : qpos_(qpos), rng_(Rng::Derive(seed, "noisy_x")) {}
   std::string name() const override { return "noisy_x"; }
+  std::string kind() const override { return "test"; }
+  std::string robot() const override { return "r1"; }
   double period_s() const override { return 0.5; }
-  std::vector<SensorOutput> Update(const mjModel*, const mjData* d, double) override {
-    return {{"test", "r1", {{"x", d->qpos[qpos_] + rng_.Normal(0, 0.1)}}, ""}};
+  void Update(const mjModel*, const mjData* d, double, SensorOutputs& out) override {
+    out.Publish(d->qpos[qpos_] + rng_.Normal(0, 0.1));
   }
 
  private:
@@ -33,6 +35,7 @@ class NoisyX : public Sensor {
 struct RunRecord {
   LoopResult result;
   std::string log;
+  std::vector<std::pair<SensorStamp, double>> values;  ///< NoisyX's, from the bus
 };
 
 RunRecord RunScene(const std::string& extra, const PathSpec& path, double duration_s, uint64_t seed) {
@@ -49,6 +52,7 @@ RunRecord RunScene(const std::string& extra, const PathSpec& path, double durati
   loop.AddSensor(std::make_unique<NoisyX>(qpos, seed));
   testing::TempDir dir;
   RunRecord run;
+  loop.bus().Subscribe<double>([&run](const SensorStamp& s, const double& x) { run.values.emplace_back(s, x); });
   {
     RunLog log(dir / "log.jsonl");
     run.result = loop.Run(&log);
@@ -78,8 +82,16 @@ TEST(SimLoopTest, FollowsThePathAndLogsWaypointsAtTheirPositions) {
     ++seen;
   }
   EXPECT_EQ(seen, 3);
-  // 0.5 s sensor over 10 s: updates at t = 0, 0.5, ..., 10.
+  // 0.5 s sensor over 10 s: updates at t = 0, 0.5, ..., 10, each published with its stamp.
   EXPECT_EQ(run.result.sensor_updates.at("noisy_x"), 21);
+  EXPECT_EQ(run.result.sensor_outputs.at("noisy_x"), 21);
+  ASSERT_EQ(run.values.size(), 21u);
+  for (size_t i = 0; i < run.values.size(); ++i) {
+    EXPECT_NEAR(run.values[i].first.t_s, 0.5 * static_cast<double>(i), 1e-9);
+    EXPECT_EQ(run.values[i].first.sensor, "noisy_x");
+    EXPECT_EQ(run.values[i].first.kind, "test");
+    EXPECT_EQ(run.values[i].first.robot, "r1");
+  }
   EXPECT_EQ(run.result.steps, 500);
 }
 
@@ -112,7 +124,14 @@ TEST(SimLoopTest, SameSeedGivesTheSameBytes) {
   path.loop = true;
   const RunRecord a = RunScene("", path, 6, 42), b = RunScene("", path, 6, 42), c = RunScene("", path, 6, 43);
   EXPECT_EQ(a.log, b.log);
-  EXPECT_NE(a.log, c.log);
+  ASSERT_EQ(a.values.size(), c.values.size());
+  bool same_values = true, other_seed_differs = false;
+  for (size_t i = 0; i < a.values.size(); ++i) {
+    same_values = same_values && a.values[i].second == b.values[i].second;
+    other_seed_differs = other_seed_differs || a.values[i].second != c.values[i].second;
+  }
+  EXPECT_TRUE(same_values);
+  EXPECT_TRUE(other_seed_differs);
   EXPECT_GT(a.log.size(), 1000u);
 }
 

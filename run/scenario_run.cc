@@ -1,23 +1,19 @@
-#include "sensor/scenario_run.h"
-
-#include <unistd.h>
+#include "run/scenario_run.h"
 
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
+#include "common/file_io.h"
 #include "scenes/robot_asset.h"
+#include "scenes/scenario.h"
 #include "sensor/camera_sensor.h"
-#include "sensor/laser.h"
-#include "sensor/odometry.h"
-#include "sensor/victim_sensor.h"
 #include "sim/camera.h"
-#include "sim/frame_io.h"
+#include "sim/egl_context.h"
 #include "sim/mujoco_error.h"
-#include "common/random.h"
 #include "sim/robot.h"
 
-namespace mjr::sensor {
+namespace mjr::run {
 namespace {
 
 double VerticalFov(const scenes::RobotCameraConfig& c) {
@@ -69,39 +65,34 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
   loop_ = std::make_unique<SimLoop>(model_.get(), data_.get(), std::move(robots), lo);
 
   // Mount each robot's sensors, with noise streams derived from the run seed.
+  for (const scenes::RobotConfig& rc : setup_.robots) sensor::CheckRobotSensors(rc);
   for (size_t i = 0; i < setup_.robots.size(); ++i) {
     const scenes::RobotConfig& rc = setup_.robots[i];
     const RobotModel& rm = loop_->robots()[i].model();
-    for (const std::string& type : scenes::MountedSensors(rc, setup_.sensors)) {
-      if (type == "camera") {
-        if (!options_.render) continue;
-        CameraOutputOptions out;
-        out.save_every = options_.save_every;
-        if (options_.save_every > 0 && options_.frames_dir.empty()) {
-          throw std::invalid_argument("saving camera frames needs a frames folder");
-        }
-        out.save_dir = options_.frames_dir / rc.name;
-        loop_->AddSensor(std::make_unique<CameraSensor>(
-            model_.get(), RobotNames::Camera(rc.name), rc.name, rc.camera,
-            setup_.sensors.camera.value_or(scenes::CameraSensorConfig{}), VerticalFov(rc.camera),
-            out));
-      } else if (type == "laser") {
-        loop_->AddSensor(std::make_unique<LaserScanner>(
-            model_.get(), rm.laser_site, rm.is_own, rc.name,
-            setup_.sensors.laser.value_or(scenes::LaserConfig{}),
-            Rng::Derive(setup_.seed, "laser/" + rc.name)));
-      } else if (type == "victim_sensor") {
-        loop_->AddSensor(std::make_unique<VictimSensor>(
-            model_.get(), rm.camera, rm.is_own, rc.name,
-            setup_.sensors.victim_sensor.value_or(scenes::VictimSensorConfig{}),
-            Rng::Derive(setup_.seed, "victim_sensor/" + rc.name)));
-      } else if (type == "odometry") {
-        loop_->AddSensor(std::make_unique<Odometry>(
-            rm, setup_.sensors.odometry.value_or(scenes::OdometryConfig{}),
-            Rng::Derive(setup_.seed, "odometry/" + rc.name)));
-      }
+    sensor::MountContext context;
+    context.model = model_.get();
+    context.robot = &rm;
+    context.config = &rc;
+    context.seed = setup_.seed;
+    context.render = options_.render;
+    context.save_every = options_.save_every;
+    context.frames_dir = options_.frames_dir;
+    for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors)) {
+      std::unique_ptr<Sensor> s = sensor::FindSensorType(type)->mount(context, setup_.sensors.Options(type));
+      if (s) loop_->AddSensor(std::move(s));
     }
   }
+
+  // The run log is the first subscriber: one "sensor" record per published value.
+  const sensor::SensorLogSink sink = [this](const SensorStamp& st, nlohmann::ordered_json data,
+                                            const std::string& text) {
+    if (!log_) return;
+    nlohmann::ordered_json rec = {{"type", "sensor"}, {"t", RoundTo(st.t_s, 1e-6)}, {"sensor", st.sensor},
+                                  {"kind", st.kind},  {"robot", st.robot},          {"data", std::move(data)}};
+    if (!text.empty()) rec["text"] = text;
+    log_->Write(rec);
+  };
+  for (const sensor::SensorType& t : sensor::SensorTypes()) t.subscribe_log(loop_->bus(), sink);
 }
 
 ScenarioRun::~ScenarioRun() = default;
@@ -116,12 +107,12 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   // Header: everything that defines the run (no wall-clock values).
   nlohmann::ordered_json robots = nlohmann::ordered_json::array();
   for (const scenes::RobotConfig& r : setup_.robots) {
-    const auto mounted = scenes::MountedSensors(r, setup_.sensors);
+    const auto mounted = sensor::MountedSensors(r, setup_.sensors);
     robots.push_back(RobotJson(r, mounted));
     for (const std::string& type : mounted) {
-      if (type != "victim_sensor") continue;
-      robots.back()["victim_sensor_conf"] =
-          ToConfMessage(setup_.sensors.victim_sensor.value_or(scenes::VictimSensorConfig{}));
+      const sensor::SensorType& t = *sensor::FindSensorType(type);
+      if (!t.header) continue;
+      if (auto entry = t.header(setup_.sensors.Options(type))) robots.back()[entry->first] = entry->second;
     }
   }
   log.Write({{"type", "header"},
@@ -136,7 +127,14 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
 
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome;
-  outcome.loop = loop_->Run(&log, stop, progress);
+  log_ = &log;
+  try {
+    outcome.loop = loop_->Run(&log, stop, progress);
+  } catch (...) {
+    log_ = nullptr;
+    throw;
+  }
+  log_ = nullptr;
   outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   outcome.real_time_factor = outcome.wall_s > 0 ? outcome.loop.simulated_s / outcome.wall_s : 0;
   outcome.log_lines = log.lines();
@@ -185,4 +183,44 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   return outcome;
 }
 
-}  // namespace mjr::sensor
+RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* stop,
+                           const std::function<void(double, double)>& progress) {
+  // Validate everything before touching the output folder.
+  const scenes::Scenario scenario = scenes::LoadScenario(request.scenario);
+  RunSetup setup;
+  setup.scenario_file = scenario.file;
+  setup.world = scenario.world;
+  setup.seed = scenario.seed;
+  setup.duration_s = request.duration_s.value_or(scenario.duration_s);
+  setup.robots = scenes::ParseRobots(scenario.robots, scenario.file);
+  for (const scenes::RobotConfig& r : setup.robots) sensor::CheckRobotSensors(r);
+  setup.sensors = sensor::ParseSensors(scenario.sensors, scenario.file);
+  if (request.camera_labels && setup.sensors.Has("camera")) {
+    auto camera = setup.sensors.Get<sensor::CameraOptions>("camera");
+    camera.labels = *request.camera_labels;
+    setup.sensors.Set("camera", camera);
+  }
+  if (setup.robots.empty()) {
+    throw scenes::ScenarioError(scenario.file + ": no robots: the scenario needs a robots: list");
+  }
+  scenes::BuiltScene scene = scenes::BuildScenario(scenario);
+  for (const scenes::RobotConfig& r : setup.robots) {
+    if (!scene.floor.IsFree(r.start.x_m, r.start.y_m, 0.3)) {
+      throw scenes::ScenarioError(r.where + ": robot '" + r.name + "' starts on an obstacle (value '" +
+                                  std::to_string(r.start.x_m) + ", " + std::to_string(r.start.y_m) + "')");
+    }
+  }
+  RunOptions options;
+  options.render = request.render;
+  options.time_step_s = request.time_step_s;
+  options.save_every = request.save_every;
+  options.frames_dir = request.out / "frames";
+  std::unique_ptr<EglContext> egl;
+  if (options.render) egl = EglContext::Create();
+  const double duration_s = setup.duration_s;
+  ScenarioRun run(std::move(scene.doc), std::move(setup), options);
+  if (!progress) return run.Run(request.out, stop);
+  return run.Run(request.out, stop, [&](double t) { progress(t, duration_s); });
+}
+
+}  // namespace mjr::run

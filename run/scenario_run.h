@@ -1,13 +1,17 @@
 #pragma once
-// Wiring of one run: a scene document gains the scenario's robots, is loaded into MuJoCo,
-// and the robots' sensors are mounted into a SimLoop whose records go to DIR/log.jsonl;
-// DIR/summary.json is written at the end. Used by `mjrescue run` and the benchmark.
+// The run layer: one scenario run from file to outputs. It reads the scenario once, builds
+// the scene with the robots' bodies, loads it into MuJoCo, mounts every robot's sensors from
+// the registry (sensor/sensor_registry.h) into a SimLoop, and subscribes its consumers to
+// the sensors' typed values: the run log (JSON only there) today; mapping and scoring attach
+// to bus() the same way. DIR/log.jsonl is written as the run goes, DIR/summary.json at the
+// end. `mjrescue run` and bench/run_bench call RunScenarioFile().
 
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,10 +19,12 @@
 
 #include "scenes/mjcf.h"
 #include "scenes/robots_config.h"
+#include "sensor/sensor_registry.h"
 #include "sim/model.h"
+#include "sim/run_log.h"
 #include "sim/sim_loop.h"
 
-namespace mjr::sensor {
+namespace mjr::run {
 
 /// What the scenario says about a run.
 struct RunSetup {
@@ -27,7 +33,7 @@ struct RunSetup {
   uint64_t seed = 0;                       ///< run seed (sensor noise streams derive from it)
   double duration_s = 60;                  ///< simulated seconds
   std::vector<scenes::RobotConfig> robots;
-  scenes::SensorsConfig sensors;
+  sensor::SensorSettings sensors;
 };
 
 /// How to run it.
@@ -49,17 +55,22 @@ struct RunOutcome {
 
 /// A prepared run: model loaded, robots and sensors built. Construction validates
 /// everything and touches no output; a camera sensor needs a current OpenGL context
-/// (EglContext) from construction to destruction.
+/// (EglContext) from construction to destruction. Non-copyable.
 class ScenarioRun {
  public:
-  /// Throws std::invalid_argument / ModelLoadError / MujocoError on bad input.
+  /// Throws std::invalid_argument / ModelLoadError / MujocoError / ScenarioError on bad input.
   ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions options);
   ~ScenarioRun();
   ScenarioRun(const ScenarioRun&) = delete;
   ScenarioRun& operator=(const ScenarioRun&) = delete;
 
+  /// The bus the mounted sensors publish on: subscribe consumers (mapping, scoring) before
+  /// Run(). The run log is subscribed already.
+  SensorBus& bus() { return loop_->bus(); }
+
   /// Runs to the end (or until *stop), writing out_dir/log.jsonl as it goes and
   /// out_dir/summary.json at the end. `progress(t_sim_s)` is called after each step.
+  /// Call once.
   RunOutcome Run(const std::filesystem::path& out_dir, const std::atomic<bool>* stop = nullptr,
                  const std::function<void(double)>& progress = {});
 
@@ -72,10 +83,28 @@ class ScenarioRun {
   MjModelPtr model_;
   MjDataPtr data_;
   std::unique_ptr<SimLoop> loop_;
+  RunLog* log_ = nullptr;  // the log Run() writes, for the sensor-record subscriber
 };
 
 /// Adds each robot's body (scenes/robot_asset.h) to `doc` at its start pose.
 void AddRobots(scenes::MjcfDocument& doc, const std::vector<scenes::RobotConfig>& robots);
 
+/// A scenario file run as `mjrescue run` runs it.
+struct RunRequest {
+  std::filesystem::path scenario;      ///< scenario YAML
+  std::filesystem::path out;           ///< output folder (log.jsonl, summary.json, frames/)
+  bool render = true;                  ///< false: no cameras (and no EGL context)
+  double time_step_s = 0.02;           ///< loop time step, seconds
+  std::optional<double> duration_s;    ///< simulated seconds (default: the scenario's)
+  int save_every = 0;                  ///< save every Nth camera frame under out/frames/
+  std::optional<bool> camera_labels;   ///< overrides the scenario's sensors.camera.labels
+};
 
-}  // namespace mjr::sensor
+/// Reads and validates the scenario (robots on free floor, sensor names, options), builds
+/// the scene, makes an EGL context when rendering, runs, and writes the outputs. Nothing is
+/// written before everything validated. Throws ScenarioError / std::invalid_argument /
+/// ModelLoadError / OutputError. `progress(t_sim_s, duration_s)` is called after each step.
+RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* stop = nullptr,
+                           const std::function<void(double, double)>& progress = {});
+
+}  // namespace mjr::run

@@ -1,4 +1,4 @@
-#include "sensor/scenario_run.h"
+#include "run/scenario_run.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -6,9 +6,13 @@
 #include <sstream>
 
 #include "scenes/robot_asset.h"
+#include "sensor/camera_sensor.h"
+#include "sensor/laser.h"
+#include "sensor/odometry.h"
+#include "sensor/victim_sensor.h"
 #include "tests/test_support.h"
 
-namespace mjr::sensor {
+namespace mjr::run {
 namespace {
 
 using scenes::Body;
@@ -68,10 +72,10 @@ RunSetup TwoRobotSetup(double duration_s) {
   b.start = {0, 3, 0};
   b.path.waypoints = {{9, 3, {}, 1.0, 0}};  // drives into the wall (face at x = 7.9)
   s.robots = {a, b};
-  s.sensors.laser = scenes::LaserConfig{};
-  s.sensors.victim_sensor = scenes::VictimSensorConfig{};
-  s.sensors.odometry = scenes::OdometryConfig{};
-  s.sensors.camera = scenes::CameraSensorConfig{};
+  s.sensors.Set("laser", sensor::LaserOptions{});
+  s.sensors.Set("victim_sensor", sensor::VictimSensorOptions{});
+  s.sensors.Set("odometry", sensor::OdometryOptions{});
+  s.sensors.Set("camera", sensor::CameraOptions{});
   return s;
 }
 
@@ -165,4 +169,4 @@ TEST(ScenarioRunTest, BadPathThrowsBeforeAnyOutput) {
 }
 
 }  // namespace
-}  // namespace mjr::sensor
+}  // namespace mjr::run
