@@ -23,6 +23,20 @@ find_package(yaml-cpp REQUIRED)
 
 set(MJRESCUE_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
+# Layering, enforced by the compiler: a module target's include root is a folder of the
+# build tree that holds a link to that module's sources and nothing else, so a file sees
+# the headers of its own module and of the modules its target links, never one above it
+# (../shared/ARCHITECTURE.md; tests/layering_test.cc checks the include graph).
+function(mjrescue_module_headers target module_dir)
+  set(root ${PROJECT_BINARY_DIR}/include/${target})
+  get_filename_component(parent ${root}/${module_dir} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT EXISTS ${root}/${module_dir})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module_dir} ${root}/${module_dir} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+
 add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(scenes)

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "training/dataset_generator.h"
-#include "training/dataset_stats.h"
+#include "training/dataset/dataset_generator.h"
+#include "training/dataset/dataset_stats.h"
 
 namespace mjr::app {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "sim/egl_context.h"
 #include "sim/mujoco_error.h"
-#include "training/dataset_config.h"
-#include "training/dataset_generator.h"
+#include "training/dataset/dataset_config.h"
+#include "training/dataset/dataset_generator.h"
 
 namespace mjr::app {
 namespace {

@@ -11,7 +11,7 @@ target_link_libraries(scenes_bench PRIVATE mjrescue_scenes mjrescue_sim)
 
 add_executable(generate_bench generate_bench.cc)
 target_compile_options(generate_bench PRIVATE ${MJRESCUE_WARNINGS})
-target_link_libraries(generate_bench PRIVATE mjrescue_training mjrescue_sim opencv_imgcodecs)
+target_link_libraries(generate_bench PRIVATE mjrescue_dataset mjrescue_sim opencv_imgcodecs)
 
 add_executable(face_cascade_bench face_cascade_bench.cc)
 target_compile_options(face_cascade_bench PRIVATE ${MJRESCUE_WARNINGS})

@@ -15,10 +15,10 @@
 #include <string>
 
 #include "sim/egl_context.h"
-#include "training/dataset_config.h"
-#include "training/image_maker.h"
-#include "training/job_plan.h"
-#include "training/scene_source.h"
+#include "training/dataset/dataset_config.h"
+#include "training/dataset/image_maker.h"
+#include "training/dataset/job_plan.h"
+#include "training/dataset/scene_source.h"
 
 namespace {
 

@@ -7,6 +7,6 @@ add_library(mjrescue_common
   progress_bar.cc
   yaml_reader.cc
 )
-target_include_directories(mjrescue_common PUBLIC ${PROJECT_SOURCE_DIR})
+mjrescue_module_headers(mjrescue_common common)
 target_compile_options(mjrescue_common PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_common PUBLIC opencv_core yaml-cpp PRIVATE opencv_imgcodecs)

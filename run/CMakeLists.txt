@@ -2,6 +2,6 @@
 add_library(mjrescue_run
   scenario_run.cc
 )
-target_include_directories(mjrescue_run PUBLIC ${PROJECT_SOURCE_DIR})
+mjrescue_module_headers(mjrescue_run run)
 target_compile_options(mjrescue_run PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_run PUBLIC mjrescue_sensor mjrescue_mapping mjrescue_scenes mjrescue_sim)

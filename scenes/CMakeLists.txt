@@ -22,7 +22,7 @@ add_library(mjrescue_scenes
   robot_asset.cc
   robots_config.cc
 )
-target_include_directories(mjrescue_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+mjrescue_module_headers(mjrescue_scenes scenes)
 target_compile_options(mjrescue_scenes PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_scenes PUBLIC mjrescue_sim Eigen3::Eigen opencv_core)
 target_link_libraries(mjrescue_scenes PRIVATE opencv_imgproc opencv_imgcodecs assimp::assimp)

@@ -133,7 +133,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
       o.fixed.push_back(std::move(f));
     }
   }
-  // Sections kept raw for later issues: only their outer shape is checked here.
+  // Sections read by other modules (robots: scenes/robots_config.h, sensors:
+  // sensor/sensor_registry.h) are kept raw: only their outer shape is checked here.
   if (root["robots"]) {
     s.robots = root["robots"];
     if (!s.robots.IsSequence()) r.Fail(s.robots, "robots must be a list");

@@ -1,6 +1,7 @@
 #pragma once
 // Scenario files (YAML, see docs/scenes.md): a world and seed, extra objects at explicit
-// poses, world overrides, and sections kept raw for the robot, sensor and scoring issues.
+// poses, world overrides, and sections kept raw for the modules that read them (robots,
+// sensors, corruptions, expectations).
 //
 //   world: office            # a name from ListWorlds()
 //   seed: 7                  # unsigned 64-bit integer
@@ -9,8 +10,8 @@
 //   objects:
 //     - {kind: victim, variant: lying_side, id: extra1, pose: {x: 2, y: 1, z: 0, yaw_deg: 90},
 //        head_yaw_deg: 20, head_pitch_deg: 0, params: {height_m: 1.7}}
-//   robots: [...]            # raw (issue 4)
-//   sensors: [...]           # raw
+//   robots: [...]            # raw (scenes/robots_config.h)
+//   sensors: {...}           # raw (sensor/sensor_registry.h)
 //   corruptions: [...]       # raw (stage names and parameters)
 //   duration_s: 60
 //   expectations: {...}      # raw
@@ -45,7 +46,7 @@ struct Scenario {
   uint64_t seed = 0;            ///< world seed
   WorldOptions world_options;   ///< overrides, and `fixed` = the objects list with poses
   double duration_s = 60;       ///< simulated duration, seconds (> 0)
-  YAML::Node robots, sensors, expectations;  ///< kept raw for later issues, with their marks
+  YAML::Node robots, sensors, expectations;  ///< kept raw, with their marks
   YAML::Node corruptions;       ///< kept raw (camera corruption stages)
   YAML::Node root;              ///< the whole document, for later sections' error marks
 };

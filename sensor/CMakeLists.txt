@@ -7,6 +7,6 @@ add_library(mjrescue_sensor
   sensor_registry.cc
   victim_sensor.cc
 )
-target_include_directories(mjrescue_sensor PUBLIC ${PROJECT_SOURCE_DIR})
+mjrescue_module_headers(mjrescue_sensor sensor)
 target_compile_options(mjrescue_sensor PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_sensor PUBLIC mjrescue_sim mjrescue_scenes nlohmann_json::nlohmann_json)

@@ -14,7 +14,7 @@ add_library(mjrescue_sim
   run_log.cc
   sim_loop.cc
 )
-target_include_directories(mjrescue_sim PUBLIC ${PROJECT_SOURCE_DIR})
+mjrescue_module_headers(mjrescue_sim sim)
 target_compile_options(mjrescue_sim PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_sim
   PUBLIC mjrescue_common mujoco::mujoco Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json

@@ -73,7 +73,25 @@ int CullToFrustum(const mjModel* m, const mjvGeom* in, int n, const mjvGLCamera&
 
 }  // namespace
 
+// MuJoCo's scene and render contexts, owned: default-initialised on construction and freed
+// on destruction (freeing a context that was never made is a no-op).
 struct Renderer::GlState {
+  GlState() {
+    mjv_defaultScene(&scn);
+    mjr_defaultContext(&con);
+    mjr_defaultContext(&con_ids);
+    mjv_defaultOption(&opt);
+    mjv_defaultCamera(&cam);
+    mjv_defaultPerturb(&pert);
+  }
+  ~GlState() {
+    mjr_freeContext(&con);
+    mjr_freeContext(&con_ids);
+    mjv_freeScene(&scn);
+  }
+  GlState(const GlState&) = delete;
+  GlState& operator=(const GlState&) = delete;
+
   mjvScene scn;
   mjrContext con;      // RGB and depth, with the model's multisampling
   mjrContext con_ids;  // geom-id passes: no multisampling, so no resolve and no blending
@@ -86,11 +104,6 @@ Renderer::Renderer(const mjModel* m, const RendererOptions& options)
     : model_(m), options_(options), gl_(std::make_unique<GlState>()) {
   options_.Validate();
   InstallMujocoErrorHandlers();
-  mjv_defaultScene(&gl_->scn);
-  mjr_defaultContext(&gl_->con);
-  mjv_defaultOption(&gl_->opt);
-  mjv_defaultCamera(&gl_->cam);
-  mjv_defaultPerturb(&gl_->pert);
 
   // mjr_makeContext sizes the offscreen buffer from the model; a shallow copy of the model
   // struct with larger offwidth/offheight avoids mutating the caller's model.
@@ -106,33 +119,18 @@ Renderer::Renderer(const mjModel* m, const RendererOptions& options)
     single.vis.quality.shadowsize = 0;
     single.ntex = 0;
   }
-  mjr_defaultContext(&gl_->con_ids);
   mjv_makeScene(m, &gl_->scn, options_.max_geoms);
-  try {
-    mjr_makeContext(&sized, &gl_->con, mjFONTSCALE_100);
-    mjr_makeContext(&single, &gl_->con_ids, mjFONTSCALE_100);
-  } catch (...) {
-    mjr_freeContext(&gl_->con);
-    mjr_freeContext(&gl_->con_ids);
-    mjv_freeScene(&gl_->scn);
-    throw;
-  }
+  mjr_makeContext(&sized, &gl_->con, mjFONTSCALE_100);
+  mjr_makeContext(&single, &gl_->con_ids, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con_ids);
   const bool ids_ok = gl_->con_ids.currentBuffer == mjFB_OFFSCREEN;
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
   if (gl_->con.currentBuffer != mjFB_OFFSCREEN || !ids_ok) {
-    mjr_freeContext(&gl_->con);
-    mjr_freeContext(&gl_->con_ids);
-    mjv_freeScene(&gl_->scn);
     throw std::runtime_error("MuJoCo's offscreen framebuffer is not available");
   }
 }
 
-Renderer::~Renderer() {
-  mjr_freeContext(&gl_->con);
-  mjr_freeContext(&gl_->con_ids);
-  mjv_freeScene(&gl_->scn);
-}
+Renderer::~Renderer() = default;
 
 Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
   const mjModel* m = model_;

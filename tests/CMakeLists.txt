@@ -14,7 +14,7 @@ function(mjrescue_test dir name)
 endfunction()
 
 add_library(mjrescue_test_support STATIC test_support.cc)
-target_include_directories(mjrescue_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+mjrescue_module_headers(mjrescue_test_support tests)
 target_link_libraries(mjrescue_test_support PUBLIC mjrescue_sim GTest::gtest)
 target_compile_definitions(mjrescue_test_support PRIVATE
   MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -26,3 +26,15 @@ add_subdirectory(run)
 add_subdirectory(scenes)
 add_subdirectory(sensor)
 add_subdirectory(training)
+
+# Layering: the include graph of the sources points down the house only, and the build
+# refuses an upward include (sim's include roots cannot see scenes/).
+mjrescue_test(layering layering_test)
+add_test(NAME layering/upward_include_fails
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+          "-I$<JOIN:$<TARGET_PROPERTY:mjrescue_sim,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+          "-I$<JOIN:$<TARGET_PROPERTY:mjrescue_common,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+          ${CMAKE_CURRENT_SOURCE_DIR}/layering/sim_includes_scenes.cc
+  COMMAND_EXPAND_LISTS)
+set_tests_properties(layering/upward_include_fails PROPERTIES
+  PASS_REGULAR_EXPRESSION "sim_includes_scenes.cc:5:[0-9]+: fatal error: scenes/world.h: No such file")

@@ -24,7 +24,7 @@ objects:
   - kind: plant
     id: entrance
     pose: {x: 6.0, y: 3.0}
-robots: []          # filled in by issue 4
+robots: []          # none: this scenario only places objects
 sensors: []
 corruptions: []
 duration_s: 60

@@ -1,0 +1,8 @@
+mjrescue_test(training/dataset training_box_test LIBS mjrescue_dataset)
+mjrescue_test(training/dataset rle_test LIBS mjrescue_dataset)
+mjrescue_test(training/dataset vec_file_test LIBS mjrescue_dataset)
+mjrescue_test(training/dataset dataset_config_test LIBS mjrescue_dataset)
+mjrescue_test(training/dataset sample_filters_test LIBS mjrescue_dataset)
+mjrescue_test(training/dataset generate_test LIBS mjrescue_dataset opencv_imgcodecs)
+mjrescue_test(training/dataset job_plan_test LIBS mjrescue_dataset)
+mjrescue_test(training/dataset viewpoint_sampler_test LIBS mjrescue_dataset)

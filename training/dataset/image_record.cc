@@ -1,0 +1,114 @@
+#include "training/dataset/image_record.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace mjr::training {
+namespace {
+
+nlohmann::ordered_json BoxJson(const PixelBox& b) { return {b.x, b.y, b.w, b.h}; }
+PixelBox BoxFrom(const nlohmann::json& j) {
+  PixelBox b;
+  b.x = j.at(0).get<int>();
+  b.y = j.at(1).get<int>();
+  b.w = j.at(2).get<int>();
+  b.h = j.at(3).get<int>();
+  return b;
+}
+
+}  // namespace
+
+nlohmann::ordered_json ImageRecord::ToJson() const {
+  nlohmann::ordered_json j;
+  j["index"] = index;
+  j["image"] = image;
+  j["world"] = world;
+  j["scene_seed"] = scene_seed;
+  j["image_seed"] = image_seed;
+  j["kind"] = kind;
+  j["class"] = cls;
+  j["attempts"] = attempts;
+  j["width"] = width;
+  j["height"] = height;
+  j["camera"] = {{"p_WC", {p_WC.x(), p_WC.y(), p_WC.z()}},
+                 {"yaw_deg", yaw_deg},
+                 {"pitch_deg", pitch_deg},
+                 {"fovy_deg", fovy_deg}};
+  j["target"] = target;
+  nlohmann::ordered_json s = nlohmann::ordered_json::array();
+  for (const auto& r : samples) {
+    nlohmann::ordered_json o;
+    o["class"] = r.cls;
+    o["object"] = r.object;
+    o["part"] = r.part ? nlohmann::ordered_json(*r.part) : nlohmann::ordered_json();
+    o["bbox"] = BoxJson(r.bbox);
+    o["training_bbox"] = BoxJson(r.training_bbox);
+    o["area"] = r.area;
+    o["rle"] = r.rle;
+    o["visible_fraction"] = r.visible_fraction;
+    o["truncation"] = r.truncation;
+    o["distance_m"] = r.distance_m;
+    o["face_yaw_deg"] = r.face_yaw_deg ? nlohmann::ordered_json(*r.face_yaw_deg) : nlohmann::ordered_json();
+    s.push_back(o);
+  }
+  j["samples"] = s;
+  return j;
+}
+
+ImageRecord ImageRecord::FromJson(const nlohmann::json& j, const std::string& source) {
+  try {
+    ImageRecord r;
+    r.index = j.at("index").get<int>();
+    r.image = j.at("image").get<std::string>();
+    r.world = j.at("world").get<std::string>();
+    r.scene_seed = j.at("scene_seed").get<uint64_t>();
+    r.image_seed = j.at("image_seed").get<uint64_t>();
+    r.kind = j.at("kind").get<std::string>();
+    r.cls = j.at("class").get<std::string>();
+    r.attempts = j.at("attempts").get<int>();
+    r.width = j.at("width").get<int>();
+    r.height = j.at("height").get<int>();
+    const auto& c = j.at("camera");
+    r.p_WC = Eigen::Vector3d(c.at("p_WC").at(0).get<double>(), c.at("p_WC").at(1).get<double>(),
+                             c.at("p_WC").at(2).get<double>());
+    r.yaw_deg = c.at("yaw_deg").get<double>();
+    r.pitch_deg = c.at("pitch_deg").get<double>();
+    r.fovy_deg = c.at("fovy_deg").get<double>();
+    r.target = j.at("target").get<int>();
+    for (const auto& o : j.at("samples")) {
+      SampleRecord s;
+      s.cls = o.at("class").get<std::string>();
+      s.object = o.at("object").get<std::string>();
+      if (!o.at("part").is_null()) s.part = o.at("part").get<std::string>();
+      s.bbox = BoxFrom(o.at("bbox"));
+      s.training_bbox = BoxFrom(o.at("training_bbox"));
+      s.area = o.at("area").get<long>();
+      s.rle = o.at("rle").get<std::string>();
+      s.visible_fraction = o.at("visible_fraction").get<double>();
+      s.truncation = o.at("truncation").get<double>();
+      s.distance_m = o.at("distance_m").get<double>();
+      if (!o.at("face_yaw_deg").is_null()) s.face_yaw_deg = o.at("face_yaw_deg").get<double>();
+      r.samples.push_back(s);
+    }
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(source + ": bad image record (" + e.what() + ")");
+  }
+}
+
+ImageRecord ReadImageRecord(const std::filesystem::path& file) {
+  std::ifstream f(file, std::ios::binary);
+  if (!f) throw std::runtime_error(file.string() + ": cannot read");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ss.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  return ImageRecord::FromJson(j, file.string());
+}
+
+}  // namespace mjr::training
