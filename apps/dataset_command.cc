@@ -32,7 +32,8 @@ std::function<int()> AddDatasetCommand(CLI::App& app) {
   CLI::App* stats = cmd->add_subcommand("stats", "Counts, histograms and a contact sheet");
   stats->add_option("dir", args->dir, "Dataset folder")->required();
   stats->add_option("--sheet", args->sheet, "Contact sheet PNG (default DIR/contact_sheet.png)");
-  stats->add_option("--sheet-count", args->sheet_count, "Images on the contact sheet")->capture_default_str();
+  stats->add_option("--sheet-count", args->sheet_count, "Images on the contact sheet")
+      ->capture_default_str();
   return [cmd, merge, stats, args]() -> int {
     if (!cmd->parsed()) return -1;
     if (merge->parsed()) {
@@ -42,8 +43,9 @@ std::function<int()> AddDatasetCommand(CLI::App& app) {
       return 0;
     }
     std::fputs(training::FormatDatasetStats(args->dir).c_str(), stdout);
-    const std::filesystem::path sheet =
-        args->sheet.empty() ? std::filesystem::path(args->dir) / "contact_sheet.png" : std::filesystem::path(args->sheet);
+    const std::filesystem::path sheet = args->sheet.empty()
+                                            ? std::filesystem::path(args->dir) / "contact_sheet.png"
+                                            : std::filesystem::path(args->sheet);
     const int n = training::WriteContactSheet(args->dir, sheet, args->sheet_count);
     std::printf("contact sheet: %s (%d images)\n", sheet.c_str(), n);
     return 0;

@@ -45,12 +45,14 @@ int RunGenerate(const GenerateArgs& a) {
 
 std::function<int()> AddGenerateCommand(CLI::App& app) {
   auto args = std::make_shared<GenerateArgs>();
-  CLI::App* cmd = app.add_subcommand("generate", "Generate labelled training data (OpenCV, COCO, YOLO)");
+  CLI::App* cmd =
+      app.add_subcommand("generate", "Generate labelled training data (OpenCV, COCO, YOLO)");
   cmd->add_option("config", args->config, "Dataset configuration (YAML)")->required();
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();
   cmd->add_option("--count", args->count, "Override every class's positive and negative counts");
-  cmd->add_option("--shard", args->shard, "Write only part K of N (1-based), e.g. 2/4")->capture_default_str();
+  cmd->add_option("--shard", args->shard, "Write only part K of N (1-based), e.g. 2/4")
+      ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Continue an interrupted run in --out");
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
   return [cmd, args]() -> int { return cmd->parsed() ? RunGenerate(*args) : -1; };

@@ -13,8 +13,8 @@
 #include "apps/dataset_command.h"
 #include "apps/generate_command.h"
 #include "apps/render_command.h"
-#include "apps/scenes_command.h"
 #include "apps/run_command.h"
+#include "apps/scenes_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"mjrescue: search-and-rescue robot vision testbed on MuJoCo"};
@@ -22,10 +22,8 @@ int main(int argc, char** argv) {
   // Each Add*Command registers a subcommand and returns a runner that returns -1 when its
   // subcommand was not the one chosen.
   std::vector<std::function<int()>> commands = {
-      mjr::app::AddRenderCommand(app),
-      mjr::app::AddGenerateCommand(app),
-      mjr::app::AddDatasetCommand(app),
-      mjr::app::AddScenesCommand(app),
+      mjr::app::AddRenderCommand(app),  mjr::app::AddGenerateCommand(app),
+      mjr::app::AddDatasetCommand(app), mjr::app::AddScenesCommand(app),
       mjr::app::AddRunCommand(app),
   };
   try {

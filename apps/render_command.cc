@@ -96,8 +96,7 @@ std::function<int()> AddRenderCommand(CLI::App& app) {
   cmd->add_option("--height", args->height, "Image height in pixels")->capture_default_str();
   cmd->add_option("--fovy", args->fovy, "Vertical field of view, degrees (default: camera's)");
   cmd->add_option("--out", args->out, "Output folder")->required();
-  cmd->add_flag("--label-bodies", args->label_bodies,
-                "Label every top-level body as class 'body'");
+  cmd->add_flag("--label-bodies", args->label_bodies, "Label every top-level body as class 'body'");
   cmd->add_flag("--include-hidden", args->include_hidden,
                 "Also list objects behind the camera or fully occluded");
   cmd->add_flag("--no-shadows", args->no_shadows, "Render without shadows (faster)");

@@ -42,16 +42,19 @@ int RunRun(const RunArgs& a) {
   std::signal(SIGTERM, OnSignal);
   std::unique_ptr<ProgressBar> bar;
   const run::RunOutcome out = run::RunScenarioFile(request, &g_stop, [&](double t, double total) {
-    if (!bar) bar = std::make_unique<ProgressBar>(total, 0, a.quiet ? nullptr : stderr, kSimProgress);
+    if (!bar)
+      bar = std::make_unique<ProgressBar>(total, 0, a.quiet ? nullptr : stderr, kSimProgress);
     bar->Update(t);
   });
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (bar) bar->Finish();
-  std::printf("%s %.1f s simulated in %.1f s (%.2fx real time), %zu log lines, %zu collisions: %s/log.jsonl, %s/summary.json\n",
-              out.loop.interrupted ? "interrupted after" : "ran", out.loop.simulated_s, out.wall_s,
-              out.real_time_factor, out.log_lines, out.loop.collisions.size(), a.out.c_str(),
-              a.out.c_str());
+  std::printf(
+      "%s %.1f s simulated in %.1f s (%.2fx real time), %zu log lines, %zu collisions: "
+      "%s/log.jsonl, %s/summary.json\n",
+      out.loop.interrupted ? "interrupted after" : "ran", out.loop.simulated_s, out.wall_s,
+      out.real_time_factor, out.log_lines, out.loop.collisions.size(), a.out.c_str(),
+      a.out.c_str());
   return out.loop.interrupted ? 130 : 0;
 }
 

@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,10 +11,10 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <unistd.h>
 
 #include "common/file_io.h"
 #include "common/png.h"
+#include "common/random.h"
 #include "scenes/mjcf.h"
 #include "scenes/placement.h"
 #include "scenes/scenario.h"
@@ -22,7 +23,6 @@
 #include "sim/frame_io.h"
 #include "sim/model.h"
 #include "sim/mujoco_error.h"
-#include "common/random.h"
 #include "sim/renderer.h"
 
 namespace mjr::app {
@@ -67,11 +67,12 @@ int RunExport(const ScenesArgs& a) {
   const scenes::BuiltScene scene = BuildSource(a);
   const double build_ms = Ms(t0);
   scene.doc.Write(a.out);
-  std::printf("wrote %s/scene.xml (+%zu asset files): world %s (%s), seed %llu, layout %s, lighting %s, "
-              "%zu labelled bodies, built in %.0f ms\n",
-              a.out.c_str(), scene.doc.files().size(), scene.world.c_str(), scene.split.c_str(),
-              static_cast<unsigned long long>(scene.seed), scene.layout.c_str(), scene.lighting.c_str(),
-              scene.labelled_bodies.size(), build_ms);
+  std::printf(
+      "wrote %s/scene.xml (+%zu asset files): world %s (%s), seed %llu, layout %s, lighting %s, "
+      "%zu labelled bodies, built in %.0f ms\n",
+      a.out.c_str(), scene.doc.files().size(), scene.world.c_str(), scene.split.c_str(),
+      static_cast<unsigned long long>(scene.seed), scene.layout.c_str(), scene.lighting.c_str(),
+      scene.labelled_bodies.size(), build_ms);
   return 0;
 }
 
@@ -83,7 +84,9 @@ bool LineOfSight(const scenes::FloorPlan& f, const Eigen::Vector2d& p, const sce
   const double len = (t - p).norm();
   for (double s = 0.3; s < len; s += 0.5 * f.cell_m) {
     const Eigen::Vector2d q = p + (t - p) * (s / len);
-    if (q.x() >= near.lo.x() && q.x() <= near.hi.x() && q.y() >= near.lo.y() && q.y() <= near.hi.y()) return true;
+    if (q.x() >= near.lo.x() && q.x() <= near.hi.x() && q.y() >= near.lo.y() &&
+        q.y() <= near.hi.y())
+      return true;
     if (!f.IsFree(q.x(), q.y(), 0.0)) return false;
   }
   return true;
@@ -91,7 +94,8 @@ bool LineOfSight(const scenes::FloorPlan& f, const Eigen::Vector2d& p, const sce
 
 // A free pose at robot height looking at `target` from 2.5-6 m with a clear line of
 // sight on the floor plan, or nullopt.
-std::optional<CameraSpec> ViewOf(const scenes::BuiltScene& s, const scenes::Aabb& target, Rng& rng) {
+std::optional<CameraSpec> ViewOf(const scenes::BuiltScene& s, const scenes::Aabb& target,
+                                 Rng& rng) {
   const Eigen::Vector3d c = target.centre();
   for (int k = 0; k < 120; ++k) {
     const double ang = rng.Uniform(0, 2 * M_PI), dist = rng.Uniform(2.5, 6.0);
@@ -108,12 +112,15 @@ std::optional<CameraSpec> ViewOf(const scenes::BuiltScene& s, const scenes::Aabb
 
 void Caption(cv::Mat& tile, const std::string& text) {
   cv::rectangle(tile, cv::Rect(0, 0, tile.cols, 18), cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(tile, text, cv::Point(4, 13), cv::FONT_HERSHEY_SIMPLEX, tile.cols < 300 ? 0.33 : 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(tile, text, cv::Point(4, 13), cv::FONT_HERSHEY_SIMPLEX, tile.cols < 300 ? 0.33 : 0.4,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
 int RunPreview(const ScenesArgs& a) {
-  if (a.tile_width < 64 || a.tile_height < 48) throw std::invalid_argument("--tile must be at least 64x48");
-  if (a.views < 1 || a.views > 11) throw std::invalid_argument("--views " + std::to_string(a.views) + " must be in [1, 11]");
+  if (a.tile_width < 64 || a.tile_height < 48)
+    throw std::invalid_argument("--tile must be at least 64x48");
+  if (a.views < 1 || a.views > 11)
+    throw std::invalid_argument("--views " + std::to_string(a.views) + " must be in [1, 11]");
   auto t0 = std::chrono::steady_clock::now();
   const scenes::BuiltScene scene = BuildSource(a);
   const double build_ms = Ms(t0);
@@ -161,7 +168,8 @@ int RunPreview(const ScenesArgs& a) {
     cv::Mat bgr;
     cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
     char text[128];
-    std::snprintf(text, sizeof text, "(%.1f, %.1f, 0.5) yaw %.0f", cam->p_WC.x(), cam->p_WC.y(), cam->yaw_deg);
+    std::snprintf(text, sizeof text, "(%.1f, %.1f, 0.5) yaw %.0f", cam->p_WC.x(), cam->p_WC.y(),
+                  cam->yaw_deg);
     Caption(bgr, text);
     tiles.push_back(bgr);
   }
@@ -180,7 +188,8 @@ int RunPreview(const ScenesArgs& a) {
     // Heading +y puts world x across the image (the long side for wide sites).
     const bool wide = half_x >= half_y;
     const double across = wide ? half_x : half_y, along = wide ? half_y : half_x;
-    const double h = 1.05 * std::max(along / std::tan(half_fovy), across / (std::tan(half_fovy) * aspect));
+    const double h =
+        1.05 * std::max(along / std::tan(half_fovy), across / (std::tan(half_fovy) * aspect));
     CameraSpec top;
     top.p_WC = Eigen::Vector3d(c.x(), c.y(), h);
     top.yaw_deg = wide ? 90 : 0;
@@ -190,8 +199,8 @@ int RunPreview(const ScenesArgs& a) {
     cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
     char text[128];
     std::snprintf(text, sizeof text, "%s %llu (%s) %s, %s", scene.world.c_str(),
-                  static_cast<unsigned long long>(scene.seed), scene.split.c_str(), scene.layout.c_str(),
-                  scene.lighting.c_str());
+                  static_cast<unsigned long long>(scene.seed), scene.split.c_str(),
+                  scene.layout.c_str(), scene.lighting.c_str());
     Caption(bgr, text);
     tiles.push_back(bgr);
   }
@@ -201,15 +210,17 @@ int RunPreview(const ScenesArgs& a) {
   cv::Mat sheet(rows * a.tile_height, cols * a.tile_width, CV_8UC3, cv::Scalar(40, 40, 40));
   for (size_t i = 0; i < tiles.size(); ++i) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
-    tiles[i].copyTo(sheet(cv::Rect(c * a.tile_width, r * a.tile_height, a.tile_width, a.tile_height)));
+    tiles[i].copyTo(
+        sheet(cv::Rect(c * a.tile_width, r * a.tile_height, a.tile_width, a.tile_height)));
   }
   const std::string png = EncodePng(sheet, 9);
   WriteFileAtomic(a.out, png);
-  std::printf("wrote %s (%dx%d, %zu views, %zu bytes): world %s, seed %llu; build %.0f ms, load %.0f ms, "
-              "render %.1f ms per view (%s)\n",
-              a.out.c_str(), sheet.cols, sheet.rows, tiles.size(), png.size(), scene.world.c_str(),
-              static_cast<unsigned long long>(scene.seed), build_ms, load_ms,
-              tiles.size() > 1 ? render_ms / (tiles.size() - 1) : 0.0, egl->description().c_str());
+  std::printf(
+      "wrote %s (%dx%d, %zu views, %zu bytes): world %s, seed %llu; build %.0f ms, load %.0f ms, "
+      "render %.1f ms per view (%s)\n",
+      a.out.c_str(), sheet.cols, sheet.rows, tiles.size(), png.size(), scene.world.c_str(),
+      static_cast<unsigned long long>(scene.seed), build_ms, load_ms,
+      tiles.size() > 1 ? render_ms / (tiles.size() - 1) : 0.0, egl->description().c_str());
   return 0;
 }
 
@@ -217,22 +228,28 @@ int RunPreview(const ScenesArgs& a) {
 
 std::function<int()> AddScenesCommand(CLI::App& app) {
   auto args = std::make_shared<ScenesArgs>();
-  CLI::App* cmd = app.add_subcommand("scenes", "World templates: list, export as MJCF, preview contact sheets");
+  CLI::App* cmd =
+      app.add_subcommand("scenes", "World templates: list, export as MJCF, preview contact sheets");
   cmd->require_subcommand(1);
   CLI::App* list = cmd->add_subcommand("list", "List the shipped worlds with their train/test tag");
-  CLI::App* exp = cmd->add_subcommand("export", "Write a world or scenario as DIR/scene.xml plus assets");
+  CLI::App* exp =
+      cmd->add_subcommand("export", "Write a world or scenario as DIR/scene.xml plus assets");
   CLI::App* prev = cmd->add_subcommand("preview", "Render a contact sheet of a world or scenario");
   for (CLI::App* c : {exp, prev}) {
-    c->add_option("source", args->source, "World name (see `scenes list`) or scenario .yaml file")->required();
+    c->add_option("source", args->source, "World name (see `scenes list`) or scenario .yaml file")
+        ->required();
     c->add_option("--seed", args->seed, "World seed (default 1; overrides a scenario's seed)");
   }
   exp->add_option("--out", args->out, "Output folder")->required();
   prev->add_option("--out", args->out, "Output PNG file")->required();
-  prev->add_option("--tile-width", args->tile_width, "Width of each view, pixels")->capture_default_str();
-  prev->add_option("--tile-height", args->tile_height, "Height of each view, pixels")->capture_default_str();
+  prev->add_option("--tile-width", args->tile_width, "Width of each view, pixels")
+      ->capture_default_str();
+  prev->add_option("--tile-height", args->tile_height, "Height of each view, pixels")
+      ->capture_default_str();
   prev->add_option("--views", args->views, "Views from robot height (0.5 m), plus one from above")
       ->capture_default_str();
-  prev->add_flag("--no-shadows", [args](int64_t) { args->shadows = false; }, "Render without shadows");
+  prev->add_flag(
+      "--no-shadows", [args](int64_t) { args->shadows = false; }, "Render without shadows");
   return [list, exp, prev, args]() -> int {
     if (list->parsed()) return RunList();
     if (exp->parsed()) return RunExport(*args);

@@ -48,14 +48,16 @@ bool Inside(const cv::Rect& r, const PixelBox& b) {
 
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 40;
-  const std::string xml = argc > 2 ? argv[2] : "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml";
+  const std::string xml =
+      argc > 2 ? argv[2] : "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml";
   cv::CascadeClassifier cascade;
   if (!cascade.load(xml)) {
     std::fprintf(stderr, "face_cascade_bench: cannot load %s (install opencv-data)\n", xml.c_str());
     return 1;
   }
   const auto gl = EglContext::Create();
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mjrescue_face_cascade_bench";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "mjrescue_face_cascade_bench";
   const std::vector<double> distances = {1.0, 1.5, 2.0, 3.0};
   std::vector<int> hits(distances.size(), 0);
   int false_alarms = 0, frames = 0;
@@ -97,21 +99,28 @@ int main(int argc, char** argv) {
       cascade.detectMultiScale(grey, faces, 1.1, 3, 0, cv::Size(20, 20));
       bool hit = false;
       for (const auto& fr : faces) {
-        if (Inside(fr, head)) hit = true;
-        else ++false_alarms;
+        if (Inside(fr, head))
+          hit = true;
+        else
+          ++false_alarms;
       }
       hits[k] += hit;
       ++frames;
     }
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("haarcascade_frontalface_alt2 on %d random standing victims, frontal, camera at face height, 400x300, fovy 45:\n", n);
+  std::printf(
+      "haarcascade_frontalface_alt2 on %d random standing victims, frontal, camera at face height, "
+      "400x300, fovy 45:\n",
+      n);
   for (size_t k = 0; k < distances.size(); ++k) {
-    std::printf("  %.1f m: fired on the face in %d / %d (%.0f%%)\n", distances[k], hits[k], n, 100.0 * hits[k] / n);
+    std::printf("  %.1f m: fired on the face in %d / %d (%.0f%%)\n", distances[k], hits[k], n,
+                100.0 * hits[k] / n);
   }
   std::printf("  detections elsewhere: %d in %d frames\n", false_alarms, frames);
-  std::printf("  %.1f s total (%.0f ms per victim: build, write, load, 4 renders + labels + detection)\n", secs,
-              1000 * secs / n);
+  std::printf(
+      "  %.1f s total (%.0f ms per victim: build, write, load, 4 renders + labels + detection)\n",
+      secs, 1000 * secs / n);
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -34,12 +34,17 @@ int main(int argc, char** argv) {
   std::string world = "office", mjcf;
   uint64_t seed = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--count")) count = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--world")) world = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--mjcf")) mjcf = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(argv[i + 1], nullptr, 10);
+    if (!std::strcmp(argv[i], "--count"))
+      count = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--world"))
+      world = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--mjcf"))
+      mjcf = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--seed"))
+      seed = std::strtoull(argv[i + 1], nullptr, 10);
     else {
-      std::fprintf(stderr, "usage: generate_bench [--count N] [--world NAME | --mjcf FILE] [--seed S]\n");
+      std::fprintf(stderr,
+                   "usage: generate_bench [--count N] [--world NAME | --mjcf FILE] [--seed S]\n");
       return 2;
     }
   }
@@ -53,7 +58,8 @@ int main(int argc, char** argv) {
     cfg.worlds = {w};
     if (!mjcf.empty()) cfg.world_files[w] = std::filesystem::absolute(mjcf);
     const int q = std::max(1, count / 4);
-    cfg.classes = {{"face_frontal", q, 0}, {"chair", q, 0}, {"victim", q, 0}, {"plant", 0, count - 3 * q}};
+    cfg.classes = {
+        {"face_frontal", q, 0}, {"chair", q, 0}, {"victim", q, 0}, {"plant", 0, count - 3 * q}};
     cfg.viewpoint.images_per_scene = 50;
     cfg.Validate();
     const auto source = MakeSceneSource(cfg.world_files);
@@ -93,7 +99,8 @@ int main(int argc, char** argv) {
         pc.c.quick_rejected += after.quick_rejected - before.quick_rejected;
         pc.c.label_rejected += after.label_rejected - before.label_rejected;
         pc.c.id_pixels += after.id_pixels - before.id_pixels;
-        for (int k = 0; k < ImageMaker::Counters::kPhases; ++k) pc.c.seconds[k] += after.seconds[k] - before.seconds[k];
+        for (int k = 0; k < ImageMaker::Counters::kPhases; ++k)
+          pc.c.seconds[k] += after.seconds[k] - before.seconds[k];
         std::vector<unsigned char> png;
         cv::imencode(".png", m.bgr, png);
         auto e = Clock::now();
@@ -115,7 +122,8 @@ int main(int argc, char** argv) {
         // Breakdown for one accepted view: the geom-id pass, then the labels.
         const mjr::Frame full = maker.renderer().Render(scene.data.get(), cam, mjr::kRenderGeomIds);
         auto h = Clock::now();
-        const mjr::FrameLabels fl = maker.labeller().Label(scene.data.get(), full, maker.renderer());
+        const mjr::FrameLabels fl =
+            maker.labeller().Label(scene.data.get(), full, maker.renderer());
         iso_passes += fl.isolated_passes;
         iso_pixels += fl.isolated_pixels;
         t_full += Seconds(g, h);
@@ -127,30 +135,40 @@ int main(int argc, char** argv) {
     const double bare_rate = made / t_bare;
     std::printf("generate_bench: %d images at %dx%d, world %s, %zu scenes (%s)\n", made, cfg.width,
                 cfg.height, w.c_str(), batches.size(), egl->description().c_str());
-    std::printf("  scene builds:               %.2f s total, %.3f s per scene\n", t_build, t_build / batches.size());
+    std::printf("  scene builds:               %.2f s total, %.3f s per scene\n", t_build,
+                t_build / batches.size());
     std::printf("  viewpoints tried per image: %.2f, rendered+labelled per image: %.2f\n",
                 double(attempts) / made, double(renders) / made);
-    std::printf("  bare RGB+depth render:      %.1f images/s (%.1f ms each)\n", bare_rate, 1000 / bare_rate);
-    std::printf("  labelled (in memory):       %.1f images/s (%.1f ms each)\n", labelled_rate, 1000 / labelled_rate);
-    std::printf("  labelled + PNG encode:      %.1f images/s (%.1f ms each)\n", written_rate, 1000 / written_rate);
+    std::printf("  bare RGB+depth render:      %.1f images/s (%.1f ms each)\n", bare_rate,
+                1000 / bare_rate);
+    std::printf("  labelled (in memory):       %.1f images/s (%.1f ms each)\n", labelled_rate,
+                1000 / labelled_rate);
+    std::printf("  labelled + PNG encode:      %.1f images/s (%.1f ms each)\n", written_rate,
+                1000 / written_rate);
     std::printf("  one accepted view: RGB+depth %.1f ms, geom ids %.1f ms, labels %.1f ms\n",
                 1000 * t_bare / made, 1000 * t_full / made, 1000 * t_label / made);
-    std::printf("  isolated id passes per accepted view: %.2f, covering %.0f pixels\n", double(iso_passes) / made,
-                double(iso_pixels) / made);
-    std::printf("  per class (first scene's maker; fallback scenes not counted in views/renders):\n");
+    std::printf("  isolated id passes per accepted view: %.2f, covering %.0f pixels\n",
+                double(iso_passes) / made, double(iso_pixels) / made);
+    std::printf(
+        "  per class (first scene's maker; fallback scenes not counted in views/renders):\n");
     for (const auto& [name, pc] : per_class) {
-      std::printf("    %-22s %4d images %6.1f ms each; per image: views %.1f, rejected unrendered %.1f, "
-                  "renders %.2f, id-rejected %.2f, label-rejected %.2f, fallback scenes %.2f\n",
-                  name.c_str(), pc.images, 1000 * pc.seconds / pc.images, double(pc.c.views) / pc.images,
-                  double(pc.c.views_rejected) / pc.images, double(pc.c.renders) / pc.images,
-                  double(pc.c.quick_rejected) / pc.images, double(pc.c.label_rejected) / pc.images,
-                  double(pc.fallbacks) / pc.images);
-      std::printf("    %-22s id pass region: %.0f%% of the image on average\n", "",
-                  100.0 * pc.c.id_pixels / std::max<long>(1, pc.c.renders) / (cfg.width * cfg.height));
-      std::printf("    %-22s ms per image: setup %.2f, sampling %.2f, id passes %.2f, labels %.2f, record %.2f, "
-                  "RGB %.2f\n", "", 1000 * pc.c.seconds[0] / pc.images, 1000 * pc.c.seconds[1] / pc.images,
-                  1000 * pc.c.seconds[2] / pc.images, 1000 * pc.c.seconds[3] / pc.images,
-                  1000 * pc.c.seconds[4] / pc.images, 1000 * pc.c.seconds[5] / pc.images);
+      std::printf(
+          "    %-22s %4d images %6.1f ms each; per image: views %.1f, rejected unrendered %.1f, "
+          "renders %.2f, id-rejected %.2f, label-rejected %.2f, fallback scenes %.2f\n",
+          name.c_str(), pc.images, 1000 * pc.seconds / pc.images, double(pc.c.views) / pc.images,
+          double(pc.c.views_rejected) / pc.images, double(pc.c.renders) / pc.images,
+          double(pc.c.quick_rejected) / pc.images, double(pc.c.label_rejected) / pc.images,
+          double(pc.fallbacks) / pc.images);
+      std::printf(
+          "    %-22s id pass region: %.0f%% of the image on average\n", "",
+          100.0 * pc.c.id_pixels / std::max<long>(1, pc.c.renders) / (cfg.width * cfg.height));
+      std::printf(
+          "    %-22s ms per image: setup %.2f, sampling %.2f, id passes %.2f, labels %.2f, record "
+          "%.2f, "
+          "RGB %.2f\n",
+          "", 1000 * pc.c.seconds[0] / pc.images, 1000 * pc.c.seconds[1] / pc.images,
+          1000 * pc.c.seconds[2] / pc.images, 1000 * pc.c.seconds[3] / pc.images,
+          1000 * pc.c.seconds[4] / pc.images, 1000 * pc.c.seconds[5] / pc.images);
     }
     std::printf("  ratio labelled / bare:      %.2f (target >= 0.7)\n", labelled_rate / bare_rate);
     std::printf("  ratio labelled+PNG / bare:  %.2f\n", written_rate / bare_rate);

@@ -26,10 +26,14 @@ int main(int argc, char** argv) {
   bool shadows = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--camera" && i + 1 < argc) camera = argv[++i];
-    else if (a == "--frames" && i + 1 < argc) frames = std::stoi(argv[++i]);
-    else if (a == "--no-shadows") shadows = false;
-    else model = a;
+    if (a == "--camera" && i + 1 < argc)
+      camera = argv[++i];
+    else if (a == "--frames" && i + 1 < argc)
+      frames = std::stoi(argv[++i]);
+    else if (a == "--no-shadows")
+      shadows = false;
+    else
+      model = a;
   }
   try {
     auto egl = mjr::EglContext::Create();

@@ -18,7 +18,8 @@ double Ms(std::chrono::steady_clock::time_point t0) {
 }
 
 // Mean milliseconds per frame over `n` frames from the free cells of the floor plan.
-double RenderMs(const mjr::scenes::BuiltScene& s, const mjModel* m, mjData* d, bool shadows, int n) {
+double RenderMs(const mjr::scenes::BuiltScene& s, const mjModel* m, mjData* d, bool shadows,
+                int n) {
   mjr::RendererOptions ro;
   ro.shadows = shadows;
   mjr::Renderer r(m, ro);
@@ -44,7 +45,8 @@ double RenderMs(const mjr::scenes::BuiltScene& s, const mjModel* m, mjData* d, b
 // Reference: the built-in default scene (a small room), so that figures taken on a loaded
 // machine can be compared as ratios.
 double ReferenceMs() {
-  auto m = mjr::LoadModelFromFile(std::filesystem::path(MJRESCUE_SOURCE_DIR) / "scenes" / "builtin" / "default.xml");
+  auto m = mjr::LoadModelFromFile(std::filesystem::path(MJRESCUE_SOURCE_DIR) / "scenes" /
+                                  "builtin" / "default.xml");
   auto d = mjr::MakeData(m.get());
   mjr::RendererOptions ro;
   ro.shadows = false;
@@ -61,8 +63,8 @@ int main() {
   auto egl = mjr::EglContext::Create();
   const double ref = ReferenceMs();
   std::printf("reference: builtin default.xml, no shadows: %.1f ms per frame\n", ref);
-  std::printf("%-14s %4s %7s %6s %8s %8s %12s %10s %10s\n", "world", "seed", "geoms", "lights", "build_ms", "load_ms",
-              "noshadow_ms", "shadow_ms", "x_ref");
+  std::printf("%-14s %4s %7s %6s %8s %8s %12s %10s %10s\n", "world", "seed", "geoms", "lights",
+              "build_ms", "load_ms", "noshadow_ms", "shadow_ms", "x_ref");
   for (const auto& w : mjr::scenes::ListWorlds()) {
     for (uint64_t seed : {1u, 2u}) {
       auto t0 = std::chrono::steady_clock::now();
@@ -77,8 +79,8 @@ int main() {
       const double plain = RenderMs(s, m.get(), d.get(), false, 11);
       const double shadow = RenderMs(s, m.get(), d.get(), true, 6);
       std::printf("%-14s %4llu %7d %6d %8.0f %8.0f %12.1f %10.1f %10.1f\n", w.name.c_str(),
-                  static_cast<unsigned long long>(seed), m->ngeom, m->nlight, build_ms, load_ms, plain, shadow,
-                  plain / ref);
+                  static_cast<unsigned long long>(seed), m->ngeom, m->nlight, build_ms, load_ms,
+                  plain, shadow, plain / ref);
       std::fflush(stdout);
       std::filesystem::remove_all(dir);
     }

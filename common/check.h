@@ -25,13 +25,15 @@ namespace internal {
 }  // namespace mjr
 
 /// MJR_CHECK(cond) / MJR_CHECK_MSG(cond, "detail" << value): throw InvariantError when false.
-#define MJR_CHECK(cond) \
-  do { if (!(cond)) ::mjr::internal::CheckFailed(#cond, __FILE__, __LINE__, ""); } while (0)
-#define MJR_CHECK_MSG(cond, msg)                                             \
-  do {                                                                       \
-    if (!(cond)) {                                                           \
-      std::ostringstream mjr_check_os_;                                      \
-      mjr_check_os_ << msg;                                                  \
+#define MJR_CHECK(cond)                                                       \
+  do {                                                                        \
+    if (!(cond)) ::mjr::internal::CheckFailed(#cond, __FILE__, __LINE__, ""); \
+  } while (0)
+#define MJR_CHECK_MSG(cond, msg)                                                    \
+  do {                                                                              \
+    if (!(cond)) {                                                                  \
+      std::ostringstream mjr_check_os_;                                             \
+      mjr_check_os_ << msg;                                                         \
       ::mjr::internal::CheckFailed(#cond, __FILE__, __LINE__, mjr_check_os_.str()); \
-    }                                                                        \
+    }                                                                               \
   } while (0)

@@ -14,7 +14,8 @@ class OptionError : public std::invalid_argument {
  public:
   OptionError(std::string field, std::string value, std::string requirement)
       : std::invalid_argument(field + " (" + value + ") " + requirement),
-        field_(std::move(field)), requirement_(std::move(requirement)) {}
+        field_(std::move(field)),
+        requirement_(std::move(requirement)) {}
   const std::string& field() const { return field_; }
   const std::string& requirement() const { return requirement_; }  ///< "must be ..."
 

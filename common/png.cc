@@ -8,7 +8,8 @@
 namespace mjr {
 namespace {
 
-std::string Encode(const std::string& extension, const cv::Mat& image, const std::vector<int>& params) {
+std::string Encode(const std::string& extension, const cv::Mat& image,
+                   const std::vector<int>& params) {
   std::vector<uchar> buf;
   bool ok = false;
   try {
@@ -17,8 +18,8 @@ std::string Encode(const std::string& extension, const cv::Mat& image, const std
     ok = false;
   }
   if (!ok) {
-    throw std::runtime_error(extension + " encoding failed for a " + std::to_string(image.cols) + "x" +
-                             std::to_string(image.rows) + " image with " +
+    throw std::runtime_error(extension + " encoding failed for a " + std::to_string(image.cols) +
+                             "x" + std::to_string(image.rows) + " image with " +
                              std::to_string(image.channels()) + " channel(s)");
   }
   return std::string(buf.begin(), buf.end());

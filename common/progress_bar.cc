@@ -8,12 +8,18 @@
 namespace mjr {
 
 ProgressBar::ProgressBar(double total, double done, std::FILE* out, ProgressStyle style)
-    : total_(total), done_(done), start_done_(done), out_(out), style_(std::move(style)),
-      tty_(out && ::isatty(::fileno(out))), start_(std::chrono::steady_clock::now()),
+    : total_(total),
+      done_(done),
+      start_done_(done),
+      out_(out),
+      style_(std::move(style)),
+      tty_(out && ::isatty(::fileno(out))),
+      start_(std::chrono::steady_clock::now()),
       last_draw_(start_ - std::chrono::hours(1)) {}
 
 std::string ProgressBar::Line() const {
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double made = done_ - start_done_;
   const double rate = secs > 0 ? made / secs : 0;
   const int w = style_.width;
@@ -22,12 +28,17 @@ std::string ProgressBar::Line() const {
   bar += std::string(w - fill, '-');
   char buf[256];
   const int d = style_.decimals;
-  int n = std::snprintf(buf, sizeof buf, "[%s] %.*f/%.*f %s  %.*f %s", bar.c_str(), d, done_, d, total_,
-                        style_.unit.c_str(), rate >= 100 ? 0 : rate >= 10 ? 1 : 2, rate, style_.rate_unit.c_str());
+  int n = std::snprintf(buf, sizeof buf, "[%s] %.*f/%.*f %s  %.*f %s", bar.c_str(), d, done_, d,
+                        total_, style_.unit.c_str(),
+                        rate >= 100  ? 0
+                        : rate >= 10 ? 1
+                                     : 2,
+                        rate, style_.rate_unit.c_str());
   if (rate > 0 && done_ < total_ && n > 0 && n < static_cast<int>(sizeof buf)) {
     const long eta = std::lround((total_ - done_) / rate);
     if (eta < 360000) {
-      std::snprintf(buf + n, sizeof buf - n, "  ETA %ld:%02ld:%02ld", eta / 3600, eta / 60 % 60, eta % 60);
+      std::snprintf(buf + n, sizeof buf - n, "  ETA %ld:%02ld:%02ld", eta / 3600, eta / 60 % 60,
+                    eta % 60);
     }
   }
   return buf;

@@ -53,7 +53,8 @@ class Rng {
     if (span == 0) return static_cast<int64_t>(NextU64());
     const uint64_t limit = UINT64_MAX - UINT64_MAX % span;  // rejection: no modulo bias
     uint64_t v;
-    do v = NextU64(); while (v >= limit);
+    do v = NextU64();
+    while (v >= limit);
     return lo + static_cast<int64_t>(v % span);
   }
   /// Normal(mean, stddev) by the Box-Muller transform.
@@ -63,7 +64,8 @@ class Rng {
       return mean + stddev * spare_;
     }
     double u1;
-    do u1 = Uniform(); while (u1 <= 0.0);
+    do u1 = Uniform();
+    while (u1 <= 0.0);
     const double u2 = Uniform();
     const double r = std::sqrt(-2.0 * std::log(u1));
     spare_ = r * std::sin(2.0 * M_PI * u2);

@@ -35,7 +35,8 @@ std::string NodeText(const YAML::Node& node) {
 YamlReader::YamlReader(std::string file)
     : YamlReader(std::move(file), [](const std::string& m) { throw YamlError(m); }) {}
 
-YamlReader::YamlReader(std::string file, Raise raise) : file_(std::move(file)), raise_(std::move(raise)) {}
+YamlReader::YamlReader(std::string file, Raise raise)
+    : file_(std::move(file)), raise_(std::move(raise)) {}
 
 void YamlReader::FailAt(const YAML::Mark& mark, const std::string& message) const {
   raise_(WhereFromMark(file_, mark) + ": " + message);
@@ -43,7 +44,8 @@ void YamlReader::FailAt(const YAML::Mark& mark, const std::string& message) cons
 }
 
 void YamlReader::Fail(const YAML::Node& n, const std::string& message) const {
-  FailAt(n.IsDefined() ? n.Mark() : YAML::Mark::null_mark(), message + " (value '" + NodeText(n) + "')");
+  FailAt(n.IsDefined() ? n.Mark() : YAML::Mark::null_mark(),
+         message + " (value '" + NodeText(n) + "')");
 }
 
 std::string YamlReader::Where(const YAML::Node& n) const {
@@ -86,9 +88,11 @@ void YamlReader::CheckMap(const YAML::Node& n, const std::set<std::string>& allo
   }
 }
 
-YamlMap YamlReader::Map(const YAML::Node& n, const std::string& what, const std::set<std::string>& allowed,
+YamlMap YamlReader::Map(const YAML::Node& n, const std::string& what,
+                        const std::set<std::string>& allowed,
                         const std::set<std::string>& required) const {
-  if (n.IsDefined() && n.IsNull() && required.empty()) return YamlMap(*this, YAML::Node(YAML::NodeType::Map), what);
+  if (n.IsDefined() && n.IsNull() && required.empty())
+    return YamlMap(*this, YAML::Node(YAML::NodeType::Map), what);
   CheckMap(n, allowed, required, what);
   return YamlMap(*this, n, what);
 }
@@ -122,14 +126,16 @@ int64_t YamlReader::Int(const YAML::Node& n, std::string_view key) const {
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) Fail(n, Prefix(key) + "expected an integer");
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
+    Fail(n, Prefix(key) + "expected an integer");
   return v;
 }
 
 int64_t YamlReader::IntIn(const YAML::Node& n, int64_t lo, int64_t hi, std::string_view key) const {
   const int64_t v = Int(n, key);
   if (v < lo || v > hi) {
-    Fail(n, Prefix(key) + "must be within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    Fail(n,
+         Prefix(key) + "must be within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return v;
 }
@@ -137,19 +143,22 @@ int64_t YamlReader::IntIn(const YAML::Node& n, int64_t lo, int64_t hi, std::stri
 uint64_t YamlReader::Uint64(const YAML::Node& n, std::string_view key) const {
   if (!n.IsScalar()) Fail(n, Prefix(key) + "expected an unsigned integer");
   const std::string& s = n.Scalar();
-  if (s.empty() || s.size() > 20 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+  if (s.empty() || s.size() > 20 ||
+      !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) {
     Fail(n, Prefix(key) + "expected an unsigned integer");
   }
   errno = 0;
   char* end = nullptr;
   const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if (errno == ERANGE) Fail(n, Prefix(key) + "unsigned integer out of range (at most 18446744073709551615)");
+  if (errno == ERANGE)
+    Fail(n, Prefix(key) + "unsigned integer out of range (at most 18446744073709551615)");
   return v;
 }
 
 bool YamlReader::Bool(const YAML::Node& n, std::string_view key) const {
   bool v = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) Fail(n, Prefix(key) + "expected true or false");
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+    Fail(n, Prefix(key) + "expected true or false");
   return v;
 }
 
@@ -171,7 +180,9 @@ std::pair<double, double> YamlReader::Range(const YAML::Node& n, std::string_vie
   return {lo, hi};
 }
 
-bool YamlMap::Has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+bool YamlMap::Has(const std::string& key) const {
+  return node_[key].IsDefined() && !node_[key].IsNull();
+}
 
 double YamlMap::Double(const std::string& key, double fallback, double lo, double hi) const {
   if (!Has(key)) return fallback;

@@ -86,7 +86,8 @@ class YamlReader {
   int64_t IntIn(const YAML::Node& n, int64_t lo, int64_t hi, std::string_view key = {}) const;
   uint64_t Uint64(const YAML::Node& n, std::string_view key = {}) const;
   bool Bool(const YAML::Node& n, std::string_view key = {}) const;  ///< true or false
-  std::vector<std::string> Strings(const YAML::Node& n, std::string_view key = {}) const;  ///< non-empty list
+  std::vector<std::string> Strings(const YAML::Node& n,
+                                   std::string_view key = {}) const;  ///< non-empty list
   /// [lo, hi] with lo <= hi, or a single number (lo = hi).
   std::pair<double, double> Range(const YAML::Node& n, std::string_view key = {}) const;
 

@@ -22,10 +22,15 @@ double VerticalFov(const scenes::RobotCameraConfig& c) {
 
 nlohmann::ordered_json RobotJson(const scenes::RobotConfig& r, const std::vector<std::string>& s) {
   return {{"name", r.name},
-          {"start", {{"x", r.start.x_m}, {"y", r.start.y_m},
-                     {"heading_deg", RoundTo(r.start.yaw_rad * 180.0 / M_PI, 1e-4)}}},
-          {"camera", {{"height_m", r.camera.height_m}, {"width", r.camera.width},
-                      {"height", r.camera.height}, {"hfov_deg", r.camera.hfov_deg}}},
+          {"start",
+           {{"x", r.start.x_m},
+            {"y", r.start.y_m},
+            {"heading_deg", RoundTo(r.start.yaw_rad * 180.0 / M_PI, 1e-4)}}},
+          {"camera",
+           {{"height_m", r.camera.height_m},
+            {"width", r.camera.width},
+            {"height", r.camera.height},
+            {"hfov_deg", r.camera.hfov_deg}}},
           {"waypoints", r.path.waypoints.size()},
           {"loop", r.path.loop},
           {"sensors", s}};
@@ -78,7 +83,8 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     context.save_every = options_.save_every;
     context.frames_dir = options_.frames_dir;
     for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors)) {
-      std::unique_ptr<Sensor> s = sensor::FindSensorType(type)->mount(context, setup_.sensors.Options(type));
+      std::unique_ptr<Sensor> s =
+          sensor::FindSensorType(type)->mount(context, setup_.sensors.Options(type));
       if (s) loop_->AddSensor(std::move(s));
     }
   }
@@ -87,8 +93,9 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
   const sensor::SensorLogSink sink = [this](const SensorStamp& st, nlohmann::ordered_json data,
                                             const std::string& text) {
     if (!log_) return;
-    nlohmann::ordered_json rec = {{"type", "sensor"}, {"t", RoundTo(st.t_s, 1e-6)}, {"sensor", st.sensor},
-                                  {"kind", st.kind},  {"robot", st.robot},          {"data", std::move(data)}};
+    nlohmann::ordered_json rec = {{"type", "sensor"},    {"t", RoundTo(st.t_s, 1e-6)},
+                                  {"sensor", st.sensor}, {"kind", st.kind},
+                                  {"robot", st.robot},   {"data", std::move(data)}};
     if (!text.empty()) rec["text"] = text;
     log_->Write(rec);
   };
@@ -112,7 +119,8 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
     for (const std::string& type : mounted) {
       const sensor::SensorType& t = *sensor::FindSensorType(type);
       if (!t.header) continue;
-      if (auto entry = t.header(setup_.sensors.Options(type))) robots.back()[entry->first] = entry->second;
+      if (auto entry = t.header(setup_.sensors.Options(type)))
+        robots.back()[entry->first] = entry->second;
     }
   }
   log.Write({{"type", "header"},
@@ -142,10 +150,12 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   // Summary (the only output with wall-clock figures).
   nlohmann::ordered_json collisions = nlohmann::ordered_json::array();
   for (const CollisionRecord& c : outcome.loop.collisions) {
-    collisions.push_back({{"t", c.t_s}, {"robot", c.robot}, {"other_geom", c.other_geom},
-                          {"other_body", c.other_body},
-                          {"p_W", {RoundTo(c.p_W.x(), 1e-4), RoundTo(c.p_W.y(), 1e-4),
-                                   RoundTo(c.p_W.z(), 1e-4)}}});
+    collisions.push_back(
+        {{"t", c.t_s},
+         {"robot", c.robot},
+         {"other_geom", c.other_geom},
+         {"other_body", c.other_body},
+         {"p_W", {RoundTo(c.p_W.x(), 1e-4), RoundTo(c.p_W.y(), 1e-4), RoundTo(c.p_W.z(), 1e-4)}}});
   }
   nlohmann::ordered_json rs = nlohmann::ordered_json::array();
   for (const RobotSummary& r : outcome.loop.robots) {
@@ -154,14 +164,16 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
                   {"waypoints_reached", r.waypoints_reached},
                   {"stopped_by_collision", r.stopped},
                   {"path_finished", r.path_finished},
-                  {"final_pose", {{"x", RoundTo(r.final_pose.x_m, 1e-4)},
-                                  {"y", RoundTo(r.final_pose.y_m, 1e-4)},
-                                  {"yaw_deg", RoundTo(r.final_pose.yaw_rad * 180 / M_PI, 1e-4)}}}});
+                  {"final_pose",
+                   {{"x", RoundTo(r.final_pose.x_m, 1e-4)},
+                    {"y", RoundTo(r.final_pose.y_m, 1e-4)},
+                    {"yaw_deg", RoundTo(r.final_pose.yaw_rad * 180 / M_PI, 1e-4)}}}});
   }
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
   for (const auto& [name, n] : outcome.loop.sensor_updates) {
     const auto it = outcome.loop.sensor_outputs.find(name);
-    counts[name] = {{"updates", n}, {"outputs", it == outcome.loop.sensor_outputs.end() ? 0 : it->second}};
+    counts[name] = {{"updates", n},
+                    {"outputs", it == outcome.loop.sensor_outputs.end() ? 0 : it->second}};
   }
   outcome.summary = {{"scenario", setup_.scenario_file},
                      {"world", setup_.world},
@@ -206,8 +218,9 @@ RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* s
   scenes::BuiltScene scene = scenes::BuildScenario(scenario);
   for (const scenes::RobotConfig& r : setup.robots) {
     if (!scene.floor.IsFree(r.start.x_m, r.start.y_m, 0.3)) {
-      throw scenes::ScenarioError(r.where + ": robot '" + r.name + "' starts on an obstacle (value '" +
-                                  std::to_string(r.start.x_m) + ", " + std::to_string(r.start.y_m) + "')");
+      throw scenes::ScenarioError(r.where + ": robot '" + r.name +
+                                  "' starts on an obstacle (value '" + std::to_string(r.start.x_m) +
+                                  ", " + std::to_string(r.start.y_m) + "')");
     }
   }
   RunOptions options;

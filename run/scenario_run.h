@@ -28,19 +28,19 @@ namespace mjr::run {
 
 /// What the scenario says about a run.
 struct RunSetup {
-  std::string scenario_file;               ///< for the log header and messages
-  std::string world;                       ///< world name, for the log header
-  uint64_t seed = 0;                       ///< run seed (sensor noise streams derive from it)
-  double duration_s = 60;                  ///< simulated seconds
+  std::string scenario_file;  ///< for the log header and messages
+  std::string world;          ///< world name, for the log header
+  uint64_t seed = 0;          ///< run seed (sensor noise streams derive from it)
+  double duration_s = 60;     ///< simulated seconds
   std::vector<scenes::RobotConfig> robots;
   sensor::SensorSettings sensors;
 };
 
 /// How to run it.
 struct RunOptions {
-  bool render = true;          ///< false: camera sensors are not mounted (--no-render)
-  double time_step_s = 0.02;   ///< loop time step, seconds
-  int save_every = 0;          ///< save every Nth camera frame (0 = none)
+  bool render = true;                ///< false: camera sensors are not mounted (--no-render)
+  double time_step_s = 0.02;         ///< loop time step, seconds
+  int save_every = 0;                ///< save every Nth camera frame (0 = none)
   std::filesystem::path frames_dir;  ///< where: frames_dir/<robot>/<frame>/ (if save_every)
 };
 
@@ -91,13 +91,13 @@ void AddRobots(scenes::MjcfDocument& doc, const std::vector<scenes::RobotConfig>
 
 /// A scenario file run as `mjrescue run` runs it.
 struct RunRequest {
-  std::filesystem::path scenario;      ///< scenario YAML
-  std::filesystem::path out;           ///< output folder (log.jsonl, summary.json, frames/)
-  bool render = true;                  ///< false: no cameras (and no EGL context)
-  double time_step_s = 0.02;           ///< loop time step, seconds
-  std::optional<double> duration_s;    ///< simulated seconds (default: the scenario's)
-  int save_every = 0;                  ///< save every Nth camera frame under out/frames/
-  std::optional<bool> camera_labels;   ///< overrides the scenario's sensors.camera.labels
+  std::filesystem::path scenario;     ///< scenario YAML
+  std::filesystem::path out;          ///< output folder (log.jsonl, summary.json, frames/)
+  bool render = true;                 ///< false: no cameras (and no EGL context)
+  double time_step_s = 0.02;          ///< loop time step, seconds
+  std::optional<double> duration_s;   ///< simulated seconds (default: the scenario's)
+  int save_every = 0;                 ///< save every Nth camera frame under out/frames/
+  std::optional<bool> camera_labels;  ///< overrides the scenario's sensors.camera.labels
 };
 
 /// Reads and validates the scenario (robots on free floor, sensor names, options), builds

@@ -25,12 +25,15 @@ std::vector<std::string> AssetVariants(const std::string& kind) {
 Body MakeAsset(MjcfDocument& doc, const std::string& kind, const std::string& id, Rng& rng,
                const AssetOptions& options) {
   if (id.empty() || id.find_first_of(":/ \"<>&") != std::string::npos) {
-    throw std::invalid_argument("asset '" + kind + "': bad id '" + id + "' (empty, or has one of : / space \" < > &)");
+    throw std::invalid_argument("asset '" + kind + "': bad id '" + id +
+                                "' (empty, or has one of : / space \" < > &)");
   }
   if (!options.variant.empty()) {
     bool known = false;
     for (const auto& v : AssetVariants(kind)) known = known || v == options.variant;
-    if (!known) throw std::invalid_argument("asset '" + kind + "': unknown variant '" + options.variant + "'");
+    if (!known)
+      throw std::invalid_argument("asset '" + kind + "': unknown variant '" + options.variant +
+                                  "'");
   }
   if (kind == "victim") return MakeVictim(doc, id, rng, options);
   if (kind == "chair") return MakeChair(doc, id, rng, options);

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "scenes/mjcf.h"
 #include "common/random.h"
+#include "scenes/mjcf.h"
 
 namespace mjr::scenes {
 

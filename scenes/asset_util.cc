@@ -33,7 +33,8 @@ std::string Finish(MjcfDocument& doc, const std::string& finish) {
 Eigen::Vector4d Rgba(double r, double g, double b, double a) { return {r, g, b, a}; }
 
 Eigen::Vector4d Shade(const Eigen::Vector4d& c, double f) {
-  return {std::clamp(c[0] * f, 0.0, 1.0), std::clamp(c[1] * f, 0.0, 1.0), std::clamp(c[2] * f, 0.0, 1.0), c[3]};
+  return {std::clamp(c[0] * f, 0.0, 1.0), std::clamp(c[1] * f, 0.0, 1.0),
+          std::clamp(c[2] * f, 0.0, 1.0), c[3]};
 }
 
 Eigen::Vector4d PickColour(Rng& rng, const std::vector<Eigen::Vector3d>& palette, double jitter) {
@@ -67,7 +68,9 @@ Geom Prim(const std::string& name, const std::string& type, const std::vector<do
   return g;
 }
 
-Eigen::Quaterniond Yaw(double yaw_rad) { return Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond Yaw(double yaw_rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+}
 
 Eigen::Quaterniond ZTo(const Eigen::Vector3d& dir) {
   return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), dir.normalized());

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "scenes/mjcf.h"
 #include "common/random.h"
+#include "scenes/mjcf.h"
 
 namespace mjr::scenes::internal {
 
@@ -22,11 +22,13 @@ Eigen::Vector4d Rgba(double r, double g, double b, double a = 1.0);
 /// An RGB colour scaled by `f` (clamped to [0, 1]), opaque.
 Eigen::Vector4d Shade(const Eigen::Vector4d& c, double f);
 /// A colour picked from `palette` and jittered in brightness by +-`jitter`.
-Eigen::Vector4d PickColour(Rng& rng, const std::vector<Eigen::Vector3d>& palette, double jitter = 0.08);
+Eigen::Vector4d PickColour(Rng& rng, const std::vector<Eigen::Vector3d>& palette,
+                           double jitter = 0.08);
 
 /// A capsule (or cylinder, by `type`) of radius r_m between points a and b.
-Geom Segment(const std::string& name, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r_m,
-             const Eigen::Vector4d& rgba, const std::string& material, const std::string& type = "capsule");
+Geom Segment(const std::string& name, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+             double r_m, const Eigen::Vector4d& rgba, const std::string& material,
+             const std::string& type = "capsule");
 /// A box (or other primitive by `type`) with half sizes `half`, at pos with rotation quat.
 Geom Prim(const std::string& name, const std::string& type, const std::vector<double>& size,
           const Eigen::Vector3d& pos, const Eigen::Quaterniond& quat, const Eigen::Vector4d& rgba,

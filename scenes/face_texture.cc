@@ -20,13 +20,13 @@ const std::vector<cv::Vec3d> kSkinTones = {
 };
 // Hair colours: black, dark brown, brown, auburn, blond, grey, white.
 const std::vector<cv::Vec3d> kHairColours = {
-    {0.05, 0.04, 0.04}, {0.15, 0.09, 0.05}, {0.32, 0.2, 0.1}, {0.45, 0.18, 0.08},
+    {0.05, 0.04, 0.04}, {0.15, 0.09, 0.05}, {0.32, 0.2, 0.1},   {0.45, 0.18, 0.08},
     {0.78, 0.64, 0.38}, {0.55, 0.55, 0.55}, {0.85, 0.85, 0.82},
 };
 // Helmet and cap colours: safety yellow, orange, white, red, blue, green, black.
 const std::vector<cv::Vec3d> kHeadwearColours = {
-    {0.95, 0.8, 0.1}, {0.95, 0.45, 0.08}, {0.92, 0.92, 0.9}, {0.75, 0.1, 0.1},
-    {0.15, 0.25, 0.6}, {0.2, 0.4, 0.2}, {0.08, 0.08, 0.08},
+    {0.95, 0.8, 0.1},  {0.95, 0.45, 0.08}, {0.92, 0.92, 0.9},  {0.75, 0.1, 0.1},
+    {0.15, 0.25, 0.6}, {0.2, 0.4, 0.2},    {0.08, 0.08, 0.08},
 };
 
 cv::Vec3d Lerp(const cv::Vec3d& a, const cv::Vec3d& b, double t) { return a * (1 - t) + b * t; }
@@ -79,13 +79,15 @@ class HeadCanvas {
     std::vector<cv::Point> pts;
     for (const auto& p : deg_pts) pts.push_back(Fixed(Px(p.x, p.y)));
     cv::polylines(img, std::vector<std::vector<cv::Point>>{pts}, false, Bgr(rgb),
-                  std::max(1, static_cast<int>(std::lround(thick_deg * PxPerDeg()))), cv::LINE_AA, kShift);
+                  std::max(1, static_cast<int>(std::lround(thick_deg * PxPerDeg()))), cv::LINE_AA,
+                  kShift);
   }
 
  private:
   static constexpr int kShift = 4;  // sub-pixel bits for OpenCV drawing
   static cv::Point Fixed(const cv::Point2d& p) {
-    return {static_cast<int>(std::lround(p.x * (1 << kShift))), static_cast<int>(std::lround(p.y * (1 << kShift)))};
+    return {static_cast<int>(std::lround(p.x * (1 << kShift))),
+            static_cast<int>(std::lround(p.y * (1 << kShift)))};
   }
   int w_, h_;
 };
@@ -129,9 +131,16 @@ FaceStyle RandomFaceStyle(Rng& rng) {
   s.skin = s.skin.mul(warmth);
   // Hair: darker shades are the most common; grey and white mostly with beards/bald.
   const double hr = rng.Uniform();
-  const int hair = hr < 0.35 ? 0 : hr < 0.6 ? 1 : hr < 0.75 ? 2 : hr < 0.8 ? 3 : hr < 0.9 ? 4 : hr < 0.96 ? 5 : 6;
+  const int hair = hr < 0.35   ? 0
+                   : hr < 0.6  ? 1
+                   : hr < 0.75 ? 2
+                   : hr < 0.8  ? 3
+                   : hr < 0.9  ? 4
+                   : hr < 0.96 ? 5
+                               : 6;
   s.hair = kHairColours[hair] * rng.Uniform(0.85, 1.1);
-  s.iris = rng.Pick(std::vector<cv::Vec3d>{{0.25, 0.15, 0.08}, {0.12, 0.08, 0.05}, {0.3, 0.45, 0.6}, {0.35, 0.45, 0.3}});
+  s.iris = rng.Pick(std::vector<cv::Vec3d>{
+      {0.25, 0.15, 0.08}, {0.12, 0.08, 0.05}, {0.3, 0.45, 0.6}, {0.35, 0.45, 0.3}});
   s.lips = Lerp(s.skin, cv::Vec3d(0.6, 0.25, 0.28), rng.Uniform(0.25, 0.55));
   const double hs = rng.Uniform();
   s.hair_style = hs < 0.08 ? 0 : hs < 0.45 ? 1 : hs < 0.7 ? 2 : hs < 0.9 ? 3 : 4;
@@ -180,9 +189,9 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
         cv::Vec3d col = st.skin * shade;
         const double dc = std::hypot((std::abs(az) - 28) / 12, (el + 12) / 9);
         if (dc < 1) col = Lerp(col, cv::Vec3d(col[0] * 1.06, col[1] * 0.92, col[2] * 0.92), 1 - dc);
-        c.img.at<cv::Vec3b>(y, x) = cv::Vec3b(
-            cv::saturate_cast<uchar>(255 * col[2]), cv::saturate_cast<uchar>(255 * col[1]),
-            cv::saturate_cast<uchar>(255 * col[0]));
+        c.img.at<cv::Vec3b>(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(255 * col[2]),
+                                              cv::saturate_cast<uchar>(255 * col[1]),
+                                              cv::saturate_cast<uchar>(255 * col[0]));
       }
     }
   }
@@ -225,12 +234,15 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
     const double brim = st.headwear == 2 ? 30 : 35;
     std::vector<cv::Point> poly;
     for (int i = 0; i <= 72; ++i) {
-      const cv::Point2d p = c.Px(-180 + 5.0 * i, brim - (st.headwear == 2 ? 6 : 2) * std::cos((-180 + 5.0 * i) * kDeg + M_PI));
+      const cv::Point2d p =
+          c.Px(-180 + 5.0 * i,
+               brim - (st.headwear == 2 ? 6 : 2) * std::cos((-180 + 5.0 * i) * kDeg + M_PI));
       poly.emplace_back(static_cast<int>(p.x * 16), static_cast<int>(p.y * 16));
     }
     poly.emplace_back(W * 16, 0);
     poly.emplace_back(0, 0);
-    cv::fillPoly(c.img, std::vector<std::vector<cv::Point>>{poly}, Bgr(st.headwear_colour), cv::LINE_AA, 4);
+    cv::fillPoly(c.img, std::vector<std::vector<cv::Point>>{poly}, Bgr(st.headwear_colour),
+                 cv::LINE_AA, 4);
     if (st.headwear == 2) {  // a ridge over the helmet
       c.Line({{0, brim + 8}, {0, 89}}, st.headwear_colour * 0.8, 4);
       c.Line({{180, brim - 5}, {180, 89}}, st.headwear_colour * 0.8, 4);
@@ -251,7 +263,10 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
     c.FillEllipse(az, eh, 7.5 * ez, 3.3 * ez, cv::Vec3d(0.9, 0.88, 0.84));
     c.FillEllipse(az + s * 0.3, eh, 3.3 * ez, 3.2 * ez, st.iris);
     c.FillEllipse(az + s * 0.3, eh, 1.5 * ez, 1.5 * ez, cv::Vec3d(0.03, 0.03, 0.03));
-    c.Line({{az - 8 * ez, eh}, {az - 4 * ez, eh + 3.4 * ez}, {az + 4 * ez, eh + 3.6 * ez}, {az + 8 * ez, eh + 0.5}},
+    c.Line({{az - 8 * ez, eh},
+            {az - 4 * ez, eh + 3.4 * ez},
+            {az + 4 * ez, eh + 3.6 * ez},
+            {az + 8 * ez, eh + 0.5}},
            st.hair * 0.4, 1.4);
   }
   // Brows.
@@ -268,7 +283,8 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
     const double tip = eh - 15 * nl;
     c.Blend(c.Ellipse(0, (eh + tip) / 2 - 1, 6 * nw, (eh - tip) / 2 + 2), st.skin * 0.75, 0.35);
     c.Blend(c.Ellipse(0, (eh + tip) / 2, 2 * nw, (eh - tip) / 2), st.skin * 1.15, 0.5);
-    for (double s : {-1.0, 1.0}) c.FillEllipse(s * 2.6 * nw, tip - 1.5, 1.6 * nw, 1.0, st.skin * 0.35);
+    for (double s : {-1.0, 1.0})
+      c.FillEllipse(s * 2.6 * nw, tip - 1.5, 1.6 * nw, 1.0, st.skin * 0.35);
     c.Line({{-4.5 * nw, tip - 0.5}, {0, tip - 2.6}, {4.5 * nw, tip - 0.5}}, st.skin * 0.6, 0.8);
   }
   // Mouth: lips and the line between them, curved by `smile`.
@@ -288,7 +304,8 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
   if (st.beard != 0) {
     const cv::Vec3d bc = st.hair * 0.95;
     if (st.beard == 2 || st.beard == 3) {
-      std::vector<cv::Point2d> m = {{-10 * st.mouth_width, st.mouth_height + 1}, {0, st.mouth_height + 4.5},
+      std::vector<cv::Point2d> m = {{-10 * st.mouth_width, st.mouth_height + 1},
+                                    {0, st.mouth_height + 4.5},
                                     {10 * st.mouth_width, st.mouth_height + 1}};
       c.Line(m, bc, 3.2);
     }
@@ -298,9 +315,20 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
         const cv::Point2d p = c.Px(az, el);
         poly.emplace_back(static_cast<int>(p.x * 16), static_cast<int>(p.y * 16));
       };
-      add(-85, 5); add(-70, -22); add(-45, -34); add(-16, st.mouth_height - 2); add(0, st.mouth_height - 5);
-      add(16, st.mouth_height - 2); add(45, -34); add(70, -22); add(85, 5); add(80, -45); add(40, -62);
-      add(0, -66); add(-40, -62); add(-80, -45);
+      add(-85, 5);
+      add(-70, -22);
+      add(-45, -34);
+      add(-16, st.mouth_height - 2);
+      add(0, st.mouth_height - 5);
+      add(16, st.mouth_height - 2);
+      add(45, -34);
+      add(70, -22);
+      add(85, 5);
+      add(80, -45);
+      add(40, -62);
+      add(0, -66);
+      add(-40, -62);
+      add(-80, -45);
       cv::Mat layer = c.img.clone();
       cv::fillPoly(layer, std::vector<std::vector<cv::Point>>{poly}, Bgr(bc), cv::LINE_AA, 4);
       cv::addWeighted(layer, 0.85, c.img, 0.15, 0, c.img);
@@ -345,7 +373,8 @@ cv::Mat PaintFaceTexture(const FaceStyle& st, int size) {
     for (int k = 0; k < n; ++k) {
       const double v[6] = {rng.Uniform(-70, 70), rng.Uniform(-50, 30), rng.Uniform(5, 15),
                            rng.Uniform(3, 9),    rng.Uniform(-40, 40), rng.Uniform(0.3, 0.6)};
-      c.Blend(c.Ellipse(v[0], v[1], v[2], v[3], v[4]), cv::Vec3d(0.08, 0.07, 0.06), v[5] * st.soot + 0.15);
+      c.Blend(c.Ellipse(v[0], v[1], v[2], v[3], v[4]), cv::Vec3d(0.08, 0.07, 0.06),
+              v[5] * st.soot + 0.15);
     }
   }
   if (st.blood > 0) {

@@ -20,26 +20,26 @@ struct FaceStyle {
   cv::Vec3d hair{0.15, 0.1, 0.05};
   cv::Vec3d iris{0.3, 0.2, 0.1};
   cv::Vec3d lips{0.65, 0.35, 0.35};
-  int hair_style = 0;        ///< 0 bald, 1 short, 2 medium, 3 long, 4 shaved
-  int beard = 0;             ///< 0 none, 1 stubble, 2 moustache, 3 full
+  int hair_style = 0;  ///< 0 bald, 1 short, 2 medium, 3 long, 4 shaved
+  int beard = 0;       ///< 0 none, 1 stubble, 2 moustache, 3 full
   bool glasses = false;
-  int headwear = 0;          ///< 0 none, 1 cap, 2 helmet (painted over the hair; the
-                             ///< victim adds a visor or brim geom)
+  int headwear = 0;  ///< 0 none, 1 cap, 2 helmet (painted over the hair; the
+                     ///< victim adds a visor or brim geom)
   cv::Vec3d headwear_colour{0.9, 0.8, 0.1};
-  double eye_height = 0.0;   ///< eye line, degrees of elevation (about -4..8)
-  double eye_spacing = 15.0; ///< half distance between the eyes, degrees of azimuth
-  double eye_size = 1.0;     ///< scale of the eyes
+  double eye_height = 0.0;      ///< eye line, degrees of elevation (about -4..8)
+  double eye_spacing = 15.0;    ///< half distance between the eyes, degrees of azimuth
+  double eye_size = 1.0;        ///< scale of the eyes
   double brow_thickness = 1.0;  ///< scale
-  double brow_tilt = 0.0;    ///< radians, positive raises the outer ends
-  double nose_length = 1.0;  ///< scale
-  double nose_width = 1.0;   ///< scale
-  double mouth_width = 1.0;  ///< scale
-  double mouth_height = -30; ///< mouth line, degrees of elevation
-  double smile = 0.0;        ///< mouth curvature, -1 (frown) .. 1 (smile)
-  double dust = 0.0;         ///< 0..1 grey dust speckle density
-  double soot = 0.0;         ///< 0..1 dark soot smudges
-  double blood = 0.0;        ///< 0..1 blood marks
-  uint64_t detail_seed = 0;  ///< seeds the speckles, smudges and skin noise
+  double brow_tilt = 0.0;       ///< radians, positive raises the outer ends
+  double nose_length = 1.0;     ///< scale
+  double nose_width = 1.0;      ///< scale
+  double mouth_width = 1.0;     ///< scale
+  double mouth_height = -30;    ///< mouth line, degrees of elevation
+  double smile = 0.0;           ///< mouth curvature, -1 (frown) .. 1 (smile)
+  double dust = 0.0;            ///< 0..1 grey dust speckle density
+  double soot = 0.0;            ///< 0..1 dark soot smudges
+  double blood = 0.0;           ///< 0..1 blood marks
+  uint64_t detail_seed = 0;     ///< seeds the speckles, smudges and skin noise
 };
 
 /// Draws a random face style: skin tones across the human range (Fitzpatrick I-VI), hair,

@@ -19,7 +19,8 @@ void AppendNum(std::string& out, double v) {
 
 // Adds triangle (a, b, c), flipped if needed so that its normal points along `outward`.
 void Tri(TriMesh& m, int a, int b, int c, const Eigen::Vector3d& outward) {
-  const Eigen::Vector3d n = (m.positions[b] - m.positions[a]).cross(m.positions[c] - m.positions[a]);
+  const Eigen::Vector3d n =
+      (m.positions[b] - m.positions[a]).cross(m.positions[c] - m.positions[a]);
   if (n.dot(outward) >= 0) {
     m.triangles.push_back({a, b, c});
   } else {
@@ -88,8 +89,8 @@ TriMesh MakeUvEllipsoid(const Eigen::Vector3d& r, int n_az, int n_el) {
     const double el = M_PI / 2 - M_PI * j / n_el;
     for (int i = 0; i <= n_az; ++i) {
       const double az = -M_PI + 2 * M_PI * i / n_az;
-      const Eigen::Vector3d p(r.x() * std::cos(el) * std::cos(az), r.y() * std::cos(el) * std::sin(az),
-                              r.z() * std::sin(el));
+      const Eigen::Vector3d p(r.x() * std::cos(el) * std::cos(az),
+                              r.y() * std::cos(el) * std::sin(az), r.z() * std::sin(el));
       m.Add(p, {static_cast<double>(i) / n_az, 1.0 - static_cast<double>(j) / n_el});
     }
   }
@@ -115,7 +116,9 @@ TriMesh MakeTexturedPlate(double w, double h, double t) {
   // The other five faces sample the texture's corner.
   const Eigen::Vector2d e(0.002, 0.002);
   auto face = [&](Eigen::Vector3d p0, Eigen::Vector3d p1, Eigen::Vector3d p2, Eigen::Vector3d p3,
-                  Eigen::Vector3d n) { Quad(m, m.Add(p0, e), m.Add(p1, e), m.Add(p2, e), m.Add(p3, e), n); };
+                  Eigen::Vector3d n) {
+    Quad(m, m.Add(p0, e), m.Add(p1, e), m.Add(p2, e), m.Add(p3, e), n);
+  };
   face({x0, y0, z0}, {x0, y1, z0}, {x0, y1, z1}, {x0, y0, z1}, -Eigen::Vector3d::UnitX());
   face({x0, y1, z0}, {x1, y1, z0}, {x1, y1, z1}, {x0, y1, z1}, Eigen::Vector3d::UnitY());
   face({x1, y0, z0}, {x0, y0, z0}, {x0, y0, z1}, {x1, y0, z1}, -Eigen::Vector3d::UnitY());

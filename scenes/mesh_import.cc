@@ -1,9 +1,9 @@
 #include "scenes/mesh_import.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -23,18 +23,27 @@ constexpr int kMaxTexturePx = 512;  // imported textures are downsized to this s
 // The rotation taking the file's up axis to +z (and, for y-up files, their forward +z to +x).
 Eigen::Matrix3d UpAxisRotation(const std::string& up) {
   Eigen::Matrix3d R;
-  if (up == "z") R.setIdentity();
-  else if (up == "y") R << 0, 0, 1, 1, 0, 0, 0, 1, 0;
-  else if (up == "x") R << 0, 1, 0, 0, 0, 1, 1, 0, 0;
-  else if (up == "-z") R << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  else if (up == "-y") R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  else if (up == "-x") R << 0, 1, 0, 0, 0, -1, -1, 0, 0;
-  else throw std::invalid_argument("ImportMesh: up_axis '" + up + "' is not one of x, y, z, -x, -y, -z");
+  if (up == "z")
+    R.setIdentity();
+  else if (up == "y")
+    R << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  else if (up == "x")
+    R << 0, 1, 0, 0, 0, 1, 1, 0, 0;
+  else if (up == "-z")
+    R << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  else if (up == "-y")
+    R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  else if (up == "-x")
+    R << 0, 1, 0, 0, 0, -1, -1, 0, 0;
+  else
+    throw std::invalid_argument("ImportMesh: up_axis '" + up +
+                                "' is not one of x, y, z, -x, -y, -z");
   return R;
 }
 
 // The diffuse texture of a material as a BGR image, or empty when it has none.
-cv::Mat DiffuseTexture(const aiScene* scene, const aiMaterial* mat, const std::filesystem::path& file) {
+cv::Mat DiffuseTexture(const aiScene* scene, const aiMaterial* mat,
+                       const std::filesystem::path& file) {
   aiString path;
   bool found = false;
   for (aiTextureType t : {aiTextureType_DIFFUSE, aiTextureType_BASE_COLOR}) {
@@ -59,12 +68,15 @@ cv::Mat DiffuseTexture(const aiScene* scene, const aiMaterial* mat, const std::f
           img.at<cv::Vec3b>(static_cast<int>(y), static_cast<int>(x)) = cv::Vec3b(t.b, t.g, t.r);
         }
     }
-    if (img.empty()) throw MeshImportError(file.string() + ": embedded texture '" + p + "' cannot be decoded");
+    if (img.empty())
+      throw MeshImportError(file.string() + ": embedded texture '" + p + "' cannot be decoded");
   } else {
     std::filesystem::path tp = std::filesystem::path(p);
     if (tp.is_relative()) tp = file.parent_path() / tp;
     img = cv::imread(tp.string(), cv::IMREAD_COLOR);
-    if (img.empty()) throw MeshImportError(file.string() + ": texture '" + tp.string() + "' is missing or unreadable");
+    if (img.empty())
+      throw MeshImportError(file.string() + ": texture '" + tp.string() +
+                            "' is missing or unreadable");
   }
   const int side = std::max(img.cols, img.rows);
   if (side > kMaxTexturePx) {
@@ -77,33 +89,40 @@ cv::Mat DiffuseTexture(const aiScene* scene, const aiMaterial* mat, const std::f
 Eigen::Vector4d DiffuseColour(const aiMaterial* mat) {
   aiColor4D c(0.7f, 0.7f, 0.7f, 1.0f);
   if (mat->Get(AI_MATKEY_BASE_COLOR, c) != AI_SUCCESS) mat->Get(AI_MATKEY_COLOR_DIFFUSE, c);
-  return {std::clamp<double>(c.r, 0, 1), std::clamp<double>(c.g, 0, 1), std::clamp<double>(c.b, 0, 1),
-          std::clamp<double>(c.a, 0.05, 1)};
+  return {std::clamp<double>(c.r, 0, 1), std::clamp<double>(c.g, 0, 1),
+          std::clamp<double>(c.b, 0, 1), std::clamp<double>(c.a, 0.05, 1)};
 }
 
 }  // namespace
 
-Body ImportMesh(MjcfDocument& doc, const std::filesystem::path& file, const ImportOptions& options) {
+Body ImportMesh(MjcfDocument& doc, const std::filesystem::path& file,
+                const ImportOptions& options) {
   if (options.cls.empty() || options.cls.find_first_of(":/") != std::string::npos) {
-    throw std::invalid_argument("ImportMesh " + file.string() + ": class '" + options.cls + "' is empty or has ':' or '/'");
+    throw std::invalid_argument("ImportMesh " + file.string() + ": class '" + options.cls +
+                                "' is empty or has ':' or '/'");
   }
   if (options.id.empty() || options.id.find_first_of(":/") != std::string::npos) {
-    throw std::invalid_argument("ImportMesh " + file.string() + ": id '" + options.id + "' is empty or has ':' or '/'");
+    throw std::invalid_argument("ImportMesh " + file.string() + ": id '" + options.id +
+                                "' is empty or has ':' or '/'");
   }
   if (!(options.height_m > 0) || !std::isfinite(options.height_m)) {
-    throw std::invalid_argument("ImportMesh " + file.string() + ": height_m " + std::to_string(options.height_m) + " must be > 0");
+    throw std::invalid_argument("ImportMesh " + file.string() + ": height_m " +
+                                std::to_string(options.height_m) + " must be > 0");
   }
   const Eigen::Matrix3d R = UpAxisRotation(options.up_axis);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw MeshImportError(file.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw MeshImportError(file.string() + ": no such file");
 
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                           aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                           aiProcess_ValidateDataStructure);
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->HasMeshes()) {
     const std::string why = importer.GetErrorString();
-    throw MeshImportError(file.string() + ": cannot read mesh (" + (why.empty() ? "no meshes" : why) + ")");
+    throw MeshImportError(file.string() + ": cannot read mesh (" +
+                          (why.empty() ? "no meshes" : why) + ")");
   }
 
   // Gather triangle meshes in the converted frame and their common bounds.
@@ -121,16 +140,19 @@ Body ImportMesh(MjcfDocument& doc, const std::filesystem::path& file, const Impo
     p.name = m->mName.length ? m->mName.C_Str() : "mesh";
     p.material = m->mMaterialIndex;
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
-      const Eigen::Vector3d x = R * Eigen::Vector3d(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z);
-      const Eigen::Vector2d uv = m->HasTextureCoords(0) ? Eigen::Vector2d(m->mTextureCoords[0][v].x, m->mTextureCoords[0][v].y)
-                                                         : Eigen::Vector2d(0, 0);
+      const Eigen::Vector3d x =
+          R * Eigen::Vector3d(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z);
+      const Eigen::Vector2d uv = m->HasTextureCoords(0) ? Eigen::Vector2d(m->mTextureCoords[0][v].x,
+                                                                          m->mTextureCoords[0][v].y)
+                                                        : Eigen::Vector2d(0, 0);
       p.mesh.Add(x, uv);
       box.Extend(x);
     }
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       const aiFace& face = m->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      p.mesh.triangles.push_back({static_cast<int>(face.mIndices[0]), static_cast<int>(face.mIndices[1]),
+      p.mesh.triangles.push_back({static_cast<int>(face.mIndices[0]),
+                                  static_cast<int>(face.mIndices[1]),
                                   static_cast<int>(face.mIndices[2])});
     }
     if (!p.mesh.triangles.empty()) parts.push_back(std::move(p));
@@ -162,7 +184,8 @@ Body ImportMesh(MjcfDocument& doc, const std::filesystem::path& file, const Impo
     g.mesh = mesh_name;
     // Material: the diffuse texture as PNG, or the diffuse colour.
     if (!materials.count(p.material) && !colours.count(p.material)) {
-      const aiMaterial* mat = p.material < scene->mNumMaterials ? scene->mMaterials[p.material] : nullptr;
+      const aiMaterial* mat =
+          p.material < scene->mNumMaterials ? scene->mMaterials[p.material] : nullptr;
       cv::Mat tex = mat ? DiffuseTexture(scene, mat, file) : cv::Mat();
       if (!tex.empty()) {
         materials[p.material] =

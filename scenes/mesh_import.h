@@ -12,10 +12,10 @@ namespace mjr::scenes {
 
 /// Options of ImportMesh().
 struct ImportOptions {
-  std::string cls;         ///< label class, e.g. "chair"; required, no ':' or '/'
-  std::string id;          ///< label id; the body is named "<cls>:<id>"; required
-  double height_m = 1.0;   ///< target size, metres: the height (z extent after up-axis
-                           ///< conversion) becomes height_m; > 0
+  std::string cls;            ///< label class, e.g. "chair"; required, no ':' or '/'
+  std::string id;             ///< label id; the body is named "<cls>:<id>"; required
+  double height_m = 1.0;      ///< target size, metres: the height (z extent after up-axis
+                              ///< conversion) becomes height_m; > 0
   std::string up_axis = "y";  ///< the file's up axis: "x", "y", "z", "-x", "-y", "-z"
 };
 

@@ -14,11 +14,20 @@ std::string Esc(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -50,7 +59,9 @@ struct Writer {
   void Line(int indent, const std::string& s) { os << std::string(2 * indent, ' ') << s << "\n"; }
 };
 
-std::string Attr(const std::string& k, const std::string& v) { return " " + k + "=\"" + Esc(v) + "\""; }
+std::string Attr(const std::string& k, const std::string& v) {
+  return " " + k + "=\"" + Esc(v) + "\"";
+}
 
 std::string Extra(const std::map<std::string, std::string>& extra) {
   std::string o;
@@ -110,8 +121,8 @@ void WriteBodyContents(Writer& w, int ind, const Body& b) {
                     Attr("quat", QuatStr(c.quat)) + Attr("fovy", Num(c.fovy_deg)) + "/>");
   }
   for (const Site& s : b.sites) {
-    std::string t = "<site" + Attr("name", s.name) + Attr("type", s.type) + Attr("size", Nums(s.size)) +
-                    Attr("pos", Vec(s.pos));
+    std::string t = "<site" + Attr("name", s.name) + Attr("type", s.type) +
+                    Attr("size", Nums(s.size)) + Attr("pos", Vec(s.pos));
     if (!IsIdentity(s.quat)) t += Attr("quat", QuatStr(s.quat));
     if (s.rgba) t += Attr("rgba", Vec(*s.rgba));
     t += Attr("group", std::to_string(s.group));
@@ -146,11 +157,16 @@ Aabb GeomBounds(const Geom& g, const MjcfDocument* doc) {
   }
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> pts;
-  if (g.type == "sphere") half.setConstant(sz(0));
-  else if (g.type == "box" || g.type == "ellipsoid") half = {sz(0), sz(1), sz(2)};
-  else if (g.type == "capsule") half = {sz(0), sz(0), sz(1) + sz(0)};
-  else if (g.type == "cylinder") half = {sz(0), sz(0), sz(1)};
-  else if (g.type == "plane") half = {sz(0), sz(1), 0};
+  if (g.type == "sphere")
+    half.setConstant(sz(0));
+  else if (g.type == "box" || g.type == "ellipsoid")
+    half = {sz(0), sz(1), sz(2)};
+  else if (g.type == "capsule")
+    half = {sz(0), sz(0), sz(1) + sz(0)};
+  else if (g.type == "cylinder")
+    half = {sz(0), sz(0), sz(1)};
+  else if (g.type == "plane")
+    half = {sz(0), sz(1), 0};
   else if (g.type == "mesh" && doc) {
     if (const Mesh* m = doc->FindMesh(g.mesh)) pts = m->vertices;
   }
@@ -193,7 +209,8 @@ Aabb Body::Bounds(const MjcfDocument* doc) const {
   for (int sx : {0, 1})
     for (int sy : {0, 1})
       for (int sz : {0, 1}) {
-        const Eigen::Vector3d corner(sx ? local.hi.x() : local.lo.x(), sy ? local.hi.y() : local.lo.y(),
+        const Eigen::Vector3d corner(sx ? local.hi.x() : local.lo.x(),
+                                     sy ? local.hi.y() : local.lo.y(),
                                      sz ? local.hi.z() : local.lo.z());
         out.Extend(pos + quat * corner);
       }
@@ -208,20 +225,24 @@ void Body::Place(const Eigen::Vector3d& p, double yaw_rad) {
 void MjcfDocument::AddFile(const std::string& relative_path, std::string bytes) {
   auto [it, inserted] = files_.try_emplace(relative_path, std::move(bytes));
   if (!inserted && it->second != bytes) {
-    throw std::invalid_argument("asset file '" + relative_path + "' added twice with different content");
+    throw std::invalid_argument("asset file '" + relative_path +
+                                "' added twice with different content");
   }
 }
 
 bool MjcfDocument::HasMaterial(const std::string& name) const {
-  for (const auto& m : materials) if (m.name == name) return true;
+  for (const auto& m : materials)
+    if (m.name == name) return true;
   return false;
 }
 bool MjcfDocument::HasTexture(const std::string& name) const {
-  for (const auto& t : textures) if (t.name == name) return true;
+  for (const auto& t : textures)
+    if (t.name == name) return true;
   return false;
 }
 const Mesh* MjcfDocument::FindMesh(const std::string& name) const {
-  for (const auto& m : meshes) if (m.name == name) return &m;
+  for (const auto& m : meshes)
+    if (m.name == name) return &m;
   return nullptr;
 }
 
@@ -287,7 +308,9 @@ void MjcfDocument::Write(const std::filesystem::path& dir, const std::string& xm
     if (!parent.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(dir / parent, ec);
-      if (ec) throw OutputError((dir / parent).string() + ": cannot create folder (" + ec.message() + ")");
+      if (ec)
+        throw OutputError((dir / parent).string() + ": cannot create folder (" + ec.message() +
+                          ")");
     }
     out.AddText(path, bytes);
   }

@@ -23,8 +23,16 @@ struct Aabb {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e300);
   bool empty() const { return (lo.array() > hi.array()).any(); }
-  void Extend(const Eigen::Vector3d& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-  void Extend(const Aabb& b) { if (!b.empty()) { Extend(b.lo); Extend(b.hi); } }
+  void Extend(const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  void Extend(const Aabb& b) {
+    if (!b.empty()) {
+      Extend(b.lo);
+      Extend(b.hi);
+    }
+  }
   Eigen::Vector3d size() const { return hi - lo; }
   Eigen::Vector3d centre() const { return 0.5 * (lo + hi); }
   /// True if the boxes overlap by more than `tolerance` metres on every axis.
@@ -34,18 +42,18 @@ struct Aabb {
 /// A geom. `type` is MJCF's: plane, sphere, capsule, ellipsoid, cylinder, box, mesh.
 /// `size` holds MJCF's size values (1-3 used, by type). Either pos/quat or fromto.
 struct Geom {
-  std::string name;                       ///< "" = unnamed; part name inside labelled bodies
+  std::string name;  ///< "" = unnamed; part name inside labelled bodies
   std::string type = "box";
-  std::vector<double> size;               ///< MJCF size attribute
+  std::vector<double> size;  ///< MJCF size attribute
   Eigen::Vector3d pos = Eigen::Vector3d::Zero();
   Eigen::Quaterniond quat = Eigen::Quaterniond::Identity();
   std::optional<std::array<double, 6>> fromto;  ///< capsules/cylinders/boxes between points
-  std::string material;                   ///< material asset name, or ""
-  std::string mesh;                       ///< mesh asset name for type "mesh"
+  std::string material;                         ///< material asset name, or ""
+  std::string mesh;                             ///< mesh asset name for type "mesh"
   std::optional<Eigen::Vector4d> rgba;
-  int group = 0;                          ///< MuJoCo visibility group (0-2 are shown)
-  int contype = 1, conaffinity = 1;       ///< collision bits
-  double mass = -1;                       ///< kg; < 0 = MuJoCo's density default
+  int group = 0;                             ///< MuJoCo visibility group (0-2 are shown)
+  int contype = 1, conaffinity = 1;          ///< collision bits
+  double mass = -1;                          ///< kg; < 0 = MuJoCo's density default
   std::map<std::string, std::string> extra;  ///< further attributes, written verbatim
 };
 

@@ -31,7 +31,8 @@ bool Placer::Fits(const Aabb& box_W) const {
   return true;
 }
 
-bool Placer::TryPlace(Body& body, const MjcfDocument& doc, const Eigen::Vector3d& p_W, double yaw_rad) {
+bool Placer::TryPlace(Body& body, const MjcfDocument& doc, const Eigen::Vector3d& p_W,
+                      double yaw_rad) {
   const Eigen::Vector3d old_pos = body.pos;
   const Eigen::Quaterniond old_quat = body.quat;
   body.Place(p_W, yaw_rad);
@@ -45,7 +46,8 @@ bool Placer::TryPlace(Body& body, const MjcfDocument& doc, const Eigen::Vector3d
   return true;
 }
 
-bool Placer::ForcePlace(Body& body, const MjcfDocument& doc, const Eigen::Vector3d& p_W, double yaw_rad) {
+bool Placer::ForcePlace(Body& body, const MjcfDocument& doc, const Eigen::Vector3d& p_W,
+                        double yaw_rad) {
   body.Place(p_W, yaw_rad);
   const Aabb box = body.Bounds(&doc);
   const bool fits = Fits(box);
@@ -66,7 +68,8 @@ bool Placer::PlaceRandomly(Body& body, const MjcfDocument& doc, const Aabb& regi
 
 FloorPlan RasteriseFloor(const Aabb& site_W, const std::vector<Aabb>& boxes_W, double cell_m,
                          double z_lo_m, double z_hi_m) {
-  if (!(cell_m > 0)) throw std::invalid_argument("RasteriseFloor: cell_m " + Num(cell_m) + " must be > 0");
+  if (!(cell_m > 0))
+    throw std::invalid_argument("RasteriseFloor: cell_m " + Num(cell_m) + " must be > 0");
   FloorPlan f;
   f.cell_m = cell_m;
   f.x0 = site_W.lo.x();
@@ -87,7 +90,8 @@ FloorPlan RasteriseFloor(const Aabb& site_W, const std::vector<Aabb>& boxes_W, d
   return f;
 }
 
-std::vector<std::pair<int, int>> FindIntersections(const std::vector<Aabb>& boxes_W, double tolerance_m) {
+std::vector<std::pair<int, int>> FindIntersections(const std::vector<Aabb>& boxes_W,
+                                                   double tolerance_m) {
   std::vector<std::pair<int, int>> out;
   for (size_t i = 0; i < boxes_W.size(); ++i)
     for (size_t j = i + 1; j < boxes_W.size(); ++j)

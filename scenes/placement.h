@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "common/random.h"
 #include "scenes/mjcf.h"
 #include "scenes/world.h"
-#include "common/random.h"
 
 namespace mjr::scenes {
 

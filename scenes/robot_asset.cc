@@ -64,8 +64,8 @@ Body MakeRobotBody(const std::string& name, const RobotAssetOptions& o) {
   base.geoms.push_back(hull);
 
   // Visual body: chassis, four wheels, bumpers.
-  base.geoms.push_back(Visual(p + "chassis", "box", {0.26, 0.165, 0.08},
-                              Eigen::Vector3d(0, 0, 0.19), o.colour));
+  base.geoms.push_back(
+      Visual(p + "chassis", "box", {0.26, 0.165, 0.08}, Eigen::Vector3d(0, 0, 0.19), o.colour));
   for (int i = 0; i < 4; ++i) {
     const double x = (i < 2 ? 1 : -1) * 0.15, y = (i % 2 == 0 ? 1 : -1) * 0.205;
     Geom w = Visual(p + "wheel_" + std::to_string(i), "cylinder", {0.11, 0.045},
@@ -73,10 +73,10 @@ Body MakeRobotBody(const std::string& name, const RobotAssetOptions& o) {
     w.quat = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
     base.geoms.push_back(w);
   }
-  base.geoms.push_back(Visual(p + "bumper_front", "box", {0.02, 0.16, 0.03},
-                              Eigen::Vector3d(0.28, 0, 0.15), dark));
-  base.geoms.push_back(Visual(p + "bumper_rear", "box", {0.02, 0.16, 0.03},
-                              Eigen::Vector3d(-0.28, 0, 0.15), dark));
+  base.geoms.push_back(
+      Visual(p + "bumper_front", "box", {0.02, 0.16, 0.03}, Eigen::Vector3d(0.28, 0, 0.15), dark));
+  base.geoms.push_back(
+      Visual(p + "bumper_rear", "box", {0.02, 0.16, 0.03}, Eigen::Vector3d(-0.28, 0, 0.15), dark));
 
   // Laser scanner at the front of the deck.
   const double lx = RobotDimensions::kLaserForward;
@@ -101,8 +101,8 @@ Body MakeRobotBody(const std::string& name, const RobotAssetOptions& o) {
   pj.type = "hinge";
   pj.axis = Eigen::Vector3d::UnitZ();
   pan.joints.push_back(pj);
-  pan.geoms.push_back(Visual(p + "pan_base", "cylinder", {0.035, 0.01},
-                             Eigen::Vector3d(0, 0, 0), dark));
+  pan.geoms.push_back(
+      Visual(p + "pan_base", "cylinder", {0.035, 0.01}, Eigen::Vector3d(0, 0, 0), dark));
 
   Body tilt;
   tilt.name = name + "_tilt";

@@ -13,10 +13,10 @@ namespace mjr::scenes {
 
 /// Options of the robot body.
 struct RobotAssetOptions {
-  double camera_height_m = 0.5;  ///< camera centre above the ground, metres, in [0.3, 2]
-  double camera_fovy_deg = 34.5; ///< vertical FOV of the MuJoCo camera, degrees
+  double camera_height_m = 0.5;   ///< camera centre above the ground, metres, in [0.3, 2]
+  double camera_fovy_deg = 34.5;  ///< vertical FOV of the MuJoCo camera, degrees
   Eigen::Vector4d colour{0.75, 0.15, 0.1, 1};  ///< body paint (P2AT red)
-  double laser_height_m = 0.32;  ///< scanner origin above the ground, metres
+  double laser_height_m = 0.32;                ///< scanner origin above the ground, metres
 
   /// Throws std::invalid_argument naming the offending value.
   void Validate() const;
@@ -24,8 +24,8 @@ struct RobotAssetOptions {
 
 /// Dimensions of the robot, metres, for placement and tests.
 struct RobotDimensions {
-  static constexpr double kLength = 0.6;       ///< along x, bumper to bumper
-  static constexpr double kWidth = 0.5;        ///< along y, over the wheels
+  static constexpr double kLength = 0.6;            ///< along x, bumper to bumper
+  static constexpr double kWidth = 0.5;             ///< along y, over the wheels
   static constexpr double kGroundClearance = 0.04;  ///< hull bottom above the floor
   static constexpr double kCameraForward = 0.2;     ///< camera centre ahead of the base origin
   static constexpr double kLaserForward = 0.25;     ///< laser origin ahead of the base origin

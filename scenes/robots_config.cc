@@ -1,5 +1,7 @@
 #include "scenes/robots_config.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <set>
 
@@ -63,8 +65,8 @@ PanTiltSchedule ParsePanTilt(const YamlReader& rd, const YAML::Node& node) {
       key.t_s = kr.Double("t_s", 0, 0, kBig);
       key.pan_deg = kr.Double("pan_deg", 0, -360, 360);
       key.tilt_deg = kr.Double("tilt_deg", 0, -89, 89);
-      if (!(key.t_s > last)) rd.Fail(k["t_s"].IsDefined() ? k["t_s"] : k,
-                                  "pan_tilt key times must increase");
+      if (!(key.t_s > last))
+        rd.Fail(k["t_s"].IsDefined() ? k["t_s"] : k, "pan_tilt key times must increase");
       last = key.t_s;
       s.keys.push_back(key);
     }
@@ -86,7 +88,8 @@ std::vector<RobotConfig> ParseRobots(const YAML::Node& robots, const std::string
   if (!robots.IsSequence()) rd.Fail(robots, "robots must be a list");
   std::set<std::string> names;
   for (const YAML::Node& node : robots) {
-    const YamlMap r = rd.Map(node, "robot", {"name", "start", "camera", "sensors", "path", "pan_tilt"});
+    const YamlMap r =
+        rd.Map(node, "robot", {"name", "start", "camera", "sensors", "path", "pan_tilt"});
     RobotConfig rc;
     rc.where = rd.Where(node);
     if (!r.Has("name")) rd.Fail(node, "a robot needs a name");

@@ -18,35 +18,37 @@
 //
 // Errors throw scenes::ScenarioError "file:line:column: message (value 'x')".
 
-#include <yaml-cpp/yaml.h>
-
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/path.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace mjr::scenes {
 
 /// Camera on a robot's pan-tilt mount.
 struct RobotCameraConfig {
-  double height_m = 0.5;   ///< camera centre above the ground, metres, in [0.3, 2]
-  int width = 400;         ///< pixels
-  int height = 300;        ///< pixels
-  double hfov_deg = 45;    ///< horizontal field of view, degrees, in (0, 170)
+  double height_m = 0.5;  ///< camera centre above the ground, metres, in [0.3, 2]
+  int width = 400;        ///< pixels
+  int height = 300;       ///< pixels
+  double hfov_deg = 45;   ///< horizontal field of view, degrees, in (0, 170)
 };
 
 /// One robot of a scenario.
 struct RobotConfig {
-  std::string name;                 ///< unique, [A-Za-z0-9_]+
-  PlanarPose start;                 ///< start pose (yaw from heading_deg)
+  std::string name;  ///< unique, [A-Za-z0-9_]+
+  PlanarPose start;  ///< start pose (yaw from heading_deg)
   RobotCameraConfig camera;
   PathSpec path;
   PanTiltSchedule pan_tilt;
   /// Sensor types mounted on this robot; none given = every sensor in `sensors:`.
   std::optional<std::vector<std::string>> sensors;
   std::vector<std::string> sensor_wheres;  ///< "file:line:column" of each entry of `sensors`
-  std::string where;                ///< "file:line:column" of the entry
+  std::string where;                       ///< "file:line:column" of the entry
 };
 
 /// Parses the `robots:` sequence (an undefined/null node gives no robots). `file` names

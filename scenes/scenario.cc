@@ -10,7 +10,6 @@
 namespace mjr::scenes {
 namespace {
 
-
 std::string Join(const std::vector<std::string>& v) {
   std::string out;
   for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
@@ -18,9 +17,10 @@ std::string Join(const std::vector<std::string>& v) {
 }
 
 // One entry of `objects:`.
-FixedObject ParseObject(const YamlReader& r, const YAML::Node& n, const std::vector<std::string>& kinds) {
-  r.CheckMap(n, {"kind", "variant", "id", "pose", "head_yaw_deg", "head_pitch_deg", "params"}, {"kind", "id", "pose"},
-             "object");
+FixedObject ParseObject(const YamlReader& r, const YAML::Node& n,
+                        const std::vector<std::string>& kinds) {
+  r.CheckMap(n, {"kind", "variant", "id", "pose", "head_yaw_deg", "head_pitch_deg", "params"},
+             {"kind", "id", "pose"}, "object");
   FixedObject f;
   f.where = WhereFromMark(r.file(), n.Mark());
   f.kind = r.String(n["kind"]);
@@ -36,7 +36,8 @@ FixedObject ParseObject(const YamlReader& r, const YAML::Node& n, const std::vec
   }
   f.id = r.String(n["id"]);
   const bool id_ok = std::all_of(f.id.begin(), f.id.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
   if (!id_ok) r.Fail(n["id"], "id may hold only letters, digits, '_' and '-'");
   const YAML::Node pose = n["pose"];
@@ -48,11 +49,13 @@ FixedObject ParseObject(const YamlReader& r, const YAML::Node& n, const std::vec
   if (f.p_W.z() < 0 || f.p_W.z() > 10) r.Fail(pose["z"], "z must be in [0, 10] metres");
   if (n["head_yaw_deg"]) {
     f.head_yaw_deg = r.Double(n["head_yaw_deg"]);
-    if (std::abs(f.head_yaw_deg) > 90) r.Fail(n["head_yaw_deg"], "head_yaw_deg must be in [-90, 90]");
+    if (std::abs(f.head_yaw_deg) > 90)
+      r.Fail(n["head_yaw_deg"], "head_yaw_deg must be in [-90, 90]");
   }
   if (n["head_pitch_deg"]) {
     f.head_pitch_deg = r.Double(n["head_pitch_deg"]);
-    if (std::abs(f.head_pitch_deg) > 60) r.Fail(n["head_pitch_deg"], "head_pitch_deg must be in [-60, 60]");
+    if (std::abs(f.head_pitch_deg) > 60)
+      r.Fail(n["head_pitch_deg"], "head_pitch_deg must be in [-60, 60]");
   }
   if (n["params"]) {
     const YAML::Node p = n["params"];
@@ -76,8 +79,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   const YAML::Node root = r.Parse(yaml_text);
   if (!root.IsDefined() || root.IsNull()) throw ScenarioError(file + ":1:1: empty scenario file");
   r.CheckMap(root,
-             {"world", "seed", "world_options", "objects", "robots", "sensors", "corruptions", "duration_s",
-              "expectations", "description"},
+             {"world", "seed", "world_options", "objects", "robots", "sensors", "corruptions",
+              "duration_s", "expectations", "description"},
              {"world", "seed"}, "scenario");
   Scenario s;
   s.file = file;
@@ -92,8 +95,9 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   if (root["description"]) r.String(root["description"]);
   WorldOptions& o = s.world_options;
   if (const YAML::Node wo = root["world_options"]) {
-    r.CheckMap(wo, {"victims", "chairs", "plants", "clutter", "lighting", "time_of_day_h", "layout"}, {},
-               "world_options");
+    r.CheckMap(wo,
+               {"victims", "chairs", "plants", "clutter", "lighting", "time_of_day_h", "layout"},
+               {}, "world_options");
     auto count = [&](const char* key, std::optional<int>& out) {
       if (!wo[key]) return;
       const int64_t v = r.Int(wo[key]);
@@ -112,13 +116,16 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
     }
     if (wo["time_of_day_h"]) {
       o.time_of_day_h = r.Double(wo["time_of_day_h"]);
-      if (*o.time_of_day_h < 5 || *o.time_of_day_h > 19) r.Fail(wo["time_of_day_h"], "time_of_day_h must be in [5, 19]");
+      if (*o.time_of_day_h < 5 || *o.time_of_day_h > 19)
+        r.Fail(wo["time_of_day_h"], "time_of_day_h must be in [5, 19]");
     }
     if (wo["layout"]) {
       o.layout = r.String(wo["layout"]);
-      const internal::WorldTemplate t = internal::LoadWorldTemplate(WorldsDir() / (s.world + ".yaml"));
+      const internal::WorldTemplate t =
+          internal::LoadWorldTemplate(WorldsDir() / (s.world + ".yaml"));
       if (std::find(t.variants.begin(), t.variants.end(), *o.layout) == t.variants.end()) {
-        r.Fail(wo["layout"], "unknown layout of world '" + s.world + "' (known: " + Join(t.variants) + ")");
+        r.Fail(wo["layout"],
+               "unknown layout of world '" + s.world + "' (known: " + Join(t.variants) + ")");
       }
     }
   }
@@ -128,7 +135,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
     for (const auto& n : objs) {
       FixedObject f = ParseObject(r, n, kinds);
       for (const auto& prev : o.fixed) {
-        if (prev.kind == f.kind && prev.id == f.id) r.Fail(n["id"], "duplicate object '" + f.kind + ":" + f.id + "'");
+        if (prev.kind == f.kind && prev.id == f.id)
+          r.Fail(n["id"], "duplicate object '" + f.kind + ":" + f.id + "'");
       }
       o.fixed.push_back(std::move(f));
     }
@@ -141,7 +149,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   }
   if (root["sensors"]) {
     s.sensors = root["sensors"];
-    if (!s.sensors.IsSequence() && !s.sensors.IsMap()) r.Fail(s.sensors, "sensors must be a list or a map");
+    if (!s.sensors.IsSequence() && !s.sensors.IsMap())
+      r.Fail(s.sensors, "sensors must be a list or a map");
   }
   if (root["corruptions"]) {
     s.corruptions = root["corruptions"];
@@ -155,7 +164,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   }
   if (root["duration_s"]) {
     s.duration_s = r.Double(root["duration_s"]);
-    if (!(s.duration_s > 0 && s.duration_s <= 86400)) r.Fail(root["duration_s"], "duration_s must be in (0, 86400]");
+    if (!(s.duration_s > 0 && s.duration_s <= 86400))
+      r.Fail(root["duration_s"], "duration_s must be in (0, 86400]");
   }
   return s;
 }

@@ -41,14 +41,14 @@ std::string WhereInFile(const std::filesystem::path& file, const YAML::Node& nod
 
 /// A parsed scenario file.
 struct Scenario {
-  std::string file;             ///< path it was read from
-  std::string world;            ///< world template name
-  uint64_t seed = 0;            ///< world seed
-  WorldOptions world_options;   ///< overrides, and `fixed` = the objects list with poses
-  double duration_s = 60;       ///< simulated duration, seconds (> 0)
+  std::string file;            ///< path it was read from
+  std::string world;           ///< world template name
+  uint64_t seed = 0;           ///< world seed
+  WorldOptions world_options;  ///< overrides, and `fixed` = the objects list with poses
+  double duration_s = 60;      ///< simulated duration, seconds (> 0)
   YAML::Node robots, sensors, expectations;  ///< kept raw, with their marks
-  YAML::Node corruptions;       ///< kept raw (camera corruption stages)
-  YAML::Node root;              ///< the whole document, for later sections' error marks
+  YAML::Node corruptions;                    ///< kept raw (camera corruption stages)
+  YAML::Node root;  ///< the whole document, for later sections' error marks
 };
 
 /// Reads and validates a scenario file. Throws ScenarioError.

@@ -18,7 +18,9 @@ cv::Vec3d Jitter(Rng& rng, const cv::Vec3d& c, double amount) {
   const double f = 1.0 + rng.Uniform(-amount, amount);
   return c * f;
 }
-cv::Scalar Bgr(const cv::Vec3d& rgb) { return cv::Scalar(255 * rgb[2], 255 * rgb[1], 255 * rgb[0]); }
+cv::Scalar Bgr(const cv::Vec3d& rgb) {
+  return cv::Scalar(255 * rgb[2], 255 * rgb[1], 255 * rgb[0]);
+}
 
 // Adds smooth noise of amplitude `amp` (fraction of the value) at cell size `cell` pixels.
 void AddNoise(cv::Mat& img, Rng& rng, double amp, int cell) {
@@ -47,7 +49,11 @@ cv::Mat Paint(const std::string& kind, Rng& rng) {
   auto pick = [&](const std::vector<cv::Vec3d>& v) { return Jitter(rng, rng.Pick(v), 0.08); };
   if (kind == "brick") {
     // 16 courses of 6.25 cm (brick + mortar) per metre; 4 bricks per course.
-    const cv::Vec3d brick = pick({{0.6, 0.28, 0.2}, {0.7, 0.4, 0.28}, {0.5, 0.22, 0.16}, {0.75, 0.6, 0.45}, {0.45, 0.3, 0.25}});
+    const cv::Vec3d brick = pick({{0.6, 0.28, 0.2},
+                                  {0.7, 0.4, 0.28},
+                                  {0.5, 0.22, 0.16},
+                                  {0.75, 0.6, 0.45},
+                                  {0.45, 0.3, 0.25}});
     const cv::Vec3d mortar = pick({{0.75, 0.73, 0.7}, {0.55, 0.53, 0.5}, {0.85, 0.82, 0.75}});
     img.setTo(Bgr(mortar));
     const int rows = 16, cols = 4, ch = kSize / rows, cw = kSize / cols, m = 2;
@@ -69,18 +75,27 @@ cv::Mat Paint(const std::string& kind, Rng& rng) {
     // Formwork joints every half metre.
     cv::line(img, cv::Point(0, kSize / 2), cv::Point(kSize, kSize / 2), Bgr(base * 0.8), 1);
   } else if (kind == "tiles") {
-    const cv::Vec3d tile = pick({{0.92, 0.92, 0.9}, {0.75, 0.82, 0.85}, {0.85, 0.8, 0.7}, {0.3, 0.32, 0.35}, {0.6, 0.7, 0.6}});
+    const cv::Vec3d tile = pick({{0.92, 0.92, 0.9},
+                                 {0.75, 0.82, 0.85},
+                                 {0.85, 0.8, 0.7},
+                                 {0.3, 0.32, 0.35},
+                                 {0.6, 0.7, 0.6}});
     const cv::Vec3d grout = tile * 0.7;
     img.setTo(Bgr(grout));
     const int n = rng.Bernoulli(0.5) ? 5 : 8;  // 20 cm or 12.5 cm tiles
     const int s = kSize / n;
     for (int r = 0; r < n; ++r)
       for (int c = 0; c < n; ++c) {
-        cv::rectangle(img, cv::Rect(c * s + 1, r * s + 1, s - 2, s - 2), Bgr(Jitter(rng, tile, 0.04)), -1);
+        cv::rectangle(img, cv::Rect(c * s + 1, r * s + 1, s - 2, s - 2),
+                      Bgr(Jitter(rng, tile, 0.04)), -1);
       }
     AddNoise(img, rng, 0.03, 8);
   } else if (kind == "plaster") {
-    const cv::Vec3d base = pick({{0.9, 0.88, 0.82}, {0.85, 0.8, 0.7}, {0.8, 0.85, 0.8}, {0.88, 0.82, 0.78}, {0.75, 0.78, 0.85}});
+    const cv::Vec3d base = pick({{0.9, 0.88, 0.82},
+                                 {0.85, 0.8, 0.7},
+                                 {0.8, 0.85, 0.8},
+                                 {0.88, 0.82, 0.78},
+                                 {0.75, 0.78, 0.85}});
     img.setTo(Bgr(base));
     AddNoise(img, rng, 0.05, 24);
     AddNoise(img, rng, 0.03, 3);
@@ -93,7 +108,8 @@ cv::Mat Paint(const std::string& kind, Rng& rng) {
       }
     }
   } else if (kind == "wood_floor") {
-    const cv::Vec3d wood = pick({{0.6, 0.42, 0.25}, {0.45, 0.3, 0.18}, {0.75, 0.6, 0.42}, {0.35, 0.22, 0.14}});
+    const cv::Vec3d wood =
+        pick({{0.6, 0.42, 0.25}, {0.45, 0.3, 0.18}, {0.75, 0.6, 0.42}, {0.35, 0.22, 0.14}});
     const int planks = 8;  // 12.5 cm boards
     const int w = kSize / planks;
     for (int i = 0; i < planks; ++i) {
@@ -104,7 +120,8 @@ cv::Mat Paint(const std::string& kind, Rng& rng) {
       cv::line(img, cv::Point(0, i * w), cv::Point(kSize, i * w), Bgr(c * 0.55), 1);
       for (int g = 0; g < 4; ++g) {  // grain
         const int y = i * w + static_cast<int>(rng.Uniform(2, w - 2));
-        cv::line(img, cv::Point(0, y), cv::Point(kSize, y + static_cast<int>(rng.Uniform(-3, 3))), Bgr(c * 0.85), 1, cv::LINE_AA);
+        cv::line(img, cv::Point(0, y), cv::Point(kSize, y + static_cast<int>(rng.Uniform(-3, 3))),
+                 Bgr(c * 0.85), 1, cv::LINE_AA);
       }
     }
     AddNoise(img, rng, 0.05, 6);
@@ -115,26 +132,34 @@ cv::Mat Paint(const std::string& kind, Rng& rng) {
     Speckle(img, rng, 2500, 1, base * 1.8, 0.3);
     Speckle(img, rng, 800, 1, base * 0.5, 0.2);
   } else if (kind == "grass") {
-    const cv::Vec3d base = pick({{0.22, 0.4, 0.12}, {0.3, 0.45, 0.15}, {0.35, 0.4, 0.18}, {0.4, 0.42, 0.2}});
+    const cv::Vec3d base =
+        pick({{0.22, 0.4, 0.12}, {0.3, 0.45, 0.15}, {0.35, 0.4, 0.18}, {0.4, 0.42, 0.2}});
     img.setTo(Bgr(base));
     AddNoise(img, rng, 0.2, 20);
     for (int i = 0; i < 2500; ++i) {  // blades
-      const double v[4] = {rng.Uniform(0, kSize), rng.Uniform(0, kSize), rng.Uniform(-3, 3), rng.Uniform(0.7, 1.35)};
+      const double v[4] = {rng.Uniform(0, kSize), rng.Uniform(0, kSize), rng.Uniform(-3, 3),
+                           rng.Uniform(0.7, 1.35)};
       cv::line(img, cv::Point(static_cast<int>(v[0]), static_cast<int>(v[1])),
-               cv::Point(static_cast<int>(v[0] + v[2]), static_cast<int>(v[1]) - 5), Bgr(base * v[3]), 1, cv::LINE_AA);
+               cv::Point(static_cast<int>(v[0] + v[2]), static_cast<int>(v[1]) - 5),
+               Bgr(base * v[3]), 1, cv::LINE_AA);
     }
   } else if (kind == "gravel") {
     const cv::Vec3d base = pick({{0.55, 0.52, 0.48}, {0.62, 0.58, 0.5}, {0.45, 0.45, 0.47}});
     img.setTo(Bgr(base * 0.7));
     for (int i = 0; i < 1800; ++i) {
-      const double v[5] = {rng.Uniform(0, kSize), rng.Uniform(0, kSize), rng.Uniform(2, 5), rng.Uniform(1.5, 4),
-                           rng.Uniform(0, 180)};
+      const double v[5] = {rng.Uniform(0, kSize), rng.Uniform(0, kSize), rng.Uniform(2, 5),
+                           rng.Uniform(1.5, 4), rng.Uniform(0, 180)};
       const cv::Vec3d c = Jitter(rng, base, 0.25);
       cv::ellipse(img, cv::Point(static_cast<int>(v[0]), static_cast<int>(v[1])),
-                  cv::Size(static_cast<int>(v[2]), static_cast<int>(v[3])), v[4], 0, 360, Bgr(c), -1, cv::LINE_AA);
+                  cv::Size(static_cast<int>(v[2]), static_cast<int>(v[3])), v[4], 0, 360, Bgr(c),
+                  -1, cv::LINE_AA);
     }
   } else if (kind == "carpet") {
-    const cv::Vec3d base = pick({{0.5, 0.15, 0.15}, {0.2, 0.25, 0.45}, {0.45, 0.45, 0.42}, {0.3, 0.35, 0.25}, {0.6, 0.5, 0.38}});
+    const cv::Vec3d base = pick({{0.5, 0.15, 0.15},
+                                 {0.2, 0.25, 0.45},
+                                 {0.45, 0.45, 0.42},
+                                 {0.3, 0.35, 0.25},
+                                 {0.6, 0.5, 0.38}});
     img.setTo(Bgr(base));
     AddNoise(img, rng, 0.08, 2);
     AddNoise(img, rng, 0.08, 32);
@@ -153,7 +178,8 @@ cv::Mat Paint(const std::string& kind, Rng& rng) {
 }  // namespace
 
 std::vector<std::string> SurfaceKinds() {
-  return {"brick", "concrete", "tiles", "plaster", "wood_floor", "asphalt", "grass", "gravel", "carpet"};
+  return {"brick",   "concrete", "tiles",  "plaster", "wood_floor",
+          "asphalt", "grass",    "gravel", "carpet"};
 }
 
 std::string MakeSurfaceMaterial(MjcfDocument& doc, const std::string& kind, Rng& rng) {
@@ -180,14 +206,15 @@ std::string MakeSurfaceMaterial(MjcfDocument& doc, const std::string& kind, Rng&
 Geom MakeSurfaceBox(MjcfDocument& doc, const std::string& material, const Eigen::Vector3d& h) {
   if (!(h.minCoeff() > 0)) throw std::invalid_argument("MakeSurfaceBox: half sizes must be > 0");
   char buf[96];
-  std::snprintf(buf, sizeof(buf), "surface_box_%lld_%lld_%lld", std::llround(h.x() * 1000), std::llround(h.y() * 1000),
-                std::llround(h.z() * 1000));
+  std::snprintf(buf, sizeof(buf), "surface_box_%lld_%lld_%lld", std::llround(h.x() * 1000),
+                std::llround(h.y() * 1000), std::llround(h.z() * 1000));
   const std::string name = buf;
   if (!doc.FindMesh(name)) {
     TriMesh m;
     const double t = 1.0 / kSurfaceTileM;
     // Each face: corners counter-clockwise seen from outside, u along its first edge.
-    auto face = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& du, const Eigen::Vector3d& dv) {
+    auto face = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& du,
+                    const Eigen::Vector3d& dv) {
       const double lu = du.norm() * t, lv = dv.norm() * t;
       const int a = m.Add(o, {0, 0}), b = m.Add(o + du, {lu, 0}), c = m.Add(o + du + dv, {lu, lv}),
                 d = m.Add(o + dv, {0, lv});
@@ -196,12 +223,12 @@ Geom MakeSurfaceBox(MjcfDocument& doc, const std::string& material, const Eigen:
     };
     const double x = h.x(), y = h.y(), z = h.z();
     using V = Eigen::Vector3d;
-    face(V(x, -y, -z), V(0, 2 * y, 0), V(0, 0, 2 * z));    // +x
-    face(V(-x, y, -z), V(0, -2 * y, 0), V(0, 0, 2 * z));   // -x
-    face(V(x, y, -z), V(-2 * x, 0, 0), V(0, 0, 2 * z));    // +y
-    face(V(-x, -y, -z), V(2 * x, 0, 0), V(0, 0, 2 * z));   // -y
-    face(V(-x, -y, z), V(2 * x, 0, 0), V(0, 2 * y, 0));    // +z
-    face(V(-x, y, -z), V(2 * x, 0, 0), V(0, -2 * y, 0));   // -z
+    face(V(x, -y, -z), V(0, 2 * y, 0), V(0, 0, 2 * z));   // +x
+    face(V(-x, y, -z), V(0, -2 * y, 0), V(0, 0, 2 * z));  // -x
+    face(V(x, y, -z), V(-2 * x, 0, 0), V(0, 0, 2 * z));   // +y
+    face(V(-x, -y, -z), V(2 * x, 0, 0), V(0, 0, 2 * z));  // -y
+    face(V(-x, -y, z), V(2 * x, 0, 0), V(0, 2 * y, 0));   // +z
+    face(V(-x, y, -z), V(2 * x, 0, 0), V(0, -2 * y, 0));  // -z
     AddMesh(doc, name, m);
   }
   Geom g;

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "scenes/mjcf.h"
 #include "common/random.h"
+#include "scenes/mjcf.h"
 
 namespace mjr::scenes {
 
@@ -33,6 +33,7 @@ inline constexpr double kSurfaceTileM = 1.0;
 /// (from MakeSurfaceMaterial) appears at its true scale on every face whatever the size.
 /// The mesh "surface_box_<hx>_<hy>_<hz>" (millimetres) is added to `doc` once per size.
 /// Collides like a box (MuJoCo uses the mesh's convex hull). Precondition: all halves > 0.
-Geom MakeSurfaceBox(MjcfDocument& doc, const std::string& material, const Eigen::Vector3d& half_size_m);
+Geom MakeSurfaceBox(MjcfDocument& doc, const std::string& material,
+                    const Eigen::Vector3d& half_size_m);
 
 }  // namespace mjr::scenes

@@ -22,15 +22,16 @@ constexpr double kDeg = M_PI / 180.0;
 
 // Clothing palettes, RGB.
 const std::vector<Vector3d> kShirts = {
-    {0.9, 0.9, 0.88}, {0.15, 0.25, 0.55}, {0.6, 0.1, 0.1},  {0.2, 0.45, 0.25}, {0.35, 0.35, 0.38},
-    {0.08, 0.08, 0.1}, {0.85, 0.75, 0.2}, {0.95, 0.45, 0.1}, {0.55, 0.7, 0.85}, {0.5, 0.3, 0.5},
-    {0.75, 0.55, 0.4}, {0.9, 0.9, 0.2},
+    {0.9, 0.9, 0.88},   {0.15, 0.25, 0.55}, {0.6, 0.1, 0.1},   {0.2, 0.45, 0.25},
+    {0.35, 0.35, 0.38}, {0.08, 0.08, 0.1},  {0.85, 0.75, 0.2}, {0.95, 0.45, 0.1},
+    {0.55, 0.7, 0.85},  {0.5, 0.3, 0.5},    {0.75, 0.55, 0.4}, {0.9, 0.9, 0.2},
 };
 const std::vector<Vector3d> kTrousers = {
-    {0.15, 0.2, 0.35}, {0.1, 0.1, 0.12}, {0.6, 0.52, 0.38}, {0.35, 0.35, 0.35},
+    {0.15, 0.2, 0.35}, {0.1, 0.1, 0.12},  {0.6, 0.52, 0.38},  {0.35, 0.35, 0.35},
     {0.3, 0.22, 0.15}, {0.28, 0.32, 0.2}, {0.25, 0.35, 0.55},
 };
-const std::vector<Vector3d> kShoes = {{0.05, 0.05, 0.05}, {0.3, 0.18, 0.1}, {0.85, 0.85, 0.85}, {0.2, 0.2, 0.25}};
+const std::vector<Vector3d> kShoes = {
+    {0.05, 0.05, 0.05}, {0.3, 0.18, 0.1}, {0.85, 0.85, 0.85}, {0.2, 0.2, 0.25}};
 const std::vector<Vector3d> kGloves = {{0.5, 0.4, 0.2}, {0.15, 0.15, 0.15}, {0.8, 0.6, 0.1}};
 
 // Joint angles of a posture in the victim's upright frame (face +x, left +y, up +z).
@@ -48,7 +49,7 @@ struct PostureAngles {
   LegAngles leg_left, leg_right;
   double head_pitch = 0;  // extra head pitch of the posture (positive looks up), degrees
   Quaterniond root = Quaterniond::Identity();  // rotation of the whole figure
-  bool head_level = false;  // head faces +x upright whatever the root (buried)
+  bool head_level = false;                     // head faces +x upright whatever the root (buried)
 };
 
 // Direction of a limb: hanging (-z) swung by flex towards +x and by abd towards side s.
@@ -62,7 +63,8 @@ PostureAngles Posture(const std::string& name, Rng& rng) {
   PostureAngles p;
   auto jitter = [&](double& v, double amount) { v += rng.Uniform(-amount, amount); };
   // Arm: upper flex, upper abduction, elbow bend (added to the flex), forearm abduction.
-  auto arm = [&](double flex_lo, double flex_hi, double abd_lo, double abd_hi, double bend_lo, double bend_hi) {
+  auto arm = [&](double flex_lo, double flex_hi, double abd_lo, double abd_hi, double bend_lo,
+                 double bend_hi) {
     LimbAngles a;
     a.upper_flex = rng.Uniform(flex_lo, flex_hi);
     a.upper_abd = rng.Uniform(abd_lo, abd_hi);
@@ -91,7 +93,8 @@ PostureAngles Posture(const std::string& name, Rng& rng) {
     // thigh flex), so feet and seat both rest on the floor.
     p.leg_left = leg(100, 130, 0, 0, 90);
     p.leg_right = leg(95, 130, 0, 0, 90);
-    for (LegAngles* l : {&p.leg_left, &p.leg_right}) l->calf_flex = 180 - l->thigh_flex - rng.Uniform(0, 5);
+    for (LegAngles* l : {&p.leg_left, &p.leg_right})
+      l->calf_flex = 180 - l->thigh_flex - rng.Uniform(0, 5);
     p.arm_left = arm(-30, -15, 30, 40, 0, 10);
     p.arm_right = arm(30, 55, 5, 12, 30, 50);
   } else if (name == "kneeling") {
@@ -147,41 +150,48 @@ TriMesh HeadMesh(const Vector3d& r, double nose_scale) {
       p.x() *= 1.0 - 0.06 * t;
     }
     // Nose bump, brow ridge and cheek bones push the surface out along the face.
-    const double nose = 0.13 * nose_scale * std::exp(-(az * az / 60.0 + (el + 9) * (el + 9) / 90.0));
+    const double nose =
+        0.13 * nose_scale * std::exp(-(az * az / 60.0 + (el + 9) * (el + 9) / 90.0));
     const double brow = 0.035 * std::exp(-(az * az / 500.0 + (el - 14) * (el - 14) / 20.0));
-    const double socket = -0.03 * std::exp(-((std::abs(az) - 15) * (std::abs(az) - 15) / 40.0 + (el - 5) * (el - 5) / 25.0));
+    const double socket =
+        -0.03 *
+        std::exp(-((std::abs(az) - 15) * (std::abs(az) - 15) / 40.0 + (el - 5) * (el - 5) / 25.0));
     p.x() += r.x() * (nose + brow + socket) * std::max(0.0, std::cos(az * kDeg));
   }
   return m;
 }
 
-std::string MarkRgb(const Eigen::Vector4d& c) { return Num(c[0]) + " " + Num(c[1]) + " " + Num(c[2]); }
+std::string MarkRgb(const Eigen::Vector4d& c) {
+  return Num(c[0]) + " " + Num(c[1]) + " " + Num(c[2]);
+}
 
 }  // namespace
 
 const std::vector<std::string>& VictimPartNames() {
   static const std::vector<std::string> kParts = {
-      "head",           "chest",          "pelvis",      "upper_arm_left", "upper_arm_right",
+      "head",           "chest",           "pelvis",     "upper_arm_left", "upper_arm_right",
       "lower_arm_left", "lower_arm_right", "hand_left",  "hand_right",     "thigh_left",
-      "thigh_right",    "calf_left",      "calf_right",  "foot_left",      "foot_right"};
+      "thigh_right",    "calf_left",       "calf_right", "foot_left",      "foot_right"};
   return kParts;
 }
 
 const std::vector<std::string>& VictimPostures() {
-  static const std::vector<std::string> kPostures = {"standing",    "sitting",     "kneeling", "lying_back",
-                                                     "lying_front", "lying_side", "buried"};
+  static const std::vector<std::string> kPostures = {
+      "standing", "sitting", "kneeling", "lying_back", "lying_front", "lying_side", "buried"};
   return kPostures;
 }
 
 Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetOptions& options) {
-  const std::string posture = options.variant.empty() ? rng.Pick(VictimPostures()) : options.variant;
+  const std::string posture =
+      options.variant.empty() ? rng.Pick(VictimPostures()) : options.variant;
   bool known = false;
   for (const auto& p : VictimPostures()) known = known || p == posture;
   if (!known) throw std::invalid_argument("victim '" + id + "': unknown posture '" + posture + "'");
   const double drawn_h = rng.Uniform(1.5, 1.95);
   const double H = internal::Param(options.params, "height_m", drawn_h);
   if (!(H >= 1.5 && H <= 1.95)) {
-    throw std::invalid_argument("victim '" + id + "': height_m " + std::to_string(H) + " outside [1.5, 1.95]");
+    throw std::invalid_argument("victim '" + id + "': height_m " + std::to_string(H) +
+                                " outside [1.5, 1.95]");
   }
   const double build = rng.Uniform(0.85, 1.2);  // girth
   const std::string name = "victim:" + id;
@@ -212,7 +222,9 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
     t.rgb2 = shirt2.head<3>();
     t.width = t.height = 32;
     if (t.builtin == "flat") {
-      t.extra = {{"mark", "random"}, {"random", "0.3"}, {"markrgb", MarkRgb(internal::Shade(shirt2, 0.8))}};
+      t.extra = {{"mark", "random"},
+                 {"random", "0.3"},
+                 {"markrgb", MarkRgb(internal::Shade(shirt2, 0.8))}};
     }
     doc.textures.push_back(t);
     Material m;
@@ -261,17 +273,19 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
   add(Prim(part("pelvis"), "box", {pelvis_half_d, pelvis_half_w, 0.055 * H}, W(pelvis_c), R_torso,
            trousers, cloth));
   {
-    Geom g = Prim(part("chest"), "box", {chest_half_d, chest_half_w, 0.115 * H}, W(chest_c), R_torso,
-                  shirt, shirt_mat);
+    Geom g = Prim(part("chest"), "box", {chest_half_d, chest_half_w, 0.115 * H}, W(chest_c),
+                  R_torso, shirt, shirt_mat);
     if (!shirt_rgba) g.rgba.reset();
     add(g);
     const Vector3d shoulder_lift = shoulder_mid - up * (0.02 * H);
     Geom s = Segment(name + "/shoulders/chest", W(shoulder_lift - lat * (chest_half_w - 0.02)),
-                     W(shoulder_lift + lat * (chest_half_w - 0.02)), chest_half_d * 0.9, shirt, shirt_mat);
+                     W(shoulder_lift + lat * (chest_half_w - 0.02)), chest_half_d * 0.9, shirt,
+                     shirt_mat);
     if (!shirt_rgba) s.rgba.reset();
     add(s);
     const Vector3d waist_a = W(up * (0.03 * H)), waist_b = W(up * (0.1 * H));
-    Geom waist = Segment(name + "/waist/chest", waist_a, waist_b, std::min(chest_half_d, pelvis_half_w) * 0.95, shirt, shirt_mat);
+    Geom waist = Segment(name + "/waist/chest", waist_a, waist_b,
+                         std::min(chest_half_d, pelvis_half_w) * 0.95, shirt, shirt_mat);
     if (!shirt_rgba) waist.rgba.reset();
     add(waist);
   }
@@ -283,13 +297,16 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
     const Vector3d head_c = neck_b + up * (0.062 * H);
     Quaterniond R_head = R_torso;
     if (pa.head_level) R_head = Quaterniond::Identity();
-    R_head = R_head * Quaterniond(Eigen::AngleAxisd(options.head_yaw_deg * kDeg, Vector3d::UnitZ())) *
-             Quaterniond(Eigen::AngleAxisd(-(options.head_pitch_deg + pa.head_pitch) * kDeg, Vector3d::UnitY()));
+    R_head = R_head *
+             Quaterniond(Eigen::AngleAxisd(options.head_yaw_deg * kDeg, Vector3d::UnitZ())) *
+             Quaterniond(Eigen::AngleAxisd(-(options.head_pitch_deg + pa.head_pitch) * kDeg,
+                                           Vector3d::UnitY()));
     Body head;
     head.name = prefix + "_head_frame";  // no ':' so it is not a labelled instance itself
     head.pos = W(head_c);
     head.quat = R_head.normalized();
-    const std::string tex = AddTexturedMaterial(doc, prefix + "_face", PaintFaceTexture(face), 0.15, 0.2);
+    const std::string tex =
+        AddTexturedMaterial(doc, prefix + "_face", PaintFaceTexture(face), 0.15, 0.2);
     // Head radii are proportional to the height, so victims share one OBJ (the head of a
     // 1.75 m person) per nose size, in steps of 0.05, scaled uniformly by the mesh's scale
     // attribute (uniform, so that MuJoCo's vertex normals stay right).
@@ -311,17 +328,21 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
     g.material = tex;
     head.geoms.push_back(g);
     // Headwear geometry: a cap's visor or a helmet's dome and brim.
-    const Eigen::Vector4d hw = Rgba(face.headwear_colour[0], face.headwear_colour[1], face.headwear_colour[2]);
+    const Eigen::Vector4d hw =
+        Rgba(face.headwear_colour[0], face.headwear_colour[1], face.headwear_colour[2]);
     if (face.headwear == 1) {
-      head.geoms.push_back(Prim(name + "/visor/head", "box", {0.035 * H / 1.75, 0.06 * H / 1.75, 0.004},
-                                Vector3d(head_r.x() * 0.95, 0, head_r.z() * 0.5),
-                                Quaterniond(Eigen::AngleAxisd(-0.2, Vector3d::UnitY())), hw, Finish(doc, "plastic")));
+      head.geoms.push_back(Prim(
+          name + "/visor/head", "box", {0.035 * H / 1.75, 0.06 * H / 1.75, 0.004},
+          Vector3d(head_r.x() * 0.95, 0, head_r.z() * 0.5),
+          Quaterniond(Eigen::AngleAxisd(-0.2, Vector3d::UnitY())), hw, Finish(doc, "plastic")));
     } else if (face.headwear == 2) {
       head.geoms.push_back(Prim(name + "/helmet/head", "ellipsoid",
                                 {head_r.x() * 1.1, head_r.y() * 1.18, head_r.z() * 0.7},
-                                Vector3d(-0.005, 0, head_r.z() * 0.5), Quaterniond::Identity(), hw, Finish(doc, "plastic")));
+                                Vector3d(-0.005, 0, head_r.z() * 0.5), Quaterniond::Identity(), hw,
+                                Finish(doc, "plastic")));
       head.geoms.push_back(Prim(name + "/brim/head", "cylinder", {head_r.x() * 1.18, 0.004},
-                                Vector3d(0.005, 0, head_r.z() * 0.42), Quaterniond::Identity(), hw, Finish(doc, "plastic")));
+                                Vector3d(0.005, 0, head_r.z() * 0.42), Quaterniond::Identity(), hw,
+                                Finish(doc, "plastic")));
     }
     body.children.push_back(head);
   }
@@ -330,16 +351,20 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
   for (int s : {1, -1}) {
     const std::string side = s > 0 ? "left" : "right";
     const LimbAngles& a = s > 0 ? pa.arm_left : pa.arm_right;
-    const Vector3d shoulder = shoulder_mid + lat * (s * (chest_half_w + r_upper * 0.6)) - up * (0.01 * H);
+    const Vector3d shoulder =
+        shoulder_mid + lat * (s * (chest_half_w + r_upper * 0.6)) - up * (0.01 * H);
     const Vector3d elbow = shoulder + R_spine * LimbDir(a.upper_flex, a.upper_abd, s) * upper_len;
     const Vector3d wrist = elbow + R_spine * LimbDir(a.lower_flex, a.lower_abd, s) * fore_len;
-    const Vector3d hand_end = wrist + R_spine * LimbDir(a.lower_flex, a.lower_abd, s) * (hand_len - r_hand);
-    add(Segment(part("upper_arm_" + side), W(shoulder), W(elbow), r_upper, sleeve, long_sleeves ? shirt_mat : skin_mat));
+    const Vector3d hand_end =
+        wrist + R_spine * LimbDir(a.lower_flex, a.lower_abd, s) * (hand_len - r_hand);
+    add(Segment(part("upper_arm_" + side), W(shoulder), W(elbow), r_upper, sleeve,
+                long_sleeves ? shirt_mat : skin_mat));
     if (!shirt_rgba && long_sleeves) body.geoms.back().rgba.reset();
     add(Segment(part("lower_arm_" + side), W(elbow), W(wrist), r_fore, long_sleeves ? sleeve : skin,
                 long_sleeves ? shirt_mat : skin_mat));
     if (!shirt_rgba && long_sleeves) body.geoms.back().rgba.reset();
-    add(Segment(part("hand_" + side), W(wrist), W(hand_end), r_hand, gloves ? glove_col : skin, gloves ? cloth : skin_mat));
+    add(Segment(part("hand_" + side), W(wrist), W(hand_end), r_hand, gloves ? glove_col : skin,
+                gloves ? cloth : skin_mat));
   }
   // Legs.
   for (int s : {1, -1}) {
@@ -352,7 +377,8 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
     const Vector3d toe = ankle + foot_dir * (0.12 * H);
     const Vector3d heel = ankle - foot_dir * (0.015 * H);
     add(Segment(part("thigh_" + side), W(hip), W(knee), r_thigh, trousers, cloth));
-    add(Segment(part("calf_" + side), W(knee), W(ankle), r_calf, shorts ? skin : trousers, shorts ? skin_mat : cloth));
+    add(Segment(part("calf_" + side), W(knee), W(ankle), r_calf, shorts ? skin : trousers,
+                shorts ? skin_mat : cloth));
     add(Segment(part("foot_" + side), W(heel), W(toe), 0.024 * H, shoes, Finish(doc, "plastic")));
   }
 
@@ -369,19 +395,22 @@ Body MakeVictim(MjcfDocument& doc, const std::string& id, Rng& rng, const AssetO
     const double x_end = head_box.lo.x() - 0.06;  // rubble stops short of the head
     const double x0 = b.lo.x() - 0.05;
     const int n = 9 + static_cast<int>(rng.UniformInt(0, 4));
-    const std::vector<Vector3d> greys = {{0.55, 0.53, 0.5}, {0.45, 0.43, 0.4}, {0.62, 0.58, 0.52}, {0.4, 0.36, 0.32}};
+    const std::vector<Vector3d> greys = {
+        {0.55, 0.53, 0.5}, {0.45, 0.43, 0.4}, {0.62, 0.58, 0.52}, {0.4, 0.36, 0.32}};
     for (int i = 0; i < n; ++i) {
       const double t = (i + 0.5) / n;
       const double cx = x0 + t * (x_end - x0);
-      const double v[7] = {rng.Uniform(0.1, 0.2),  rng.Uniform(0.15, 0.32), rng.Uniform(0.05, 0.12),
-                           rng.Uniform(-0.12, 0.12), rng.Uniform(0.12, 0.22), rng.Uniform(-0.6, 0.6),
+      const double v[7] = {rng.Uniform(0.1, 0.2),   rng.Uniform(0.15, 0.32),
+                           rng.Uniform(0.05, 0.12), rng.Uniform(-0.12, 0.12),
+                           rng.Uniform(0.12, 0.22), rng.Uniform(-0.6, 0.6),
                            rng.Uniform(-0.3, 0.3)};
       const double hx = v[0], hy = v[1], hz = v[2];
       const double cy = v[3] - (i % 2 ? 0.1 : -0.1), cz = v[4], yaw = v[5], tilt = v[6];
       const Eigen::Vector4d col = internal::PickColour(rng, greys);
-      cover.geoms.push_back(Prim("", "box", {hx, hy, hz}, Vector3d(cx, cy, cz),
-                                 internal::Yaw(yaw) * Quaterniond(Eigen::AngleAxisd(tilt, Vector3d::UnitX())), col,
-                                 Finish(doc, "matte")));
+      cover.geoms.push_back(
+          Prim("", "box", {hx, hy, hz}, Vector3d(cx, cy, cz),
+               internal::Yaw(yaw) * Quaterniond(Eigen::AngleAxisd(tilt, Vector3d::UnitX())), col,
+               Finish(doc, "matte")));
     }
     // Keep every chunk clear of the head and above the floor.
     for (Geom& g : cover.geoms) {

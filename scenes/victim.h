@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "common/random.h"
 #include "scenes/asset_factory.h"
 #include "scenes/mjcf.h"
-#include "common/random.h"
 
 namespace mjr::scenes {
 

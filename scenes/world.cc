@@ -26,18 +26,21 @@ WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
   ss << in.rdbuf();
   const YamlReader r = YamlReader::Throwing<WorldError>(file.string());
   const YAML::Node root = r.Parse(ss.str());
-  r.CheckMap(root,
-             {"name", "split", "description", "layout", "variants", "size_m", "lighting", "time_of_day_h",
-              "floor", "walls", "victims", "chairs", "plants", "clutter", "clutter_kinds", "postures"},
-             {"name", "split", "description", "layout", "variants", "size_m", "lighting", "floor", "walls",
-              "victims", "chairs", "plants", "clutter", "clutter_kinds"},
-             "world template");
+  r.CheckMap(
+      root,
+      {"name", "split", "description", "layout", "variants", "size_m", "lighting", "time_of_day_h",
+       "floor", "walls", "victims", "chairs", "plants", "clutter", "clutter_kinds", "postures"},
+      {"name", "split", "description", "layout", "variants", "size_m", "lighting", "floor", "walls",
+       "victims", "chairs", "plants", "clutter", "clutter_kinds"},
+      "world template");
   WorldTemplate t;
   t.file = file.string();
   t.name = r.String(root["name"]);
-  if (t.name != file.stem().string()) r.Fail(root["name"], "name must match the file name '" + file.stem().string() + "'");
+  if (t.name != file.stem().string())
+    r.Fail(root["name"], "name must match the file name '" + file.stem().string() + "'");
   t.split = r.String(root["split"]);
-  if (t.split != "train" && t.split != "test") r.Fail(root["split"], "split must be 'train' or 'test'");
+  if (t.split != "train" && t.split != "test")
+    r.Fail(root["split"], "split must be 'train' or 'test'");
   t.description = r.String(root["description"]);
   t.layout = r.String(root["layout"]);
   if (!Layouts().count(t.layout)) r.Fail(root["layout"], "unknown layout");
@@ -51,7 +54,8 @@ WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
   };
   auto irange = [&](const YAML::Node& n) {
     auto [a, b] = r.Range(n);
-    if (a < 0 || b > 200 || a != std::floor(a) || b != std::floor(b)) r.Fail(n, "count range must be integers in [0, 200]");
+    if (a < 0 || b > 200 || a != std::floor(a) || b != std::floor(b))
+      r.Fail(n, "count range must be integers in [0, 200]");
     return IntRange{static_cast<int>(a), static_cast<int>(b)};
   };
   t.size_x = range(size["x"], 6, 60);
@@ -60,7 +64,8 @@ WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
   t.lighting = r.Strings(root["lighting"]);
   for (size_t i = 0; i < t.lighting.size(); ++i) {
     const auto& l = t.lighting[i];
-    if (l != "sun" && l != "lamps" && l != "emergency") r.Fail(root["lighting"][i], "lighting must be sun, lamps or emergency");
+    if (l != "sun" && l != "lamps" && l != "emergency")
+      r.Fail(root["lighting"][i], "lighting must be sun, lamps or emergency");
   }
   if (root["time_of_day_h"]) t.time_of_day_h = range(root["time_of_day_h"], 5, 19);
   t.floor = r.Strings(root["floor"]);
@@ -99,8 +104,9 @@ WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
 
 const std::map<std::string, LayoutFn>& Layouts() {
   static const std::map<std::string, LayoutFn> layouts = {
-      {"office", LayoutOffice}, {"house", LayoutHouse},   {"hall", LayoutHall},   {"warehouse", LayoutWarehouse},
-      {"carpark", LayoutCarPark}, {"street", LayoutStreet}, {"rubble", LayoutRubble}, {"park", LayoutPark},
+      {"office", LayoutOffice},       {"house", LayoutHouse},     {"hall", LayoutHall},
+      {"warehouse", LayoutWarehouse}, {"carpark", LayoutCarPark}, {"street", LayoutStreet},
+      {"rubble", LayoutRubble},       {"park", LayoutPark},
   };
   return layouts;
 }
@@ -131,7 +137,8 @@ SiteBuilder::SiteBuilder(const WorldTemplate& t, uint64_t seed, const WorldOptio
     if (std::find(t.variants.begin(), t.variants.end(), *options.layout) == t.variants.end()) {
       std::string list;
       for (const auto& v : t.variants) list += (list.empty() ? "" : ", ") + v;
-      throw WorldError("world '" + t.name + "': unknown layout '" + *options.layout + "' (known: " + list + ")");
+      throw WorldError("world '" + t.name + "': unknown layout '" + *options.layout +
+                       "' (known: " + list + ")");
     }
     scene_.layout = *options.layout;
   } else {
@@ -139,8 +146,8 @@ SiteBuilder::SiteBuilder(const WorldTemplate& t, uint64_t seed, const WorldOptio
   }
   const std::string drawn_light = layout_rng_.Pick(t.lighting);
   scene_.lighting = options.lighting ? *options.lighting : drawn_light;
-  const int v = t.victims.Draw(layout_rng_), c = t.chairs.Draw(layout_rng_), p = t.plants.Draw(layout_rng_),
-            k = t.clutter.Draw(layout_rng_);
+  const int v = t.victims.Draw(layout_rng_), c = t.chairs.Draw(layout_rng_),
+            p = t.plants.Draw(layout_rng_), k = t.clutter.Draw(layout_rng_);
   victims_ = options.victims.value_or(v);
   chairs_ = options.chairs.value_or(c);
   plants_ = options.plants.value_or(p);
@@ -155,13 +162,16 @@ SiteBuilder::SiteBuilder(const WorldTemplate& t, uint64_t seed, const WorldOptio
   d.fovy_deg = 45;
 }
 
-std::string SiteBuilder::Surface(const std::string& kind) { return MakeSurfaceMaterial(doc(), kind, surface_rng_); }
+std::string SiteBuilder::Surface(const std::string& kind) {
+  return MakeSurfaceMaterial(doc(), kind, surface_rng_);
+}
 
 std::string SiteBuilder::SurfaceFrom(const std::vector<std::string>& kinds) {
   return Surface(surface_rng_.Pick(kinds));
 }
 
-std::string SiteBuilder::Colour(const std::string& name, const Eigen::Vector4d& rgba, double specular) {
+std::string SiteBuilder::Colour(const std::string& name, const Eigen::Vector4d& rgba,
+                                double specular) {
   const std::string mat = "world_" + name;
   if (!doc().HasMaterial(mat)) {
     Material m;
@@ -183,7 +193,8 @@ void SiteBuilder::Ground(const std::string& material, double margin_m) {
   doc().worldbody.geoms.push_back(g);
 }
 
-void SiteBuilder::Patch(const std::string& name, const Aabb& xy, const std::string& material, double lift_m) {
+void SiteBuilder::Patch(const std::string& name, const Aabb& xy, const std::string& material,
+                        double lift_m) {
   // A finite plane (planes take shadows without acne, unlike thin boxes); no collisions.
   Geom g;
   g.name = name + "_" + std::to_string(static_count_++);
@@ -208,8 +219,8 @@ void SiteBuilder::StaticBox(const std::string& name, const Aabb& box, const std:
   scene_.walls_W.push_back(box);
 }
 
-void SiteBuilder::StaticCylinder(const std::string& name, const Eigen::Vector2d& c, double r, double z0, double z1,
-                                 const std::string& material) {
+void SiteBuilder::StaticCylinder(const std::string& name, const Eigen::Vector2d& c, double r,
+                                 double z0, double z1, const std::string& material) {
   Geom g;
   g.name = name + "_" + std::to_string(static_count_++);
   g.type = "cylinder";
@@ -224,7 +235,8 @@ void SiteBuilder::StaticCylinder(const std::string& name, const Eigen::Vector2d&
   scene_.walls_W.push_back(box);
 }
 
-void SiteBuilder::AddFace(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& n, double h) {
+void SiteBuilder::AddFace(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                          const Eigen::Vector2d& n, double h) {
   if ((b - a).norm() < 0.4) return;
   faces_.push_back(WallFace{a, b, n, h});
 }
@@ -257,24 +269,27 @@ std::vector<Piece> WallPieces(double lo, double hi, double h, const std::vector<
 
 }  // namespace
 
-void SiteBuilder::WallX(const std::string& name, double x0, double x1, double y, double thickness, double h,
-                        const std::string& material, std::vector<Opening> openings, bool face_pos, bool face_neg) {
+void SiteBuilder::WallX(const std::string& name, double x0, double x1, double y, double thickness,
+                        double h, const std::string& material, std::vector<Opening> openings,
+                        bool face_pos, bool face_neg) {
   Wall(0, name, x0, x1, y, thickness, h, material, std::move(openings), face_pos, face_neg);
 }
 
-void SiteBuilder::WallY(const std::string& name, double y0, double y1, double x, double thickness, double h,
-                        const std::string& material, std::vector<Opening> openings, bool face_pos, bool face_neg) {
+void SiteBuilder::WallY(const std::string& name, double y0, double y1, double x, double thickness,
+                        double h, const std::string& material, std::vector<Opening> openings,
+                        bool face_pos, bool face_neg) {
   Wall(1, name, y0, y1, x, thickness, h, material, std::move(openings), face_pos, face_neg);
 }
 
-void SiteBuilder::Wall(int along, const std::string& name, double lo, double hi, double at, double thickness,
-                       double h, const std::string& material, std::vector<Opening> openings, bool face_pos,
-                       bool face_neg) {
+void SiteBuilder::Wall(int along, const std::string& name, double lo, double hi, double at,
+                       double thickness, double h, const std::string& material,
+                       std::vector<Opening> openings, bool face_pos, bool face_neg) {
   const int across = 1 - along;
   const double t = thickness / 2;
   // Door/window frames are thick along their own x: turn their x across the wall.
   const double filler_yaw = along == 0 ? M_PI / 2 : 0;
-  std::sort(openings.begin(), openings.end(), [](const Opening& x, const Opening& y) { return x.centre < y.centre; });
+  std::sort(openings.begin(), openings.end(),
+            [](const Opening& x, const Opening& y) { return x.centre < y.centre; });
   // Size openings with fillers to the filler's bounds.
   std::vector<std::optional<Body>> fillers(openings.size());
   for (size_t i = 0; i < openings.size(); ++i) {
@@ -372,30 +387,35 @@ void SiteBuilder::Record(Body body, const std::string& kind) {
   doc().worldbody.children.push_back(std::move(body));
 }
 
-bool SiteBuilder::PlaceAt(Body body, const std::string& kind, const Eigen::Vector3d& p_W, double yaw_rad) {
+bool SiteBuilder::PlaceAt(Body body, const std::string& kind, const Eigen::Vector3d& p_W,
+                          double yaw_rad) {
   if (!placer_.TryPlace(body, doc(), p_W, yaw_rad)) return false;
   Record(std::move(body), kind);
   return true;
 }
 
-bool SiteBuilder::PlaceBodyIn(Body body, const std::string& kind, const Aabb& region, int attempts, double yaw_lo,
-                              double yaw_hi) {
-  if (!placer_.PlaceRandomly(body, doc(), region, object_rng_, attempts, yaw_lo, yaw_hi)) return false;
+bool SiteBuilder::PlaceBodyIn(Body body, const std::string& kind, const Aabb& region, int attempts,
+                              double yaw_lo, double yaw_hi) {
+  if (!placer_.PlaceRandomly(body, doc(), region, object_rng_, attempts, yaw_lo, yaw_hi))
+    return false;
   Record(std::move(body), kind);
   return true;
 }
 
-bool SiteBuilder::PlaceIn(const std::string& kind, const Aabb& region, int attempts, const std::string& variant,
-                          AssetOptions options) {
+bool SiteBuilder::PlaceIn(const std::string& kind, const Aabb& region, int attempts,
+                          const std::string& variant, AssetOptions options) {
   return PlaceBodyIn(Make(kind, variant, std::move(options)), kind, region, attempts);
 }
 
-bool SiteBuilder::PlaceAgainstWall(Body body, const std::string& kind, double z_m, int attempts, int face) {
+bool SiteBuilder::PlaceAgainstWall(Body body, const std::string& kind, double z_m, int attempts,
+                                   int face) {
   if (faces_.empty()) return false;
   const double g = placer_.gap() * 1.5;
   for (int k = 0; k < attempts; ++k) {
     const WallFace& f =
-        face >= 0 ? faces_[static_cast<size_t>(face)] : faces_[static_cast<size_t>(object_rng_.UniformInt(0, int64_t(faces_.size()) - 1))];
+        face >= 0
+            ? faces_[static_cast<size_t>(face)]
+            : faces_[static_cast<size_t>(object_rng_.UniformInt(0, int64_t(faces_.size()) - 1))];
     const double t = object_rng_.Uniform();
     const Eigen::Vector2d p = f.a + t * (f.b - f.a);
     const double yaw = std::atan2(f.normal.y(), f.normal.x());
@@ -415,17 +435,20 @@ bool SiteBuilder::PlaceAgainstWall(Body body, const std::string& kind, double z_
   return false;
 }
 
-bool SiteBuilder::PlaceBeside(Body body, const std::string& kind, const Aabb& anchor, const Eigen::Vector2d& dir,
-                              double extra_gap_m, bool face_anchor, double jitter_m) {
+bool SiteBuilder::PlaceBeside(Body body, const std::string& kind, const Aabb& anchor,
+                              const Eigen::Vector2d& dir, double extra_gap_m, bool face_anchor,
+                              double jitter_m) {
   const int axis = std::abs(dir.x()) >= std::abs(dir.y()) ? 0 : 1, other = 1 - axis;
   const double s = dir[axis] >= 0 ? 1.0 : -1.0;
-  const double yaw = face_anchor ? std::atan2(-s * (axis == 1), -s * (axis == 0)) : object_rng_.Uniform(0, 2 * M_PI);
+  const double yaw = face_anchor ? std::atan2(-s * (axis == 1), -s * (axis == 0))
+                                 : object_rng_.Uniform(0, 2 * M_PI);
   body.Place(Eigen::Vector3d::Zero(), yaw);
   const Aabb bb = body.Bounds(&doc());
   const double g = placer_.gap() * 1.5 + extra_gap_m;
   Eigen::Vector3d pos(0, 0, 0);
   pos[axis] = s > 0 ? anchor.hi[axis] + g - bb.lo[axis] : anchor.lo[axis] - g - bb.hi[axis];
-  pos[other] = anchor.centre()[other] - bb.centre()[other] + (jitter_m > 0 ? object_rng_.Uniform(-jitter_m, jitter_m) : 0);
+  pos[other] = anchor.centre()[other] - bb.centre()[other] +
+               (jitter_m > 0 ? object_rng_.Uniform(-jitter_m, jitter_m) : 0);
   if (!placer_.TryPlace(body, doc(), pos, yaw)) return false;
   Record(std::move(body), kind);
   return true;
@@ -439,8 +462,10 @@ void SiteBuilder::Lights(const std::vector<Eigen::Vector2d>& lamp_xy) {
     const double t = options_.time_of_day_h ? *options_.time_of_day_h : tmpl_.time_of_day_h.Draw(r);
     // Sun rises in the east (+x) at 6 h, is highest at noon, sets in the west at 18 h.
     const double az = M_PI * (t - 6.0) / 12.0 + r.Uniform(-0.3, 0.3);
-    const double el = std::max(0.15, 1.15 * std::sin(M_PI * std::clamp((t - 5.5) / 13.0, 0.0, 1.0)));
-    const Eigen::Vector3d to_sun(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az) * 0.6 + 0.3, std::sin(el));
+    const double el =
+        std::max(0.15, 1.15 * std::sin(M_PI * std::clamp((t - 5.5) / 13.0, 0.0, 1.0)));
+    const Eigen::Vector3d to_sun(std::cos(el) * std::cos(az),
+                                 std::cos(el) * std::sin(az) * 0.6 + 0.3, std::sin(el));
     const double warm = std::clamp(1.0 - el / 0.8, 0.0, 1.0);  // low sun is warmer
     Light sun;
     sun.name = "sun";
@@ -448,7 +473,8 @@ void SiteBuilder::Lights(const std::vector<Eigen::Vector2d>& lamp_xy) {
     sun.castshadow = true;
     sun.dir = -to_sun.normalized();
     sun.pos = to_sun.normalized() * 30.0;
-    sun.diffuse = Eigen::Vector3d(0.85, 0.82 - 0.15 * warm, 0.75 - 0.35 * warm) * r.Uniform(0.75, 0.95);
+    sun.diffuse =
+        Eigen::Vector3d(0.85, 0.82 - 0.15 * warm, 0.75 - 0.35 * warm) * r.Uniform(0.75, 0.95);
     sun.specular = Eigen::Vector3d::Constant(0.2);
     sun.ambient = Eigen::Vector3d(0.28, 0.29, 0.32);
     d.worldbody.lights.push_back(sun);
@@ -521,10 +547,11 @@ void SiteBuilder::PlaceFixedObjects() {
     }
     const bool fits = placer_.ForcePlace(body, doc(), f.p_W, f.yaw_deg * M_PI / 180.0);
     if (!fits) {
-      throw WorldError((f.where.empty() ? std::string("object") : f.where) + ": object '" + f.kind + ":" + f.id +
-                       "' at (" + Num(f.p_W.x()) + ", " + Num(f.p_W.y()) + ", " + Num(f.p_W.z()) +
-                       ") intersects a wall or another object, or leaves the site [" + Num(site.lo.x()) + ", " +
-                       Num(site.hi.x()) + "] x [" + Num(site.lo.y()) + ", " + Num(site.hi.y()) + "]");
+      throw WorldError(
+          (f.where.empty() ? std::string("object") : f.where) + ": object '" + f.kind + ":" + f.id +
+          "' at (" + Num(f.p_W.x()) + ", " + Num(f.p_W.y()) + ", " + Num(f.p_W.z()) +
+          ") intersects a wall or another object, or leaves the site [" + Num(site.lo.x()) + ", " +
+          Num(site.hi.x()) + "] x [" + Num(site.lo.y()) + ", " + Num(site.hi.y()) + "]");
     }
     Record(std::move(body), f.kind);
   }
@@ -544,7 +571,8 @@ bool SiteBuilder::PlaceByDoor(Body& body, const std::string& kind, int attempts)
   if (doors_.empty()) return false;
   const double g = placer_.gap() * 1.5;
   for (int k = 0; k < attempts; ++k) {
-    const DoorSpot& d = doors_[static_cast<size_t>(object_rng_.UniformInt(0, int64_t(doors_.size()) - 1))];
+    const DoorSpot& d =
+        doors_[static_cast<size_t>(object_rng_.UniformInt(0, int64_t(doors_.size()) - 1))];
     const int along = d.along, across = 1 - along;
     const double side = object_rng_.Bernoulli(0.5) ? 1 : -1;   // which side of the doorway
     const double front = object_rng_.Bernoulli(0.5) ? 1 : -1;  // which face of the wall
@@ -554,8 +582,10 @@ bool SiteBuilder::PlaceByDoor(Body& body, const std::string& kind, int attempts)
     body.Place(Eigen::Vector3d::Zero(), yaw);
     const Aabb bb = body.Bounds(&doc());
     Eigen::Vector3d pos = Eigen::Vector3d::Zero();
-    pos[along] = side > 0 ? d.centre + d.width / 2 + 0.1 - bb.lo[along] : d.centre - d.width / 2 - 0.1 - bb.hi[along];
-    pos[across] = front > 0 ? d.at + d.thickness / 2 + g - bb.lo[across] : d.at - d.thickness / 2 - g - bb.hi[across];
+    pos[along] = side > 0 ? d.centre + d.width / 2 + 0.1 - bb.lo[along]
+                          : d.centre - d.width / 2 - 0.1 - bb.hi[along];
+    pos[across] = front > 0 ? d.at + d.thickness / 2 + g - bb.lo[across]
+                            : d.at - d.thickness / 2 - g - bb.hi[across];
     if (placer_.TryPlace(body, doc(), pos, yaw)) {
       Record(std::move(body), kind);
       return true;
@@ -568,7 +598,8 @@ void SiteBuilder::PlantsByWalls(int count) {
   for (int i = 0; i < count; ++i) {
     Body plant = Make("plant");
     if (i % 2 == 0 && PlaceByDoor(plant, "plant", 12)) continue;
-    if (!PlaceAgainstWall(plant, "plant", 0, 30)) PlaceBodyIn(std::move(plant), "plant", Region(0.5), 30);
+    if (!PlaceAgainstWall(plant, "plant", 0, 30))
+      PlaceBodyIn(std::move(plant), "plant", Region(0.5), 30);
   }
 }
 
@@ -593,7 +624,9 @@ void SiteBuilder::ScatterChairs(int count, const Aabb& region) {
   for (int i = 0; i < count; ++i) PlaceIn("chair", region, 40);
 }
 
-Aabb SiteBuilder::Region(double margin_m) const { return Box(-sx_ / 2 + margin_m, sx_ / 2 - margin_m, -sy_ / 2 + margin_m, sy_ / 2 - margin_m); }
+Aabb SiteBuilder::Region(double margin_m) const {
+  return Box(-sx_ / 2 + margin_m, sx_ / 2 - margin_m, -sy_ / 2 + margin_m, sy_ / 2 - margin_m);
+}
 
 Aabb SiteBuilder::Box(double x0, double x1, double y0, double y1) const {
   Aabb b;
@@ -626,9 +659,12 @@ bool FloorPlan::Occupied(int i, int j) const {
 bool FloorPlan::IsFree(double x, double y, double clearance_m) const {
   if (nx <= 0 || ny <= 0) return false;
   const double r = std::max(0.0, clearance_m);
-  if (x - r < x0 || y - r < y0 || x + r > x0 + nx * cell_m || y + r > y0 + ny * cell_m) return false;
-  const int i0 = static_cast<int>(std::floor((x - r - x0) / cell_m)), i1 = static_cast<int>(std::floor((x + r - x0) / cell_m));
-  const int j0 = static_cast<int>(std::floor((y - r - y0) / cell_m)), j1 = static_cast<int>(std::floor((y + r - y0) / cell_m));
+  if (x - r < x0 || y - r < y0 || x + r > x0 + nx * cell_m || y + r > y0 + ny * cell_m)
+    return false;
+  const int i0 = static_cast<int>(std::floor((x - r - x0) / cell_m)),
+            i1 = static_cast<int>(std::floor((x + r - x0) / cell_m));
+  const int j0 = static_cast<int>(std::floor((y - r - y0) / cell_m)),
+            j1 = static_cast<int>(std::floor((y + r - y0) / cell_m));
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
       // Nearest point of the cell to (x, y) must be farther than r for the cell to not matter.
@@ -650,7 +686,8 @@ double FloorPlan::FreeFraction() const {
 
 void WorldOptions::Validate() const {
   auto count = [](const char* what, const std::optional<int>& v) {
-    if (v && (*v < 0 || *v > 200)) throw WorldError(std::string(what) + " " + std::to_string(*v) + " must be in [0, 200]");
+    if (v && (*v < 0 || *v > 200))
+      throw WorldError(std::string(what) + " " + std::to_string(*v) + " must be in [0, 200]");
   };
   count("victims", victims);
   count("chairs", chairs);
@@ -672,7 +709,8 @@ std::filesystem::path WorldsDir() {
 std::vector<WorldInfo> ListWorlds() {
   const auto dir = WorldsDir();
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw WorldError(dir.string() + ": world template folder not found");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw WorldError(dir.string() + ": world template folder not found");
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());

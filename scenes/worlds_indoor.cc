@@ -8,8 +8,8 @@
 namespace mjr::scenes::internal {
 namespace {
 
-constexpr double kOuterWall = 0.2;  // outer wall thickness, metres
-constexpr double kInnerWall = 0.14; // partition thickness, metres
+constexpr double kOuterWall = 0.2;   // outer wall thickness, metres
+constexpr double kInnerWall = 0.14;  // partition thickness, metres
 
 // Four outer walls on the site boundary, faces inwards; windows on the walls listed.
 void OuterWalls(SiteBuilder& b, const std::string& mat, bool windows_north, bool windows_south,
@@ -28,19 +28,20 @@ void OuterWalls(SiteBuilder& b, const std::string& mat, bool windows_north, bool
     }
     return o;
   };
-  b.WallX("wall", -hx - kOuterWall / 2, hx + kOuterWall / 2, hy + kOuterWall / 2, kOuterWall, h, mat,
-          windows(2 * hx, windows_north), false, true);
+  b.WallX("wall", -hx - kOuterWall / 2, hx + kOuterWall / 2, hy + kOuterWall / 2, kOuterWall, h,
+          mat, windows(2 * hx, windows_north), false, true);
   std::vector<Opening> south = windows(2 * hx, windows_south);
   for (auto& d : south_doors) south.push_back(d);
   // Doors replace windows they overlap.
   std::vector<Opening> kept;
   for (const auto& o : south) {
     bool clash = false;
-    for (const auto& d : south_doors) clash = clash || (o.filler_kind == "window" && std::abs(o.centre - d.centre) < 1.6);
+    for (const auto& d : south_doors)
+      clash = clash || (o.filler_kind == "window" && std::abs(o.centre - d.centre) < 1.6);
     if (!clash) kept.push_back(o);
   }
-  b.WallX("wall", -hx - kOuterWall / 2, hx + kOuterWall / 2, -hy - kOuterWall / 2, kOuterWall, h, mat, kept, true,
-          false);
+  b.WallX("wall", -hx - kOuterWall / 2, hx + kOuterWall / 2, -hy - kOuterWall / 2, kOuterWall, h,
+          mat, kept, true, false);
   b.WallY("wall", -hy, hy, hx + kOuterWall / 2, kOuterWall, h, mat, {}, false, true);
   b.WallY("wall", -hy, hy, -hx - kOuterWall / 2, kOuterWall, h, mat, {}, true, false);
 }
@@ -68,12 +69,15 @@ int DeskWithChair(SiteBuilder& b, int face, int chairs_left) {
   const Aabb desk = b.last_bounds();
   const Eigen::Vector2d front = LastFront(b);
   const std::string design = b.object_rng().Bernoulli(0.6) ? "office" : "";
-  return b.PlaceBeside(b.Make("chair", design), "chair", desk, front, b.object_rng().Uniform(0.0, 0.15), true, 0.2) ? 1
-                                                                                                              : 0;
+  return b.PlaceBeside(b.Make("chair", design), "chair", desk, front,
+                       b.object_rng().Uniform(0.0, 0.15), true, 0.2)
+             ? 1
+             : 0;
 }
 
 // A table in `region` with chairs on up to four sides. Returns chairs placed.
-int TableWithChairs(SiteBuilder& b, const Aabb& region, int chairs_left, const std::string& design = "") {
+int TableWithChairs(SiteBuilder& b, const Aabb& region, int chairs_left,
+                    const std::string& design = "") {
   if (!b.PlaceIn("table", region, 30)) return 0;
   const Aabb table = b.last_bounds();
   int placed = 0;
@@ -81,7 +85,8 @@ int TableWithChairs(SiteBuilder& b, const Aabb& region, int chairs_left, const s
   const int first = static_cast<int>(b.object_rng().UniformInt(0, 3));
   for (int k = 0; k < 4 && placed < chairs_left; ++k) {
     const Eigen::Vector2d& d = dirs[(first + k) % 4];
-    placed += b.PlaceBeside(b.Make("chair", design), "chair", table, d, b.object_rng().Uniform(0.0, 0.2), true, 0.15);
+    placed += b.PlaceBeside(b.Make("chair", design), "chair", table, d,
+                            b.object_rng().Uniform(0.0, 0.2), true, 0.15);
   }
   return placed;
 }
@@ -112,7 +117,8 @@ void LayoutOffice(SiteBuilder& b) {
     // A corridor along x, rooms on both sides.
     const double cw = r.Uniform(1.8, 2.4) / 2;
     std::vector<double> splits;
-    for (double x = -hx + r.Uniform(3.5, 5.5); x < hx - 3; x += r.Uniform(3.5, 5.5)) splits.push_back(x);
+    for (double x = -hx + r.Uniform(3.5, 5.5); x < hx - 3; x += r.Uniform(3.5, 5.5))
+      splits.push_back(x);
     std::vector<double> edges = {-hx};
     edges.insert(edges.end(), splits.begin(), splits.end());
     edges.push_back(hx);
@@ -134,7 +140,8 @@ void LayoutOffice(SiteBuilder& b) {
     for (size_t i = 0; i < b.faces().size(); ++i) {
       const WallFace& f = b.faces()[i];
       const double y = 0.5 * (f.a.y() + f.b.y());
-      if (std::abs(y) > cw + 0.2 || std::abs(f.normal.x()) > 0.5) room_faces.push_back(static_cast<int>(i));
+      if (std::abs(y) > cw + 0.2 || std::abs(f.normal.x()) > 0.5)
+        room_faces.push_back(static_cast<int>(i));
     }
     const int desks = std::max(2, static_cast<int>(std::ceil(b.chairs() * 0.7)));
     for (int i = 0; i < desks && !room_faces.empty(); ++i) {
@@ -149,7 +156,8 @@ void LayoutOffice(SiteBuilder& b) {
     for (int i = 0; i < 2 && chairs_left > 0; ++i) {
       if (!b.PlaceIn("desk", b.Region(2.0), 30)) continue;
       const Aabb desk = b.last_bounds();
-      chairs_left -= b.PlaceBeside(b.Make("chair", "office"), "chair", desk, LastFront(b), 0.05, true, 0.2);
+      chairs_left -=
+          b.PlaceBeside(b.Make("chair", "office"), "chair", desk, LastFront(b), 0.05, true, 0.2);
     }
   }
   b.ScatterChairs(chairs_left, b.Region(0.3));
@@ -164,36 +172,43 @@ void LayoutHouse(SiteBuilder& b) {
   Rng& r = b.layout_rng();
   b.Ground(b.SurfaceFrom(b.tmpl().floor), 1.0);
   const std::string wall = b.SurfaceFrom(b.tmpl().walls);
-  const std::string inner = b.Colour("inner_wall", {r.Uniform(0.75, 0.95), r.Uniform(0.7, 0.9), r.Uniform(0.6, 0.85), 1});
+  const std::string inner =
+      b.Colour("inner_wall", {r.Uniform(0.75, 0.95), r.Uniform(0.7, 0.9), r.Uniform(0.6, 0.85), 1});
   b.Ceiling(b.Colour("ceiling", {0.92, 0.92, 0.9, 1}));
   OuterWalls(b, wall, true, true, {Door(r.Uniform(-hx + 1.5, hx - 1.5), true)});
   const double xc = r.Uniform(-0.2, 0.2) * b.sx(), yc = r.Uniform(-0.15, 0.15) * b.sy();
   std::vector<Aabb> rooms;
   if (b.variant() == "two_by_two") {
     b.WallX("inner", -hx, hx, yc, kInnerWall, h, inner,
-            {Door(0.5 * (-hx + xc), r.Bernoulli(0.5)), Door(0.5 * (xc + hx), r.Bernoulli(0.5))}, true, true);
-    b.WallY("inner", yc + kInnerWall / 2, hy, xc, kInnerWall, h, inner, {Door(0.5 * (yc + hy), r.Bernoulli(0.5))},
+            {Door(0.5 * (-hx + xc), r.Bernoulli(0.5)), Door(0.5 * (xc + hx), r.Bernoulli(0.5))},
             true, true);
+    b.WallY("inner", yc + kInnerWall / 2, hy, xc, kInnerWall, h, inner,
+            {Door(0.5 * (yc + hy), r.Bernoulli(0.5))}, true, true);
     b.WallY("inner", -hy, yc - kInnerWall / 2, xc + r.Uniform(-1, 1), kInnerWall, h, inner,
             {Door(0.5 * (-hy + yc), r.Bernoulli(0.5))}, true, true);
-    rooms = {b.Box(-hx, xc, -hy, yc), b.Box(xc, hx, -hy, yc), b.Box(-hx, xc, yc, hy), b.Box(xc, hx, yc, hy)};
+    rooms = {b.Box(-hx, xc, -hy, yc), b.Box(xc, hx, -hy, yc), b.Box(-hx, xc, yc, hy),
+             b.Box(xc, hx, yc, hy)};
   } else {
     // One large living room on the left, two rooms on the right.
     b.WallY("inner", -hy, hy, xc, kInnerWall, h, inner,
-            {Door(0.5 * (-hy + yc), r.Bernoulli(0.5)), Door(0.5 * (yc + hy), r.Bernoulli(0.5))}, true, true);
-    b.WallX("inner", xc + kInnerWall / 2, hx, yc, kInnerWall, h, inner, {Door(0.5 * (xc + hx), r.Bernoulli(0.5))}, true,
-            true);
+            {Door(0.5 * (-hy + yc), r.Bernoulli(0.5)), Door(0.5 * (yc + hy), r.Bernoulli(0.5))},
+            true, true);
+    b.WallX("inner", xc + kInnerWall / 2, hx, yc, kInnerWall, h, inner,
+            {Door(0.5 * (xc + hx), r.Bernoulli(0.5))}, true, true);
     rooms = {b.Box(-hx, xc, -hy, hy), b.Box(xc, hx, -hy, yc), b.Box(xc, hx, yc, hy)};
   }
   b.PlaceFixedObjects();
   int chairs_left = b.chairs();
   // Dining table with chairs in the first room, maybe a second table elsewhere.
-  chairs_left -= TableWithChairs(b, GrownXY(rooms[0], -1.2), std::min(chairs_left, 4), r.Bernoulli(0.5) ? "wooden" : "");
-  if (chairs_left > 0) chairs_left -= TableWithChairs(b, GrownXY(rooms[1], -1.2), std::min(chairs_left, 2), "");
+  chairs_left -= TableWithChairs(b, GrownXY(rooms[0], -1.2), std::min(chairs_left, 4),
+                                 r.Bernoulli(0.5) ? "wooden" : "");
+  if (chairs_left > 0)
+    chairs_left -= TableWithChairs(b, GrownXY(rooms[1], -1.2), std::min(chairs_left, 2), "");
   // A desk with a chair in a bedroom/study.
   if (chairs_left > 0) chairs_left -= DeskWithChair(b, -1, chairs_left);
   // Armchairs against walls.
-  for (int i = 0; i < 2 && chairs_left > 0; ++i) chairs_left -= b.PlaceAgainstWall(b.Make("chair", "armchair"), "chair", 0, 12);
+  for (int i = 0; i < 2 && chairs_left > 0; ++i)
+    chairs_left -= b.PlaceAgainstWall(b.Make("chair", "armchair"), "chair", 0, 12);
   b.ScatterChairs(chairs_left, b.Region(0.3));
   for (int i = 0; i < 2; ++i) b.PlaceAgainstWall(b.Make("shelf"), "shelf", 0, 10);
   b.PlantsByWalls(b.plants());
@@ -210,7 +225,8 @@ void LayoutHall(SiteBuilder& b) {
   b.Ground(b.SurfaceFrom(b.tmpl().floor), 1.0);
   const std::string wall = b.SurfaceFrom(b.tmpl().walls);
   const std::string steel = b.Colour("steel", {0.55, 0.58, 0.6, 1}, 0.6);
-  const std::string paint = b.Colour("machine", {r.Uniform(0.2, 0.8), r.Uniform(0.3, 0.6), r.Uniform(0.1, 0.3), 1}, 0.4);
+  const std::string paint =
+      b.Colour("machine", {r.Uniform(0.2, 0.8), r.Uniform(0.3, 0.6), r.Uniform(0.1, 0.3), 1}, 0.4);
   b.Ceiling(b.Colour("roof", {0.45, 0.45, 0.48, 1}));
   Opening gate;
   gate.centre = r.Uniform(-hx / 2, hx / 2);
@@ -272,14 +288,16 @@ void LayoutWarehouse(SiteBuilder& b) {
   bay.centre = r.Uniform(-hx / 2, hx / 2);
   bay.width = 3.5;
   bay.top = 3.5;
-  OuterWalls(b, wall, false, false, {bay, Door(bay.centre + (r.Bernoulli(0.5) ? 3.5 : -3.5), true)});
+  OuterWalls(b, wall, false, false,
+             {bay, Door(bay.centre + (r.Bernoulli(0.5) ? 3.5 : -3.5), true)});
   b.PlaceFixedObjects();
   if (b.variant() == "aisles") {
     // Rows of shelves along x with aisles between; each row a chain of shelves.
     const double aisle = r.Uniform(2.2, 3.0);
     for (double y = -hy + 3.5; y < hy - 2; y += aisle + 1.0) {
       Body first = b.Make("shelf");
-      if (!b.PlaceAt(std::move(first), "shelf", Eigen::Vector3d(-hx + 3.5, y, 0), M_PI / 2)) continue;
+      if (!b.PlaceAt(std::move(first), "shelf", Eigen::Vector3d(-hx + 3.5, y, 0), M_PI / 2))
+        continue;
       for (int k = 0; k < 12; ++k) {
         const Aabb prev = b.last_bounds();
         if (prev.hi.x() > hx - 3.5) break;
@@ -291,7 +309,9 @@ void LayoutWarehouse(SiteBuilder& b) {
     // Bulk storage: stacks of boxes and barrels in blocks.
     for (int g = 0; g < 6; ++g) {
       const double x = r.Uniform(-hx + 3, hx - 3), y = r.Uniform(-hy + 3, hy - 3);
-      for (int k = 0; k < 5; ++k) b.PlaceIn(r.Bernoulli(0.6) ? "box" : "barrel", b.Box(x - 1.5, x + 1.5, y - 1.5, y + 1.5), 10);
+      for (int k = 0; k < 5; ++k)
+        b.PlaceIn(r.Bernoulli(0.6) ? "box" : "barrel", b.Box(x - 1.5, x + 1.5, y - 1.5, y + 1.5),
+                  10);
     }
     for (int i = 0; i < 4; ++i) b.PlaceAgainstWall(b.Make("shelf"), "shelf", 0, 10);
   }
@@ -321,7 +341,8 @@ void LayoutCarPark(SiteBuilder& b) {
   // Bays: rows along the north and south walls and a double row in the middle; pillars
   // between groups of three bays.
   const double bay_w = 2.5, bay_d = 5.0;
-  const double rows_y[4] = {hy - bay_d / 2, 0 + bay_d / 2 + 0.15, 0 - bay_d / 2 - 0.15, -hy + bay_d / 2};
+  const double rows_y[4] = {hy - bay_d / 2, 0 + bay_d / 2 + 0.15, 0 - bay_d / 2 - 0.15,
+                            -hy + bay_d / 2};
   const double yaws[4] = {-M_PI / 2, M_PI / 2, -M_PI / 2, M_PI / 2};
   for (double x = -hx + 3 * bay_w; x < hx - 1; x += 3 * bay_w) {
     for (double y : {hy - bay_d - 0.4, bay_d + 0.4, -bay_d - 0.4, -hy + bay_d + 0.4}) {
@@ -339,7 +360,8 @@ void LayoutCarPark(SiteBuilder& b) {
     for (double x = -hx + bay_w / 2 + 0.3; x < hx - bay_w / 2; x += bay_w) {
       if (!r.Bernoulli(0.55)) continue;
       const double yaw = yaws[row] + (r.Bernoulli(0.5) ? M_PI : 0) + r.Uniform(-0.05, 0.05);
-      if (b.PlaceAt(b.Make("car"), "car", Eigen::Vector3d(x, rows_y[row] + r.Uniform(-0.3, 0.3), 0), yaw)) {
+      if (b.PlaceAt(b.Make("car"), "car", Eigen::Vector3d(x, rows_y[row] + r.Uniform(-0.3, 0.3), 0),
+                    yaw)) {
         cars.push_back(b.last_bounds());
       }
     }
@@ -347,12 +369,15 @@ void LayoutCarPark(SiteBuilder& b) {
   // Victims half hidden behind cars (lying next to them), the rest anywhere.
   int victims_left = b.victims();
   for (int i = 0; i < victims_left / 2 && !cars.empty(); ++i) {
-    const Aabb& car = cars[static_cast<size_t>(b.object_rng().UniformInt(0, int64_t(cars.size()) - 1))];
-    const Eigen::Vector2d dir = b.object_rng().Bernoulli(0.5) ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(-1, 0);
+    const Aabb& car =
+        cars[static_cast<size_t>(b.object_rng().UniformInt(0, int64_t(cars.size()) - 1))];
+    const Eigen::Vector2d dir =
+        b.object_rng().Bernoulli(0.5) ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(-1, 0);
     AssetOptions ao;
     ao.head_yaw_deg = b.object_rng().Uniform(-40, 40);
-    if (b.PlaceBeside(b.Make("victim", b.object_rng().Bernoulli(0.5) ? "lying_side" : "sitting", ao), "victim", car, dir,
-                      0.02, false, 0.6)) {
+    if (b.PlaceBeside(
+            b.Make("victim", b.object_rng().Bernoulli(0.5) ? "lying_side" : "sitting", ao),
+            "victim", car, dir, 0.02, false, 0.6)) {
       --victims_left;
     }
   }

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "scenes/asset_factory.h"
-#include "scenes/surface_textures.h"
-#include "scenes/mjcf.h"
-#include "scenes/placement.h"
-#include "scenes/world.h"
 #include "common/random.h"
 #include "common/yaml_reader.h"
+#include "scenes/asset_factory.h"
+#include "scenes/mjcf.h"
+#include "scenes/placement.h"
+#include "scenes/surface_textures.h"
+#include "scenes/world.h"
 
 namespace mjr::scenes::internal {
 
@@ -48,7 +48,7 @@ struct WorldTemplate {
   std::vector<std::string> floor, walls;  ///< surface kinds
   IntRange victims, chairs, plants, clutter;
   std::vector<std::string> clutter_kinds;
-  std::vector<std::string> postures;      ///< victim postures drawn from ("" = any)
+  std::vector<std::string> postures;  ///< victim postures drawn from ("" = any)
 };
 
 /// Reads and validates a template file. Throws WorldError with file:line:column.
@@ -65,10 +65,10 @@ struct WallFace {
 
 /// A doorway (an opening down to the floor) in a wall, for plants by doors.
 struct DoorSpot {
-  int along = 0;        ///< wall direction: 0 = x, 1 = y
-  double centre = 0;    ///< centre of the opening along the wall, metres
-  double width = 1;     ///< opening width, metres
-  double at = 0;        ///< wall centre line across, metres
+  int along = 0;      ///< wall direction: 0 = x, 1 = y
+  double centre = 0;  ///< centre of the opening along the wall, metres
+  double width = 1;   ///< opening width, metres
+  double at = 0;      ///< wall centre line across, metres
   double thickness = 0.15;
 };
 
@@ -121,14 +121,16 @@ class SiteBuilder {
   /// A static box (wall, pillar, machine): geom in the world body, obstacle, walls_W.
   void StaticBox(const std::string& name, const Aabb& box, const std::string& material);
   /// A static vertical cylinder (tank, pillar, tree trunk) of radius r from z0 to z1.
-  void StaticCylinder(const std::string& name, const Eigen::Vector2d& c, double r, double z0, double z1,
-                      const std::string& material);
+  void StaticCylinder(const std::string& name, const Eigen::Vector2d& c, double r, double z0,
+                      double z1, const std::string& material);
   /// Axis-aligned wall from (x0,y) to (x1,y) (along x) or (x,y0)-(x,y1) (along y) with
   /// openings; records faces on the sides listed (+1 = +normal side, -1, or both).
   void WallX(const std::string& name, double x0, double x1, double y, double thickness, double h,
-             const std::string& material, std::vector<Opening> openings, bool face_pos, bool face_neg);
+             const std::string& material, std::vector<Opening> openings, bool face_pos,
+             bool face_neg);
   void WallY(const std::string& name, double y0, double y1, double x, double thickness, double h,
-             const std::string& material, std::vector<Opening> openings, bool face_pos, bool face_neg);
+             const std::string& material, std::vector<Opening> openings, bool face_pos,
+             bool face_neg);
   /// Ceiling slab at height h over the site (geom named "ceiling"; not an obstacle).
   void Ceiling(const std::string& material);
 
@@ -144,13 +146,15 @@ class SiteBuilder {
   /// Places a body with its back (-x side) against a random wall face (or `face` when
   /// >= 0), its front facing into the room, lifted by `z_m` metres (when > 0, only faces
   /// at least as high as the body's top). Returns true once placed.
-  bool PlaceAgainstWall(Body body, const std::string& kind, double z_m, int attempts, int face = -1);
+  bool PlaceAgainstWall(Body body, const std::string& kind, double z_m, int attempts,
+                        int face = -1);
   /// Places `body` next to the box `anchor`, on side `dir` (x-y in W, rounded to the
   /// nearest axis), `extra_gap_m` beyond the placer's gap, facing the anchor when
   /// `face_anchor` (else a random yaw), shifted along the side by up to +-`jitter_m`.
   /// Returns true when it fits.
-  bool PlaceBeside(Body body, const std::string& kind, const Aabb& anchor, const Eigen::Vector2d& dir,
-                   double extra_gap_m, bool face_anchor, double jitter_m = 0.0);
+  bool PlaceBeside(Body body, const std::string& kind, const Aabb& anchor,
+                   const Eigen::Vector2d& dir, double extra_gap_m, bool face_anchor,
+                   double jitter_m = 0.0);
 
   /// The world bounds of the last body placed.
   const Aabb& last_bounds() const { return scene_.objects.back().bounds_W; }
@@ -184,9 +188,11 @@ class SiteBuilder {
   int chairs_placed = 0;  ///< chairs placed so far (desks, tables, scatter)
 
  private:
-  void Wall(int along, const std::string& name, double lo, double hi, double at, double thickness, double h,
-            const std::string& material, std::vector<Opening> openings, bool face_pos, bool face_neg);
-  void AddFace(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& n, double h);
+  void Wall(int along, const std::string& name, double lo, double hi, double at, double thickness,
+            double h, const std::string& material, std::vector<Opening> openings, bool face_pos,
+            bool face_neg);
+  void AddFace(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& n,
+               double h);
   void Record(Body body, const std::string& kind);
   std::string NextId(const std::string& kind);
 

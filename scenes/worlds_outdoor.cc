@@ -13,14 +13,16 @@ namespace {
 int VictimsBehindCars(SiteBuilder& b, const std::vector<Aabb>& cars, int count) {
   int placed = 0;
   for (int i = 0; i < count && !cars.empty(); ++i) {
-    const Aabb& car = cars[static_cast<size_t>(b.object_rng().UniformInt(0, int64_t(cars.size()) - 1))];
+    const Aabb& car =
+        cars[static_cast<size_t>(b.object_rng().UniformInt(0, int64_t(cars.size()) - 1))];
     // Beside the long side facing away from the road centre, or at either end.
     const double sgn = car.centre().y() >= 0 ? 1 : -1;
     const Eigen::Vector2d dirs[3] = {{0, sgn}, {1, 0}, {-1, 0}};
     const Eigen::Vector2d dir = dirs[b.object_rng().UniformInt(0, 2)];
     AssetOptions ao;
     ao.head_yaw_deg = b.object_rng().Uniform(-50, 50);
-    const std::string posture = b.object_rng().Pick(std::vector<std::string>{"lying_back", "lying_side", "sitting", "lying_front"});
+    const std::string posture = b.object_rng().Pick(
+        std::vector<std::string>{"lying_back", "lying_side", "sitting", "lying_front"});
     placed += b.PlaceBeside(b.Make("victim", posture, ao), "victim", car, dir, 0.02, false, 0.8);
   }
   return placed;
@@ -32,12 +34,13 @@ void LayoutStreet(SiteBuilder& b) {
   const double hx = b.sx() / 2, hy = b.sy() / 2;
   Rng& r = b.layout_rng();
   b.Ground(b.Surface("asphalt"), 6.0);
-  const double road = r.Uniform(3.0, 3.8);          // half width of the carriageway
+  const double road = r.Uniform(3.0, 3.8);  // half width of the carriageway
   const double facade_h = r.Uniform(6, 9);
   const std::string pave = b.Surface("concrete");
   b.Patch("pavement", b.Box(-hx - 6, hx + 6, road, hy), pave, 0.003);
   b.Patch("pavement", b.Box(-hx - 6, hx + 6, -hy, -road), pave, 0.003);
-  b.Patch("marking", b.Box(-hx - 6, hx + 6, -0.06, 0.06), b.Colour("marking", {0.9, 0.9, 0.85, 1}), 0.002);
+  b.Patch("marking", b.Box(-hx - 6, hx + 6, -0.06, 0.06), b.Colour("marking", {0.9, 0.9, 0.85, 1}),
+          0.002);
   // Facades on both sides with doors and windows; "crossing" leaves a side street gap.
   const bool crossing = b.variant() == "crossing";
   const double gap_c = r.Uniform(-hx / 3, hx / 3), gap_w = 7.0;
@@ -64,7 +67,7 @@ void LayoutStreet(SiteBuilder& b) {
         }
         openings.push_back(o);
       }
-      b.WallX("facade", x0, x1, s * (hy + 0.15), 0.3, facade_h, mat, openings, s < 0, s > 0);
+      b.WallX("facade", x0, x1, s * (hy + 0.15), 0.3, facade_h, mat, openings, s<0, s> 0);
     }
   }
   b.PlaceFixedObjects();
@@ -74,14 +77,17 @@ void LayoutStreet(SiteBuilder& b) {
     for (double x = -hx + r.Uniform(1, 3); x < hx - 2.5; x += r.Uniform(4.8, 7.5)) {
       if (!r.Bernoulli(0.75)) continue;
       const double yaw = (s > 0 ? M_PI : 0) + r.Uniform(-0.06, 0.06);
-      if (b.PlaceAt(b.Make("car"), "car", Eigen::Vector3d(x, s * (road - 1.1), 0), yaw)) cars.push_back(b.last_bounds());
+      if (b.PlaceAt(b.Make("car"), "car", Eigen::Vector3d(x, s * (road - 1.1), 0), yaw))
+        cars.push_back(b.last_bounds());
     }
   }
   // A car crashed across the road now and then.
   if (r.Bernoulli(0.4)) {
-    if (b.PlaceIn("car", b.Box(-hx + 3, hx - 3, -road + 1.5, road - 1.5), 20)) cars.push_back(b.last_bounds());
+    if (b.PlaceIn("car", b.Box(-hx + 3, hx - 3, -road + 1.5, road - 1.5), 20))
+      cars.push_back(b.last_bounds());
   }
-  const Aabb north = b.Box(-hx + 0.3, hx - 0.3, road + 0.1, hy - 0.1), south = b.Box(-hx + 0.3, hx - 0.3, -hy + 0.1, -road - 0.1);
+  const Aabb north = b.Box(-hx + 0.3, hx - 0.3, road + 0.1, hy - 0.1),
+             south = b.Box(-hx + 0.3, hx - 0.3, -hy + 0.1, -road - 0.1);
   // Cafe tables with plastic chairs on the pavement.
   int chairs_left = b.chairs();
   for (int t = 0; t < 3 && chairs_left > 0; ++t) {
@@ -90,8 +96,8 @@ void LayoutStreet(SiteBuilder& b) {
     const Aabb table = b.last_bounds();
     for (double d : {1.0, -1.0}) {
       if (chairs_left <= 0) break;
-      chairs_left -= b.PlaceBeside(b.Make("chair", r.Bernoulli(0.5) ? "plastic" : "folding"), "chair", table, {d, 0}, 0.05,
-                                   true, 0.1);
+      chairs_left -= b.PlaceBeside(b.Make("chair", r.Bernoulli(0.5) ? "plastic" : "folding"),
+                                   "chair", table, {d, 0}, 0.05, true, 0.1);
     }
   }
   b.ScatterChairs(chairs_left, r.Bernoulli(0.5) ? north : south);
@@ -137,7 +143,8 @@ void LayoutRubble(SiteBuilder& b) {
       const double x = r.Uniform(-hx + 2, hx - 2), y = r.Uniform(-hy + 2, hy - 2);
       Aabb s;
       s.lo = Eigen::Vector3d(x - r.Uniform(0.8, 1.6), y - r.Uniform(0.6, 1.2), 0);
-      s.hi = Eigen::Vector3d(s.lo.x() + r.Uniform(1.6, 3.2), s.lo.y() + r.Uniform(1.2, 2.4), r.Uniform(0.15, 0.35));
+      s.hi = Eigen::Vector3d(s.lo.x() + r.Uniform(1.6, 3.2), s.lo.y() + r.Uniform(1.2, 2.4),
+                             r.Uniform(0.15, 0.35));
       Placer probe = b.placer();
       if (probe.Fits(s)) b.StaticBox("slab", s, slab);
     }
@@ -166,7 +173,8 @@ void LayoutPark(SiteBuilder& b) {
   const double wx = r.Uniform(-hx + 5, hx - 8), wy = r.Uniform(-hy + 5, hy - 8);
   const double ww = r.Uniform(4, 6);
   b.WallX("low_wall", wx, wx + ww, wy, 0.3, r.Uniform(0.5, 0.9), stone, {}, true, true);
-  b.WallY("low_wall", wy + 0.3, wy + ww, wx - 0.15, 0.3, r.Uniform(0.5, 0.9), stone, {}, true, true);
+  b.WallY("low_wall", wy + 0.3, wy + ww, wx - 0.15, 0.3, r.Uniform(0.5, 0.9), stone, {}, true,
+          true);
   b.PlaceFixedObjects();
   // Trees: large plants away from the paths.
   const int trees = static_cast<int>(r.UniformInt(5, 9));
@@ -181,7 +189,8 @@ void LayoutPark(SiteBuilder& b) {
     for (int i = 0; i < 3; ++i) {
       if (b.PlaceIn("car", b.Region(1.0), 20)) cars.push_back(b.last_bounds());
     }
-    for (int i = 0; i < 8; ++i) b.PlaceIn(r.Bernoulli(0.5) ? "rubble" : "debris", b.Region(0.5), 20);
+    for (int i = 0; i < 8; ++i)
+      b.PlaceIn(r.Bernoulli(0.5) ? "rubble" : "debris", b.Region(0.5), 20);
   }
   // Picnic tables with chairs.
   int chairs_left = b.chairs();
@@ -190,8 +199,8 @@ void LayoutPark(SiteBuilder& b) {
     const Aabb table = b.last_bounds();
     for (double d : {1.0, -1.0}) {
       if (chairs_left <= 0) break;
-      chairs_left -= b.PlaceBeside(b.Make("chair", r.Bernoulli(0.5) ? "folding" : "plastic"), "chair", table, {d, 0}, 0.05,
-                                   true, 0.1);
+      chairs_left -= b.PlaceBeside(b.Make("chair", r.Bernoulli(0.5) ? "folding" : "plastic"),
+                                   "chair", table, {d, 0}, 0.05, true, 0.1);
     }
   }
   b.ScatterChairs(chairs_left, b.Region(0.5));

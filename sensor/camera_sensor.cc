@@ -14,8 +14,9 @@ namespace {
 nlohmann::ordered_json Box(const PixelBox& b) { return {b.x, b.y, b.w, b.h}; }
 
 nlohmann::ordered_json FrameJson(const CameraFrame& f) {
-  nlohmann::ordered_json data = {
-      {"frame", f.index}, {"width", f.frame.intrinsics.width}, {"height", f.frame.intrinsics.height}};
+  nlohmann::ordered_json data = {{"frame", f.index},
+                                 {"width", f.frame.intrinsics.width},
+                                 {"height", f.frame.intrinsics.height}};
   if (!f.labels) return data;
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
   for (const ObjectLabel& o : f.labels->objects) {
@@ -49,25 +50,23 @@ CameraOptions CameraOptions::FromYaml(const YamlReader& reader, const YAML::Node
 }
 
 SensorType CameraSensorType() {
-  SensorType t;
-  t.name = "camera";
-  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions { return CameraOptions::FromYaml(r, n); };
-  t.defaults = []() -> SensorOptions { return CameraOptions{}; };
-  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
-    if (!c.render) return nullptr;
-    CameraOutputOptions out;
-    out.save_every = c.save_every;
-    if (c.save_every > 0 && c.frames_dir.empty()) {
-      throw std::invalid_argument("saving camera frames needs a frames folder");
-    }
-    out.save_dir = c.frames_dir / c.config->name;
-    const scenes::RobotCameraConfig& cam = c.config->camera;
-    return std::make_unique<CameraSensor>(c.model, RobotNames::Camera(c.config->name), c.config->name, cam,
-                                          std::any_cast<CameraOptions>(o),
-                                          VerticalFovFromHorizontal(cam.hfov_deg, cam.width, cam.height), out);
-  };
+  SensorType t = SensorTypeFor<CameraOptions>(
+      "camera", [](const MountContext& c, const CameraOptions& o) -> std::unique_ptr<Sensor> {
+        if (!c.render) return nullptr;
+        CameraOutputOptions out;
+        out.save_every = c.save_every;
+        if (c.save_every > 0 && c.frames_dir.empty()) {
+          throw std::invalid_argument("saving camera frames needs a frames folder");
+        }
+        out.save_dir = c.frames_dir / c.config->name;
+        const scenes::RobotCameraConfig& cam = c.config->camera;
+        return std::make_unique<CameraSensor>(
+            c.model, RobotNames::Camera(c.config->name), c.config->name, cam, o,
+            VerticalFovFromHorizontal(cam.hfov_deg, cam.width, cam.height), out);
+      });
   t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
-    bus.Subscribe<CameraFrame>([sink](const SensorStamp& s, const CameraFrame& f) { sink(s, FrameJson(f), ""); });
+    bus.Subscribe<CameraFrame>(
+        [sink](const SensorStamp& s, const CameraFrame& f) { sink(s, FrameJson(f), ""); });
   };
   return t;
 }

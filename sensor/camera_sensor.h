@@ -34,10 +34,10 @@ struct CameraOptions {
 
 /// One rendered camera frame. Cheap to copy (cv::Mat shares pixels).
 struct CameraFrame {
-  long index = 0;                    ///< frame number of this camera, from 0
-  Frame frame;                       ///< RGB always; depth and ids when labels are on
-  std::optional<FrameLabels> labels; ///< ground truth, when labels are on
-  std::string saved;                 ///< folder name the frame was saved under, "" = not saved
+  long index = 0;                     ///< frame number of this camera, from 0
+  Frame frame;                        ///< RGB always; depth and ids when labels are on
+  std::optional<FrameLabels> labels;  ///< ground truth, when labels are on
+  std::string saved;                  ///< folder name the frame was saved under, "" = not saved
 };
 
 /// The registry entry "camera": one camera sensor per robot, mounted only when rendering;
@@ -46,8 +46,8 @@ SensorType CameraSensorType();
 
 /// Options beyond the scenario's camera settings.
 struct CameraOutputOptions {
-  int save_every = 0;                  ///< save every Nth frame (0 = none); needs labels
-  std::filesystem::path save_dir;      ///< frames go to save_dir/<frame index, 6 digits>/
+  int save_every = 0;              ///< save every Nth frame (0 = none); needs labels
+  std::filesystem::path save_dir;  ///< frames go to save_dir/<frame index, 6 digits>/
 };
 
 /// Renders one robot camera. Needs a current OpenGL context (EglContext) for its whole
@@ -56,9 +56,8 @@ class CameraSensor : public Sensor {
  public:
   /// `camera`: model camera name; `fovy_deg` its vertical FOV.
   CameraSensor(const mjModel* m, std::string camera, std::string robot,
-               const scenes::RobotCameraConfig& camera_config,
-               const CameraOptions& options, double fovy_deg,
-               CameraOutputOptions output = {});
+               const scenes::RobotCameraConfig& camera_config, const CameraOptions& options,
+               double fovy_deg, CameraOutputOptions output = {});
   ~CameraSensor() override;
 
   std::string name() const override { return robot_ + "/camera"; }

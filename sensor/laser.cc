@@ -18,8 +18,8 @@ void LaserOptions::Validate() const {
 }
 
 LaserOptions LaserOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
-  const YamlMap m =
-      reader.Map(node, "sensors.laser", {"rate_hz", "fov_deg", "step_deg", "max_range_m", "noise_sigma_m"});
+  const YamlMap m = reader.Map(node, "sensors.laser",
+                               {"rate_hz", "fov_deg", "step_deg", "max_range_m", "noise_sigma_m"});
   LaserOptions o;
   o.rate_hz = m.Double("rate_hz", o.rate_hz);
   o.fov_deg = m.Double("fov_deg", o.fov_deg);
@@ -31,15 +31,12 @@ LaserOptions LaserOptions::FromYaml(const YamlReader& reader, const YAML::Node& 
 }
 
 SensorType LaserSensorType() {
-  SensorType t;
-  t.name = "laser";
-  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions { return LaserOptions::FromYaml(r, n); };
-  t.defaults = []() -> SensorOptions { return LaserOptions{}; };
-  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
-    return std::make_unique<LaserScanner>(c.model, c.robot->laser_site, c.robot->is_own, c.config->name,
-                                          std::any_cast<LaserOptions>(o),
-                                          Rng::Derive(c.seed, "laser/" + c.config->name));
-  };
+  SensorType t =
+      SensorTypeFor<LaserOptions>("laser", [](const MountContext& c, const LaserOptions& o) {
+        return std::make_unique<LaserScanner>(c.model, c.robot->laser_site, c.robot->is_own,
+                                              c.config->name, o,
+                                              Rng::Derive(c.seed, "laser/" + c.config->name));
+      });
   t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
     bus.Subscribe<LaserScan>([sink](const SensorStamp& s, const LaserScan& scan) {
       std::vector<long> mm;
@@ -56,8 +53,8 @@ SensorType LaserSensorType() {
   return t;
 }
 
-LaserScanner::LaserScanner(const mjModel* m, int site, std::vector<char> skip,
-                           std::string robot, LaserOptions options, Rng rng)
+LaserScanner::LaserScanner(const mjModel* m, int site, std::vector<char> skip, std::string robot,
+                           LaserOptions options, Rng rng)
     : site_(site), skip_(std::move(skip)), robot_(std::move(robot)), config_(options), rng_(rng) {
   if (site < 0 || site >= m->nsite) {
     throw std::invalid_argument("laser: site id " + std::to_string(site) +

@@ -23,20 +23,18 @@ OdometryOptions OdometryOptions::FromYaml(const YamlReader& reader, const YAML::
   o.rate_hz = m.Double("rate_hz", o.rate_hz);
   o.trans_sigma_m_per_sqrt_m = m.Double("trans_sigma_m_per_sqrt_m", o.trans_sigma_m_per_sqrt_m);
   o.yaw_sigma_deg_per_sqrt_m = m.Double("yaw_sigma_deg_per_sqrt_m", o.yaw_sigma_deg_per_sqrt_m);
-  o.yaw_sigma_deg_per_sqrt_deg = m.Double("yaw_sigma_deg_per_sqrt_deg", o.yaw_sigma_deg_per_sqrt_deg);
+  o.yaw_sigma_deg_per_sqrt_deg =
+      m.Double("yaw_sigma_deg_per_sqrt_deg", o.yaw_sigma_deg_per_sqrt_deg);
   m.Validate([&] { o.Validate(); });
   return o;
 }
 
 SensorType OdometrySensorType() {
-  SensorType t;
-  t.name = "odometry";
-  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions { return OdometryOptions::FromYaml(r, n); };
-  t.defaults = []() -> SensorOptions { return OdometryOptions{}; };
-  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
-    return std::make_unique<Odometry>(*c.robot, std::any_cast<OdometryOptions>(o),
-                                      Rng::Derive(c.seed, "odometry/" + c.config->name));
-  };
+  SensorType t = SensorTypeFor<OdometryOptions>(
+      "odometry", [](const MountContext& c, const OdometryOptions& o) {
+        return std::make_unique<Odometry>(*c.robot, o,
+                                          Rng::Derive(c.seed, "odometry/" + c.config->name));
+      });
   t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
     bus.Subscribe<OdometryReading>([sink](const SensorStamp& s, const OdometryReading& r) {
       sink(s,
@@ -89,9 +87,9 @@ const PlanarPose& Odometry::Advance(const mjData* d) {
     dx += rng_.Normal(0.0, st);
     dy += rng_.Normal(0.0, st);
   }
-  const double sy_deg = std::sqrt(config_.yaw_sigma_deg_per_sqrt_m * config_.yaw_sigma_deg_per_sqrt_m * ds +
-                                  config_.yaw_sigma_deg_per_sqrt_deg *
-                                      config_.yaw_sigma_deg_per_sqrt_deg * dyaw_deg);
+  const double sy_deg =
+      std::sqrt(config_.yaw_sigma_deg_per_sqrt_m * config_.yaw_sigma_deg_per_sqrt_m * ds +
+                config_.yaw_sigma_deg_per_sqrt_deg * config_.yaw_sigma_deg_per_sqrt_deg * dyaw_deg);
   if (sy_deg > 0) dyaw += rng_.Normal(0.0, sy_deg * M_PI / 180.0);
   // Compose onto the odometry pose.
   const double oc = std::cos(odom_.yaw_rad), os = std::sin(odom_.yaw_rad);

@@ -37,7 +37,8 @@ std::string SensorTypeNames() {
 
 void SensorSettings::Set(const std::string& type, SensorOptions options) {
   if (!FindSensorType(type)) {
-    throw std::invalid_argument("unknown sensor type '" + type + "' (known: " + SensorTypeNames() + ")");
+    throw std::invalid_argument("unknown sensor type '" + type + "' (known: " + SensorTypeNames() +
+                                ")");
   }
   options_[type] = std::move(options);
 }
@@ -46,7 +47,9 @@ SensorOptions SensorSettings::Options(const std::string& type) const {
   const auto it = options_.find(type);
   if (it != options_.end()) return it->second;
   const SensorType* t = FindSensorType(type);
-  if (!t) throw std::invalid_argument("unknown sensor type '" + type + "' (known: " + SensorTypeNames() + ")");
+  if (!t)
+    throw std::invalid_argument("unknown sensor type '" + type + "' (known: " + SensorTypeNames() +
+                                ")");
   return t->defaults();
 }
 
@@ -71,12 +74,13 @@ void CheckRobotSensors(const scenes::RobotConfig& robot) {
     const std::string& type = (*robot.sensors)[i];
     if (FindSensorType(type)) continue;
     const std::string where = i < robot.sensor_wheres.size() ? robot.sensor_wheres[i] : robot.where;
-    throw scenes::ScenarioError(where + ": unknown sensor type (known: " + SensorTypeNames() + ") (value '" +
-                                type + "')");
+    throw scenes::ScenarioError(where + ": unknown sensor type (known: " + SensorTypeNames() +
+                                ") (value '" + type + "')");
   }
 }
 
-std::vector<std::string> MountedSensors(const scenes::RobotConfig& robot, const SensorSettings& settings) {
+std::vector<std::string> MountedSensors(const scenes::RobotConfig& robot,
+                                        const SensorSettings& settings) {
   std::vector<std::string> out;
   for (const SensorType& t : SensorTypes()) {
     bool mounted = settings.Has(t.name);

@@ -38,17 +38,17 @@ namespace mjr::sensor {
 /// Everything a sensor is mounted with.
 struct MountContext {
   const mjModel* model = nullptr;
-  const RobotModel* robot = nullptr;               ///< ids of its camera, laser site, own geoms
-  const scenes::RobotConfig* config = nullptr;     ///< name, camera settings
-  uint64_t seed = 0;                               ///< run seed; noise streams derive from it
-  bool render = true;                              ///< false: cameras are not mounted
-  int save_every = 0;                              ///< camera: save every Nth frame (0 = none)
-  std::filesystem::path frames_dir;                ///< camera: frames go to frames_dir/<robot>/
+  const RobotModel* robot = nullptr;            ///< ids of its camera, laser site, own geoms
+  const scenes::RobotConfig* config = nullptr;  ///< name, camera settings
+  uint64_t seed = 0;                            ///< run seed; noise streams derive from it
+  bool render = true;                           ///< false: cameras are not mounted
+  int save_every = 0;                           ///< camera: save every Nth frame (0 = none)
+  std::filesystem::path frames_dir;             ///< camera: frames go to frames_dir/<robot>/
 };
 
 /// Receives one log record of a published value: its payload and native text ("" = none).
-using SensorLogSink =
-    std::function<void(const SensorStamp& stamp, nlohmann::ordered_json data, const std::string& text)>;
+using SensorLogSink = std::function<void(const SensorStamp& stamp, nlohmann::ordered_json data,
+                                         const std::string& text)>;
 
 /// Options of one sensor type: the type's own options struct, type-erased.
 using SensorOptions = std::any;
@@ -63,13 +63,34 @@ struct SensorType {
   std::function<SensorOptions()> defaults;
   /// Builds the sensor for one robot, or nullptr when it is not mounted in this run (a
   /// camera without rendering). Throws std::invalid_argument on bad options.
-  std::function<std::unique_ptr<Sensor>(const MountContext& context, const SensorOptions& options)> mount;
+  std::function<std::unique_ptr<Sensor>(const MountContext& context, const SensorOptions& options)>
+      mount;
   /// Subscribes `sink` to the type's published values on `bus`.
   std::function<void(SensorBus& bus, const SensorLogSink& sink)> subscribe_log;
   /// Optional: an entry of the robot's record in the log header (key and value).
-  std::function<std::optional<std::pair<std::string, nlohmann::ordered_json>>(const SensorOptions& options)>
+  std::function<std::optional<std::pair<std::string, nlohmann::ordered_json>>(
+      const SensorOptions& options)>
       header;
 };
+
+/// An entry for options struct O (default-constructible, with
+/// `static O FromYaml(const YamlReader&, const YAML::Node&)`): sets name, parse, defaults
+/// and a mount that hands `mount` the options as an O. The caller adds subscribe_log and,
+/// where wanted, header.
+template <typename O>
+SensorType SensorTypeFor(
+    std::string name, std::function<std::unique_ptr<Sensor>(const MountContext&, const O&)> mount) {
+  SensorType t;
+  t.name = std::move(name);
+  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions {
+    return O::FromYaml(r, n);
+  };
+  t.defaults = []() -> SensorOptions { return O{}; };
+  t.mount = [m = std::move(mount)](const MountContext& c, const SensorOptions& o) {
+    return m(c, std::any_cast<const O&>(o));
+  };
+  return t;
+}
 
 /// Every sensor type, in mounting order (the order sensors update within a step).
 const std::vector<SensorType>& SensorTypes();
@@ -107,6 +128,7 @@ void CheckRobotSensors(const scenes::RobotConfig& robot);
 
 /// The sensor types mounted on `robot`, in SensorTypes() order: its own list (types it lists
 /// but `sensors:` does not configure get default options), or every type configured.
-std::vector<std::string> MountedSensors(const scenes::RobotConfig& robot, const SensorSettings& settings);
+std::vector<std::string> MountedSensors(const scenes::RobotConfig& robot,
+                                        const SensorSettings& settings);
 
 }  // namespace mjr::sensor

@@ -77,8 +77,8 @@ std::string ToSenMessage(const VictimReport& r) {
   if (r.parts.empty()) return s + " {Status NoVictims}";
   s += " {Name " + r.sensor_name + "}";
   for (const VictimPart& p : r.parts) {
-    s += " {PartName " + p.name + "} {Location " + Location(p.p_S.x()) + "," +
-         Location(p.p_S.y()) + "," + Location(p.p_S.z()) + "}";
+    s += " {PartName " + p.name + "} {Location " + Location(p.p_S.x()) + "," + Location(p.p_S.y()) +
+         "," + Location(p.p_S.z()) + "}";
   }
   return s;
 }
@@ -94,10 +94,11 @@ void VictimSensorOptions::Validate() const {
   RequireWithin("sigma", sigma, 0, 1);
 }
 
-VictimSensorOptions VictimSensorOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
+VictimSensorOptions VictimSensorOptions::FromYaml(const YamlReader& reader,
+                                                  const YAML::Node& node) {
   const YamlMap m = reader.Map(node, "sensors.victim_sensor",
-                               {"name", "range_m", "hfov_deg", "vfov_deg", "step_deg", "phase_period_s", "mean",
-                                "sigma", "sedan_as_head"});
+                               {"name", "range_m", "hfov_deg", "vfov_deg", "step_deg",
+                                "phase_period_s", "mean", "sigma", "sedan_as_head"});
   VictimSensorOptions o;
   o.name = m.String("name", o.name);
   o.range_m = m.Double("range_m", o.range_m);
@@ -113,32 +114,31 @@ VictimSensorOptions VictimSensorOptions::FromYaml(const YamlReader& reader, cons
 }
 
 SensorType VictimSensorType() {
-  SensorType t;
-  t.name = "victim_sensor";
-  t.parse = [](const YamlReader& r, const YAML::Node& n) -> SensorOptions {
-    return VictimSensorOptions::FromYaml(r, n);
-  };
-  t.defaults = []() -> SensorOptions { return VictimSensorOptions{}; };
-  t.mount = [](const MountContext& c, const SensorOptions& o) -> std::unique_ptr<Sensor> {
-    return std::make_unique<VictimSensor>(c.model, c.robot->camera, c.robot->is_own, c.config->name,
-                                          std::any_cast<VictimSensorOptions>(o),
-                                          Rng::Derive(c.seed, "victim_sensor/" + c.config->name));
-  };
+  SensorType t = SensorTypeFor<VictimSensorOptions>(
+      "victim_sensor", [](const MountContext& c, const VictimSensorOptions& o) {
+        return std::make_unique<VictimSensor>(
+            c.model, c.robot->camera, c.robot->is_own, c.config->name, o,
+            Rng::Derive(c.seed, "victim_sensor/" + c.config->name));
+      });
   t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
     bus.Subscribe<VictimReport>([sink](const SensorStamp& s, const VictimReport& report) {
       nlohmann::ordered_json j = ToJson(report);
       const Eigen::Isometry3d& X_WS = report.X_WS;
       const Eigen::Quaterniond q(X_WS.linear());
-      j["X_WS"] = {{"p", {RoundTo(X_WS.translation().x(), 1e-4), RoundTo(X_WS.translation().y(), 1e-4),
-                          RoundTo(X_WS.translation().z(), 1e-4)}},
-                   {"q_wxyz", {RoundTo(q.w(), 1e-6), RoundTo(q.x(), 1e-6), RoundTo(q.y(), 1e-6),
-                               RoundTo(q.z(), 1e-6)}}};
+      j["X_WS"] = {{"p",
+                    {RoundTo(X_WS.translation().x(), 1e-4), RoundTo(X_WS.translation().y(), 1e-4),
+                     RoundTo(X_WS.translation().z(), 1e-4)}},
+                   {"q_wxyz",
+                    {RoundTo(q.w(), 1e-6), RoundTo(q.x(), 1e-6), RoundTo(q.y(), 1e-6),
+                     RoundTo(q.z(), 1e-6)}}};
       sink(s, std::move(j), ToSenMessage(report));
     });
   };
-  t.header = [](const SensorOptions& o) -> std::optional<std::pair<std::string, nlohmann::ordered_json>> {
-    return std::make_pair(std::string("victim_sensor_conf"),
-                          nlohmann::ordered_json(ToConfMessage(std::any_cast<VictimSensorOptions>(o))));
+  t.header =
+      [](const SensorOptions& o) -> std::optional<std::pair<std::string, nlohmann::ordered_json>> {
+    return std::make_pair(
+        std::string("victim_sensor_conf"),
+        nlohmann::ordered_json(ToConfMessage(std::any_cast<VictimSensorOptions>(o))));
   };
   return t;
 }
@@ -152,17 +152,17 @@ std::string ToConfMessage(const VictimSensorOptions& c) {
 nlohmann::ordered_json ToJson(const VictimReport& r) {
   nlohmann::ordered_json parts = nlohmann::ordered_json::array();
   for (const VictimPart& p : r.parts) {
-    parts.push_back({{"name", p.name},
-                     {"p_S", {RoundTo(p.p_S.x(), 1e-4), RoundTo(p.p_S.y(), 1e-4),
-                              RoundTo(p.p_S.z(), 1e-4)}}});
+    parts.push_back(
+        {{"name", p.name},
+         {"p_S", {RoundTo(p.p_S.x(), 1e-4), RoundTo(p.p_S.y(), 1e-4), RoundTo(p.p_S.z(), 1e-4)}}});
   }
   return {{"name", r.sensor_name},
           {"status", r.parts.empty() ? "NoVictims" : "Victims"},
           {"parts", parts}};
 }
 
-VictimSensor::VictimSensor(const mjModel* m, int camera, std::vector<char> skip,
-                           std::string robot, VictimSensorOptions config, Rng rng)
+VictimSensor::VictimSensor(const mjModel* m, int camera, std::vector<char> skip, std::string robot,
+                           VictimSensorOptions config, Rng rng)
     : model_(m),
       camera_(camera),
       skip_(std::move(skip)),
@@ -190,7 +190,8 @@ VictimSensor::VictimSensor(const mjModel* m, int camera, std::vector<char> skip,
     if (cls == "false_alarm") {
       instance_kind_[i] = kFalseAlarm;
       const size_t colon = inst[i].id.find(':');
-      false_alarm_type_[i] = colon == std::string::npos ? "FalseAlarm" : inst[i].id.substr(0, colon);
+      false_alarm_type_[i] =
+          colon == std::string::npos ? "FalseAlarm" : inst[i].id.substr(0, colon);
       if (false_alarm_type_[i].empty()) false_alarm_type_[i] = "FalseAlarm";
     }
   }
@@ -208,8 +209,8 @@ std::string VictimSensor::name() const {
   return robot_.empty() ? "victim_sensor" : robot_ + "/victim_sensor";
 }
 
-std::vector<std::pair<double, double>> VictimSensor::PhaseAngles(
-    const VictimSensorOptions& c, int phase) {
+std::vector<std::pair<double, double>> VictimSensor::PhaseAngles(const VictimSensorOptions& c,
+                                                                 int phase) {
   const bool yaw_shift = phase == 1 || phase == 2;
   const bool pitch_shift = phase == 2 || phase == 3;
   const double h = c.step_deg;
@@ -240,8 +241,8 @@ Eigen::Isometry3d VictimSensor::SensorPose(const mjData* d) const {
   return X_WS;
 }
 
-void VictimSensor::AddHit(int instance, const std::string& name, const std::string& side,
-                          int geom, const Eigen::Vector3d& p_S, bool exact) {
+void VictimSensor::AddHit(int instance, const std::string& name, const std::string& side, int geom,
+                          const Eigen::Vector3d& p_S, bool exact) {
   for (Hit& h : cycle_) {
     if (h.instance == instance && h.name == name && h.side == side) {
       if (std::find(h.geoms.begin(), h.geoms.end(), geom) == h.geoms.end()) {

@@ -13,8 +13,8 @@
 // Sensor frame S (USARSim axes): origin at the camera centre, x forward along the optical
 // axis, y right, z down. Locations are reported in S, metres.
 
-#include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -33,14 +33,14 @@ namespace mjr::sensor {
 ///                   step_deg: 4, mean: 0, sigma: 0.05, sedan_as_head: false}
 struct VictimSensorOptions {
   std::string name = "VictimSensor";  ///< the {Name ...} of its messages, non-empty
-  double range_m = 6;          ///< ray length = maximum range, metres, [0.01, 1000] (USARSim: 4)
-  double hfov_deg = 40;        ///< horizontal extent of the fan, degrees, [0, 170]
-  double vfov_deg = 40;        ///< vertical extent, degrees, [0, 170]
-  double step_deg = 4;         ///< ray spacing within one phase, degrees, [0.01, 90]
-  double phase_period_s = 0.2; ///< time between phases, [0.001, 100] s; 4 phases make a report
-  double mean = 0;             ///< location noise mean, as a fraction of range r, [-1, 1]
-  double sigma = 0.05;         ///< location noise std, as a fraction of range r, [0, 1]
-  bool sedan_as_head = false;  ///< USARSim quirk: report every car as a Head
+  double range_m = 6;           ///< ray length = maximum range, metres, [0.01, 1000] (USARSim: 4)
+  double hfov_deg = 40;         ///< horizontal extent of the fan, degrees, [0, 170]
+  double vfov_deg = 40;         ///< vertical extent, degrees, [0, 170]
+  double step_deg = 4;          ///< ray spacing within one phase, degrees, [0.01, 90]
+  double phase_period_s = 0.2;  ///< time between phases, [0.001, 100] s; 4 phases make a report
+  double mean = 0;              ///< location noise mean, as a fraction of range r, [-1, 1]
+  double sigma = 0.05;          ///< location noise std, as a fraction of range r, [0, 1]
+  bool sedan_as_head = false;   ///< USARSim quirk: report every car as a Head
 
   /// Throws OptionError naming the first bad value.
   void Validate() const;
@@ -50,15 +50,15 @@ struct VictimSensorOptions {
 
 /// One entry of a report: a generic part name and its noisy location.
 struct VictimPart {
-  std::string name;                                ///< Head, Arm, Hand, Chest, Pelvis, Leg, Foot, ...
-  Eigen::Vector3d p_S = Eigen::Vector3d::Zero();   ///< location in S, metres (noisy)
+  std::string name;  ///< Head, Arm, Hand, Chest, Pelvis, Leg, Foot, ...
+  Eigen::Vector3d p_S = Eigen::Vector3d::Zero();  ///< location in S, metres (noisy)
 };
 
 /// One report (one cycle of four phases).
 struct VictimReport {
-  double t_s = 0;                ///< simulation time of the cycle's last phase
-  std::string sensor_name;       ///< {Name ...}
-  std::vector<VictimPart> parts; ///< in the order first hit; empty = {Status NoVictims}
+  double t_s = 0;                 ///< simulation time of the cycle's last phase
+  std::string sensor_name;        ///< {Name ...}
+  std::vector<VictimPart> parts;  ///< in the order first hit; empty = {Status NoVictims}
   /// Pose of the sensor frame S in W at the report (true pose: what mapping localises from).
   Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
 };
@@ -85,8 +85,8 @@ std::string PartSide(const std::string& part);
 
 /// What one phase did with false-alarm volumes (for tests and statistics).
 struct FalseAlarmTrial {
-  int instance = -1;    ///< LabelIndex instance of the volume
-  double distance_m = 0;///< hit distance d
+  int instance = -1;      ///< LabelIndex instance of the volume
+  double distance_m = 0;  ///< hit distance d
   bool reported = false;
 };
 
@@ -135,7 +135,7 @@ class VictimSensor : public Sensor {
     std::string name, side;
     std::vector<Eigen::Vector3d> p_S;  // exact centres of the distinct geoms hit
     std::vector<int> geoms;
-    bool exact = false;                // sedan quirk: no noise
+    bool exact = false;  // sedan quirk: no noise
   };
   void AddHit(int instance, const std::string& name, const std::string& side, int geom,
               const Eigen::Vector3d& p_S, bool exact);
@@ -147,8 +147,8 @@ class VictimSensor : public Sensor {
   VictimSensorOptions config_;
   Rng rng_;
   LabelIndex index_;
-  std::vector<int> instance_kind_;        // per instance: 0 other, 1 victim, 2 false alarm, 3 car
-  std::vector<std::string> false_alarm_type_;  // per instance
+  std::vector<int> instance_kind_;  // per instance: 0 other, 1 victim, 2 false alarm, 3 car
+  std::vector<std::string> false_alarm_type_;          // per instance
   std::vector<std::string> geom_generic_, geom_side_;  // per geom (victim parts)
   std::vector<Hit> cycle_;
   std::vector<FalseAlarmTrial> last_false_alarms_;

@@ -38,8 +38,8 @@ Eigen::Isometry3d FreeCameraPose(const Eigen::Vector3d& p_WC, double yaw_deg, do
   const Eigen::Vector3d forward(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
   const Eigen::Vector3d up(-std::sin(e) * std::cos(a), -std::sin(e) * std::sin(a), std::cos(e));
   Eigen::Matrix3d R_WC;
-  R_WC.col(2) = forward;             // optical axis
-  R_WC.col(1) = -up;                 // image y points down
+  R_WC.col(2) = forward;                         // optical axis
+  R_WC.col(1) = -up;                             // image y points down
   R_WC.col(0) = R_WC.col(1).cross(R_WC.col(2));  // x = y cross z: image right
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   X_WC.linear() = R_WC;

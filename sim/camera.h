@@ -17,15 +17,15 @@ namespace mjr {
 
 /// Pinhole intrinsics of a rendered image (square pixels, principal point at the centre).
 struct CameraIntrinsics {
-  int width = 0;         ///< pixels
-  int height = 0;        ///< pixels
-  double fx = 0;         ///< focal length, pixels
-  double fy = 0;         ///< focal length, pixels
-  double cx = 0;         ///< principal point, pixels (continuous coordinates)
-  double cy = 0;         ///< principal point, pixels
-  double fovy_deg = 0;   ///< vertical field of view, degrees
-  double near_m = 0;     ///< near clipping plane, metres
-  double far_m = 0;      ///< far clipping plane, metres
+  int width = 0;        ///< pixels
+  int height = 0;       ///< pixels
+  double fx = 0;        ///< focal length, pixels
+  double fy = 0;        ///< focal length, pixels
+  double cx = 0;        ///< principal point, pixels (continuous coordinates)
+  double cy = 0;        ///< principal point, pixels
+  double fovy_deg = 0;  ///< vertical field of view, degrees
+  double near_m = 0;    ///< near clipping plane, metres
+  double far_m = 0;     ///< far clipping plane, metres
 
   /// Horizontal field of view, degrees.
   double fovx_deg() const;

@@ -14,16 +14,26 @@ namespace {
 
 std::string EglErrorName(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
     default: {
       std::ostringstream os;
       os << "0x" << std::hex << e;
@@ -59,9 +69,19 @@ std::string TryDisplay(EGLDisplay dpy, EGLContext* out_ctx) {
     return "desktop OpenGL API not available (" + EglErrorName(eglGetError()) + ")";
   }
   // MuJoCo renders into its own framebuffer object, so any config with depth will do.
-  const EGLint with_pbuffer[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                 EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                 EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
+  const EGLint with_pbuffer[] = {EGL_SURFACE_TYPE,
+                                 EGL_PBUFFER_BIT,
+                                 EGL_RENDERABLE_TYPE,
+                                 EGL_OPENGL_BIT,
+                                 EGL_RED_SIZE,
+                                 8,
+                                 EGL_GREEN_SIZE,
+                                 8,
+                                 EGL_BLUE_SIZE,
+                                 8,
+                                 EGL_DEPTH_SIZE,
+                                 24,
+                                 EGL_NONE};
   const EGLint any_surface[] = {EGL_SURFACE_TYPE, EGL_DONT_CARE, EGL_RENDERABLE_TYPE,
                                 EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
@@ -114,23 +134,21 @@ std::vector<Attempt> Attempts() {
   }
   for (size_t i = 0; i < hardware.size(); ++i) {
     EGLDeviceEXT dev = hardware[i];
-    out.push_back({"EGL device " + std::to_string(i) + " (GPU)", [=] {
-                     return get_platform_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr);
-                   }});
+    out.push_back({"EGL device " + std::to_string(i) + " (GPU)",
+                   [=] { return get_platform_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr); }});
   }
   if (get_platform_display && HasExtension(client_ext, "EGL_MESA_platform_surfaceless")) {
     out.push_back({"surfaceless (Mesa)", [=] {
-                     return get_platform_display(EGL_PLATFORM_SURFACELESS_MESA,
-                                                 EGL_DEFAULT_DISPLAY, nullptr);
+                     return get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                                                 nullptr);
                    }});
   } else {
     out.push_back({"surfaceless (Mesa)", [] { return EGL_NO_DISPLAY; }});
   }
   for (size_t i = 0; i < software.size(); ++i) {
     EGLDeviceEXT dev = software[i];
-    out.push_back({"EGL software device", [=] {
-                     return get_platform_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr);
-                   }});
+    out.push_back({"EGL software device",
+                   [=] { return get_platform_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr); }});
   }
   out.push_back({"EGL_DEFAULT_DISPLAY", [] { return eglGetDisplay(EGL_DEFAULT_DISPLAY); }});
   return out;

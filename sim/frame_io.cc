@@ -63,8 +63,8 @@ nlohmann::ordered_json LabelsToJson(const FrameLabels& labels) {
     e["unoccluded_pixels"] = o.unoccluded_pixels;
     e["pose_camera"] = PoseJson(Rounded(o.pose_camera));
     e["pose_world"] = PoseJson(Rounded(o.pose_world));
-    e["face_yaw_deg"] =
-        o.face_yaw_deg ? nlohmann::ordered_json(R6(*o.face_yaw_deg)) : nlohmann::ordered_json(nullptr);
+    e["face_yaw_deg"] = o.face_yaw_deg ? nlohmann::ordered_json(R6(*o.face_yaw_deg))
+                                       : nlohmann::ordered_json(nullptr);
     objects.push_back(std::move(e));
   }
   j["objects"] = std::move(objects);

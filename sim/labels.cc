@@ -125,7 +125,8 @@ void ProjectGeoms(const mjModel* m, const mjData* d, const LabelIndex& index,
                   const std::vector<int>& geoms, const Eigen::Isometry3d& X_CW,
                   const CameraIntrinsics& k, Projected* out) {
   for (int g : geoms) {
-    const Eigen::Vector3d p_WG(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+    const Eigen::Vector3d p_WG(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
+                               d->geom_xpos[3 * g + 2]);
     Eigen::Matrix3d R_WG;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) R_WG(r, c) = d->geom_xmat[9 * g + 3 * r + c];
@@ -152,8 +153,8 @@ void ProjectGeoms(const mjModel* m, const mjData* d, const LabelIndex& index,
 
 // Projected box clipped to the image and grown by `margin` pixels, as integer pixel bounds
 // [x0, x1] x [y0, y1]; false when it misses the image.
-bool ClippedPixelBounds(const Projected& p, const CameraIntrinsics& k, int margin, int* x0,
-                        int* y0, int* x1, int* y1) {
+bool ClippedPixelBounds(const Projected& p, const CameraIntrinsics& k, int margin, int* x0, int* y0,
+                        int* x1, int* y1) {
   if (!p.any_in_front) return false;
   if (!p.all_in_front) {  // crosses the camera plane: may cover anything
     *x0 = 0, *y0 = 0, *x1 = k.width - 1, *y1 = k.height - 1;
@@ -202,7 +203,8 @@ struct GeomInCamera {
   }
 };
 
-GeomInCamera MakeGeomInCamera(const mjData* d, int g, const std::pair<Eigen::Vector3d, Eigen::Vector3d>& box,
+GeomInCamera MakeGeomInCamera(const mjData* d, int g,
+                              const std::pair<Eigen::Vector3d, Eigen::Vector3d>& box,
                               const Eigen::Isometry3d& X_CW, const CameraIntrinsics& k) {
   GeomInCamera out;
   Eigen::Matrix3d R_WG;
@@ -378,7 +380,8 @@ Labeller::Labeller(const mjModel* m, LabelOptions options)
     item_wanted_.push_back(!options_.wanted || options_.wanted(inst.cls, nullptr));
   }
   for (const auto& p : index_.parts()) {
-    item_wanted_.push_back(!options_.wanted || options_.wanted(index_.instances()[p.instance].cls, &p.name));
+    item_wanted_.push_back(!options_.wanted ||
+                           options_.wanted(index_.instances()[p.instance].cls, &p.name));
   }
 }
 
@@ -391,7 +394,8 @@ Labeller::IdRegion Labeller::RegionForIds(const mjData* d, const Frame& frame) c
   bool whole = false;
   for (size_t it = 0; it < item_wanted_.size(); ++it) {
     if (!item_wanted_[it]) continue;
-    const auto& geoms = static_cast<int>(it) < ni ? index_.instances()[it].geoms : index_.parts()[it - ni].geoms;
+    const auto& geoms =
+        static_cast<int>(it) < ni ? index_.instances()[it].geoms : index_.parts()[it - ni].geoms;
     for (int g : geoms) {
       const auto& box = index_.geom_box(g);
       if ((box.first.array() > box.second.array()).any()) return {image, HUGE_VAL};  // unbounded
@@ -399,11 +403,13 @@ Labeller::IdRegion Labeller::RegionForIds(const mjData* d, const Frame& frame) c
       // cover anything.
       Eigen::Matrix3d R_WG;
       for (int i = 0; i < 9; ++i) R_WG(i / 3, i % 3) = d->geom_xmat[9 * g + i];
-      const Eigen::Vector3d p_WG(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+      const Eigen::Vector3d p_WG(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
+                                 d->geom_xpos[3 * g + 2]);
       int in_front = 0;
       double z_max = 0;
       for (int i = 0; i < 8; ++i) {
-        const Eigen::Vector3d c_G((i & 1) ? box.second.x() : box.first.x(), (i & 2) ? box.second.y() : box.first.y(),
+        const Eigen::Vector3d c_G((i & 1) ? box.second.x() : box.first.x(),
+                                  (i & 2) ? box.second.y() : box.first.y(),
                                   (i & 4) ? box.second.z() : box.first.z());
         const double z = (X_CW * (p_WG + R_WG * c_G)).z();
         in_front += z > k.near_m;
@@ -414,7 +420,8 @@ Labeller::IdRegion Labeller::RegionForIds(const mjData* d, const Frame& frame) c
       const GeomInCamera gc = MakeGeomInCamera(d, g, box, X_CW, k);
       if (in_front == 8 && (gc.x0 > gc.x1 || gc.y0 > gc.y1)) continue;  // off the image
       whole = whole || in_front < 8;  // crosses the camera plane: may cover anything
-      const cv::Rect r = in_front < 8 ? image : cv::Rect(gc.x0, gc.y0, gc.x1 - gc.x0 + 1, gc.y1 - gc.y0 + 1);
+      const cv::Rect r =
+          in_front < 8 ? image : cv::Rect(gc.x0, gc.y0, gc.x1 - gc.x0 + 1, gc.y1 - gc.y0 + 1);
       out.roi = out.roi.empty() ? r : (out.roi | r);
       // A margin for the renderer's float arithmetic.
       out.max_depth_m = std::max(out.max_depth_m, z_max * (1 + 1e-4) + 1e-3);
@@ -472,7 +479,8 @@ FrameLabels Labeller::Label(const mjData* d, const Frame& frame, Renderer& rende
   std::vector<char> report(nitems, 0);
   for (int it = 0; it < nitems; ++it) {
     report[it] = item_wanted_[it] && (vis[it].count > 0 || options_.include_hidden);
-    if (it >= ni) report[it] = report[it] && (vis[item_instance(it)].count > 0 || options_.include_hidden);
+    if (it >= ni)
+      report[it] = report[it] && (vis[item_instance(it)].count > 0 || options_.include_hidden);
     if (report[it]) ProjectGeoms(m, d, index_, item_geoms(it), X_CW, k, &proj[it]);
   }
 

@@ -7,8 +7,8 @@
 // the part is the geom's name, or the text after its last '/' ("victim:3/head" -> "head").
 // Geoms of one instance with the same part name form one part.
 
-#include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
 #include <functional>
@@ -36,19 +36,19 @@ struct PoseRecord {
 
 /// One labelled instance, or one part of it, in one frame (the labels.json fields).
 struct ObjectLabel {
-  std::string cls;                 ///< class: text before ':' in the body name
-  int instance_id = 0;             ///< 1-based, stable for a model; value in instances.png
-  std::string name;                ///< body name, e.g. "victim:3"
-  std::optional<std::string> part; ///< part name, or none for the whole instance
-  PixelBox bbox_visible;           ///< tight box of the visible pixels
-  PixelBox bbox_full;              ///< amodal box (as if unoccluded), clipped to the image
-  double visible_fraction = 0;     ///< visible pixels / pixels it covers when unoccluded
-  double truncation = 0;           ///< share of the unclipped amodal box outside the image
-  double distance_m = 0;           ///< camera centre to centre of the bounding volume
-  long visible_pixels = 0;         ///< number of visible pixels
-  long unoccluded_pixels = 0;      ///< pixels covered if nothing occluded it (in the image)
-  PoseRecord pose_world;           ///< body pose (instances) or first geom's pose (parts), W
-  PoseRecord pose_camera;          ///< the same pose in the camera frame C (OpenCV axes)
+  std::string cls;                  ///< class: text before ':' in the body name
+  int instance_id = 0;              ///< 1-based, stable for a model; value in instances.png
+  std::string name;                 ///< body name, e.g. "victim:3"
+  std::optional<std::string> part;  ///< part name, or none for the whole instance
+  PixelBox bbox_visible;            ///< tight box of the visible pixels
+  PixelBox bbox_full;               ///< amodal box (as if unoccluded), clipped to the image
+  double visible_fraction = 0;      ///< visible pixels / pixels it covers when unoccluded
+  double truncation = 0;            ///< share of the unclipped amodal box outside the image
+  double distance_m = 0;            ///< camera centre to centre of the bounding volume
+  long visible_pixels = 0;          ///< number of visible pixels
+  long unoccluded_pixels = 0;       ///< pixels covered if nothing occluded it (in the image)
+  PoseRecord pose_world;            ///< body pose (instances) or first geom's pose (parts), W
+  PoseRecord pose_camera;           ///< the same pose in the camera frame C (OpenCV axes)
   /// For parts named "head": yaw of the face relative to the camera, degrees. 0 = facing
   /// the camera, positive = nose towards the image's left, +-180 = back of the head. The
   /// face direction is +x of the body holding the head geom (z up).

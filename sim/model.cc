@@ -49,7 +49,8 @@ class Vfs {
   void Add(const std::string& file, std::string_view bytes, std::string_view model) {
     if (mj_makeEmptyFileVFS(vfs_.get(), file.c_str(), static_cast<int>(bytes.size())) != 0) {
       throw ModelLoadError(std::string(model) + ": cannot stage '" + file + "' in MuJoCo's VFS (" +
-                           std::to_string(vfs_->nfile) + " of " + std::to_string(mjMAXVFS) + " files used)");
+                           std::to_string(vfs_->nfile) + " of " + std::to_string(mjMAXVFS) +
+                           " files used)");
     }
     const int idx = mj_findFileVFS(vfs_.get(), file.c_str());
     if (!bytes.empty()) std::memcpy(vfs_->filedata[idx], bytes.data(), bytes.size());
@@ -87,7 +88,8 @@ MjModelPtr LoadModelFromString(std::string_view xml, std::string_view name,
   return LoadWithVfs(vname, vfs.get(), std::string(name));
 }
 
-MjModelPtr LoadModelFromMemory(std::string_view xml, const std::map<std::string, std::string>& files,
+MjModelPtr LoadModelFromMemory(std::string_view xml,
+                               const std::map<std::string, std::string>& files,
                                std::string_view name) {
   const std::string vname = "__mjrescue_model__.xml";
   Vfs vfs;

@@ -40,7 +40,8 @@ MjModelPtr LoadModelFromString(std::string_view xml, std::string_view name = "<s
 /// bytes) through MuJoCo's virtual file system: nothing touches the disk. MuJoCo 2.2.2 keys
 /// VFS files by their name without folders, so two files of one name in different folders
 /// throw ModelLoadError naming both. `name` is used in error messages.
-MjModelPtr LoadModelFromMemory(std::string_view xml, const std::map<std::string, std::string>& files,
+MjModelPtr LoadModelFromMemory(std::string_view xml,
+                               const std::map<std::string, std::string>& files,
                                std::string_view name);
 
 /// Makes mjData for `m` and runs mj_forward so positions are valid. Throws MujocoError.

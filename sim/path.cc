@@ -61,8 +61,7 @@ void PathSpec::Validate() const {
   }
 }
 
-PathFollower::PathFollower(PathSpec spec, PlanarPose start)
-    : spec_(std::move(spec)), pose_(start) {
+PathFollower::PathFollower(PathSpec spec, PlanarPose start) : spec_(std::move(spec)), pose_(start) {
   spec_.Validate();
   if (spec_.waypoints.empty()) phase_ = Phase::kDone;
 }

@@ -17,8 +17,8 @@ namespace mjr {
 
 void RendererOptions::Validate() const {
   if (width <= 0 || height <= 0) {
-    throw std::invalid_argument("image size must be positive, got " + std::to_string(width) +
-                                "x" + std::to_string(height));
+    throw std::invalid_argument("image size must be positive, got " + std::to_string(width) + "x" +
+                                std::to_string(height));
   }
   if (width > 16384 || height > 16384) {
     throw std::invalid_argument("image size " + std::to_string(width) + "x" +
@@ -39,7 +39,8 @@ namespace {
 int CullToFrustum(const mjModel* m, const mjvGeom* in, int n, const mjvGLCamera& cam, double aspect,
                   double max_depth, mjvGeom* out) {
   const Eigen::Vector3d pos(cam.pos[0], cam.pos[1], cam.pos[2]);
-  const Eigen::Vector3d fwd = Eigen::Vector3d(cam.forward[0], cam.forward[1], cam.forward[2]).normalized();
+  const Eigen::Vector3d fwd =
+      Eigen::Vector3d(cam.forward[0], cam.forward[1], cam.forward[2]).normalized();
   const Eigen::Vector3d up = Eigen::Vector3d(cam.up[0], cam.up[1], cam.up[2]).normalized();
   const Eigen::Vector3d right = fwd.cross(up);
   const double near = cam.frustum_near, far = std::min<double>(cam.frustum_far, max_depth);
@@ -48,10 +49,10 @@ int CullToFrustum(const mjModel* m, const mjvGeom* in, int n, const mjvGLCamera&
   const double left = cam.frustum_center - half_w, rgt = cam.frustum_center + half_w;
   // Inward side-plane normals (camera frame: x right, y up, z forward), unit length.
   const Eigen::Vector3d planes[4] = {
-      Eigen::Vector3d(near, 0, -left).normalized(),   // x >= left / near * z
-      Eigen::Vector3d(-near, 0, rgt).normalized(),    // x <= right / near * z
-      Eigen::Vector3d(0, near, -bottom).normalized(), // y >= bottom / near * z
-      Eigen::Vector3d(0, -near, top).normalized(),    // y <= top / near * z
+      Eigen::Vector3d(near, 0, -left).normalized(),    // x >= left / near * z
+      Eigen::Vector3d(-near, 0, rgt).normalized(),     // x <= right / near * z
+      Eigen::Vector3d(0, near, -bottom).normalized(),  // y >= bottom / near * z
+      Eigen::Vector3d(0, -near, top).normalized(),     // y <= top / near * z
   };
   int k = 0;
   for (int i = 0; i < n; ++i) {
@@ -145,8 +146,8 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
         const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
         known += (known.empty() ? "" : ", ") + std::string(n ? n : "<unnamed>");
       }
-      throw std::invalid_argument("unknown camera '" + *camera.name + "' (model cameras: " +
-                                  (known.empty() ? "none" : known) + ")");
+      throw std::invalid_argument("unknown camera '" + *camera.name +
+                                  "' (model cameras: " + (known.empty() ? "none" : known) + ")");
     }
     g.cam.type = mjCAMERA_FIXED;
     g.cam.fixedcamid = id;
@@ -170,7 +171,8 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
   mjv_updateScene(m, d, &g.opt, &g.pert, &g.cam, mjCAT_ALL, &g.scn);
   if (camera.fovy_deg) {
     for (auto& c : g.scn.camera) {
-      const float half = c.frustum_near * static_cast<float>(std::tan(0.5 * *camera.fovy_deg * M_PI / 180.0));
+      const float half =
+          c.frustum_near * static_cast<float>(std::tan(0.5 * *camera.fovy_deg * M_PI / 180.0));
       c.frustum_bottom = -half;
       c.frustum_top = half;
     }
@@ -182,10 +184,11 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
   far_m_ = glcam.frustum_far;
   Frame f;
   f.X_WC = PoseFromGlCamera(glcam);
-  const double fovy = 2.0 * std::atan2(0.5 * (glcam.frustum_top - glcam.frustum_bottom),
-                                       glcam.frustum_near) * 180.0 / M_PI;
-  f.intrinsics = MakeIntrinsics(options_.width, options_.height, fovy, glcam.frustum_near,
-                                glcam.frustum_far);
+  const double fovy =
+      2.0 * std::atan2(0.5 * (glcam.frustum_top - glcam.frustum_bottom), glcam.frustum_near) *
+      180.0 / M_PI;
+  f.intrinsics =
+      MakeIntrinsics(options_.width, options_.height, fovy, glcam.frustum_near, glcam.frustum_far);
 
   const int w = options_.width, h = options_.height;
   const mjrRect viewport{0, 0, w, h};
@@ -197,9 +200,10 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
     // Culling is exact only when nothing outside the view shows in the image: no shadow
     // maps (a geom outside the view can shade one inside) and no reflective surface.
     bool cull = options_.exact_shortcuts && !options_.shadows;
-    for (const mjvGeom& vg : all_geoms_) cull = cull && !(options_.reflections && vg.reflectance > 0);
-    g.scn.ngeom = cull ? CullToFrustum(m, all_geoms_.data(), static_cast<int>(all_geoms_.size()), glcam,
-                                       double(w) / h, HUGE_VAL, g.scn.geoms)
+    for (const mjvGeom& vg : all_geoms_)
+      cull = cull && !(options_.reflections && vg.reflectance > 0);
+    g.scn.ngeom = cull ? CullToFrustum(m, all_geoms_.data(), static_cast<int>(all_geoms_.size()),
+                                       glcam, double(w) / h, HUGE_VAL, g.scn.geoms)
                        : static_cast<int>(all_geoms_.size());
     mjr_setBuffer(mjFB_OFFSCREEN, &g.con);
     glEnable(GL_MULTISAMPLE);
@@ -214,7 +218,8 @@ Frame Renderer::Render(mjData* d, const CameraSpec& camera, unsigned channels) {
     }
     if (!depth.empty()) f.depth_m = LinearDepth(depth, w, h);
   }
-  if (channels & kRenderGeomIds) f.geom_ids = RenderIdPass(all_geoms_, cv::Rect(0, 0, w, h), &f.id_depth_m);
+  if (channels & kRenderGeomIds)
+    f.geom_ids = RenderIdPass(all_geoms_, cv::Rect(0, 0, w, h), &f.id_depth_m);
   RestoreSceneGeoms();
   return f;
 }
@@ -251,8 +256,9 @@ cv::Mat Renderer::LinearDepth(const std::vector<float>& buffer, int w, int h) co
   return out;
 }
 
-cv::Mat Renderer::RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect& roi, cv::Mat* depth_m,
-                               int tile_x, int tile_y, bool read, double max_depth_m) {
+cv::Mat Renderer::RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect& roi,
+                               cv::Mat* depth_m, int tile_x, int tile_y, bool read,
+                               double max_depth_m) {
   GlState& g = *gl_;
   mjtByte saved[mjNRNDFLAG];
   std::memcpy(saved, g.scn.flags, sizeof(saved));
@@ -273,7 +279,7 @@ cv::Mat Renderer::RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect
   if (!full) {
     for (mjvGLCamera& c : g.scn.camera) {
       const double top = c.frustum_top, bottom = c.frustum_bottom;
-      const double ph = (top - bottom) / H;           // pixel size at the near plane
+      const double ph = (top - bottom) / H;  // pixel size at the near plane
       const double left = c.frustum_center - 0.5 * W * ph;
       c.frustum_top = static_cast<float>(top - roi.y * ph);
       c.frustum_bottom = static_cast<float>(top - (roi.y + roi.height) * ph);
@@ -293,7 +299,8 @@ cv::Mat Renderer::RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect
   // lighting; ids need no lighting, so one quad per quadrant covers the same pixels.
   for (int i = 0; i < g.scn.ngeom && options_.exact_shortcuts; ++i) {
     mjvGeom& vg = g.scn.geoms[i];
-    if (vg.type == mjGEOM_PLANE && vg.size[0] > 0 && vg.size[1] > 0) vg.size[2] = std::max(vg.size[0], vg.size[1]);
+    if (vg.type == mjGEOM_PLANE && vg.size[0] > 0 && vg.size[1] > 0)
+      vg.size[2] = std::max(vg.size[0], vg.size[1]);
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &g.con_ids);
   glDisable(GL_MULTISAMPLE);  // single-sample buffer; never blend two ids at an edge

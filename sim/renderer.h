@@ -24,7 +24,7 @@ enum RenderChannel : unsigned {
 struct Frame {
   CameraIntrinsics intrinsics;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose, OpenCV frame
-  cv::Mat rgb;       ///< CV_8UC3, channel order R, G, B
+  cv::Mat rgb;                                             ///< CV_8UC3, channel order R, G, B
   cv::Mat depth_m;   ///< CV_32FC1 planar depth (along the optical axis), metres; 0 = no hit
   cv::Mat geom_ids;  ///< CV_32SC1 model geom id per pixel; -1 = background or decoration
   /// CV_32FC1 planar depth of the geom-id pass (no multisampling), so that it agrees with
@@ -34,11 +34,11 @@ struct Frame {
 
 /// Renderer options; the rest comes from the model's <visual> section.
 struct RendererOptions {
-  int width = 400;            ///< pixels, > 0
-  int height = 300;           ///< pixels, > 0
-  bool shadows = true;        ///< MuJoCo's shadow mapping (costly on llvmpipe)
-  bool reflections = true;    ///< planar reflections of reflective materials
-  int max_geoms = 10000;      ///< mjvScene capacity
+  int width = 400;          ///< pixels, > 0
+  int height = 300;         ///< pixels, > 0
+  bool shadows = true;      ///< MuJoCo's shadow mapping (costly on llvmpipe)
+  bool reflections = true;  ///< planar reflections of reflective materials
+  int max_geoms = 10000;    ///< mjvScene capacity
   /// Shortcuts that never change a pixel: skip geoms whose bounding sphere is outside the
   /// view (the RGB pass only without shadows and reflections, which can show such geoms),
   /// and draw finite planes in id passes as one quad per quadrant instead of MuJoCo's
@@ -101,8 +101,8 @@ class Renderer {
   // Geoms whose bounding sphere lies wholly beyond max_depth_m (camera z) are skipped
   // (only with exact_shortcuts).
   cv::Mat RenderIdPass(const std::vector<mjvGeom>& geoms, const cv::Rect& roi,
-                       cv::Mat* depth_m = nullptr, int tile_x = 0, int tile_y = 0,
-                       bool read = true, double max_depth_m = HUGE_VAL);
+                       cv::Mat* depth_m = nullptr, int tile_x = 0, int tile_y = 0, bool read = true,
+                       double max_depth_m = HUGE_VAL);
   // Puts every geom of the last Render() back into the scene (passes draw subsets).
   void RestoreSceneGeoms();
   cv::Mat LinearDepth(const std::vector<float>& buffer, int w, int h) const;

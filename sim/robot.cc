@@ -49,8 +49,8 @@ RobotModel RobotModel::Find(const mjModel* m, const std::string& name) {
   return r;
 }
 
-Robot::Robot(const mjModel* m, const std::string& name, PathSpec path,
-             PanTiltSchedule pan_tilt, PlanarPose start)
+Robot::Robot(const mjModel* m, const std::string& name, PathSpec path, PanTiltSchedule pan_tilt,
+             PlanarPose start)
     : model_(RobotModel::Find(m, name)),
       pan_tilt_(std::move(pan_tilt)),
       follower_(std::move(path), start) {

@@ -35,14 +35,14 @@ struct RobotNames {
 /// Indices of one robot's elements in a model, found by name.
 struct RobotModel {
   std::string name;
-  int body = -1;        ///< base body id
-  int root_qpos = -1;   ///< qpos address of the free joint (x y z qw qx qy qz)
-  int pan_qpos = -1;    ///< qpos address of the pan hinge, -1 if the robot has none
-  int tilt_qpos = -1;   ///< qpos address of the tilt hinge, -1 if none
-  int camera = -1;      ///< camera id, -1 if none
-  int laser_site = -1;  ///< site id, -1 if none
-  std::vector<int> geoms;     ///< every geom of the subtree
-  std::vector<char> is_own;   ///< per model geom: 1 if it belongs to this robot
+  int body = -1;             ///< base body id
+  int root_qpos = -1;        ///< qpos address of the free joint (x y z qw qx qy qz)
+  int pan_qpos = -1;         ///< qpos address of the pan hinge, -1 if the robot has none
+  int tilt_qpos = -1;        ///< qpos address of the tilt hinge, -1 if none
+  int camera = -1;           ///< camera id, -1 if none
+  int laser_site = -1;       ///< site id, -1 if none
+  std::vector<int> geoms;    ///< every geom of the subtree
+  std::vector<char> is_own;  ///< per model geom: 1 if it belongs to this robot
 
   /// Finds robot `name` in `m`. Throws std::invalid_argument naming what is missing.
   static RobotModel Find(const mjModel* m, const std::string& name);
@@ -51,9 +51,9 @@ struct RobotModel {
 
 /// Full state of a robot at one instant.
 struct RobotState {
-  PlanarPose base;       ///< true base pose in W
-  double pan_deg = 0;    ///< mount pan, degrees
-  double tilt_deg = 0;   ///< mount tilt, degrees (positive up)
+  PlanarPose base;      ///< true base pose in W
+  double pan_deg = 0;   ///< mount pan, degrees
+  double tilt_deg = 0;  ///< mount tilt, degrees (positive up)
 };
 
 /// A robot following a scripted path and pan/tilt schedule; stops for good when blocked.

@@ -54,7 +54,8 @@ void RunLog::WriteLine(std::string line) {
 double RoundTo(double v, double quantum) {
   // Divide by the (integer) inverse so that e.g. 0.3 prints as 0.3, not 0.30000000000000004.
   const double inverse = std::round(1.0 / quantum);
-  const double r = inverse >= 1 ? std::round(v * inverse) / inverse : std::round(v / quantum) * quantum;
+  const double r =
+      inverse >= 1 ? std::round(v * inverse) / inverse : std::round(v / quantum) * quantum;
   return r == 0 ? 0.0 : r;  // no "-0"
 }
 

@@ -35,7 +35,9 @@ class SensorBus {
   template <typename T>
   void Subscribe(Handler<T> handler) {
     handlers_[std::type_index(typeid(T))].push_back(
-        [h = std::move(handler)](const SensorStamp& s, const void* v) { h(s, *static_cast<const T*>(v)); });
+        [h = std::move(handler)](const SensorStamp& s, const void* v) {
+          h(s, *static_cast<const T*>(v));
+        });
   }
 
   /// Delivers `value` to the subscribers of T, in the order they subscribed.
@@ -47,7 +49,8 @@ class SensorBus {
   }
 
  private:
-  std::unordered_map<std::type_index, std::vector<std::function<void(const SensorStamp&, const void*)>>>
+  std::unordered_map<std::type_index,
+                     std::vector<std::function<void(const SensorStamp&, const void*)>>>
       handlers_;
 };
 

@@ -27,12 +27,10 @@ nlohmann::ordered_json ResultRobotJson(const RobotSummary& r) {
 
 void SimLoopOptions::Validate() const {
   if (!(time_step_s > 0) || !std::isfinite(time_step_s)) {
-    throw std::invalid_argument("time_step_s (" + std::to_string(time_step_s) +
-                                ") must be > 0");
+    throw std::invalid_argument("time_step_s (" + std::to_string(time_step_s) + ") must be > 0");
   }
   if (!(duration_s >= 0) || !std::isfinite(duration_s)) {
-    throw std::invalid_argument("duration_s (" + std::to_string(duration_s) +
-                                ") must be >= 0");
+    throw std::invalid_argument("duration_s (" + std::to_string(duration_s) + ") must be >= 0");
   }
   if (!(pose_period_s >= 0) || !std::isfinite(pose_period_s)) {
     throw std::invalid_argument("pose_period_s (" + std::to_string(pose_period_s) +
@@ -40,8 +38,7 @@ void SimLoopOptions::Validate() const {
   }
 }
 
-SimLoop::SimLoop(const mjModel* m, mjData* d, std::vector<Robot> robots,
-                 SimLoopOptions options)
+SimLoop::SimLoop(const mjModel* m, mjData* d, std::vector<Robot> robots, SimLoopOptions options)
     : model_(m), data_(d), robots_(std::move(robots)), options_(options) {
   options_.Validate();
 }
@@ -94,8 +91,9 @@ bool SimLoop::CheckCollisions(double t_s, RunLog* log, LoopResult* result) {
                     {"robot", rec.robot},
                     {"other_geom", rec.other_geom},
                     {"other_body", rec.other_body},
-                    {"p_W", {RoundTo(rec.p_W.x(), kPoseQuantum), RoundTo(rec.p_W.y(), kPoseQuantum),
-                             RoundTo(rec.p_W.z(), kPoseQuantum)}},
+                    {"p_W",
+                     {RoundTo(rec.p_W.x(), kPoseQuantum), RoundTo(rec.p_W.y(), kPoseQuantum),
+                      RoundTo(rec.p_W.z(), kPoseQuantum)}},
                     {"depth_m", RoundTo(rec.depth_m, kPoseQuantum)}});
       }
       result->collisions.push_back(std::move(rec));
@@ -135,8 +133,7 @@ LoopResult SimLoop::Run(RunLog* log, const std::atomic<bool>* stop,
   LoopResult result;
   const double dt = options_.time_step_s;
   const long total_steps = std::lround(std::ceil(options_.duration_s / dt - 1e-9));
-  const long pose_steps =
-      std::max(1L, std::lround(options_.pose_period_s / dt));
+  const long pose_steps = std::max(1L, std::lround(options_.pose_period_s / dt));
 
   // Initial state: robots where they start; one that starts in contact is stopped at once.
   for (const Robot& r : robots_) r.WriteTo(data_, false);

@@ -4,8 +4,8 @@
 // loop's SensorBus; the loop's own records (poses, waypoints, collisions) go to a RunLog
 // with simulation-time stamps.
 
-#include <Eigen/Core>
 #include <mujoco/mujoco.h>
+#include <Eigen/Core>
 
 #include <atomic>
 #include <functional>
@@ -35,12 +35,12 @@ struct SimLoopOptions {
 
 /// A robot drove into something and stopped.
 struct CollisionRecord {
-  double t_s = 0;           ///< simulation time of the step that was refused
+  double t_s = 0;  ///< simulation time of the step that was refused
   std::string robot;
-  std::string other_geom;   ///< name of the geom hit ("" if unnamed)
-  std::string other_body;   ///< name of its body ("world" for static world geoms)
+  std::string other_geom;  ///< name of the geom hit ("" if unnamed)
+  std::string other_body;  ///< name of its body ("world" for static world geoms)
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< contact point, metres
-  double depth_m = 0;       ///< penetration of the refused step, metres
+  double depth_m = 0;                             ///< penetration of the refused step, metres
 };
 
 /// Per-robot figures at the end of a run.
@@ -48,7 +48,7 @@ struct RobotSummary {
   std::string name;
   double distance_m = 0;
   int waypoints_reached = 0;
-  bool stopped = false;       ///< stopped by a collision
+  bool stopped = false;  ///< stopped by a collision
   bool path_finished = false;
   PlanarPose final_pose;
 };

@@ -37,4 +37,4 @@ add_test(NAME layering/upward_include_fails
           ${CMAKE_CURRENT_SOURCE_DIR}/layering/sim_includes_scenes.cc
   COMMAND_EXPAND_LISTS)
 set_tests_properties(layering/upward_include_fails PROPERTIES
-  PASS_REGULAR_EXPRESSION "sim_includes_scenes.cc:5:[0-9]+: fatal error: scenes/world.h: No such file")
+  PASS_REGULAR_EXPRESSION "sim_includes_scenes.cc:6:[0-9]+: fatal error: scenes/world.h: No such file")

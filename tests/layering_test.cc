@@ -110,7 +110,8 @@ bool HasCycle(const Graph& g, const std::string& node, std::map<std::string, int
 
 TEST(LayeringTest, EveryIncludePointsDownTheHouse) {
   const Graph g = ScanIncludes(MJRESCUE_SOURCE_DIR);
-  std::printf("The house drawn from the code (module -> modules it includes):\n%s", Draw(g).c_str());
+  std::printf("The house drawn from the code (module -> modules it includes):\n%s",
+              Draw(g).c_str());
   int arrows = 0;
   for (const Layer& l : House()) {
     const auto it = g.find(l.module);
@@ -128,17 +129,20 @@ TEST(LayeringTest, EveryIncludePointsDownTheHouse) {
   EXPECT_GE(arrows, 15);
   std::map<std::string, int> colour;
   for (const Layer& l : House()) {
-    if (colour[l.module] == 0) EXPECT_FALSE(HasCycle(g, l.module, colour)) << "a circle through " << l.module;
+    if (colour[l.module] == 0)
+      EXPECT_FALSE(HasCycle(g, l.module, colour)) << "a circle through " << l.module;
   }
 }
 
 TEST(LayeringTest, AnUpwardArrowIsFound) {
   // The scanner itself: a module including one above it is reported.
-  const fs::path root = fs::temp_directory_path() / ("mjrescue_layering_" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("mjrescue_layering_" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories(root / "sim");
   fs::create_directories(root / "common");
-  std::ofstream(root / "sim" / "a.cc") << "#include \"common/check.h\"\n  #include \"scenes/world.h\"\n";
+  std::ofstream(root / "sim" / "a.cc")
+      << "#include \"common/check.h\"\n  #include \"scenes/world.h\"\n";
   std::ofstream(root / "common" / "b.h") << "#include <vector>\n";
   const Graph g = ScanIncludes(root);
   fs::remove_all(root);

@@ -40,17 +40,19 @@ std::vector<Case> Cases() {
   for (const char* s : {"car_park_collision", "office_patrol", "outdoor_two_robots"}) {
     const std::string file = kSource + "/scenes/scenarios/" + s + ".yaml";
     const std::string length = std::string(s) == "outdoor_two_robots" ? " --duration 300" : "";
-    cases.push_back({std::string("run_") + s, "run " + file + " --out OUT --no-render --quiet" + length});
+    cases.push_back(
+        {std::string("run_") + s, "run " + file + " --out OUT --no-render --quiet" + length});
     cases.push_back({std::string("run_render_") + s,
                      "run " + file + " --out OUT --duration 1.5 --save-frames 7 --quiet"});
   }
   for (const auto& e : std::filesystem::directory_iterator(kSource + "/training/configs")) {
     if (e.path().extension() != ".yaml") continue;
     const std::string stem = e.path().stem().string();
-    cases.push_back({"generate_" + stem,
-                     "generate " + e.path().string() + " --out OUT --count 2 --seed 11"});
+    cases.push_back(
+        {"generate_" + stem, "generate " + e.path().string() + " --out OUT --count 2 --seed 11"});
   }
-  std::sort(cases.begin(), cases.end(), [](const Case& a, const Case& b) { return a.name < b.name; });
+  std::sort(cases.begin(), cases.end(),
+            [](const Case& a, const Case& b) { return a.name < b.name; });
   return cases;
 }
 
@@ -95,7 +97,8 @@ TEST(ByteIdentityTest, EveryShippedOutputKeepsItsBytes) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto digests = Digests(out);
     ASSERT_FALSE(digests.empty());
-    for (const auto& [file, digest] : digests) recorded << c.name << ' ' << file << ' ' << digest << '\n';
+    for (const auto& [file, digest] : digests)
+      recorded << c.name << ' ' << file << ' ' << digest << '\n';
     if (write_to) continue;
     const auto it = golden.find(c.name);
     ASSERT_NE(it, golden.end()) << "no recorded digests for case " << c.name;

@@ -22,7 +22,8 @@ const std::string kHumanoid = "/usr/share/mujoco/model/humanoid/humanoid.xml";
 TEST(RenderCommandTest, WritesImagesAndLabels) {
   TempDir tmp;
   const auto out = tmp / "out";
-  const auto r = RunMjrescue("render " + kDefault + " --camera robot --no-shadows --out " + out.string());
+  const auto r =
+      RunMjrescue("render " + kDefault + " --camera robot --no-shadows --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const cv::Mat rgb = cv::imread((out / "rgb.png").string(), cv::IMREAD_UNCHANGED);
   const cv::Mat depth = cv::imread((out / "depth.png").string(), cv::IMREAD_UNCHANGED);
@@ -38,9 +39,9 @@ TEST(RenderCommandTest, WritesImagesAndLabels) {
   for (const char* k : {"fx", "fy", "cx", "cy"}) EXPECT_TRUE(j["camera"].contains(k)) << k;
   std::set<std::string> classes;
   for (const auto& o : j["objects"]) {
-    for (const char* k : {"class", "instance_id", "name", "part", "bbox_visible", "bbox_full",
-                          "visible_fraction", "truncation", "distance_m", "pose_camera",
-                          "pose_world", "face_yaw_deg"}) {
+    for (const char* k :
+         {"class", "instance_id", "name", "part", "bbox_visible", "bbox_full", "visible_fraction",
+          "truncation", "distance_m", "pose_camera", "pose_world", "face_yaw_deg"}) {
       ASSERT_TRUE(o.contains(k)) << k;
     }
     classes.insert(o["class"].get<std::string>());
@@ -72,7 +73,8 @@ TEST(RenderCommandTest, RendersForeignModelAndLabelsTopLevelBodies) {
                        (tmp / "plain").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(nlohmann::json::parse(ReadFile(tmp / "plain" / "labels.json"))["objects"].empty());
-  r = RunMjrescue("render " + kHumanoid + " --pose 3,0,1.2,180,-5 --label-bodies --no-shadows --out " +
+  r = RunMjrescue("render " + kHumanoid +
+                  " --pose 3,0,1.2,180,-5 --label-bodies --no-shadows --out " +
                   (tmp / "labelled").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(ReadFile(tmp / "labelled" / "labels.json"));
@@ -96,7 +98,8 @@ void ExpectCleanFailure(const std::string& args, const std::string& out_dir,
 TEST(RenderCommandTest, BadInputFailsCleanly) {
   TempDir tmp;
   const std::string out = (tmp / "out").string();
-  ExpectCleanFailure("render /no/such/model.xml --out " + out, out, "/no/such/model.xml: no such file");
+  ExpectCleanFailure("render /no/such/model.xml --out " + out, out,
+                     "/no/such/model.xml: no such file");
 
   const auto bad = tmp / "bad.xml";
   std::ofstream(bad) << "<mujoco>\n<worldbody>\n<geom size=\"1\">\n</worldbody>\n</mujoco>\n";

@@ -50,8 +50,9 @@ TEST(RunCommandTest, CollisionScenarioWritesLogAndSummary) {
 TEST(RunCommandTest, SameScenarioAndSeedGiveIdenticalLogBytes) {
   testing::TempDir dir;
   for (const char* name : {"a", "b"}) {
-    const auto r = testing::RunMjrescue("run " + kScenarios + "outdoor_two_robots.yaml --out " +
-                                        (dir / name).string() + " --no-render --duration 8 --quiet");
+    const auto r =
+        testing::RunMjrescue("run " + kScenarios + "outdoor_two_robots.yaml --out " +
+                             (dir / name).string() + " --no-render --duration 8 --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   const std::string a = testing::ReadFile(dir / "a" / "log.jsonl");
@@ -82,7 +83,9 @@ TEST(RunCommandTest, InterruptStopsCleanlyWithAValidLog) {
   const auto r = testing::RunShell(std::string("'") + MJRESCUE_BIN + "' run " + kScenarios +
                                    "outdoor_two_robots.yaml --out " + out +
                                    " --no-render --quiet > /dev/null & p=$!; "
-                                   "while [ ! -s " + out + "/log.jsonl ]; do sleep 0.1; done; sleep 1; "
+                                   "while [ ! -s " +
+                                   out +
+                                   "/log.jsonl ]; do sleep 0.1; done; sleep 1; "
                                    "kill -INT $p; wait $p; echo rc=$?");
   EXPECT_NE(r.output.find("rc=130"), std::string::npos) << r.output;
   const auto lines = Lines(dir / "out" / "log.jsonl");  // every line parses

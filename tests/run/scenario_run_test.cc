@@ -113,8 +113,7 @@ TEST(ScenarioRunTest, LogsPosesSensorsAndCollisionsDeterministically) {
       EXPECT_EQ(out.loop.sensor_updates.at("a/victim_sensor"), 51);
       EXPECT_EQ(out.loop.sensor_outputs.at("a/victim_sensor"), 12);
       EXPECT_EQ(out.loop.sensor_updates.count("a/camera"), 0u);  // rendering off
-      const auto summary = nlohmann::json::parse(
-          testing::ReadFile(dir / "run0" / "summary.json"));
+      const auto summary = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "summary.json"));
       EXPECT_EQ(summary["collisions"].size(), 1u);
       EXPECT_GT(summary["real_time_factor"].get<double>(), 0);
       EXPECT_EQ(summary["log_lines"].get<size_t>(), out.log_lines);

@@ -25,9 +25,9 @@ struct Item {
 };
 
 TEST(AssetFactoryTest, KindsAreTheContractsList) {
-  const std::vector<std::string> expected = {"victim", "chair", "plant", "car", "tyre", "ball", "round_sign",
-                                             "picture", "poster", "table", "desk", "shelf", "box", "barrel",
-                                             "debris", "rubble", "door", "window"};
+  const std::vector<std::string> expected = {
+      "victim", "chair", "plant", "car", "tyre",   "ball",   "round_sign", "picture", "poster",
+      "table",  "desk",  "shelf", "box", "barrel", "debris", "rubble",     "door",    "window"};
   std::vector<std::string> kinds = AssetKinds();
   std::sort(kinds.begin(), kinds.end());
   std::vector<std::string> sorted = expected;
@@ -74,7 +74,8 @@ TEST(AssetFactoryTest, EveryKindAndVariantLoadsRendersAndIsLabelled) {
       const Eigen::Vector3d p(0, kSpacing * static_cast<double>(j), 0);
       for (int c = 0; c < 8; ++c) {
         // Yaw pi maps (x, y) to (-x, -y).
-        const Eigen::Vector3d corner((c & 1) ? it.local.hi.x() : it.local.lo.x(), (c & 2) ? it.local.hi.y() : it.local.lo.y(),
+        const Eigen::Vector3d corner((c & 1) ? it.local.hi.x() : it.local.lo.x(),
+                                     (c & 2) ? it.local.hi.y() : it.local.lo.y(),
                                      (c & 4) ? it.local.hi.z() : it.local.lo.z());
         placed.Extend(p + Eigen::Vector3d(-corner.x(), -corner.y(), corner.z()));
       }
@@ -87,18 +88,21 @@ TEST(AssetFactoryTest, EveryKindAndVariantLoadsRendersAndIsLabelled) {
         Eigen::Matrix3d R;
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) R(r, c) = s.d->geom_xmat[9 * g + 3 * r + c];
-        const Eigen::Vector3d x(s.d->geom_xpos[3 * g], s.d->geom_xpos[3 * g + 1], s.d->geom_xpos[3 * g + 2]);
+        const Eigen::Vector3d x(s.d->geom_xpos[3 * g], s.d->geom_xpos[3 * g + 1],
+                                s.d->geom_xpos[3 * g + 2]);
         for (const auto& q : index.geom_points(g)) {
           const Eigen::Vector3d w = x + R * q;
-          ASSERT_TRUE((w.array() >= placed.lo.array() - 0.002).all() && (w.array() <= placed.hi.array() + 0.002).all())
-              << "geom " << g << " point " << w.transpose() << " outside " << placed.lo.transpose() << " .. "
-              << placed.hi.transpose();
+          ASSERT_TRUE((w.array() >= placed.lo.array() - 0.002).all() &&
+                      (w.array() <= placed.hi.array() + 0.002).all())
+              << "geom " << g << " point " << w.transpose() << " outside " << placed.lo.transpose()
+              << " .. " << placed.hi.transpose();
         }
       }
       // Seen from in front it is labelled with its class.
       const double size = it.local.size().maxCoeff();
       const Eigen::Vector3d target = p + Eigen::Vector3d(0, 0, it.local.size().z() / 2);
-      const FrameLabels L = testing::RenderAndLabel(s, testing::LookAlongX(target, 1.0 + 1.4 * size, target.z() + 0.3));
+      const FrameLabels L = testing::RenderAndLabel(
+          s, testing::LookAlongX(target, 1.0 + 1.4 * size, target.z() + 0.3));
       const ObjectLabel* o = FindLabel(L, it.name);
       ASSERT_NE(o, nullptr);
       EXPECT_EQ(o->cls, it.kind);

@@ -42,7 +42,8 @@ TEST(FaceTextureTest, DifferentSeedsDifferMeasurably) {
   double smallest = 1e9;
   for (int i = 0; i < 20; ++i) {
     Rng ra = Rng::Derive(2, "face", i), rb = Rng::Derive(3, "face", i);
-    const double d = FrontDifference(PaintFaceTexture(RandomFaceStyle(ra), 128), PaintFaceTexture(RandomFaceStyle(rb), 128));
+    const double d = FrontDifference(PaintFaceTexture(RandomFaceStyle(ra), 128),
+                                     PaintFaceTexture(RandomFaceStyle(rb), 128));
     smallest = std::min(smallest, d);
     EXPECT_GT(d, 6.0) << i;
   }
@@ -76,7 +77,8 @@ TEST(FaceTextureTest, StylesSpanTheHumanRange) {
 
 TEST(FaceTextureTest, SmoothNoiseIsBoundedAndSeeded) {
   Rng a(1), b(1), c(2);
-  const cv::Mat na = SmoothNoise(a, 64, 32, 8), nb = SmoothNoise(b, 64, 32, 8), nc = SmoothNoise(c, 64, 32, 8);
+  const cv::Mat na = SmoothNoise(a, 64, 32, 8), nb = SmoothNoise(b, 64, 32, 8),
+                nc = SmoothNoise(c, 64, 32, 8);
   double lo, hi;
   cv::minMaxLoc(na, &lo, &hi);
   EXPECT_GE(lo, -1.0);

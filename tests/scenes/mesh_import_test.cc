@@ -26,7 +26,8 @@ std::filesystem::path WriteObj(const std::filesystem::path& dir) {
   cv::Mat tex(64, 64, CV_8UC3);
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x)
-      tex.at<cv::Vec3b>(y, x) = ((x / 16 + y / 16) % 2) ? cv::Vec3b(255, 255, 255) : cv::Vec3b(0, 0, 255);
+      tex.at<cv::Vec3b>(y, x) =
+          ((x / 16 + y / 16) % 2) ? cv::Vec3b(255, 255, 255) : cv::Vec3b(0, 0, 255);
   cv::imwrite((dir / "check.png").string(), tex);
   WriteText(dir / "box.mtl", "newmtl paint\nKd 1 1 1\nmap_Kd check.png\n");
   std::string obj = "mtllib box.mtl\no crate\n";
@@ -37,10 +38,11 @@ std::filesystem::path WriteObj(const std::filesystem::path& dir) {
   }
   obj += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl paint\n";
   // Faces (1-based corners, counter-clockwise from outside).
-  const int faces[6][4] = {{1, 5, 7, 3}, {2, 4, 8, 6}, {1, 2, 6, 5}, {3, 7, 8, 4}, {1, 3, 4, 2}, {5, 6, 8, 7}};
+  const int faces[6][4] = {{1, 5, 7, 3}, {2, 4, 8, 6}, {1, 2, 6, 5},
+                           {3, 7, 8, 4}, {1, 3, 4, 2}, {5, 6, 8, 7}};
   for (const auto& f : faces) {
-    obj += "f " + std::to_string(f[0]) + "/1 " + std::to_string(f[1]) + "/2 " + std::to_string(f[2]) + "/3 " +
-           std::to_string(f[3]) + "/4\n";
+    obj += "f " + std::to_string(f[0]) + "/1 " + std::to_string(f[1]) + "/2 " +
+           std::to_string(f[2]) + "/3 " + std::to_string(f[3]) + "/4\n";
   }
   WriteText(dir / "box.obj", obj);
   return dir / "box.obj";
@@ -49,7 +51,8 @@ std::filesystem::path WriteObj(const std::filesystem::path& dir) {
 // A square pyramid, base 1 x 1 at z = 5, apex at z = 7 (z up), ASCII PLY with colours.
 std::filesystem::path WritePly(const std::filesystem::path& dir) {
   const std::string ply =
-      "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+      "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float "
+      "z\n"
       "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 6\n"
       "property list uchar int vertex_indices\nend_header\n"
       "0 0 5 20 200 40\n1 0 5 20 200 40\n1 1 5 20 200 40\n0 1 5 20 200 40\n0.5 0.5 7 20 200 40\n"
@@ -169,14 +172,17 @@ std::filesystem::path WriteGltf(const std::filesystem::path& dir) {
 
 // The same tetrahedron, z up (apex at z = 1), as ASCII STL.
 std::filesystem::path WriteStl(const std::filesystem::path& dir) {
-  const char* tris[4] = {"0 0 0  1 0 0  0 1 0", "0 0 0  0 1 0  0 0 1", "0 0 0  0 0 1  1 0 0", "1 0 0  0 0 1  0 1 0"};
+  const char* tris[4] = {"0 0 0  1 0 0  0 1 0", "0 0 0  0 1 0  0 0 1", "0 0 0  0 0 1  1 0 0",
+                         "1 0 0  0 0 1  0 1 0"};
   std::string stl = "solid tetra\n";
   for (const char* t : tris) {
     double v[9];
-    std::sscanf(t, "%lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8]);
+    std::sscanf(t, "%lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                &v[6], &v[7], &v[8]);
     stl += "facet normal 0 0 0\nouter loop\n";
     for (int k = 0; k < 3; ++k) {
-      stl += "vertex " + std::to_string(v[3 * k]) + " " + std::to_string(v[3 * k + 1]) + " " + std::to_string(v[3 * k + 2]) + "\n";
+      stl += "vertex " + std::to_string(v[3 * k]) + " " + std::to_string(v[3 * k + 1]) + " " +
+             std::to_string(v[3 * k + 2]) + "\n";
     }
     stl += "endloop\nendfacet\n";
   }
@@ -228,7 +234,8 @@ TEST(MeshImportTest, MissingFileThrowsNamingIt) {
   o.cls = "thing";
   o.id = "1";
   EXPECT_THAT([&] { ImportMesh(doc, "/nonexistent/dir/statue.glb", o); },
-              ::testing::ThrowsMessage<MeshImportError>(::testing::HasSubstr("/nonexistent/dir/statue.glb")));
+              ::testing::ThrowsMessage<MeshImportError>(
+                  ::testing::HasSubstr("/nonexistent/dir/statue.glb")));
 }
 
 TEST(MeshImportTest, UnreadableFileThrowsNamingIt) {

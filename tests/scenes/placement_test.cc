@@ -84,9 +84,9 @@ TEST(PlacerTest, RandomPlacementIsDeterministicAndClear) {
 TEST(FloorPlanTest, RasterisesBoxesInTheHeightBand) {
   // 1 m x 1 m at 0.1 m: 10 x 10 cells.
   const std::vector<Aabb> boxes = {
-      Box(0.25, 0.45, 0.05, 0.15, 0, 1),   // cells i 2..4, j 0..1: 6 cells
-      Box(0.6, 0.9, 0.6, 0.9, 1.5, 2.0),   // above the band: ignored
-      Box(0.6, 0.9, 0.1, 0.3, 0, 0.01),    // a floor marking: ignored
+      Box(0.25, 0.45, 0.05, 0.15, 0, 1),  // cells i 2..4, j 0..1: 6 cells
+      Box(0.6, 0.9, 0.6, 0.9, 1.5, 2.0),  // above the band: ignored
+      Box(0.6, 0.9, 0.1, 0.3, 0, 0.01),   // a floor marking: ignored
   };
   const FloorPlan f = RasteriseFloor(Box(0, 1, 0, 1, 0, 3), boxes, 0.1);
   ASSERT_EQ(f.nx, 10);
@@ -110,8 +110,8 @@ TEST(FloorPlanTest, RasterisesBoxesInTheHeightBand) {
 }
 
 TEST(FindIntersectionsTest, ListsOverlappingPairs) {
-  const std::vector<Aabb> boxes = {Box(0, 1, 0, 1, 0, 1), Box(0.9, 2, 0, 1, 0, 1), Box(1, 2, 2, 3, 0, 1),
-                                   Box(1.2, 1.8, 2.2, 2.8, 0.2, 0.8)};
+  const std::vector<Aabb> boxes = {Box(0, 1, 0, 1, 0, 1), Box(0.9, 2, 0, 1, 0, 1),
+                                   Box(1, 2, 2, 3, 0, 1), Box(1.2, 1.8, 2.2, 2.8, 0.2, 0.8)};
   const auto pairs = FindIntersections(boxes);
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[0], std::make_pair(0, 1));

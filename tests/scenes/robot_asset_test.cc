@@ -37,7 +37,8 @@ TEST(RobotAssetTest, P2atSizedWithCameraAtTheConfiguredHeight) {
   for (int g : r.geoms) {
     if (m->geom_contype[g] || m->geom_conaffinity[g]) {
       ++colliding;
-      EXPECT_NEAR(d->geom_xpos[3 * g + 2] - m->geom_size[3 * g + 2], RobotDimensions::kGroundClearance, 1e-9);
+      EXPECT_NEAR(d->geom_xpos[3 * g + 2] - m->geom_size[3 * g + 2],
+                  RobotDimensions::kGroundClearance, 1e-9);
     }
   }
   EXPECT_EQ(colliding, 1);

@@ -3,8 +3,8 @@
 
 #include "scenes/scenario.h"
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 
@@ -71,21 +71,28 @@ TEST(ScenarioTest, UnknownKeyNamesLineColumnAndKey) {
   EXPECT_EQ(ErrorOf("world: office\nseed: 1\nrobtos: []\n").substr(0, 16), "bad.yaml:3:1: sc");
   EXPECT_THAT(ErrorOf("world: office\nseed: 1\nrobtos: []\n"), HasSubstr("unknown key 'robtos'"));
   // Inside an object's pose: line 4, column 43 is "yaw".
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: b, pose: {x: 1, y: 2, yaw: 3}}\n"),
-              HasSubstr("bad.yaml:4:43: pose: unknown key 'yaw'"));
+  EXPECT_THAT(
+      ErrorOf(
+          "world: office\nseed: 1\nobjects:\n  - {kind: box, id: b, pose: {x: 1, y: 2, yaw: 3}}\n"),
+      HasSubstr("bad.yaml:4:43: pose: unknown key 'yaw'"));
 }
 
 TEST(ScenarioTest, WrongTypesAndBadNumbers) {
-  EXPECT_THAT(ErrorOf("world: office\nseed: [1, 2]\n"), HasSubstr("bad.yaml:2:7: expected an unsigned integer (value '<sequence>')"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: -3\n"), HasSubstr("bad.yaml:2:7: expected an unsigned integer (value '-3')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: [1, 2]\n"),
+              HasSubstr("bad.yaml:2:7: expected an unsigned integer (value '<sequence>')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: -3\n"),
+              HasSubstr("bad.yaml:2:7: expected an unsigned integer (value '-3')"));
   EXPECT_THAT(ErrorOf("world: office\nseed: 1\nduration_s: 1O\n"),
               HasSubstr("bad.yaml:3:13: expected a finite number (value '1O')"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nduration_s: -2\n"), HasSubstr("bad.yaml:3:13: duration_s must be in (0, 86400]"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nduration_s: -2\n"),
+              HasSubstr("bad.yaml:3:13: duration_s must be in (0, 86400]"));
   EXPECT_THAT(ErrorOf("world: office\nseed: 1\nworld_options: {victims: 2.5}\n"),
               HasSubstr("bad.yaml:3:26: expected an integer (value '2.5')"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects: {kind: box}\n"), HasSubstr("bad.yaml:3:10: objects must be a list"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: b, pose: {x: .nan, y: 0}}\n"),
-              HasSubstr("bad.yaml:4:34: expected a finite number (value '.nan')"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects: {kind: box}\n"),
+              HasSubstr("bad.yaml:3:10: objects must be a list"));
+  EXPECT_THAT(
+      ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: b, pose: {x: .nan, y: 0}}\n"),
+      HasSubstr("bad.yaml:4:34: expected a finite number (value '.nan')"));
   EXPECT_THAT(ErrorOf("world: office\nseed: 1\nworld_options: {lighting: disco}\n"),
               HasSubstr("bad.yaml:3:27: lighting must be sun, lamps or emergency (value 'disco')"));
 }
@@ -93,14 +100,19 @@ TEST(ScenarioTest, WrongTypesAndBadNumbers) {
 TEST(ScenarioTest, UnknownWorldKindVariantAndMissingKeys) {
   EXPECT_THAT(ErrorOf("world: atlantis\nseed: 1\n"), HasSubstr("bad.yaml:1:8: unknown world"));
   EXPECT_THAT(ErrorOf("world: atlantis\nseed: 1\n"), HasSubstr("(value 'atlantis')"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: dragon, id: d, pose: {x: 0, y: 0}}\n"),
-              HasSubstr("bad.yaml:4:12: unknown object kind"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: victim, variant: flying, id: d, pose: {x: 0, y: 0}}\n"),
+  EXPECT_THAT(
+      ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: dragon, id: d, pose: {x: 0, y: 0}}\n"),
+      HasSubstr("bad.yaml:4:12: unknown object kind"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: victim, variant: flying, id: "
+                      "d, pose: {x: 0, y: 0}}\n"),
               HasSubstr("bad.yaml:4:29: unknown victim variant"));
-  EXPECT_THAT(ErrorOf("seed: 1\n"), HasSubstr("bad.yaml:1:1: scenario: missing required key 'world'"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: a, pose: {x: 0, y: 0}}\n  - {kind: box, id: a, pose: {x: 3, y: 0}}\n"),
+  EXPECT_THAT(ErrorOf("seed: 1\n"),
+              HasSubstr("bad.yaml:1:1: scenario: missing required key 'world'"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nobjects:\n  - {kind: box, id: a, pose: {x: 0, y: "
+                      "0}}\n  - {kind: box, id: a, pose: {x: 3, y: 0}}\n"),
               HasSubstr("bad.yaml:5:21: duplicate object 'box:a'"));
-  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nworld_options: {layout: igloo}\n"), HasSubstr("bad.yaml:3:25: unknown layout"));
+  EXPECT_THAT(ErrorOf("world: office\nseed: 1\nworld_options: {layout: igloo}\n"),
+              HasSubstr("bad.yaml:3:25: unknown layout"));
   EXPECT_THAT(ErrorOf("world: office\nseed: 1\n  bad: [\n"), HasSubstr("bad.yaml:"));
   EXPECT_THAT(ErrorOf(""), HasSubstr("bad.yaml:1:1: empty scenario file"));
 }
@@ -133,8 +145,10 @@ TEST(ScenarioTest, BuildPlacesFixedObjectsAtTheirPoses) {
 
 TEST(ScenarioTest, ObjectInAWallFailsWithItsLine) {
   // x = 40 lies outside any office (at most 28 m wide).
-  const std::string text = "world: office\nseed: 3\nworld_options: {layout: open_plan}\nobjects:\n  - {kind: box, id: b, pose: {x: 0, y: 0}}\n"
-                           "  - {kind: barrel, id: far, pose: {x: 40, y: 0}}\n";
+  const std::string text =
+      "world: office\nseed: 3\nworld_options: {layout: open_plan}\nobjects:\n  - {kind: box, id: "
+      "b, pose: {x: 0, y: 0}}\n"
+      "  - {kind: barrel, id: far, pose: {x: 40, y: 0}}\n";
   const Scenario s = ParseScenario(text, "wall.yaml");
   try {
     BuildScenario(s);
@@ -143,8 +157,10 @@ TEST(ScenarioTest, ObjectInAWallFailsWithItsLine) {
     EXPECT_THAT(e.what(), HasSubstr("wall.yaml:6:5: object 'barrel:far' at (40, 0, 0)"));
   }
   // Two objects at the same spot.
-  const std::string twice = "world: office\nseed: 3\nworld_options: {layout: open_plan}\nobjects:\n  - {kind: box, id: a, pose: {x: 0, y: 0}}\n"
-                            "  - {kind: box, id: b, pose: {x: 0.05, y: 0}}\n";
+  const std::string twice =
+      "world: office\nseed: 3\nworld_options: {layout: open_plan}\nobjects:\n  - {kind: box, id: "
+      "a, pose: {x: 0, y: 0}}\n"
+      "  - {kind: box, id: b, pose: {x: 0.05, y: 0}}\n";
   try {
     BuildScenario(ParseScenario(twice, "twice.yaml"));
     FAIL() << "no throw";

@@ -1,8 +1,8 @@
 // Every file shipped under scenes/ (world templates and scenarios) loads and builds into a
 // model MuJoCo accepts; the `mjrescue scenes` commands export, compile and preview them.
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -53,7 +53,9 @@ TEST(ShippedFilesTest, EveryScenarioLoadsAndBuilds) {
     const Scenario sc = LoadScenario(f);
     const BuiltScene s = BuildScenario(sc);
     for (const auto& fixed : sc.world_options.fixed) {
-      EXPECT_EQ(std::count(s.labelled_bodies.begin(), s.labelled_bodies.end(), fixed.kind + ":" + fixed.id), 1);
+      EXPECT_EQ(std::count(s.labelled_bodies.begin(), s.labelled_bodies.end(),
+                           fixed.kind + ":" + fixed.id),
+                1);
     }
     // Random objects kept clear of the hand-placed ones (and of each other and the walls).
     std::vector<Aabb> boxes;
@@ -83,7 +85,8 @@ TEST(ScenesCommandTest, ExportLoadsInMujocosOwnTools) {
   const auto r = RunMjrescue("scenes export street --seed 2 --out " + (dir / "street").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "street" / "scene.xml"));
-  const auto c = RunShell("cd '" + (dir / "street").string() + "' && mujoco-compile scene.xml scene.mjb");
+  const auto c =
+      RunShell("cd '" + (dir / "street").string() + "' && mujoco-compile scene.xml scene.mjb");
   EXPECT_EQ(c.exit_code, 0) << c.output;
   EXPECT_GT(fs::file_size(dir / "street" / "scene.mjb"), 1000u);
   const auto t = RunShell("cd '" + (dir / "street").string() + "' && mujoco-testxml scene.xml");
@@ -91,13 +94,16 @@ TEST(ScenesCommandTest, ExportLoadsInMujocosOwnTools) {
   // The same command twice gives the same bytes.
   const auto r2 = RunMjrescue("scenes export street --seed 2 --out " + (dir / "again").string());
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
-  EXPECT_EQ(mjr::testing::ReadFile(dir / "street" / "scene.xml"), mjr::testing::ReadFile(dir / "again" / "scene.xml"));
-  EXPECT_EQ(mjr::testing::CountFiles(dir / "street"), mjr::testing::CountFiles(dir / "again") + 1);  // + scene.mjb
+  EXPECT_EQ(mjr::testing::ReadFile(dir / "street" / "scene.xml"),
+            mjr::testing::ReadFile(dir / "again" / "scene.xml"));
+  EXPECT_EQ(mjr::testing::CountFiles(dir / "street"),
+            mjr::testing::CountFiles(dir / "again") + 1);  // + scene.mjb
 }
 
 TEST(ScenesCommandTest, ExportsAScenarioFile) {
   TempDir dir;
-  const fs::path file = fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "scenarios" / "office_search.yaml";
+  const fs::path file =
+      fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "scenarios" / "office_search.yaml";
   const auto r = RunMjrescue("scenes export '" + file.string() + "' --out " + (dir / "s").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string xml = mjr::testing::ReadFile(dir / "s" / "scene.xml");
@@ -117,7 +123,8 @@ TEST(ScenesCommandTest, BadInputFailsWithOneLineAndNoOutput) {
     std::ofstream os(bad);
     os << "world: office\nseed: 1\nduration: 5\n";
   }
-  const auto p = RunMjrescue("scenes preview '" + bad.string() + "' --out " + (dir / "sheet.png").string());
+  const auto p =
+      RunMjrescue("scenes preview '" + bad.string() + "' --out " + (dir / "sheet.png").string());
   EXPECT_NE(p.exit_code, 0);
   EXPECT_THAT(p.output, HasSubstr(bad.string() + ":3:1: scenario: unknown key 'duration'"));
   EXPECT_EQ(std::count(p.output.begin(), p.output.end(), '\n'), 1) << p.output;
@@ -126,8 +133,10 @@ TEST(ScenesCommandTest, BadInputFailsWithOneLineAndNoOutput) {
 
 TEST(ScenesCommandTest, PreviewWritesAContactSheet) {
   TempDir dir;
-  const auto r = RunMjrescue("scenes preview house --seed 3 --views 2 --tile-width 160 --tile-height 120 --no-shadows --out " +
-                             (dir / "sheet.png").string());
+  const auto r = RunMjrescue(
+      "scenes preview house --seed 3 --views 2 --tile-width 160 --tile-height 120 --no-shadows "
+      "--out " +
+      (dir / "sheet.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const cv::Mat sheet = cv::imread((dir / "sheet.png").string());
   ASSERT_FALSE(sheet.empty());

@@ -73,8 +73,8 @@ TEST(SurfaceTexturesTest, SurfaceBoxShowsTheTextureOnVerticalFaces) {
   // Inside the wall's box, the standard deviation of row means (in grey levels) is what a
   // course pattern gives; a streaked face would give about 0.
   cv::Mat grey;
-  cv::cvtColor(f.rgb(cv::Rect(o->bbox_visible.x + 10, o->bbox_visible.y + 10, o->bbox_visible.w - 20,
-                               o->bbox_visible.h - 20)),
+  cv::cvtColor(f.rgb(cv::Rect(o->bbox_visible.x + 10, o->bbox_visible.y + 10,
+                              o->bbox_visible.w - 20, o->bbox_visible.h - 20)),
                grey, cv::COLOR_RGB2GRAY);
   cv::Mat rows;
   cv::reduce(grey, rows, 1, cv::REDUCE_AVG, CV_64F);

@@ -185,10 +185,12 @@ TEST(VictimTest, SameSeedSameVictimDifferentSeedsDiffer) {
 TEST(VictimTest, BadOptionsThrow) {
   AssetOptions o;
   o.variant = "floating";
-  EXPECT_THAT([&] { Make(1, o); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("'floating'")));
+  EXPECT_THAT([&] { Make(1, o); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("'floating'")));
   o.variant = "standing";
   o.params["height_m"] = 2.4;
-  EXPECT_THAT([&] { Make(1, o); }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("2.4")));
+  EXPECT_THAT([&] { Make(1, o); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("2.4")));
 }
 
 }  // namespace

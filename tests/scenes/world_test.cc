@@ -12,10 +12,10 @@
 #include <fstream>
 #include <set>
 
+#include "common/random.h"
 #include "scenes/placement.h"
 #include "sim/labels.h"
 #include "sim/model.h"
-#include "common/random.h"
 #include "sim/renderer.h"
 #include "tests/test_support.h"
 
@@ -31,7 +31,8 @@ MjModelPtr Load(const BuiltScene& s, const TempDir& dir) {
 }
 
 int CountKind(const BuiltScene& s, const std::string& kind) {
-  return static_cast<int>(std::count_if(s.objects.begin(), s.objects.end(), [&](const PlacedObject& o) { return o.kind == kind; }));
+  return static_cast<int>(std::count_if(s.objects.begin(), s.objects.end(),
+                                        [&](const PlacedObject& o) { return o.kind == kind; }));
 }
 
 TEST(WorldListTest, ShipsEightWorldsWithTrainAndTestSplits) {
@@ -48,7 +49,8 @@ TEST(WorldListTest, ShipsEightWorldsWithTrainAndTestSplits) {
   }
   EXPECT_GE(test, 3);
   EXPECT_GE(train, 3);
-  for (const char* n : {"office", "house", "street", "rubble", "reactor_hall", "warehouse", "car_park", "park"}) {
+  for (const char* n :
+       {"office", "house", "street", "rubble", "reactor_hall", "warehouse", "car_park", "park"}) {
     EXPECT_TRUE(names.count(n)) << n;
   }
 }
@@ -89,7 +91,8 @@ TEST_P(EveryWorldTest, BuildsLoadsAndNothingInterpenetrates) {
     EXPECT_LE(m->nlight, 4);
     EXPECT_GE(m->nlight, 1);
     EXPECT_NEAR(m->vis.map.znear * m->stat.extent, 0.05, 0.005);
-    EXPECT_GT(m->vis.map.zfar * m->stat.extent, 1.5 * std::max(s.site_W.size().x(), s.site_W.size().y()));
+    EXPECT_GT(m->vis.map.zfar * m->stat.extent,
+              1.5 * std::max(s.site_W.size().x(), s.site_W.size().y()));
     // Victims, chairs and plants are present and follow the naming convention.
     EXPECT_GE(CountKind(s, "victim"), 1);
     EXPECT_GE(CountKind(s, "chair"), 1);
@@ -174,8 +177,8 @@ TEST_P(EveryWorldTest, VictimsChairsAndPlantsAreLabelledInRenders) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryWorldTest,
-                         ::testing::Values("office", "house", "street", "rubble", "reactor_hall", "warehouse",
-                                           "car_park", "park"));
+                         ::testing::Values("office", "house", "street", "rubble", "reactor_hall",
+                                           "warehouse", "car_park", "park"));
 
 TEST(FloorPlanTest, WallsAreNotFree) {
   WorldOptions o;
@@ -185,7 +188,9 @@ TEST(FloorPlanTest, WallsAreNotFree) {
   for (const Aabb& w : s.walls_W) {
     const Eigen::Vector3d c = w.centre();
     if (!s.site_W.Intersects(w) || w.lo.z() > 0.5) continue;
-    if (c.x() < s.site_W.lo.x() || c.x() > s.site_W.hi.x() || c.y() < s.site_W.lo.y() || c.y() > s.site_W.hi.y()) continue;
+    if (c.x() < s.site_W.lo.x() || c.x() > s.site_W.hi.x() || c.y() < s.site_W.lo.y() ||
+        c.y() > s.site_W.hi.y())
+      continue;
     EXPECT_FALSE(s.floor.IsFree(c.x(), c.y(), 0.0));
     ++checked;
   }
@@ -212,7 +217,8 @@ TEST(WorldTemplateTest, BadTemplateNamesFileLineAndValue) {
     ADD_FAILURE() << "no throw";
   } catch (const WorldError& e) {
     EXPECT_NE(std::string(e.what()).find("house.yaml:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("unknown surface kind (value 'lava')"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown surface kind (value 'lava')"), std::string::npos)
+        << e.what();
   }
   unsetenv("MJRESCUE_WORLDS_DIR");
 }

@@ -16,8 +16,8 @@ TEST(LaserTest, WallAtKnownDistanceIsMeasuredWithin3Sigma) {
   InstallMujocoErrorHandlers();
   // Robot at the origin facing +x, laser at x = 0.25; wall face at x = 4.25: 4 m ahead,
   // 2 m to each side, so beams within atan(2/4) = 26.6 deg hit it at 4 / cos(a).
-  auto m = LoadModelFromString(testing::RobotWorldXml(
-      R"(<geom name="wall" type="box" pos="4.35 0 1" size="0.1 2 1"/>)"));
+  auto m = LoadModelFromString(
+      testing::RobotWorldXml(R"(<geom name="wall" type="box" pos="4.35 0 1" size="0.1 2 1"/>)"));
   auto d = MakeData(m.get());
   const RobotModel r = RobotModel::Find(m.get(), "r1");
   mj_kinematics(m.get(), d.get());
@@ -40,8 +40,8 @@ TEST(LaserTest, WallAtKnownDistanceIsMeasuredWithin3Sigma) {
 
 TEST(LaserTest, NoiseHasTheConfiguredSpread) {
   InstallMujocoErrorHandlers();
-  auto m = LoadModelFromString(testing::RobotWorldXml(
-      R"(<geom name="wall" type="box" pos="3.35 0 1" size="0.1 4 1"/>)"));
+  auto m = LoadModelFromString(
+      testing::RobotWorldXml(R"(<geom name="wall" type="box" pos="3.35 0 1" size="0.1 4 1"/>)"));
   auto d = MakeData(m.get());
   const RobotModel r = RobotModel::Find(m.get(), "r1");
   mj_kinematics(m.get(), d.get());
@@ -63,8 +63,8 @@ TEST(LaserTest, NoiseHasTheConfiguredSpread) {
 TEST(LaserTest, OwnRobotDoesNotBlockTheBeams) {
   InstallMujocoErrorHandlers();
   // The robot's own geoms never return a beam; the wall face is 2 m ahead of the laser.
-  auto m = LoadModelFromString(testing::RobotWorldXml(
-      R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>)"));
+  auto m = LoadModelFromString(
+      testing::RobotWorldXml(R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>)"));
   auto d = MakeData(m.get());
   RobotModel r = RobotModel::Find(m.get(), "r1");
   mj_kinematics(m.get(), d.get());
@@ -76,7 +76,8 @@ TEST(LaserTest, OwnRobotDoesNotBlockTheBeams) {
   // Update publishes the scan on the bus, stamped with the sensor and robot.
   SensorBus bus;
   std::vector<std::pair<SensorStamp, LaserScan>> got;
-  bus.Subscribe<LaserScan>([&](const SensorStamp& s, const LaserScan& v) { got.emplace_back(s, v); });
+  bus.Subscribe<LaserScan>(
+      [&](const SensorStamp& s, const LaserScan& v) { got.emplace_back(s, v); });
   SensorOutputs out(bus, {0.1, laser.name(), laser.kind(), laser.robot()});
   laser.Update(m.get(), d.get(), 0.1, out);
   ASSERT_EQ(got.size(), 1u);

@@ -47,7 +47,7 @@ sensors:
   EXPECT_EQ(s.Get<LaserOptions>("laser").fov_deg, 180);  // default
   EXPECT_EQ(s.Get<VictimSensorOptions>("victim_sensor").range_m, 4);
   EXPECT_EQ(s.Get<VictimSensorOptions>("victim_sensor").sigma, 0.05);
-  EXPECT_TRUE(s.Get<CameraOptions>("camera").labels);  // a null section is the defaults
+  EXPECT_TRUE(s.Get<CameraOptions>("camera").labels);         // a null section is the defaults
   EXPECT_EQ(s.Get<OdometryOptions>("odometry").rate_hz, 10);  // unconfigured: defaults
 
   scenes::RobotConfig listed;
@@ -68,7 +68,8 @@ TEST(SensorRegistryTest, BadSectionsFailAtTheValueWithFileAndLine) {
             "s.yaml:2:20: labels: expected true or false (value 'maybe')");
   EXPECT_EQ(ErrorOf("sensors:\n  victim_sensor: {sigma: 2}\n"),
             "s.yaml:2:26: sigma: must be within [0, 1] (value '2')");
-  EXPECT_NE(ErrorOf("sensors:\n  laser: {range: 3}\n").find("s.yaml:2:11: sensors.laser: unknown key 'range'"),
+  EXPECT_NE(ErrorOf("sensors:\n  laser: {range: 3}\n")
+                .find("s.yaml:2:11: sensors.laser: unknown key 'range'"),
             std::string::npos);
 }
 
@@ -100,7 +101,8 @@ TEST(SensorRegistryTest, UnknownTypeInARobotListNamesItsPosition) {
     FAIL() << "sonar accepted";
   } catch (const scenes::ScenarioError& e) {
     EXPECT_STREQ(e.what(),
-                 "s.yaml:4:22: unknown sensor type (known: camera, laser, victim_sensor, odometry) (value 'sonar')");
+                 "s.yaml:4:22: unknown sensor type (known: camera, laser, victim_sensor, odometry) "
+                 "(value 'sonar')");
   }
 }
 

@@ -17,7 +17,8 @@ std::string SceneXml(const std::string& extra) {
   return R"(<mujoco><worldbody>
     <geom name="floor" type="plane" size="30 30 0.1"/>
     <camera name="cam" pos="0 0 1.1" xyaxes="0 -1 0 0 0 1"/>
-)" + extra + "</worldbody></mujoco>";
+)" + extra +
+         "</worldbody></mujoco>";
 }
 
 // A standing victim at (x, y) facing -x: head centred at camera height.
@@ -25,11 +26,21 @@ std::string Standing(int id, double x, double y) {
   const std::string n = "victim:" + std::to_string(id);
   return "<body name=\"" + n + "\" pos=\"" + std::to_string(x) + " " + std::to_string(y) +
          " 0\">\n"
-         "  <geom name=\"" + n + "/head\" type=\"sphere\" pos=\"0 0 1.1\" size=\"0.11\"/>\n"
-         "  <geom name=\"" + n + "/chest\" type=\"box\" pos=\"0 0 0.78\" size=\"0.12 0.2 0.23\"/>\n"
-         "  <geom name=\"" + n + "/pelvis\" type=\"box\" pos=\"0 0 0.45\" size=\"0.12 0.17 0.1\"/>\n"
-         "  <geom name=\"" + n + "/thigh_left\" type=\"capsule\" fromto=\"0 0.09 0.4 0 0.09 0.2\" size=\"0.07\"/>\n"
-         "  <geom name=\"" + n + "/calf_left\" type=\"capsule\" fromto=\"0 0.09 0.2 0 0.09 0.05\" size=\"0.06\"/>\n"
+         "  <geom name=\"" +
+         n +
+         "/head\" type=\"sphere\" pos=\"0 0 1.1\" size=\"0.11\"/>\n"
+         "  <geom name=\"" +
+         n +
+         "/chest\" type=\"box\" pos=\"0 0 0.78\" size=\"0.12 0.2 0.23\"/>\n"
+         "  <geom name=\"" +
+         n +
+         "/pelvis\" type=\"box\" pos=\"0 0 0.45\" size=\"0.12 0.17 0.1\"/>\n"
+         "  <geom name=\"" +
+         n +
+         "/thigh_left\" type=\"capsule\" fromto=\"0 0.09 0.4 0 0.09 0.2\" size=\"0.07\"/>\n"
+         "  <geom name=\"" +
+         n +
+         "/calf_left\" type=\"capsule\" fromto=\"0 0.09 0.2 0 0.09 0.05\" size=\"0.06\"/>\n"
          "</body>\n";
 }
 
@@ -38,7 +49,8 @@ struct Fixture {
     InstallMujocoErrorHandlers();
     model = LoadModelFromString(SceneXml(extra));
     data = MakeData(model.get());
-    sensor = std::make_unique<VictimSensor>(model.get(), 0, std::vector<char>{}, "r1", c, Rng(seed));
+    sensor =
+        std::make_unique<VictimSensor>(model.get(), 0, std::vector<char>{}, "r1", c, Rng(seed));
   }
   VictimReport Cycle(double t = 0.8) {
     for (int p = 0; p < 4; ++p) sensor->ScanPhase(model.get(), data.get(), p);
@@ -88,8 +100,7 @@ TEST(VictimSensorTest, VictimAt3mIsReportedWithItsHead) {
 }
 
 TEST(VictimSensorTest, VictimBehindAWallIsNotReported) {
-  Fixture f(Standing(1, 3, 0) +
-            R"(<geom name="wall" type="box" pos="1.5 0 1" size="0.05 3 2"/>)");
+  Fixture f(Standing(1, 3, 0) + R"(<geom name="wall" type="box" pos="1.5 0 1" size="0.05 3 2"/>)");
   const VictimReport r = f.Cycle();
   EXPECT_TRUE(r.parts.empty());
   EXPECT_EQ(ToSenMessage(r), "SEN {Time 0.8} {Type VictSensor} {Status NoVictims}");
@@ -203,14 +214,16 @@ TEST(VictimSensorTest, FalseAlarmFrequenciesFollowTheFormula) {
 }
 
 TEST(VictimSensorTest, ReportedFalseAlarmCarriesItsTypeName) {
-  Fixture f(R"(<body name="false_alarm:Hand:1" pos="3 0 1.1"><geom type="box" size="0.3 0.3 0.3"/></body>)");
+  Fixture f(
+      R"(<body name="false_alarm:Hand:1" pos="3 0 1.1"><geom type="box" size="0.3 0.3 0.3"/></body>)");
   bool seen = false;
   for (int i = 0; i < 20 && !seen; ++i) seen = HasPart(f.Cycle(), "Hand");
   EXPECT_TRUE(seen);
 }
 
 TEST(VictimSensorTest, SedanQuirkIsOffByDefault) {
-  const std::string car = R"(<body name="car:1" pos="3 2 0"><geom type="box" pos="0 0 0.7" size="2 0.9 0.7"/></body>)";
+  const std::string car =
+      R"(<body name="car:1" pos="3 2 0"><geom type="box" pos="0 0 0.7" size="2 0.9 0.7"/></body>)";
   Fixture off(car);
   EXPECT_FALSE(HasPart(off.Cycle(), "Head"));
   VictimSensorOptions c;
@@ -251,7 +264,8 @@ TEST(VictimSensorTest, ReportsOncePerFourPhases) {
   int outputs = 0;
   SensorBus bus;
   std::vector<VictimReport> reports;
-  bus.Subscribe<VictimReport>([&](const SensorStamp&, const VictimReport& r) { reports.push_back(r); });
+  bus.Subscribe<VictimReport>(
+      [&](const SensorStamp&, const VictimReport& r) { reports.push_back(r); });
   for (int i = 0; i < 8; ++i) {
     SensorOutputs out(bus, {0.2 * i, f.sensor->name(), f.sensor->kind(), f.sensor->robot()});
     f.sensor->Update(f.model.get(), f.data.get(), 0.2 * i, out);

@@ -118,7 +118,8 @@ TEST(LabelsTest, TruncationAtImageEdge) {
   const double f = 150 / std::tan(M_PI / 6);
   const double y = -(200 / f) * 6;
   Scene s = Load(R"(<mujoco><worldbody><light pos="0 0 5" dir="0 0 -1"/>
-    <body name="box:1" pos="6 )" + std::to_string(y) + R"( 0"><geom type="box" size="0.5 0.5 0.5"/></body>
+    <body name="box:1" pos="6 )" +
+                 std::to_string(y) + R"( 0"><geom type="box" size="0.5 0.5 0.5"/></body>
     </worldbody></mujoco>)");
   const FrameLabels L = LabelScene(s);
   const ObjectLabel* o = Find(L, "box:1");
@@ -175,7 +176,8 @@ TEST(LabelsTest, PartsAndInstanceOfVictim) {
   // Instance box covers its parts.
   const ObjectLabel& inst = L.objects[0];
   EXPECT_LE(inst.bbox_visible.y, head->bbox_visible.y);
-  EXPECT_GE(inst.bbox_visible.y + inst.bbox_visible.h, chest->bbox_visible.y + chest->bbox_visible.h);
+  EXPECT_GE(inst.bbox_visible.y + inst.bbox_visible.h,
+            chest->bbox_visible.y + chest->bbox_visible.h);
 }
 
 TEST(LabelsTest, WantedFilterKeepsOnlyChosenItemsWithTheSameValues) {
@@ -296,7 +298,8 @@ TEST(LabelsTest, AmodalMasksMatchBruteForce) {
         if (!obj.part) geoms = inst.geoms;
       }
       for (const auto& p : lab.index().parts()) {
-        if (obj.part && p.name == *obj.part && lab.index().instances()[p.instance].name == obj.name) {
+        if (obj.part && p.name == *obj.part &&
+            lab.index().instances()[p.instance].name == obj.name) {
           geoms = p.geoms;
         }
       }
@@ -304,8 +307,8 @@ TEST(LabelsTest, AmodalMasksMatchBruteForce) {
       const cv::Mat ids = r.RenderIsolatedGeomIds({{geoms, cv::Rect(0, 0, o.width, o.height)}})[0];
       long count = 0;
       for (int i = 0; i < ids.rows * ids.cols; ++i) count += ids.at<int>(i) >= 0;
-      EXPECT_EQ(obj.unoccluded_pixels, count) << cam_name << " " << obj.name << " "
-                                              << obj.part.value_or("");
+      EXPECT_EQ(obj.unoccluded_pixels, count)
+          << cam_name << " " << obj.name << " " << obj.part.value_or("");
       occluded += obj.visible_fraction < 1.0;
     }
     EXPECT_GT(occluded, 0) << cam_name;  // the scene does exercise occlusion

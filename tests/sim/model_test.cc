@@ -39,7 +39,8 @@ TEST(ModelTest, MalformedXmlNamesFileAndLine) {
 
 TEST(ModelTest, UnknownAttributeValueRejected) {
   try {
-    LoadModelFromString("<mujoco><worldbody><geom type=\"blob\"/></worldbody></mujoco>", "inline.xml");
+    LoadModelFromString("<mujoco><worldbody><geom type=\"blob\"/></worldbody></mujoco>",
+                        "inline.xml");
     FAIL();
   } catch (const ModelLoadError& e) {
     EXPECT_NE(std::string(e.what()).find("inline.xml: "), std::string::npos);

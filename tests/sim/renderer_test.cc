@@ -141,7 +141,8 @@ TEST(RendererTest, PlanarDepthAtKnownDistance) {
 int ExpectedGeom(const mjModel* m, const mjData* d, double u, double v, double fx, double fy) {
   const Eigen::Vector3d dir_W(1, -(u - 200) / fx, -(v - 150) / fy);  // x_W = z_C, etc.
   const int box = 1;
-  const Eigen::Vector3d c(d->geom_xpos[3 * box], d->geom_xpos[3 * box + 1], d->geom_xpos[3 * box + 2]);
+  const Eigen::Vector3d c(d->geom_xpos[3 * box], d->geom_xpos[3 * box + 1],
+                          d->geom_xpos[3 * box + 2]);
   Eigen::Matrix3d R;
   for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = d->geom_xmat[9 * box + i];
   const Eigen::Vector3d o = R.transpose() * (-c), dl = R.transpose() * dir_W;
@@ -336,13 +337,18 @@ TEST(RendererTest, FrustumCullingChangesNoPixel) {
   for (int i = 0; i < 40; ++i) {
     const double a = i * 9.0 * M_PI / 180.0, r = 2.0 + 0.1 * (i % 5);
     const std::string type = types[i % 5];
-    const std::string size = type == "capsule" ? "0.05 1.5" : type == "box" ? "0.6 0.1 0.3" : "0.2 0.3 0.25";
-    xml += "<geom type=\"" + type + "\" size=\"" + size + "\" pos=\"" + std::to_string(r * std::cos(a)) + " " +
-           std::to_string(r * std::sin(a)) + " " + std::to_string(0.2 * (i % 3) - 0.2) + "\" euler=\"" +
-           std::to_string(17 * i) + " 90 " + std::to_string(31 * i) + "\" rgba=\"" + std::to_string((i % 7) / 7.0) +
-           " 0.4 " + std::to_string((i % 3) / 3.0) + " 1\"" + (i % 4 == 0 ? " material=\"checked\"" : "") + "/>";
+    const std::string size = type == "capsule" ? "0.05 1.5"
+                             : type == "box"   ? "0.6 0.1 0.3"
+                                               : "0.2 0.3 0.25";
+    xml += "<geom type=\"" + type + "\" size=\"" + size + "\" pos=\"" +
+           std::to_string(r * std::cos(a)) + " " + std::to_string(r * std::sin(a)) + " " +
+           std::to_string(0.2 * (i % 3) - 0.2) + "\" euler=\"" + std::to_string(17 * i) + " 90 " +
+           std::to_string(31 * i) + "\" rgba=\"" + std::to_string((i % 7) / 7.0) + " 0.4 " +
+           std::to_string((i % 3) / 3.0) + " 1\"" + (i % 4 == 0 ? " material=\"checked\"" : "") +
+           "/>";
   }
-  xml += R"(<geom type="mesh" mesh="wedge" pos="0.5 -1.2 -0.2" rgba="0 0 1 1"/></worldbody></mujoco>)";
+  xml +=
+      R"(<geom type="mesh" mesh="wedge" pos="0.5 -1.2 -0.2" rgba="0 0 1 1"/></worldbody></mujoco>)";
   auto m = LoadModelFromString(xml);
   auto d = MakeData(m.get());
   mj_forward(m.get(), d.get());
@@ -362,8 +368,10 @@ TEST(RendererTest, FrustumCullingChangesNoPixel) {
     std::vector<int> all(m->ngeom);
     for (int g = 0; g < m->ngeom; ++g) all[g] = g;
     const cv::Rect roi(0, 140, 90, 160);
-    EXPECT_EQ(cv::norm(culled.RenderIsolatedGeomIds({{all, roi}})[0], full.RenderIsolatedGeomIds({{all, roi}})[0],
-                       cv::NORM_INF), 0.0) << "yaw " << yaw;
+    EXPECT_EQ(cv::norm(culled.RenderIsolatedGeomIds({{all, roi}})[0],
+                       full.RenderIsolatedGeomIds({{all, roi}})[0], cv::NORM_INF),
+              0.0)
+        << "yaw " << yaw;
   }
 }
 

@@ -25,7 +25,8 @@ inline std::string RobotWorldXml(const std::string& extra) {
         </body>
       </body>
     </body>
-)" + extra + R"(
+)" + extra +
+         R"(
   </worldbody>
 </mujoco>)";
 }

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/random.h"
 #include "sim/model.h"
 #include "sim/mujoco_error.h"
-#include "common/random.h"
 #include "tests/sim/robot_fixture.h"
 #include "tests/test_support.h"
 
@@ -38,7 +38,8 @@ struct RunRecord {
   std::vector<std::pair<SensorStamp, double>> values;  ///< NoisyX's, from the bus
 };
 
-RunRecord RunScene(const std::string& extra, const PathSpec& path, double duration_s, uint64_t seed) {
+RunRecord RunScene(const std::string& extra, const PathSpec& path, double duration_s,
+                   uint64_t seed) {
   InstallMujocoErrorHandlers();
   auto m = LoadModelFromString(testing::RobotWorldXml(extra));
   auto d = MakeData(m.get());
@@ -52,7 +53,8 @@ RunRecord RunScene(const std::string& extra, const PathSpec& path, double durati
   loop.AddSensor(std::make_unique<NoisyX>(qpos, seed));
   testing::TempDir dir;
   RunRecord run;
-  loop.bus().Subscribe<double>([&run](const SensorStamp& s, const double& x) { run.values.emplace_back(s, x); });
+  loop.bus().Subscribe<double>(
+      [&run](const SensorStamp& s, const double& x) { run.values.emplace_back(s, x); });
   {
     RunLog log(dir / "log.jsonl");
     run.result = loop.Run(&log);
@@ -100,8 +102,8 @@ TEST(SimLoopTest, CollisionStopsTheRobotAndIsLogged) {
   // with its base within one step (2 cm at 1 m/s) before x = 4.6.
   PathSpec path;
   path.waypoints = {{8, 0, {}, 1.0, 0}};
-  const RunRecord run = RunScene(R"(<geom name="wall" type="box" pos="5 0 0.5" size="0.1 2 0.5"/>)",
-                           path, 8, 1);
+  const RunRecord run =
+      RunScene(R"(<geom name="wall" type="box" pos="5 0 0.5" size="0.1 2 0.5"/>)", path, 8, 1);
   ASSERT_EQ(run.result.collisions.size(), 1u);
   const CollisionRecord& c = run.result.collisions[0];
   EXPECT_EQ(c.robot, "r1");
@@ -122,7 +124,8 @@ TEST(SimLoopTest, SameSeedGivesTheSameBytes) {
   PathSpec path;
   path.waypoints = {{3, 1, {}, 0.8, 0.5}, {0, 0, {}, 0.8, 0}};
   path.loop = true;
-  const RunRecord a = RunScene("", path, 6, 42), b = RunScene("", path, 6, 42), c = RunScene("", path, 6, 43);
+  const RunRecord a = RunScene("", path, 6, 42), b = RunScene("", path, 6, 42),
+                  c = RunScene("", path, 6, 43);
   EXPECT_EQ(a.log, b.log);
   ASSERT_EQ(a.values.size(), c.values.size());
   bool same_values = true, other_seed_differs = false;

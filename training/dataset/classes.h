@@ -34,12 +34,12 @@ struct ClassSpec {
   std::string name;          ///< e.g. "face_frontal"
   std::string object_class;  ///< class of the labelled body, e.g. "victim"
   ClassSource source = ClassSource::kInstance;
-  double yaw_min_deg = -180; ///< face yaw bin lower bound, degrees (inclusive)
-  double yaw_max_deg = 180;  ///< face yaw bin upper bound, degrees (inclusive)
-  int aspect_w = 1;          ///< training box aspect ratio, width part (w:h)
-  int aspect_h = 1;          ///< training box aspect ratio, height part
-  int sample_w = 20;         ///< normalised sample (.vec) width, pixels
-  int sample_h = 20;         ///< normalised sample (.vec) height, pixels
+  double yaw_min_deg = -180;  ///< face yaw bin lower bound, degrees (inclusive)
+  double yaw_max_deg = 180;   ///< face yaw bin upper bound, degrees (inclusive)
+  int aspect_w = 1;           ///< training box aspect ratio, width part (w:h)
+  int aspect_h = 1;           ///< training box aspect ratio, height part
+  int sample_w = 20;          ///< normalised sample (.vec) width, pixels
+  int sample_h = 20;          ///< normalised sample (.vec) height, pixels
 };
 
 /// Tilt of the head's +z axis from world +z beyond which a head counts as lying, degrees.

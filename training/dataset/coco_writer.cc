@@ -6,9 +6,8 @@ namespace mjr::training {
 
 nlohmann::ordered_json MakeCoco(const std::vector<ImageRecord>& records, const DatasetConfig& cfg) {
   nlohmann::ordered_json coco;
-  coco["info"] = {{"description", cfg.name},
-                  {"version", "1"},
-                  {"contributor", "mjrescue generate"}};
+  coco["info"] = {
+      {"description", cfg.name}, {"version", "1"}, {"contributor", "mjrescue generate"}};
   coco["licenses"] = nlohmann::ordered_json::array();
   nlohmann::ordered_json images = nlohmann::ordered_json::array();
   nlohmann::ordered_json anns = nlohmann::ordered_json::array();
@@ -35,10 +34,12 @@ nlohmann::ordered_json MakeCoco(const std::vector<ImageRecord>& records, const D
           {"visible_fraction", s.visible_fraction},
           {"truncation", s.truncation},
           {"distance_m", s.distance_m},
-          {"face_yaw_deg", s.face_yaw_deg ? nlohmann::ordered_json(*s.face_yaw_deg) : nlohmann::ordered_json()},
+          {"face_yaw_deg",
+           s.face_yaw_deg ? nlohmann::ordered_json(*s.face_yaw_deg) : nlohmann::ordered_json()},
           {"world", r.world},
           {"scene_seed", r.scene_seed},
-          {"training_bbox", {s.training_bbox.x, s.training_bbox.y, s.training_bbox.w, s.training_bbox.h}},
+          {"training_bbox",
+           {s.training_bbox.x, s.training_bbox.y, s.training_bbox.w, s.training_bbox.h}},
           {"object", s.object},
           {"part", s.part ? nlohmann::ordered_json(*s.part) : nlohmann::ordered_json()}};
       anns.push_back(a);

@@ -1,6 +1,5 @@
 #include "training/dataset/dataset_config.h"
 
-
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -13,8 +12,10 @@ namespace mjr::training {
 namespace {
 
 void ParseViewpoint(const YamlReader& c, const YAML::Node& n, ViewpointOptions* v) {
-  c.CheckMap(n, {"height_m", "min_distance_m", "max_box_fraction", "aim_jitter_deg", "clearance_m",
-          "images_per_scene", "max_attempts"}, {}, "viewpoint");
+  c.CheckMap(n,
+             {"height_m", "min_distance_m", "max_box_fraction", "aim_jitter_deg", "clearance_m",
+              "images_per_scene", "max_attempts"},
+             {}, "viewpoint");
   if (n["height_m"]) {
     const auto r = c.Range(n["height_m"], "viewpoint.height_m");
     c.Require(r.first > 0, n["height_m"], "viewpoint.height_m: must be above 0 m");
@@ -28,12 +29,12 @@ void ParseViewpoint(const YamlReader& c, const YAML::Node& n, ViewpointOptions* 
   if (const auto x = n["max_box_fraction"]) {
     v->max_box_fraction = c.Double(x, "viewpoint.max_box_fraction");
     c.Require(v->max_box_fraction > 0 && v->max_box_fraction <= 1, x,
-            "viewpoint.max_box_fraction: must be in (0, 1]");
+              "viewpoint.max_box_fraction: must be in (0, 1]");
   }
   if (const auto x = n["aim_jitter_deg"]) {
     v->aim_jitter_deg = c.Double(x, "viewpoint.aim_jitter_deg");
     c.Require(v->aim_jitter_deg >= 0 && v->aim_jitter_deg <= 45, x,
-            "viewpoint.aim_jitter_deg: must be in [0, 45]");
+              "viewpoint.aim_jitter_deg: must be in [0, 45]");
   }
   if (const auto x = n["clearance_m"]) {
     v->clearance_m = c.Double(x, "viewpoint.clearance_m");
@@ -41,8 +42,7 @@ void ParseViewpoint(const YamlReader& c, const YAML::Node& n, ViewpointOptions* 
   }
   if (const auto x = n["images_per_scene"]) {
     v->images_per_scene = c.Int(x, "viewpoint.images_per_scene");
-    c.Require(v->images_per_scene >= 1, x,
-            "viewpoint.images_per_scene: must be >= 1");
+    c.Require(v->images_per_scene >= 1, x, "viewpoint.images_per_scene: must be >= 1");
   }
   if (const auto x = n["max_attempts"]) {
     v->max_attempts = c.Int(x, "viewpoint.max_attempts");
@@ -51,7 +51,8 @@ void ParseViewpoint(const YamlReader& c, const YAML::Node& n, ViewpointOptions* 
 }
 
 void ParseFilters(const YamlReader& c, const YAML::Node& n, FilterOptions* f) {
-  c.CheckMap(n, {"min_box_px", "min_visible_fraction", "max_truncation", "yaw_bins"}, {}, "filters");
+  c.CheckMap(n, {"min_box_px", "min_visible_fraction", "max_truncation", "yaw_bins"}, {},
+             "filters");
   if (const auto x = n["min_box_px"]) {
     f->min_box_px = c.Int(x, "filters.min_box_px");
     c.Require(f->min_box_px >= 1, x, "filters.min_box_px: must be >= 1");
@@ -59,12 +60,12 @@ void ParseFilters(const YamlReader& c, const YAML::Node& n, FilterOptions* f) {
   if (const auto x = n["min_visible_fraction"]) {
     f->min_visible_fraction = c.Double(x, "filters.min_visible_fraction");
     c.Require(f->min_visible_fraction >= 0 && f->min_visible_fraction <= 1, x,
-            "filters.min_visible_fraction: must be in [0, 1]");
+              "filters.min_visible_fraction: must be in [0, 1]");
   }
   if (const auto x = n["max_truncation"]) {
     f->max_truncation = c.Double(x, "filters.max_truncation");
     c.Require(f->max_truncation >= 0 && f->max_truncation <= 1, x,
-            "filters.max_truncation: must be in [0, 1]");
+              "filters.max_truncation: must be in [0, 1]");
   }
   if (const auto x = n["yaw_bins"]) {
     if (!x.IsMap()) c.Fail(x, std::string("filters.yaw_bins") + " must be a map");
@@ -72,11 +73,11 @@ void ParseFilters(const YamlReader& c, const YAML::Node& n, FilterOptions* f) {
       const std::string k = kv.first.as<std::string>();
       const int ci = ClassIndex(k);
       c.Require(ci >= 0 && ClassTable()[ci].source == ClassSource::kHeadUpright, kv.first,
-              "filters.yaw_bins: '" + k +
-                  "' is not a face class with a yaw bin (face_frontal, face_left, face_right)");
+                "filters.yaw_bins: '" + k +
+                    "' is not a face class with a yaw bin (face_frontal, face_left, face_right)");
       const auto r = c.Range(kv.second, "filters.yaw_bins." + k);
       c.Require(r.first >= -180 && r.second <= 180, kv.second,
-              "filters.yaw_bins." + k + ": bounds must lie in [-180, 180] degrees");
+                "filters.yaw_bins." + k + ": bounds must lie in [-180, 180] degrees");
       f->yaw_bins[k] = r;
     }
   }
@@ -90,12 +91,14 @@ void DatasetConfig::Validate() const {
     fail("image size " + std::to_string(width) + "x" + std::to_string(height) +
          " outside 16..4096");
   }
-  if (!(fovy_deg > 1 && fovy_deg < 170)) fail("fovy_deg " + std::to_string(fovy_deg) + " outside (1, 170)");
+  if (!(fovy_deg > 1 && fovy_deg < 170))
+    fail("fovy_deg " + std::to_string(fovy_deg) + " outside (1, 170)");
   if (worlds.empty()) fail("no worlds");
   if (classes.empty()) fail("no classes");
   std::set<std::string> seen;
   for (const auto& cc : classes) {
-    if (ClassIndex(cc.name) < 0) fail("unknown class '" + cc.name + "' (known: " + ClassNames() + ")");
+    if (ClassIndex(cc.name) < 0)
+      fail("unknown class '" + cc.name + "' (known: " + ClassNames() + ")");
     if (!seen.insert(cc.name).second) fail("class '" + cc.name + "' listed twice");
     if (cc.positives < 0 || cc.negatives < 0) fail("negative count for class '" + cc.name + "'");
   }
@@ -194,8 +197,10 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
                                  const std::filesystem::path& base_dir) {
   const YamlReader c = YamlReader::Throwing<ConfigError>(name);
   const YAML::Node root = c.Parse(yaml);
-  c.CheckMap(root, {"name", "image", "worlds", "classes", "viewpoint", "filters", "randomise",
-          "negatives_dir"}, {}, "the top level");
+  c.CheckMap(
+      root,
+      {"name", "image", "worlds", "classes", "viewpoint", "filters", "randomise", "negatives_dir"},
+      {}, "the top level");
   DatasetConfig cfg;
   if (const auto x = root["name"]) cfg.name = c.String(x, "name");
   if (const auto im = root["image"]) {
@@ -222,8 +227,10 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     const std::string s = c.String(x, "worlds");
     c.Require(!s.empty(), x, "worlds: empty name");
     if (std::filesystem::path(s).extension() == ".xml") {
-      std::filesystem::path p = std::filesystem::path(s).is_absolute() ? std::filesystem::path(s) : base_dir / s;
-      c.Require(std::filesystem::is_regular_file(p), x, "worlds: MJCF file not found: '" + p.string() + "'");
+      std::filesystem::path p =
+          std::filesystem::path(s).is_absolute() ? std::filesystem::path(s) : base_dir / s;
+      c.Require(std::filesystem::is_regular_file(p), x,
+                "worlds: MJCF file not found: '" + p.string() + "'");
       cfg.world_files[s] = std::filesystem::absolute(p).lexically_normal();
     }
     cfg.worlds.push_back(s);
@@ -236,7 +243,7 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     ClassCounts cc;
     cc.name = kv.first.as<std::string>();
     c.Require(ClassIndex(cc.name) >= 0, kv.first,
-            "classes: unknown class '" + cc.name + "' (known: " + ClassNames() + ")");
+              "classes: unknown class '" + cc.name + "' (known: " + ClassNames() + ")");
     c.CheckMap(kv.second, {"positives", "negatives"}, {}, "classes." + cc.name);
     if (const auto x = kv.second["positives"]) {
       cc.positives = c.Int(x, "classes." + cc.name + ".positives");
@@ -259,7 +266,8 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     cfg.negatives_dir = c.String(x, "negatives_dir");
     std::filesystem::path p = cfg.negatives_dir;
     if (p.is_relative()) p = base_dir / p;
-    c.Require(std::filesystem::is_directory(p), x, "negatives_dir: not a folder: '" + p.string() + "'");
+    c.Require(std::filesystem::is_directory(p), x,
+              "negatives_dir: not a folder: '" + p.string() + "'");
     cfg.negatives_dir = std::filesystem::absolute(p).lexically_normal().string();
   }
   cfg.Validate();

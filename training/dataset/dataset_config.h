@@ -30,21 +30,21 @@ struct ClassCounts {
 
 /// Where the camera may be.
 struct ViewpointOptions {
-  double height_min_m = 0.3;     ///< camera height above the floor, metres
-  double height_max_m = 1.0;     ///< metres, >= height_min_m
-  double min_distance_m = 0.4;   ///< nearest camera-to-object distance, metres (> 0)
-  double max_box_fraction = 0.8; ///< largest wanted object size, fraction of image height
-  double aim_jitter_deg = 6;     ///< std-dev of the aim error (yaw and pitch), degrees
-  double clearance_m = 0.2;      ///< free floor radius around the camera, metres
-  int images_per_scene = 8;      ///< images rendered from one built scene, >= 1
-  int max_attempts = 300;        ///< viewpoints tried per image before giving up, >= 1
+  double height_min_m = 0.3;      ///< camera height above the floor, metres
+  double height_max_m = 1.0;      ///< metres, >= height_min_m
+  double min_distance_m = 0.4;    ///< nearest camera-to-object distance, metres (> 0)
+  double max_box_fraction = 0.8;  ///< largest wanted object size, fraction of image height
+  double aim_jitter_deg = 6;      ///< std-dev of the aim error (yaw and pitch), degrees
+  double clearance_m = 0.2;       ///< free floor radius around the camera, metres
+  int images_per_scene = 8;       ///< images rendered from one built scene, >= 1
+  int max_attempts = 300;         ///< viewpoints tried per image before giving up, >= 1
 };
 
 /// Which labelled objects become samples.
 struct FilterOptions {
-  int min_box_px = 20;                 ///< minimum tight box side, pixels
-  double min_visible_fraction = 0.9;   ///< of the object's unoccluded pixels, [0, 1]
-  double max_truncation = 0.0;         ///< share of the amodal box outside the image, [0, 1]
+  int min_box_px = 20;                ///< minimum tight box side, pixels
+  double min_visible_fraction = 0.9;  ///< of the object's unoccluded pixels, [0, 1]
+  double max_truncation = 0.0;        ///< share of the amodal box outside the image, [0, 1]
   /// Face yaw bins per class, degrees [lo, hi]; classes not listed use ClassTable()'s.
   std::map<std::string, std::pair<double, double>> yaw_bins;
 };
@@ -57,17 +57,17 @@ struct RandomiseOptions {
 
 /// The whole configuration.
 struct DatasetConfig {
-  std::string name = "dataset";             ///< free text
-  int width = 400;                          ///< image width, pixels
-  int height = 300;                         ///< image height, pixels
-  double fovy_deg = 45;                     ///< vertical field of view, degrees
-  bool shadows = false;                     ///< render shadows (slow on llvmpipe)
-  std::vector<std::string> worlds;          ///< world names, or MJCF files (*.xml)
-  std::vector<ClassCounts> classes;         ///< at least one
+  std::string name = "dataset";      ///< free text
+  int width = 400;                   ///< image width, pixels
+  int height = 300;                  ///< image height, pixels
+  double fovy_deg = 45;              ///< vertical field of view, degrees
+  bool shadows = false;              ///< render shadows (slow on llvmpipe)
+  std::vector<std::string> worlds;   ///< world names, or MJCF files (*.xml)
+  std::vector<ClassCounts> classes;  ///< at least one
   ViewpointOptions viewpoint;
   FilterOptions filters;
   RandomiseOptions randomise;
-  std::string negatives_dir;                ///< external negative photographs, "" = none
+  std::string negatives_dir;  ///< external negative photographs, "" = none
   /// Absolute paths of the worlds given as MJCF files (resolved against the config's folder).
   std::map<std::string, std::filesystem::path> world_files;
 

@@ -1,15 +1,14 @@
 #include "training/dataset/dataset_generator.h"
 
-
 #include <map>
 #include <stdexcept>
 
 #include "common/file_io.h"
 #include "common/png.h"
+#include "common/progress_bar.h"
 #include "training/dataset/dataset_writer.h"
 #include "training/dataset/file_util.h"
 #include "training/dataset/image_maker.h"
-#include "common/progress_bar.h"
 
 namespace mjr::training {
 
@@ -31,13 +30,16 @@ void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume
   const fs::path jj = dir / "job.json";
   if (!IsEmptyDir(dir)) {
     if (!resume) {
-      throw std::runtime_error(dir.string() + ": output folder is not empty (use --resume to continue a run)");
+      throw std::runtime_error(dir.string() +
+                               ": output folder is not empty (use --resume to continue a run)");
     }
     if (!fs::exists(jj)) {
-      throw std::runtime_error(dir.string() + ": not empty and has no job.json; not a dataset folder");
+      throw std::runtime_error(dir.string() +
+                               ": not empty and has no job.json; not a dataset folder");
     }
     if (ReadFileBytes(jj) != job_json) {
-      throw std::runtime_error(jj.string() + ": was made with another configuration or seed; cannot resume");
+      throw std::runtime_error(jj.string() +
+                               ": was made with another configuration or seed; cannot resume");
     }
     internal::RemoveTemporaries(dir);
     return;
@@ -140,7 +142,8 @@ void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
     }
   }
   const nlohmann::json jj = nlohmann::json::parse(job_json);
-  const DatasetConfig cfg = DatasetConfig::FromJson(jj.at("config"), (parts.front() / "job.json").string());
+  const DatasetConfig cfg =
+      DatasetConfig::FromJson(jj.at("config"), (parts.front() / "job.json").string());
   const uint64_t seed = jj.at("seed").get<uint64_t>();
   const std::vector<Job> jobs = PlanJobs(cfg);
 
@@ -155,15 +158,15 @@ void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
     }
     if (from[j.index].empty()) {
       throw std::runtime_error("dataset merge: no part holds image " + ImageName(j.index) +
-                               " (job " + std::to_string(j.index) + "); a shard is missing or incomplete");
+                               " (job " + std::to_string(j.index) +
+                               "); a shard is missing or incomplete");
     }
   }
   fs::create_directories(out / "images");
   fs::create_directories(out / "records");
   WriteFileAtomic(out / "job.json", job_json);
   for (const auto& name : ListExternalNegatives(parts.front())) {
-    WriteFileAtomic(out / "negatives" / name,
-                              ReadFileBytes(parts.front() / "negatives" / name));
+    WriteFileAtomic(out / "negatives" / name, ReadFileBytes(parts.front() / "negatives" / name));
   }
   for (const Job& j : jobs) {
     const std::string img = ImageName(j.index);

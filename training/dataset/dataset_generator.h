@@ -18,11 +18,11 @@ namespace mjr::training {
 
 /// Options of one generate run.
 struct GenerateOptions {
-  std::filesystem::path out;        ///< dataset folder
-  uint64_t seed = 1;                ///< run seed
-  Shard shard;                      ///< 1/1 = everything
-  bool resume = false;              ///< continue an interrupted run in `out`
-  std::FILE* progress = stderr;     ///< progress bar stream, nullptr = none
+  std::filesystem::path out;            ///< dataset folder
+  uint64_t seed = 1;                    ///< run seed
+  Shard shard;                          ///< 1/1 = everything
+  bool resume = false;                  ///< continue an interrupted run in `out`
+  std::FILE* progress = stderr;         ///< progress bar stream, nullptr = none
   const SceneSource* source = nullptr;  ///< nullptr = MakeSceneSource(cfg.world_files)
 };
 
@@ -42,6 +42,7 @@ GenerateResult GenerateDataset(const DatasetConfig& cfg, const GenerateOptions& 
 /// Joins shard folders `parts` (made with the same config and seed) into `out`, which must
 /// not exist or be empty, and writes the aggregates: byte-identical to an unsharded run.
 /// Throws std::runtime_error naming a mismatched part or a missing image.
-void MergeDatasets(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out);
+void MergeDatasets(const std::vector<std::filesystem::path>& parts,
+                   const std::filesystem::path& out);
 
 }  // namespace mjr::training

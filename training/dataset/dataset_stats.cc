@@ -74,7 +74,8 @@ cv::Scalar ClassColour(int category_id) {
 std::string FormatDatasetStats(const fs::path& dir) {
   const nlohmann::json coco = ReadCoco(dir);
   std::map<int, std::string> cat_name;
-  for (const auto& c : coco.at("categories")) cat_name[c.at("id").get<int>()] = c.at("name").get<std::string>();
+  for (const auto& c : coco.at("categories"))
+    cat_name[c.at("id").get<int>()] = c.at("name").get<std::string>();
   std::map<int, std::string> image_world;
   std::map<std::string, int> world_images, kind_images;
   for (const auto& im : coco.at("images")) {
@@ -108,23 +109,26 @@ std::string FormatDatasetStats(const fs::path& dir) {
     for (const auto& [c, k] : per_world_class[w]) out += " " + c + " " + std::to_string(k);
     out += "\n";
   }
-  out += Histogram("box size, larger side, px", size,
-                   {0, 20, 30, 45, 70, 100, 150, 225, 300, 1e9}, "%.0f");
+  out += Histogram("box size, larger side, px", size, {0, 20, 30, 45, 70, 100, 150, 225, 300, 1e9},
+                   "%.0f");
   out += Histogram("distance, m", dist, Steps(0, 10, 1), "%.0f");
   out += Histogram("face yaw, deg", yaw, Steps(-180, 180, 30), "%.0f");
-  out += Histogram("visible fraction", vis, {0, 0.5, 0.8, 0.9, 0.92, 0.94, 0.96, 0.98, 1.0001}, "%.2f");
+  out += Histogram("visible fraction", vis, {0, 0.5, 0.8, 0.9, 0.92, 0.94, 0.96, 0.98, 1.0001},
+                   "%.2f");
   return out;
 }
 
 int WriteContactSheet(const fs::path& dir, const fs::path& png, int count, uint64_t seed) {
   const nlohmann::json coco = ReadCoco(dir);
   std::map<int, std::string> cat_name;
-  for (const auto& c : coco.at("categories")) cat_name[c.at("id").get<int>()] = c.at("name").get<std::string>();
+  for (const auto& c : coco.at("categories"))
+    cat_name[c.at("id").get<int>()] = c.at("name").get<std::string>();
   std::map<int, std::vector<const nlohmann::json*>> anns;
   for (const auto& a : coco.at("annotations")) anns[a.at("image_id").get<int>()].push_back(&a);
   // Images with samples first, in a seeded random order.
   std::vector<const nlohmann::json*> with, without;
-  for (const auto& im : coco.at("images")) (anns.count(im.at("id").get<int>()) ? with : without).push_back(&im);
+  for (const auto& im : coco.at("images"))
+    (anns.count(im.at("id").get<int>()) ? with : without).push_back(&im);
   Rng rng(seed);
   auto shuffle = [&](std::vector<const nlohmann::json*>& v) {
     for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.UniformInt(0, i - 1)]);
@@ -139,20 +143,29 @@ int WriteContactSheet(const fs::path& dir, const fs::path& png, int count, uint6
   cv::Mat sheet(rows * h, cols * w, CV_8UC3, cv::Scalar(30, 30, 30));
   for (int i = 0; i < n; ++i) {
     const auto& im = *with[i];
-    cv::Mat img = cv::imread((dir / im.at("file_name").get<std::string>()).string(), cv::IMREAD_COLOR);
-    if (img.empty()) throw std::runtime_error((dir / im.at("file_name").get<std::string>()).string() + ": cannot read");
+    cv::Mat img =
+        cv::imread((dir / im.at("file_name").get<std::string>()).string(), cv::IMREAD_COLOR);
+    if (img.empty())
+      throw std::runtime_error((dir / im.at("file_name").get<std::string>()).string() +
+                               ": cannot read");
     for (const auto* a : anns[im.at("id").get<int>()]) {
       const int cat = a->at("category_id").get<int>();
       const auto& b = a->at("bbox");
       const auto& t = a->at("attributes").at("training_bbox");
       const cv::Scalar col = ClassColour(cat);
-      cv::rectangle(img, cv::Rect(t[0].get<int>(), t[1].get<int>(), t[2].get<int>(), t[3].get<int>()), col, 1);
-      cv::rectangle(img, cv::Rect(b[0].get<int>(), b[1].get<int>(), b[2].get<int>(), b[3].get<int>()), col, 2);
+      cv::rectangle(img,
+                    cv::Rect(t[0].get<int>(), t[1].get<int>(), t[2].get<int>(), t[3].get<int>()),
+                    col, 1);
+      cv::rectangle(img,
+                    cv::Rect(b[0].get<int>(), b[1].get<int>(), b[2].get<int>(), b[3].get<int>()),
+                    col, 2);
       cv::putText(img, cat_name[cat], cv::Point(b[0].get<int>(), std::max(10, b[1].get<int>() - 3)),
                   cv::FONT_HERSHEY_SIMPLEX, 0.45, col, 1, cv::LINE_AA);
     }
-    cv::putText(img, im.at("file_name").get<std::string>() + " " + im.at("world").get<std::string>(),
-                cv::Point(4, img.rows - 6), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    cv::putText(img,
+                im.at("file_name").get<std::string>() + " " + im.at("world").get<std::string>(),
+                cv::Point(4, img.rows - 6), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     cv::Mat small;
     cv::resize(img, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
     small.copyTo(sheet(cv::Rect((i % cols) * w, (i / cols) * h, w, h)));

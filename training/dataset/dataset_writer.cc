@@ -89,7 +89,8 @@ void FinaliseDataset(const fs::path& dir, const DatasetConfig& cfg, uint64_t see
   records.reserve(jobs.size());
   for (const Job& j : jobs) {
     const fs::path rec = dir / "records" / (ImageName(j.index).substr(0, 6) + ".json");
-    if (!fs::exists(rec)) throw std::runtime_error(rec.string() + ": missing; the dataset is incomplete");
+    if (!fs::exists(rec))
+      throw std::runtime_error(rec.string() + ": missing; the dataset is incomplete");
     records.push_back(ReadImageRecord(rec));
   }
   const std::vector<std::string> external = ListExternalNegatives(dir);
@@ -125,7 +126,8 @@ void FinaliseDataset(const fs::path& dir, const DatasetConfig& cfg, uint64_t see
         continue;
       }
       const cv::Mat img = cv::imread((dir / "images" / r.image).string(), cv::IMREAD_COLOR);
-      if (img.empty()) throw std::runtime_error((dir / "images" / r.image).string() + ": cannot read image");
+      if (img.empty())
+        throw std::runtime_error((dir / "images" / r.image).string() + ": cannot read image");
       const cv::Mat s = NormalisedSample(img, r.samples[r.target].training_bbox, spec);
       WriteFileAtomic(dir / "samples" / cc.name / r.image, EncodePng(s));
       samples.push_back(s);

@@ -13,7 +13,8 @@ void RemoveTemporaries(const std::filesystem::path& dir) {
   for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
        it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
     const std::string n = it->path().filename().string();
-    if (n.size() > 1 && n[0] == '.' && n.find(".tmp.") != std::string::npos) doomed.push_back(it->path());
+    if (n.size() > 1 && n[0] == '.' && n.find(".tmp.") != std::string::npos)
+      doomed.push_back(it->path());
   }
   for (const auto& p : doomed) std::filesystem::remove(p, ec);
 }

@@ -24,7 +24,8 @@ cv::Mat VisibleMask(const ObjectLabel& o, const FrameLabels& labels, const Frame
   int part = -1;
   for (size_t p = 0; p < index.parts().size(); ++p) {
     const auto& q = index.parts()[p];
-    if (q.name == *o.part && index.instances()[q.instance].name == o.name) part = static_cast<int>(p);
+    if (q.name == *o.part && index.instances()[q.instance].name == o.name)
+      part = static_cast<int>(p);
   }
   if (part < 0) return mask;
   const PixelBox& b = o.bbox_visible;
@@ -127,7 +128,7 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     targets = FindTargets(m, d, index, spec);
     if (targets.empty()) {
       throw NoViewpointError("world '" + scene_->world + "' (seed " + std::to_string(scene_->seed) +
-                               "): no object of class '" + spec.name + "' to aim at");
+                             "): no object of class '" + spec.name + "' to aim at");
     }
   }
   // Negatives: the geoms of every object made of the class.
@@ -140,7 +141,8 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
         probe.cls = inst.cls;
         const int p = index.geom_part(g);
         if (p >= 0) probe.part = index.parts()[p].name;
-        if (spec.source == ClassSource::kInstance || IsMaterialOf(probe, spec)) material_geoms.push_back(g);
+        if (spec.source == ClassSource::kInstance || IsMaterialOf(probe, spec))
+          material_geoms.push_back(g);
       }
     }
   }
@@ -150,7 +152,8 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     std::optional<CameraSpec> cam;
     const Target* target = nullptr;
     if (job.positive) {
-      target = &targets[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(targets.size()) - 1))];
+      target = &targets[static_cast<size_t>(
+          rng.UniformInt(0, static_cast<int64_t>(targets.size()) - 1))];
       cam = SampleTargetView(m, d, *scene_, *target, spec, yaw_bin, cfg_, rng);
     } else {
       cam = SampleFreeView(*scene_, cfg_, rng);
@@ -243,10 +246,10 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     return out;
   }
   throw NoViewpointError("world '" + scene_->world + "' (seed " + std::to_string(scene_->seed) +
-                           "): no viewpoint gave a " + (job.positive ? "positive" : "negative") +
-                           " image of class '" + spec.name + "' in " +
-                           std::to_string(cfg_.viewpoint.max_attempts) +
-                           " attempts (job " + std::to_string(job.index) + ")");
+                         "): no viewpoint gave a " + (job.positive ? "positive" : "negative") +
+                         " image of class '" + spec.name + "' in " +
+                         std::to_string(cfg_.viewpoint.max_attempts) + " attempts (job " +
+                         std::to_string(job.index) + ")");
 }
 
 ImageMaker::Made MakeImageWithFallback(const DatasetConfig& cfg, const SceneSource& source,
@@ -263,7 +266,8 @@ ImageMaker::Made MakeImageWithFallback(const DatasetConfig& cfg, const SceneSour
         scene = source.Build(job.world, seed);
       } catch (const std::exception& e) {
         // A fallback world that cannot be built is one more unusable fallback.
-        why += std::string("; fallback seed ") + std::to_string(seed) + " did not build: " + e.what();
+        why +=
+            std::string("; fallback seed ") + std::to_string(seed) + " did not build: " + e.what();
         continue;
       }
       ImageMaker fallback(cfg, &*scene, run_seed);
@@ -274,8 +278,8 @@ ImageMaker::Made MakeImageWithFallback(const DatasetConfig& cfg, const SceneSour
       } catch (const NoViewpointError&) {
       }
     }
-    throw NoViewpointError(std::string(first.what()) + "; also in " + std::to_string(kFallbackScenes) +
-                           " fallback scenes" + why);
+    throw NoViewpointError(std::string(first.what()) + "; also in " +
+                           std::to_string(kFallbackScenes) + " fallback scenes" + why);
   }
 }
 

@@ -34,8 +34,8 @@ class ImageMaker {
   /// An image and its record.
   struct Made {
     ImageRecord record;
-    cv::Mat bgr;  ///< CV_8UC3, B, G, R (as written to PNG)
-    int renders = 0;  ///< frames rendered and labelled to get it (diagnostics)
+    cv::Mat bgr;              ///< CV_8UC3, B, G, R (as written to PNG)
+    int renders = 0;          ///< frames rendered and labelled to get it (diagnostics)
     int fallback_scenes = 0;  ///< fallback scenes built to get it (diagnostics)
   };
 

@@ -49,7 +49,8 @@ nlohmann::ordered_json ImageRecord::ToJson() const {
     o["visible_fraction"] = r.visible_fraction;
     o["truncation"] = r.truncation;
     o["distance_m"] = r.distance_m;
-    o["face_yaw_deg"] = r.face_yaw_deg ? nlohmann::ordered_json(*r.face_yaw_deg) : nlohmann::ordered_json();
+    o["face_yaw_deg"] =
+        r.face_yaw_deg ? nlohmann::ordered_json(*r.face_yaw_deg) : nlohmann::ordered_json();
     s.push_back(o);
   }
   j["samples"] = s;

@@ -17,33 +17,33 @@ namespace mjr::training {
 
 /// One accepted sample in an image.
 struct SampleRecord {
-  std::string cls;                   ///< ClassTable() name
-  std::string object;                ///< instance name, e.g. "victim:2"
-  std::optional<std::string> part;   ///< part name, or none
-  PixelBox bbox;                     ///< tight visible box, pixels
-  PixelBox training_bbox;            ///< fixed-aspect training box, pixels
-  long area = 0;                     ///< visible mask pixels
-  std::string rle;                   ///< visible mask, COCO compressed RLE string
-  double visible_fraction = 0;       ///< [0, 1]
-  double truncation = 0;             ///< [0, 1]
-  double distance_m = 0;             ///< camera centre to object centre, metres
+  std::string cls;                     ///< ClassTable() name
+  std::string object;                  ///< instance name, e.g. "victim:2"
+  std::optional<std::string> part;     ///< part name, or none
+  PixelBox bbox;                       ///< tight visible box, pixels
+  PixelBox training_bbox;              ///< fixed-aspect training box, pixels
+  long area = 0;                       ///< visible mask pixels
+  std::string rle;                     ///< visible mask, COCO compressed RLE string
+  double visible_fraction = 0;         ///< [0, 1]
+  double truncation = 0;               ///< [0, 1]
+  double distance_m = 0;               ///< camera centre to object centre, metres
   std::optional<double> face_yaw_deg;  ///< heads only, degrees (sim/labels.h convention)
 };
 
 /// One generated image.
 struct ImageRecord {
-  int index = 0;                ///< job number
-  std::string image;            ///< file name under images/
-  std::string world;            ///< world name
-  uint64_t scene_seed = 0;      ///< seed the world was built from
-  uint64_t image_seed = 0;      ///< first draw of the image's own stream (identifies it)
-  std::string kind;             ///< "positive" | "negative"
-  std::string cls;              ///< the class the image was made for
-  int attempts = 0;             ///< viewpoints tried
-  int width = 0, height = 0;    ///< pixels
-  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();  ///< camera centre, metres
+  int index = 0;              ///< job number
+  std::string image;          ///< file name under images/
+  std::string world;          ///< world name
+  uint64_t scene_seed = 0;    ///< seed the world was built from
+  uint64_t image_seed = 0;    ///< first draw of the image's own stream (identifies it)
+  std::string kind;           ///< "positive" | "negative"
+  std::string cls;            ///< the class the image was made for
+  int attempts = 0;           ///< viewpoints tried
+  int width = 0, height = 0;  ///< pixels
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();   ///< camera centre, metres
   double yaw_deg = 0, pitch_deg = 0, fovy_deg = 0;  ///< camera pose and FOV, degrees
-  int target = -1;              ///< positives: index into samples of the class's sample
+  int target = -1;  ///< positives: index into samples of the class's sample
   std::vector<SampleRecord> samples;
 
   nlohmann::ordered_json ToJson() const;

@@ -17,11 +17,11 @@ namespace mjr::training {
 
 /// One image to make.
 struct Job {
-  int index = 0;          ///< 0-based job number; the image is images/<index:06d>.png
-  int class_index = 0;    ///< into ClassTable()
-  bool positive = true;   ///< positive (one sample of the class) or rendered negative
-  int batch = 0;          ///< scene batch
-  std::string world;      ///< world of the batch
+  int index = 0;         ///< 0-based job number; the image is images/<index:06d>.png
+  int class_index = 0;   ///< into ClassTable()
+  bool positive = true;  ///< positive (one sample of the class) or rendered negative
+  int batch = 0;         ///< scene batch
+  std::string world;     ///< world of the batch
 };
 
 /// Every job of `cfg`, in order.

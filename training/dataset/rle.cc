@@ -74,7 +74,9 @@ std::vector<uint32_t> RleFromString(const std::string& s) {
     while (more) {
       if (p >= s.size()) throw std::invalid_argument("RLE string ends inside a count");
       const int c = static_cast<unsigned char>(s[p]) - 48;
-      if (c < 0 || c > 63) throw std::invalid_argument("RLE string has a bad character '" + std::string(1, s[p]) + "'");
+      if (c < 0 || c > 63)
+        throw std::invalid_argument("RLE string has a bad character '" + std::string(1, s[p]) +
+                                    "'");
       x |= static_cast<long>(c & 0x1f) << (5 * k);
       more = (c & 0x20) != 0;
       ++p;

@@ -32,7 +32,8 @@ void SceneRandomiser::Apply(const RandomiseSettings& settings, Rng& rng) {
       const double gain = rng.Uniform(0.55, 1.35);
       const double dx = rng.Uniform(-0.4, 0.4), dy = rng.Uniform(-0.4, 0.4);
       for (int i = 0; i < 3; ++i) {
-        m_->light_diffuse[3 * l + i] = static_cast<float>(std::min(1.0, light_diffuse_[3 * l + i] * gain));
+        m_->light_diffuse[3 * l + i] =
+            static_cast<float>(std::min(1.0, light_diffuse_[3 * l + i] * gain));
       }
       m_->light_pos[3 * l + 0] = light_pos_[3 * l + 0] + dx;
       m_->light_pos[3 * l + 1] = light_pos_[3 * l + 1] + dy;

@@ -14,8 +14,9 @@ namespace mjr::training {
 
 /// What Apply() changes.
 struct RandomiseSettings {
-  bool lighting = true;  ///< each light's diffuse x U(0.55, 1.35), position +-0.4 m in x-y, headlight
-  bool colours = true;   ///< each material's RGB x U(0.85, 1.15) per channel, clamped to [0, 1]
+  bool lighting =
+      true;  ///< each light's diffuse x U(0.55, 1.35), position +-0.4 m in x-y, headlight
+  bool colours = true;  ///< each material's RGB x U(0.85, 1.15) per channel, clamped to [0, 1]
 };
 
 /// Holds a model's original lights and colours and re-randomises them per image.

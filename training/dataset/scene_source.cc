@@ -71,7 +71,8 @@ void SetFreeSpaceFromModel(SceneInstance* scene) {
   }
   const Box2 area = plane_area > 0 ? plane : extent;
   if (area.x0 >= area.x1 || area.y0 >= area.y1) {
-    throw std::runtime_error("world '" + scene->world + "': no floor plane and no geoms to bound it");
+    throw std::runtime_error("world '" + scene->world +
+                             "': no floor plane and no geoms to bound it");
   }
   scene->x_lo = area.x0;
   scene->y_lo = area.y0;

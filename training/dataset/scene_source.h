@@ -18,8 +18,8 @@ namespace mjr::training {
 
 /// A built scene ready to render.
 struct SceneInstance {
-  std::string world;   ///< world name as configured
-  uint64_t seed = 0;   ///< seed the scene was built from
+  std::string world;  ///< world name as configured
+  uint64_t seed = 0;  ///< seed the scene was built from
   MjModelPtr model;
   MjDataPtr data;
   /// True if a disc of radius clearance_m around (x, y) (world metres) is free floor.

@@ -13,7 +13,8 @@ void PutLe(std::string* s, uint32_t v, int bytes) {
 }
 uint32_t GetLe(const std::string& s, size_t at, int bytes) {
   uint32_t v = 0;
-  for (int i = 0; i < bytes; ++i) v |= static_cast<uint32_t>(static_cast<unsigned char>(s[at + i])) << (8 * i);
+  for (int i = 0; i < bytes; ++i)
+    v |= static_cast<uint32_t>(static_cast<unsigned char>(s[at + i])) << (8 * i);
   return v;
 }
 
@@ -42,10 +43,12 @@ std::string EncodeVec(const std::vector<cv::Mat>& samples, int w, int h) {
 }
 
 std::vector<cv::Mat> DecodeVec(const std::string& bytes, int w, int h, const std::string& name) {
-  if (bytes.size() < 12) throw std::runtime_error(name + ": .vec file shorter than its 12-byte header");
+  if (bytes.size() < 12)
+    throw std::runtime_error(name + ": .vec file shorter than its 12-byte header");
   const int32_t count = static_cast<int32_t>(GetLe(bytes, 0, 4));
   const int32_t vecsize = static_cast<int32_t>(GetLe(bytes, 4, 4));
-  if (count < 0) throw std::runtime_error(name + ": negative sample count " + std::to_string(count));
+  if (count < 0)
+    throw std::runtime_error(name + ": negative sample count " + std::to_string(count));
   if (vecsize != w * h) {
     throw std::runtime_error(name + ": vecsize " + std::to_string(vecsize) + " does not match " +
                              std::to_string(w) + "x" + std::to_string(h));
@@ -65,7 +68,9 @@ std::vector<cv::Mat> DecodeVec(const std::string& bytes, int w, int h, const std
     cv::Mat m(h, w, CV_8UC1);
     for (int p = 0; p < vecsize; ++p) {
       const uint32_t v = GetLe(bytes, at + 2 * p, 2);
-      if (v > 255) throw std::runtime_error(name + ": sample " + std::to_string(i) + " has value " + std::to_string(v) + " > 255");
+      if (v > 255)
+        throw std::runtime_error(name + ": sample " + std::to_string(i) + " has value " +
+                                 std::to_string(v) + " > 255");
       m.at<uint8_t>(p / w, p % w) = static_cast<uint8_t>(v);
     }
     out.push_back(m);

@@ -8,8 +8,9 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Target MakeTarget(const mjModel* m, const mjData* d, const LabelIndex& index, const std::string& name,
-                  std::optional<std::string> part, const std::vector<int>& geoms) {
+Target MakeTarget(const mjModel* m, const mjData* d, const LabelIndex& index,
+                  const std::string& name, std::optional<std::string> part,
+                  const std::vector<int>& geoms) {
   Target t;
   t.name = name;
   t.part = std::move(part);
@@ -28,7 +29,8 @@ Target MakeTarget(const mjModel* m, const mjData* d, const LabelIndex& index, co
       R.setIdentity();
     }
     for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3d q((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(), (c & 4) ? hi.z() : lo.z());
+      const Eigen::Vector3d q((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                              (c & 4) ? hi.z() : lo.z());
       t.corners_W.push_back(p + R * q);
     }
   }
@@ -69,7 +71,8 @@ std::vector<Target> FindTargets(const mjModel* m, const mjData* d, const LabelIn
     if (wanted && head) {
       // Only heads of the class's posture: an upright face class never aims at a lying head.
       const int b = m->geom_bodyid[p.geoms.front()];
-      const double tilt = std::acos(std::clamp(static_cast<double>(d->xmat[9 * b + 8]), -1.0, 1.0)) / kDeg;
+      const double tilt =
+          std::acos(std::clamp(static_cast<double>(d->xmat[9 * b + 8]), -1.0, 1.0)) / kDeg;
       wanted = (spec.source == ClassSource::kHeadLying) == (tilt > kLyingTiltDeg);
     }
     if (wanted) {
@@ -80,9 +83,8 @@ std::vector<Target> FindTargets(const mjModel* m, const mjData* d, const LabelIn
 }
 
 std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
-                                           const SceneInstance& scene,
-                                           const Target& t, const ClassSpec& spec,
-                                           std::pair<double, double> yaw_bin,
+                                           const SceneInstance& scene, const Target& t,
+                                           const ClassSpec& spec, std::pair<double, double> yaw_bin,
                                            const DatasetConfig& cfg, Rng& rng) {
   const ViewpointOptions& v = cfg.viewpoint;
   // Distance for a wanted size in pixels.
@@ -124,7 +126,8 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
   const size_t step = std::max<size_t>(1, t.geoms.size() / 24);
   for (size_t i = 0; i < t.geoms.size(); i += step) {
     const int g = t.geoms[i];
-    if (!sees_target(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]))) {
+    if (!sees_target(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
+                                     d->geom_xpos[3 * g + 2]))) {
       return std::nullopt;
     }
   }
@@ -139,7 +142,8 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
     side = side.norm() > 1e-6 ? side.normalized() : Eigen::Vector3d::UnitX();
     const Eigen::Vector3d up = side.cross(fwd);
     const double off = 0.6 * 0.5 * t.size_m, D = dir.norm();
-    const int allowed = static_cast<int>(std::floor(8 * (1.0 - cfg.filters.min_visible_fraction) + 0.5));
+    const int allowed =
+        static_cast<int>(std::floor(8 * (1.0 - cfg.filters.min_visible_fraction) + 0.5));
     int blocked = 0;
     for (int i = 0; i < 8 && blocked <= allowed; ++i) {
       const double a = i * M_PI / 4;
@@ -192,7 +196,8 @@ bool SeesAnyGeomCentre(const mjModel* m, const mjData* d, const CameraSpec& cam,
     auto it = std::find_if(tried.begin(), tried.end(), [b](const auto& t) { return t.first == b; });
     if (it == tried.end()) it = tried.insert(tried.end(), {b, 0});
     if (it->second >= 4) continue;
-    const Eigen::Vector3d c_W(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+    const Eigen::Vector3d c_W(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
+                              d->geom_xpos[3 * g + 2]);
     const Eigen::Vector3d c_C = X_CW * c_W;
     if (c_C.z() <= 0.05) continue;
     const Eigen::Vector2d uv = k.Project(c_C);

@@ -21,7 +21,8 @@ class WorldSceneSource : public SceneSource {
       if (w.name == world) return;
       known += (known.empty() ? "" : ", ") + w.name;
     }
-    throw std::runtime_error("unknown world '" + world + "' (known: " + known + ", or an MJCF *.xml file)");
+    throw std::runtime_error("unknown world '" + world + "' (known: " + known +
+                             ", or an MJCF *.xml file)");
   }
 
   SceneInstance Build(const std::string& world, uint64_t seed) const override {

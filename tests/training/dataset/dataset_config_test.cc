@@ -23,7 +23,8 @@ std::string ErrorOf(const std::string& yaml) {
 }
 
 TEST(DatasetConfigTest, ShippedConfigsLoadWithTable51Sizes) {
-  const std::filesystem::path dir = std::filesystem::path(MJRESCUE_SOURCE_DIR) / "training" / "configs";
+  const std::filesystem::path dir =
+      std::filesystem::path(MJRESCUE_SOURCE_DIR) / "training" / "configs";
   // Table 5.1: positive training / negative training per classifier.
   const std::map<std::string, std::pair<int, int>> table = {
       {"face_frontal", {4000, 8000}}, {"face_left", {4000, 8000}}, {"face_right", {4000, 8000}},
@@ -52,7 +53,8 @@ TEST(DatasetConfigTest, ShippedConfigsLoadWithTable51Sizes) {
 
 TEST(DatasetConfigTest, DefaultsAndOverrides) {
   const DatasetConfig c = ParseDatasetConfig(
-      "worlds: [office]\nclasses:\n  chair: {positives: 3}\nfilters:\n  yaw_bins:\n    face_left: [50, 130]\n",
+      "worlds: [office]\nclasses:\n  chair: {positives: 3}\nfilters:\n  yaw_bins:\n    face_left: "
+      "[50, 130]\n",
       "x.yaml", ".");
   EXPECT_EQ(c.width, 400);
   EXPECT_EQ(c.filters.min_box_px, 20);
@@ -77,8 +79,10 @@ TEST(DatasetConfigTest, ErrorsNameFileLineColumnAndValue) {
               HasSubstr("bad.yaml:3:3: classes: unknown class 'dog'"));
   EXPECT_THAT(ErrorOf("worlds: [office]\nclasses: {chair: {positives: 1}}\nimage: {width: wide}\n"),
               HasSubstr("bad.yaml:3:16: image.width: expected an integer (value 'wide')"));
-  EXPECT_THAT(ErrorOf("worlds: [office]\nclasses: {chair: {positives: 1}}\nfilters: {min_visible_fraction: 1.5}\n"),
-              HasSubstr("bad.yaml:3:33: filters.min_visible_fraction: must be in [0, 1] (value '1.5')"));
+  EXPECT_THAT(
+      ErrorOf("worlds: [office]\nclasses: {chair: {positives: 1}}\nfilters: {min_visible_fraction: "
+              "1.5}\n"),
+      HasSubstr("bad.yaml:3:33: filters.min_visible_fraction: must be in [0, 1] (value '1.5')"));
   EXPECT_THAT(ErrorOf("worlds: [office\nclasses: {}\n"), HasSubstr("bad.yaml:"));
   EXPECT_THAT(ErrorOf("worlds: [missing.xml]\nclasses: {chair: {positives: 1}}\n"),
               HasSubstr("bad.yaml:1:10: worlds: MJCF file not found"));
@@ -95,7 +99,8 @@ TEST(DatasetConfigTest, ClassTableHasTheDissertationAspects) {
   EXPECT_EQ(plant.sample_w, 10);
   EXPECT_EQ(plant.sample_h, 20);
   for (const auto& c : t) {
-    EXPECT_EQ(c.sample_w * c.aspect_h, c.sample_h * c.aspect_w) << c.name;  // samples keep the aspect
+    EXPECT_EQ(c.sample_w * c.aspect_h, c.sample_h * c.aspect_w)
+        << c.name;  // samples keep the aspect
   }
   EXPECT_EQ(ClassIndex("dog"), -1);
 }

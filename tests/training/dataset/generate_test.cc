@@ -10,9 +10,9 @@
 #include <map>
 #include <sstream>
 
+#include "common/random.h"
 #include "sim/labels.h"
 #include "sim/model.h"
-#include "common/random.h"
 #include "sim/renderer.h"
 #include "tests/test_support.h"
 #include "tests/training/dataset/training_test_scene.h"
@@ -42,14 +42,18 @@ std::map<std::string, std::string> Tree(const fs::path& dir) {
 }
 
 // Names of the files that differ between two trees (for failure messages).
-std::string Diff(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
+std::string Diff(const std::map<std::string, std::string>& a,
+                 const std::map<std::string, std::string>& b) {
   std::string s;
   for (const auto& [k, v] : a) {
     const auto it = b.find(k);
-    if (it == b.end()) s += " only-left:" + k;
-    else if (it->second != v) s += " differs:" + k;
+    if (it == b.end())
+      s += " only-left:" + k;
+    else if (it->second != v)
+      s += " differs:" + k;
   }
-  for (const auto& [k, v] : b) if (!a.count(k)) s += " only-right:" + k;
+  for (const auto& [k, v] : b)
+    if (!a.count(k)) s += " only-right:" + k;
   return s;
 }
 
@@ -81,7 +85,8 @@ class GenerateTest : public ::testing::Test {
     tmp_ = nullptr;
   }
   static std::string Gen(const std::string& out, const std::string& extra = "") {
-    return "generate '" + config_.string() + "' --out '" + (*tmp_ / out).string() + "' --seed 5 --quiet " + extra;
+    return "generate '" + config_.string() + "' --out '" + (*tmp_ / out).string() +
+           "' --seed 5 --quiet " + extra;
   }
   static fs::path Dir(const std::string& name) { return *tmp_ / name; }
 
@@ -108,7 +113,9 @@ TEST_F(GenerateTest, WritesEveryFormatWithTheConfiguredCounts) {
   // info.dat: one line per positive, "path 1 x y w h"; bg.txt: rendered then external.
   const auto info = Lines(base_.at("opencv/face_frontal/info.dat"));
   ASSERT_EQ(info.size(), 2u);
-  EXPECT_THAT(info[0], ::testing::MatchesRegex("\\.\\./\\.\\./images/0000[0-9][0-9]\\.png 1 [0-9]+ [0-9]+ [0-9]+ [0-9]+"));
+  EXPECT_THAT(info[0],
+              ::testing::MatchesRegex(
+                  "\\.\\./\\.\\./images/0000[0-9][0-9]\\.png 1 [0-9]+ [0-9]+ [0-9]+ [0-9]+"));
   const auto bg = Lines(base_.at("opencv/face_frontal/bg.txt"));
   ASSERT_EQ(bg.size(), 3u);
   EXPECT_EQ(bg[0], "../../images/000002.png");  // jobs 0, 1 positives, 2 the negative
@@ -139,7 +146,8 @@ TEST_F(GenerateTest, CocoHasTheFieldsCocoToolsRead) {
   std::set<int> ann_ids;
   ASSERT_GT(coco_["annotations"].size(), 8u);
   for (const auto& a : coco_["annotations"]) {
-    for (const char* k : {"id", "image_id", "category_id", "bbox", "area", "segmentation", "iscrowd"}) {
+    for (const char* k :
+         {"id", "image_id", "category_id", "bbox", "area", "segmentation", "iscrowd"}) {
       ASSERT_TRUE(a.contains(k)) << k;
     }
     EXPECT_TRUE(ann_ids.insert(a["id"].get<int>()).second);
@@ -150,7 +158,8 @@ TEST_F(GenerateTest, CocoHasTheFieldsCocoToolsRead) {
     EXPECT_EQ(a["iscrowd"], 0);
     EXPECT_EQ(a["segmentation"]["size"], nlohmann::json({150, 200}));  // [height, width]
     EXPECT_TRUE(a["segmentation"]["counts"].is_string());
-    for (const char* k : {"visible_fraction", "distance_m", "face_yaw_deg", "world", "scene_seed"}) {
+    for (const char* k :
+         {"visible_fraction", "distance_m", "face_yaw_deg", "world", "scene_seed"}) {
       EXPECT_TRUE(a["attributes"].contains(k)) << k;
     }
   }
@@ -201,12 +210,14 @@ TEST_F(GenerateTest, VecFileHoldsTheNormalisedTrainingCrops) {
     int n;
     PixelBox b;
     ss >> path >> n >> b.x >> b.y >> b.w >> b.h;
-    const cv::Mat img = cv::imread((Dir("base") / "opencv" / "chair" / path).string(), cv::IMREAD_COLOR);
+    const cv::Mat img =
+        cv::imread((Dir("base") / "opencv" / "chair" / path).string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(img.empty()) << path;
     const cv::Mat s = NormalisedSample(img, b, ClassTable()[ClassIndex("chair")]);
     EXPECT_EQ(cv::countNonZero(s != vec[i]), 0);
-    const cv::Mat crop = cv::imread((Dir("base") / "samples" / "chair" / fs::path(path).filename()).string(),
-                                    cv::IMREAD_GRAYSCALE);
+    const cv::Mat crop =
+        cv::imread((Dir("base") / "samples" / "chair" / fs::path(path).filename()).string(),
+                   cv::IMREAD_GRAYSCALE);
     EXPECT_EQ(cv::countNonZero(crop != vec[i]), 0);
   }
 }
@@ -231,7 +242,8 @@ TEST_F(GenerateTest, NegativeImagesContainNoInstanceOfTheirClass) {
     c.fovy_deg = rec.fovy_deg;
     const Frame f = r.Render(d.get(), c, kRenderAll);
     const FrameLabels L = lab.Label(d.get(), f, r);
-    EXPECT_FALSE(ContainsMaterialOf(L, ClassTable()[ClassIndex(rec.cls)])) << rec.image << " " << rec.cls;
+    EXPECT_FALSE(ContainsMaterialOf(L, ClassTable()[ClassIndex(rec.cls)]))
+        << rec.image << " " << rec.cls;
     for (const auto& s : rec.samples) {
       if (rec.cls == "face_frontal") {
         EXPECT_NE(s.part.value_or(""), "head");
@@ -262,13 +274,14 @@ TEST_F(GenerateTest, ShardsMergeIntoTheUnshardedBytes) {
       EXPECT_FALSE(p2.count(k)) << k << " in both shards";
     }
   }
-  const auto m = RunMjrescue("dataset merge '" + Dir("part1").string() + "' '" + Dir("part2").string() +
-                             "' --out '" + Dir("merged").string() + "'");
+  const auto m = RunMjrescue("dataset merge '" + Dir("part1").string() + "' '" +
+                             Dir("part2").string() + "' --out '" + Dir("merged").string() + "'");
   ASSERT_EQ(m.exit_code, 0) << m.output;
   const auto merged = Tree(Dir("merged"));
   EXPECT_TRUE(merged == base_) << Diff(base_, merged);
   // A missing shard is an error naming the missing image, and leaves no output.
-  const auto bad = RunMjrescue("dataset merge '" + Dir("part1").string() + "' --out '" + Dir("half").string() + "'");
+  const auto bad = RunMjrescue("dataset merge '" + Dir("part1").string() + "' --out '" +
+                               Dir("half").string() + "'");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_THAT(bad.output, HasSubstr("a shard is missing or incomplete"));
 }
@@ -277,7 +290,8 @@ TEST_F(GenerateTest, KilledRunsResumeToTheSameBytes) {
   // How long a whole run takes here, to kill the others part way.
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(RunMjrescue(Gen("timed")).exit_code, 0);
-  const double whole_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double whole_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Kill -9 at random points (seeded) within that time, resume each time, until done.
   Rng rng(11);
   int kills = 0;
@@ -285,7 +299,8 @@ TEST_F(GenerateTest, KilledRunsResumeToTheSameBytes) {
     const double t = rng.Uniform(0.3, 0.95) * whole_s;
     char cmd[64];
     std::snprintf(cmd, sizeof cmd, "timeout -s KILL %.2f ", t);
-    const auto r = RunShell(std::string(cmd) + "'" + MJRESCUE_BIN + "' " + Gen("killed", "--resume"));
+    const auto r =
+        RunShell(std::string(cmd) + "'" + MJRESCUE_BIN + "' " + Gen("killed", "--resume"));
     if (r.exit_code != 0) ++kills;
   }
   EXPECT_GE(kills, 1);
@@ -306,15 +321,19 @@ TEST_F(GenerateTest, RefusesToMixRuns) {
 
 TEST_F(GenerateTest, BadConfigFailsWithFileAndLineAndWritesNothing) {
   std::ofstream(Dir("bad.yaml")) << "worlds: [room.xml]\nclasses:\n  chair: {positives: many}\n";
-  const auto r = RunMjrescue("generate '" + Dir("bad.yaml").string() + "' --out '" + Dir("bad_out").string() + "'");
+  const auto r = RunMjrescue("generate '" + Dir("bad.yaml").string() + "' --out '" +
+                             Dir("bad_out").string() + "'");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(r.output, HasSubstr("bad.yaml:3:22: classes.chair.positives: expected an integer (value 'many')"));
+  EXPECT_THAT(
+      r.output,
+      HasSubstr("bad.yaml:3:22: classes.chair.positives: expected an integer (value 'many')"));
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
   EXPECT_FALSE(fs::exists(Dir("bad_out")));
 }
 
 TEST_F(GenerateTest, StatsPrintCountsHistogramsAndDrawASheet) {
-  const auto r = RunMjrescue("dataset stats '" + Dir("base").string() + "' --sheet '" + Dir("sheet.png").string() + "'");
+  const auto r = RunMjrescue("dataset stats '" + Dir("base").string() + "' --sheet '" +
+                             Dir("sheet.png").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("10 images"));
   EXPECT_THAT(r.output, HasSubstr("annotations per class:"));

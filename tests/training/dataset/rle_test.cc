@@ -31,12 +31,15 @@ TEST(RleTest, CompressedStringMatchesPycocotools) {
 TEST(RleTest, RandomMasksRoundTrip) {
   Rng rng(3);
   for (int i = 0; i < 50; ++i) {
-    const int h = static_cast<int>(rng.UniformInt(1, 60)), w = static_cast<int>(rng.UniformInt(1, 80));
+    const int h = static_cast<int>(rng.UniformInt(1, 60)),
+              w = static_cast<int>(rng.UniformInt(1, 80));
     cv::Mat m = cv::Mat::zeros(h, w, CV_8UC1);
     const int blobs = static_cast<int>(rng.UniformInt(0, 5));
     for (int b = 0; b < blobs; ++b) {
-      const int x0 = static_cast<int>(rng.UniformInt(0, w - 1)), y0 = static_cast<int>(rng.UniformInt(0, h - 1));
-      m(cv::Rect(x0, y0, static_cast<int>(rng.UniformInt(1, w - x0)), static_cast<int>(rng.UniformInt(1, h - y0)))) = 1;
+      const int x0 = static_cast<int>(rng.UniformInt(0, w - 1)),
+                y0 = static_cast<int>(rng.UniformInt(0, h - 1));
+      m(cv::Rect(x0, y0, static_cast<int>(rng.UniformInt(1, w - x0)),
+                 static_cast<int>(rng.UniformInt(1, h - y0)))) = 1;
     }
     const auto counts = EncodeRle(m);
     EXPECT_EQ(RleFromString(RleToString(counts)), counts);

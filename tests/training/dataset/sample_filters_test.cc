@@ -31,7 +31,7 @@ TEST(SampleFiltersTest, YawBinsAndLying) {
   EXPECT_TRUE(member(90, "face_left", 10));     // positive yaw: nose towards image left
   EXPECT_FALSE(member(-90, "face_left", 10));
   EXPECT_TRUE(member(-90, "face_right", 10));
-  EXPECT_FALSE(member(40, "face_left", 0));     // between the bins: no class
+  EXPECT_FALSE(member(40, "face_left", 0));  // between the bins: no class
   EXPECT_FALSE(member(40, "face_frontal", 0));
   EXPECT_TRUE(member(40, "face_lying", 46));
   EXPECT_FALSE(member(40, "face_lying", 44));

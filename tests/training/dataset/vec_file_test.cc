@@ -19,11 +19,11 @@ TEST(VecFileTest, HeaderAndLayoutByHand) {
   }
   const std::string s = EncodeVec({a, b}, 3, 2);
   ASSERT_EQ(s.size(), 38u);
-  EXPECT_EQ(s[0], 2);   // count, little-endian
-  EXPECT_EQ(s[4], 6);   // vecsize = w*h
+  EXPECT_EQ(s[0], 2);  // count, little-endian
+  EXPECT_EQ(s[4], 6);  // vecsize = w*h
   EXPECT_EQ(s[8], 0);
   EXPECT_EQ(s[10], 0);
-  EXPECT_EQ(s[12], 0);  // the per-sample zero byte
+  EXPECT_EQ(s[12], 0);          // the per-sample zero byte
   EXPECT_EQ(s[13 + 2 * 5], 5);  // a(1, 2) = 5, low byte
   EXPECT_EQ(s[13 + 2 * 5 + 1], 0);
   EXPECT_EQ(static_cast<unsigned char>(s[25 + 1]), 250u);  // b(0, 0), after b's zero byte
@@ -34,7 +34,8 @@ TEST(VecFileTest, RoundTripsThroughAFile) {
   std::vector<cv::Mat> in;
   for (int i = 0; i < 17; ++i) {
     cv::Mat m(30, 20, CV_8UC1);
-    for (int p = 0; p < 600; ++p) m.at<uint8_t>(p / 20, p % 20) = static_cast<uint8_t>(rng.UniformInt(0, 255));
+    for (int p = 0; p < 600; ++p)
+      m.at<uint8_t>(p / 20, p % 20) = static_cast<uint8_t>(rng.UniformInt(0, 255));
     in.push_back(m);
   }
   mjr::testing::TempDir tmp;
