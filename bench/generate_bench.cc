@@ -5,8 +5,6 @@
 //
 //   generate_bench [--count N] [--world NAME | --mjcf FILE] [--seed S]
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +12,7 @@
 #include <map>
 #include <string>
 
+#include "common/png.h"
 #include "sim/egl_context.h"
 #include "training/dataset/dataset_config.h"
 #include "training/dataset/image_maker.h"
@@ -101,8 +100,7 @@ int main(int argc, char** argv) {
         pc.c.id_pixels += after.id_pixels - before.id_pixels;
         for (int k = 0; k < ImageMaker::Counters::kPhases; ++k)
           pc.c.seconds[k] += after.seconds[k] - before.seconds[k];
-        std::vector<unsigned char> png;
-        cv::imencode(".png", m.bgr, png);
+        const std::string png = mjr::EncodePng(m.bgr);
         auto e = Clock::now();
         t_labelled += Seconds(a, c);
         t_encode += Seconds(c, e);

@@ -70,10 +70,6 @@ FixedObject ParseObject(const YamlReader& r, const YAML::Node& n,
 
 }  // namespace
 
-std::string WhereInFile(const std::filesystem::path& file, const YAML::Node& node) {
-  return WhereFromMark(file.string(), node.IsDefined() ? node.Mark() : YAML::Mark::null_mark());
-}
-
 Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   const YamlReader r = YamlReader::Throwing<ScenarioError>(file);
   const YAML::Node root = r.Parse(yaml_text);

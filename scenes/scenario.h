@@ -36,9 +36,6 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// "file:line:column" of a YAML node (1-based), or "file" when the node has no mark.
-std::string WhereInFile(const std::filesystem::path& file, const YAML::Node& node);
-
 /// A parsed scenario file.
 struct Scenario {
   std::string file;            ///< path it was read from

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 
+#include "common/yaml_reader.h"
+
 namespace mjr::scenes {
 namespace {
 
@@ -61,7 +63,7 @@ TEST(ScenarioTest, ParsesEverySection) {
   // Raw sections keep their content and marks (1-based line 10 = robots).
   ASSERT_TRUE(s.robots.IsSequence());
   EXPECT_EQ(s.robots[0]["name"].as<std::string>(), "r1");
-  EXPECT_EQ(WhereInFile(s.file, s.robots), "good.yaml:10:9");
+  EXPECT_EQ(WhereFromMark(s.file, s.robots.Mark()), "good.yaml:10:9");
   EXPECT_EQ(s.sensors["camera"]["rate_hz"].as<int>(), 5);
   EXPECT_EQ(s.corruptions.size(), 1u);
   EXPECT_EQ(s.expectations["victims_found"].as<int>(), 2);
