@@ -32,13 +32,14 @@ struct Case {
 };
 
 std::vector<Case> Cases() {
+  // Inputs are named relative to the source folder (the run log's header records the
+  // scenario path), so the bytes do not depend on where the checkout lives.
   std::vector<Case> cases;
-  cases.push_back({"render_default",
-                   "render " + kSource + "/scenes/builtin/default.xml --camera robot --out OUT"});
+  cases.push_back({"render_default", "render scenes/builtin/default.xml --camera robot --out OUT"});
   // Every shipped scenario with robots (office_search has none: it only places objects);
   // the 20-minute outdoor run is cut to 5 simulated minutes.
   for (const char* s : {"car_park_collision", "office_patrol", "outdoor_two_robots"}) {
-    const std::string file = kSource + "/scenes/scenarios/" + s + ".yaml";
+    const std::string file = std::string("scenes/scenarios/") + s + ".yaml";
     const std::string length = std::string(s) == "outdoor_two_robots" ? " --duration 300" : "";
     cases.push_back(
         {std::string("run_") + s, "run " + file + " --out OUT --no-render --quiet" + length});
@@ -49,7 +50,7 @@ std::vector<Case> Cases() {
     if (e.path().extension() != ".yaml") continue;
     const std::string stem = e.path().stem().string();
     cases.push_back(
-        {"generate_" + stem, "generate " + e.path().string() + " --out OUT --count 2 --seed 11"});
+        {"generate_" + stem, "generate training/configs/" + stem + ".yaml --out OUT --count 2 --seed 11"});
   }
   std::sort(cases.begin(), cases.end(),
             [](const Case& a, const Case& b) { return a.name < b.name; });
@@ -87,13 +88,16 @@ std::string Replace(std::string s, const std::string& what, const std::string& w
 TEST(ByteIdentityTest, EveryShippedOutputKeepsItsBytes) {
   const char* write_to = std::getenv("MJRESCUE_WRITE_GOLDEN");
   const auto golden = ReadGolden();
-  if (!write_to) ASSERT_FALSE(golden.empty()) << kGolden << " is missing or empty";
+  if (!write_to) {
+    ASSERT_FALSE(golden.empty()) << kGolden << " is missing or empty";
+  }
   std::ostringstream recorded;
   for (const Case& c : Cases()) {
     SCOPED_TRACE(c.name);
     testing::TempDir dir;
     const auto out = dir / "out";
-    const auto r = testing::RunMjrescue(Replace(c.args, "OUT", out.string()));
+    const auto r = testing::RunShell("cd '" + kSource + "' && '" + MJRESCUE_BIN + "' " +
+                                     Replace(c.args, "OUT", out.string()));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto digests = Digests(out);
     ASSERT_FALSE(digests.empty());
