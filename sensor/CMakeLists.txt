@@ -2,6 +2,8 @@
 # the registry of sensor types.
 add_library(mjrescue_sensor
   camera_sensor.cc
+  cascade.cc
+  cascade_evaluator.cc
   laser.cc
   odometry.cc
   sensor_registry.cc
@@ -9,4 +11,4 @@ add_library(mjrescue_sensor
 )
 mjrescue_module_headers(mjrescue_sensor sensor)
 target_compile_options(mjrescue_sensor PRIVATE ${MJRESCUE_WARNINGS})
-target_link_libraries(mjrescue_sensor PUBLIC mjrescue_sim mjrescue_scenes nlohmann_json::nlohmann_json)
+target_link_libraries(mjrescue_sensor PUBLIC mjrescue_sim mjrescue_scenes nlohmann_json::nlohmann_json PRIVATE opencv_imgproc)

@@ -49,8 +49,8 @@ std::vector<Case> Cases() {
   for (const auto& e : std::filesystem::directory_iterator(kSource + "/training/configs")) {
     if (e.path().extension() != ".yaml") continue;
     const std::string stem = e.path().stem().string();
-    cases.push_back(
-        {"generate_" + stem, "generate training/configs/" + stem + ".yaml --out OUT --count 2 --seed 11"});
+    cases.push_back({"generate_" + stem,
+                     "generate training/configs/" + stem + ".yaml --out OUT --count 2 --seed 11"});
   }
   std::sort(cases.begin(), cases.end(),
             [](const Case& a, const Case& b) { return a.name < b.name; });

@@ -1,0 +1,79 @@
+#pragma once
+// Our evaluator of a CascadeModel: accepts exactly the windows that OpenCV 4.6's
+// cv::CascadeClassifier accepts at one scale, with its arithmetic (32-bit integral images,
+// float feature sums scaled by a float-rounded 1/(A·σ), double stage sums, thresholds
+// loaded as float minus 1e-5) and its gate that rejects Haar windows with σ ≤ 10 grey
+// levels. The trainer mines hard negatives with it; the vision sensor detects with it.
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "sensor/cascade.h"
+
+namespace mjr::sensor {
+
+/// The integral images of one 8-bit grey image, as OpenCV's evaluators compute them:
+/// (rows + 1) × (cols + 1), 32-bit; `tilted` (the 45° rotated sum) only when asked.
+struct IntegralImages {
+  cv::Mat sum, sqsum, tilted;  ///< CV_32S
+
+  /// Computes them for `grey` (CV_8UC1).
+  static IntegralImages Of(const cv::Mat& grey, bool with_tilted);
+  int width() const { return sum.cols - 1; }   ///< of the image
+  int height() const { return sum.rows - 1; }  ///< of the image
+  /// Sum of pixels of the upright rectangle (x, y, w, h).
+  int RectSum(int x, int y, int w, int h) const;
+  /// Sum of pixels of the 45° rectangle with corners (x, y), (x − h, y + h), (x + w, y + w),
+  /// (x + w − h, y + w + h) (OpenCV's tilted convention).
+  int TiltedSum(int x, int y, int w, int h) const;
+};
+
+/// Evaluates windows of a model. Cheap to copy; keeps its own copy of the model's trees in
+/// the order they are evaluated.
+class CascadeEvaluator {
+ public:
+  explicit CascadeEvaluator(const CascadeModel& model);
+
+  /// Number of stages the window at (x, y) of `ii` (window size = the model's) passes:
+  /// stage_count() when accepted; −1 when the window does not fit in the image or, for Haar,
+  /// fails the variance gate (σ ≤ 10 grey levels inside the 1-pixel-inset norm rectangle).
+  int StagesPassed(const IntegralImages& ii, int x, int y) const;
+  bool Accepts(const IntegralImages& ii, int x, int y) const {
+    return StagesPassed(ii, x, y) == stage_count();
+  }
+
+  /// OpenCV's 1/(A·σ) of the window (rounded to float as OpenCV does), 0 when σ = 0.
+  double InverseNorm(const IntegralImages& ii, int x, int y) const;
+  /// Haar feature `f` at window (x, y), normalised: f(window) · InverseNorm.
+  double HaarValue(const IntegralImages& ii, int f, int x, int y, double inverse_norm) const;
+  /// Unnormalised Haar feature sum (float arithmetic, as OpenCV).
+  float HaarSum(const IntegralImages& ii, int f, int x, int y) const;
+  /// LBP code (0..255) of feature `f` at window (x, y).
+  int LbpCode(const IntegralImages& ii, int f, int x, int y) const;
+
+  int stage_count() const { return static_cast<int>(stages_.size()); }
+  const CascadeModel& model() const { return model_; }
+
+ private:
+  struct Node {
+    int left, right, feature;
+    float threshold;
+    std::array<int, 8> subset;
+  };
+  struct Tree {
+    int first_node;
+    int first_leaf;
+  };
+  struct Stage {
+    float threshold;  // file value − 1e-5, as float
+    int first_tree, trees;
+  };
+  CascadeModel model_;
+  std::vector<Node> nodes_;
+  std::vector<float> leaves_;
+  std::vector<Tree> trees_;
+  std::vector<Stage> stages_;
+};
+
+}  // namespace mjr::sensor
