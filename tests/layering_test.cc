@@ -30,9 +30,15 @@ struct Layer {
 
 const std::vector<Layer>& House() {
   static const std::vector<Layer> kHouse = {
-      {"apps", {"run", "training/dataset", "mapping", "sensor", "scenes", "sim", "common"}},
-      {"bench", {"run", "training/dataset", "mapping", "sensor", "scenes", "sim", "common"}},
-      {"run", {"training/dataset", "mapping", "sensor", "scenes", "sim", "common"}},
+      {"apps",
+       {"run", "training/cascade", "training/dataset", "mapping", "sensor", "scenes", "sim",
+        "common"}},
+      {"bench",
+       {"run", "training/cascade", "training/dataset", "mapping", "sensor", "scenes", "sim",
+        "common"}},
+      {"run",
+       {"training/cascade", "training/dataset", "mapping", "sensor", "scenes", "sim", "common"}},
+      {"training/cascade", {"training/dataset", "sensor", "scenes", "sim", "common"}},
       {"training/dataset", {"sensor", "scenes", "sim", "common"}},
       {"mapping", {"sensor", "scenes", "sim", "common"}},
       {"sensor", {"scenes", "sim", "common"}},
@@ -129,8 +135,9 @@ TEST(LayeringTest, EveryIncludePointsDownTheHouse) {
   EXPECT_GE(arrows, 15);
   std::map<std::string, int> colour;
   for (const Layer& l : House()) {
-    if (colour[l.module] == 0)
+    if (colour[l.module] == 0) {
       EXPECT_FALSE(HasCycle(g, l.module, colour)) << "a circle through " << l.module;
+    }
   }
 }
 
@@ -149,8 +156,8 @@ TEST(LayeringTest, AnUpwardArrowIsFound) {
   ASSERT_EQ(g.count("sim"), 1u);
   EXPECT_EQ(g.at("sim").size(), 2u);
   EXPECT_EQ(g.at("sim").at("scenes"), "sim/a.cc:2:   #include \"scenes/world.h\"");
-  EXPECT_EQ(House()[7].module, "sim");
-  EXPECT_FALSE(House()[7].may_include.count("scenes"));
+  EXPECT_EQ(House()[8].module, "sim");
+  EXPECT_FALSE(House()[8].may_include.count("scenes"));
 }
 
 }  // namespace

@@ -1,2 +1,3 @@
-# training: dataset generation (dataset/); the cascade trainer will sit beside it.
+# training: dataset generation (dataset/) and the cascade trainer (cascade/).
 add_subdirectory(dataset)
+add_subdirectory(cascade)

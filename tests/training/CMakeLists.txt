@@ -1,1 +1,2 @@
 add_subdirectory(dataset)
+add_subdirectory(cascade)

@@ -1,0 +1,1 @@
+mjrescue_test(training/cascade features_test LIBS mjrescue_cascade)

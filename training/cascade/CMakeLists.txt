@@ -1,0 +1,7 @@
+# training/cascade: the cascade trainer (feature pools so far).
+add_library(mjrescue_cascade
+  features.cc
+)
+mjrescue_module_headers(mjrescue_cascade training/cascade)
+target_compile_options(mjrescue_cascade PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(mjrescue_cascade PUBLIC mjrescue_sensor)
