@@ -1,6 +1,7 @@
 # training/cascade: the cascade trainer (feature pools so far).
 add_library(mjrescue_cascade
   features.cc
+  stage_trainer.cc
 )
 mjrescue_module_headers(mjrescue_cascade training/cascade)
 target_compile_options(mjrescue_cascade PRIVATE ${MJRESCUE_WARNINGS})

@@ -1,1 +1,2 @@
 mjrescue_test(training/cascade features_test LIBS mjrescue_cascade)
+mjrescue_test(training/cascade stage_trainer_test LIBS mjrescue_cascade opencv_objdetect)
