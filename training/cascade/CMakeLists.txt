@@ -1,8 +1,9 @@
 # training/cascade: the cascade trainer (feature pools so far).
 add_library(mjrescue_cascade
+  cascade_trainer.cc
   features.cc
   stage_trainer.cc
 )
 mjrescue_module_headers(mjrescue_cascade training/cascade)
 target_compile_options(mjrescue_cascade PRIVATE ${MJRESCUE_WARNINGS})
-target_link_libraries(mjrescue_cascade PUBLIC mjrescue_sensor)
+target_link_libraries(mjrescue_cascade PUBLIC mjrescue_sensor PRIVATE opencv_imgproc)

@@ -1,2 +1,3 @@
 mjrescue_test(training/cascade features_test LIBS mjrescue_cascade)
 mjrescue_test(training/cascade stage_trainer_test LIBS mjrescue_cascade opencv_objdetect)
+mjrescue_test(training/cascade cascade_trainer_test LIBS mjrescue_cascade opencv_objdetect)
