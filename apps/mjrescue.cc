@@ -15,6 +15,7 @@
 #include "apps/render_command.h"
 #include "apps/run_command.h"
 #include "apps/scenes_command.h"
+#include "apps/train_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"mjrescue: search-and-rescue robot vision testbed on MuJoCo"};
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   std::vector<std::function<int()>> commands = {
       mjr::app::AddRenderCommand(app),  mjr::app::AddGenerateCommand(app),
       mjr::app::AddDatasetCommand(app), mjr::app::AddScenesCommand(app),
-      mjr::app::AddRunCommand(app),
+      mjr::app::AddRunCommand(app),     mjr::app::AddTrainCommand(app),
   };
   try {
     app.parse(argc, argv);

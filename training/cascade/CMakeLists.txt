@@ -3,7 +3,8 @@ add_library(mjrescue_cascade
   cascade_trainer.cc
   features.cc
   stage_trainer.cc
+  train_run.cc
 )
 mjrescue_module_headers(mjrescue_cascade training/cascade)
 target_compile_options(mjrescue_cascade PRIVATE ${MJRESCUE_WARNINGS})
-target_link_libraries(mjrescue_cascade PUBLIC mjrescue_sensor PRIVATE opencv_imgproc)
+target_link_libraries(mjrescue_cascade PUBLIC mjrescue_sensor PRIVATE mjrescue_dataset opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

@@ -72,6 +72,17 @@ std::vector<cv::Mat> NegativeSource::AcceptedIn(const sensor::CascadeEvaluator& 
   return out;
 }
 
+void NegativeSource::Seek(std::pair<int, size_t> position) {
+  if (position.first < 0 || position.first > passes() ||
+      position.second >= std::max<size_t>(1, images_.size())) {
+    throw std::invalid_argument("negative sweep position " + std::to_string(position.first) + "/" +
+                                std::to_string(position.second) +
+                                " is outside this background set");
+  }
+  pass_ = position.first;
+  next_ = position.second;
+}
+
 long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int threads,
                           std::vector<cv::Mat>* out) {
   long scanned = 0;
@@ -103,7 +114,8 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
 
 CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
                                 NegativeSource& negatives, const CascadeTrainOptions& o,
-                                const std::function<void(const CascadeTrainResult&)>& on_stage) {
+                                const std::function<void(const CascadeTrainResult&)>& on_stage,
+                                const std::vector<sensor::CascadeStage>& done) {
   o.stage.Validate();
   if (o.num_pos < 1 || o.num_neg < 1 || o.num_stages < 1) {
     throw std::invalid_argument("num_pos, num_neg and num_stages must be >= 1");
@@ -121,7 +133,8 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
   r.model.params.max_weak_count = o.stage.max_weak_count;
   r.model.params.haar_mode = HaarModeName(o.mode);
   const double required_ratio = std::pow(o.stage.max_false_alarm, o.num_stages);
-  for (int s = 0; s < o.num_stages; ++s) {
+  r.model.stages = done;
+  for (int s = static_cast<int>(done.size()); s < o.num_stages; ++s) {
     const sensor::CascadeEvaluator current(
         r.model.stages.empty() ? AcceptAll(o.width, o.height, pool) : r.model);
     // Positives still accepted, from the start of the pool each stage; the rejected ones

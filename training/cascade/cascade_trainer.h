@@ -34,6 +34,10 @@ class NegativeSource {
   /// Returns the number of windows scanned. exhausted() tells whether the sweep ended.
   long Mine(const sensor::CascadeEvaluator& cascade, int n, int threads, std::vector<cv::Mat>* out);
   bool exhausted() const { return pass_ >= passes(); }
+  /// Where the sweep stands: the pass and the next image in it (for resuming).
+  std::pair<int, size_t> position() const { return {pass_, next_}; }
+  /// Continues a sweep from position(). Throws std::invalid_argument when out of range.
+  void Seek(std::pair<int, size_t> position);
   int passes() const { return (width_ / 2) * (height_ / 2); }  ///< distinct offsets
 
  private:
@@ -73,12 +77,14 @@ struct CascadeTrainResult {
   std::string stop_reason;  ///< one line: the cause and, where there is one, the remedy
 };
 
-/// Trains from a pool of positive windows (width × height, CV_8UC1) and a negative source.
-/// `on_stage` is called after each stage (for progress lines and saving). Throws
-/// std::invalid_argument / OptionError on bad options.
-CascadeTrainResult TrainCascade(
-    const std::vector<cv::Mat>& positive_pool, NegativeSource& negatives,
-    const CascadeTrainOptions& options,
-    const std::function<void(const CascadeTrainResult&)>& on_stage = {});
+/// Trains from a pool of positive windows (width × height, CV_8UC1) and a negative source,
+/// after the `done` stages of an earlier run (whose sweep `negatives` continues; node
+/// features index GenerateHaarFeatures(width, height, mode)). `on_stage` is called after
+/// each new stage (for progress lines and saving). Throws std::invalid_argument /
+/// OptionError on bad options.
+CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
+                                NegativeSource& negatives, const CascadeTrainOptions& options,
+                                const std::function<void(const CascadeTrainResult&)>& on_stage = {},
+                                const std::vector<sensor::CascadeStage>& done = {});
 
 }  // namespace mjr::training

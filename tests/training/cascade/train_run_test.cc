@@ -1,0 +1,139 @@
+// `mjrescue train` end to end on synthetic inputs: the run folder, resuming (after losing
+// stages, and after kill -9) to the bytes of an uninterrupted run, refused options and bad
+// inputs named, and OpenCV's own tools reading the cascade.
+
+#include "training/cascade/train_run.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <fstream>
+
+#include "common/file_io.h"
+#include "common/random.h"
+#include "tests/test_support.h"
+#include "training/dataset/vec_file.h"
+
+namespace mjr::training {
+namespace {
+
+constexpr int kW = 12, kH = 12;
+
+cv::Mat Noise(Rng& rng, int w, int h) {
+  cv::Mat m(h, w, CV_8UC1);
+  const double mean = rng.Uniform(60, 190);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x)
+      m.at<uchar>(y, x) = cv::saturate_cast<uchar>(mean + rng.Normal(0, 25));
+  }
+  return m;
+}
+
+// pos.vec (a dark bar across noise) and bg.txt with 40 noise images, in `dir`.
+void WriteInputs(const std::filesystem::path& dir) {
+  Rng rng(7);
+  std::vector<cv::Mat> pos;
+  for (int i = 0; i < 400; ++i) {
+    cv::Mat m = Noise(rng, kW, kH);
+    for (int y = 5; y < 8; ++y) {
+      for (int x = 0; x < kW; ++x)
+        m.at<uchar>(y, x) = cv::saturate_cast<uchar>(m.at<uchar>(y, x) - 15);
+    }
+    pos.push_back(m);
+  }
+  WriteFileAtomic(dir / "pos.vec", EncodeVec(pos, kW, kH));
+  std::string bg;
+  for (int i = 0; i < 40; ++i) {
+    const std::string name = "bg" + std::to_string(i) + ".png";
+    cv::imwrite((dir / name).string(), Noise(rng, 64, 64));
+    bg += name + "\n";
+  }
+  WriteFileAtomic(dir / "bg.txt", bg);
+}
+
+std::string Args(const testing::TempDir& in, const std::filesystem::path& out, int num_pos = 150,
+                 int num_neg = 150) {
+  return "train --vec " + (in / "pos.vec").string() + " --bg " + (in / "bg.txt").string() +
+         " --out " + out.string() + " --width 12 --height 12 --num-pos " + std::to_string(num_pos) +
+         " --num-neg " + std::to_string(num_neg) + " --num-stages 8 --threads 2";
+}
+
+TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
+  testing::TempDir in;
+  WriteInputs(in.path());
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto whole = testing::RunMjrescue(Args(in, in / "whole"));
+  const double whole_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  EXPECT_NE(whole.output.find("stage  0:"), std::string::npos) << whole.output;
+  const std::string full = testing::ReadFile(in / "whole" / "cascade.xml");
+  ASSERT_FALSE(full.empty());
+  int stages = 0;
+  while (std::filesystem::exists(in / "whole" / ("stage" + std::to_string(stages) + ".json")))
+    ++stages;
+  ASSERT_GE(stages, 3);
+
+  // Losing the last stages: the rerun trains them again, identically.
+  std::filesystem::copy(in / "whole", in / "cut");
+  for (int s = 1; s < stages; ++s)
+    std::filesystem::remove(in / "cut" / ("stage" + std::to_string(s) + ".json"));
+  std::filesystem::remove(in / "cut" / "cascade.xml");
+  const auto resumed = testing::RunMjrescue(Args(in, in / "cut"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming after 1 finished stages"), std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(testing::ReadFile(in / "cut" / "cascade.xml"), full);
+
+  // kill -9 at a moment in the middle of the run, then the same command again.
+  const auto killed = testing::RunShell("timeout -s KILL " + std::to_string(0.6 * whole_s) + " '" +
+                                        std::string(MJRESCUE_BIN) + "' " + Args(in, in / "killed"));
+  EXPECT_NE(killed.exit_code, 0) << "the run finished before the kill";
+  const auto after = testing::RunMjrescue(Args(in, in / "killed"));
+  ASSERT_EQ(after.exit_code, 0) << after.output;
+  EXPECT_EQ(testing::ReadFile(in / "killed" / "cascade.xml"), full);
+  for (const auto& e : std::filesystem::directory_iterator(in / "killed")) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
+
+  // Other options in the same folder are refused, naming the difference.
+  const auto other = testing::RunMjrescue(Args(in, in / "whole", 150, 100));
+  EXPECT_NE(other.exit_code, 0);
+  EXPECT_NE(
+      other.output.find(
+          "params.json: this run folder was started with other options (num_neg 150, now 100)"),
+      std::string::npos)
+      << other.output;
+
+  // OpenCV's opencv_visualisation reads the cascade and draws its stages.
+  std::filesystem::create_directories(in / "vis");
+  const auto vis =
+      testing::RunShell("cd '" + in.path().string() +
+                        "' && QT_QPA_PLATFORM=offscreen opencv_visualisation --image=bg0.png "
+                        "--model=whole/cascade.xml --data=vis/");
+  EXPECT_EQ(vis.exit_code, 0) << vis.output;
+  EXPECT_TRUE(std::filesystem::exists(in / "vis" / "stage_0.png")) << vis.output;
+}
+
+TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
+  testing::TempDir in;
+  WriteInputs(in.path());
+  std::ofstream(in / "bg.txt", std::ios::app) << "missing.png\n";
+  const auto r = testing::RunMjrescue(Args(in, in / "run"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bg.txt:41: cannot read image (value 'missing.png')"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(in / "run"));
+
+  // Too few positives: the run stops with the cause and keeps what it finished.
+  testing::TempDir in2;
+  WriteInputs(in2.path());
+  const auto few = testing::RunMjrescue(Args(in2, in2 / "few", 1000));
+  EXPECT_EQ(few.exit_code, 3) << few.output;
+  EXPECT_NE(few.output.find("too few positives: stage 0 needs 1000"), std::string::npos)
+      << few.output;
+}
+
+}  // namespace
+}  // namespace mjr::training
