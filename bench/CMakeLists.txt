@@ -21,3 +21,7 @@ add_executable(run_bench run_bench.cc)
 target_compile_options(run_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_compile_definitions(run_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(run_bench PRIVATE mjrescue_run mjrescue_scenes mjrescue_sim)
+
+add_executable(train_bench train_bench.cc)
+target_compile_options(train_bench PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(train_bench PRIVATE mjrescue_cascade)
