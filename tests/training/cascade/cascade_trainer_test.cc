@@ -6,31 +6,15 @@
 #include <cstdio>
 
 #include "common/random.h"
+#include "tests/training/cascade/synthetic_windows.h"
 
 namespace mjr::training {
 namespace {
 
 constexpr int kW = 12, kH = 12;
 
-cv::Mat Noise(Rng& rng, int w, int h) {
-  cv::Mat m(h, w, CV_8UC1);
-  const double mean = rng.Uniform(60, 190);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x)
-      m.at<uchar>(y, x) = cv::saturate_cast<uchar>(mean + rng.Normal(0, 25));
-  }
-  return m;
-}
-
-// A dark bar across the middle of a noisy window.
-cv::Mat Pattern(Rng& rng) {
-  cv::Mat m = Noise(rng, kW, kH);
-  for (int y = 5; y < 8; ++y) {
-    for (int x = 0; x < kW; ++x)
-      m.at<uchar>(y, x) = cv::saturate_cast<uchar>(m.at<uchar>(y, x) - 15);
-  }
-  return m;
-}
+cv::Mat Noise(Rng& rng, int w, int h) { return synthetic::NoiseWindow(rng, w, h); }
+cv::Mat Pattern(Rng& rng) { return synthetic::BarWindow(rng, kW, kH, 15); }
 
 CascadeTrainOptions Options() {
   CascadeTrainOptions o;

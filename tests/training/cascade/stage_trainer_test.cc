@@ -8,6 +8,7 @@
 #include "common/option_error.h"
 #include "common/random.h"
 #include "sensor/cascade_evaluator.h"
+#include "tests/training/cascade/synthetic_windows.h"
 #include "training/cascade/features.h"
 
 namespace mjr::training {
@@ -15,16 +16,7 @@ namespace {
 
 constexpr int kW = 12, kH = 12;
 
-// Noise windows: a random mean and σ = 25 grey levels.
-cv::Mat Noise(Rng& rng) {
-  cv::Mat m(kH, kW, CV_8UC1);
-  const double mean = rng.Uniform(60, 190);
-  for (int y = 0; y < kH; ++y) {
-    for (int x = 0; x < kW; ++x)
-      m.at<uchar>(y, x) = cv::saturate_cast<uchar>(mean + rng.Normal(0, 25));
-  }
-  return m;
-}
+cv::Mat Noise(Rng& rng) { return synthetic::NoiseWindow(rng, kW, kH); }
 
 // The pattern: a noisy window whose left half is 60 grey levels brighter than its right.
 cv::Mat Pattern(Rng& rng) {

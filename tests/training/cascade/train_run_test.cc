@@ -13,6 +13,7 @@
 #include "common/file_io.h"
 #include "common/random.h"
 #include "tests/test_support.h"
+#include "tests/training/cascade/synthetic_windows.h"
 #include "training/dataset/vec_file.h"
 
 namespace mjr::training {
@@ -20,33 +21,20 @@ namespace {
 
 constexpr int kW = 12, kH = 12;
 
-cv::Mat Noise(Rng& rng, int w, int h) {
-  cv::Mat m(h, w, CV_8UC1);
-  const double mean = rng.Uniform(60, 190);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x)
-      m.at<uchar>(y, x) = cv::saturate_cast<uchar>(mean + rng.Normal(0, 25));
-  }
-  return m;
-}
+using synthetic::NoiseWindow;
 
 // pos.vec (a dark bar across noise) and bg.txt with 40 noise images, in `dir`.
 void WriteInputs(const std::filesystem::path& dir) {
   Rng rng(7);
   std::vector<cv::Mat> pos;
   for (int i = 0; i < 400; ++i) {
-    cv::Mat m = Noise(rng, kW, kH);
-    for (int y = 5; y < 8; ++y) {
-      for (int x = 0; x < kW; ++x)
-        m.at<uchar>(y, x) = cv::saturate_cast<uchar>(m.at<uchar>(y, x) - 15);
-    }
-    pos.push_back(m);
+    pos.push_back(synthetic::BarWindow(rng, kW, kH, 15));
   }
   WriteFileAtomic(dir / "pos.vec", EncodeVec(pos, kW, kH));
   std::string bg;
   for (int i = 0; i < 40; ++i) {
     const std::string name = "bg" + std::to_string(i) + ".png";
-    cv::imwrite((dir / name).string(), Noise(rng, 64, 64));
+    cv::imwrite((dir / name).string(), NoiseWindow(rng, 64, 64));
     bg += name + "\n";
   }
   WriteFileAtomic(dir / "bg.txt", bg);
