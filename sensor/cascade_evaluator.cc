@@ -45,6 +45,8 @@ CascadeEvaluator::CascadeEvaluator(const CascadeModel& model) : model_(model) {
       trees_.push_back({static_cast<int>(nodes_.size()), static_cast<int>(leaves_.size())});
       for (const CascadeNode& n : t.nodes) {
         nodes_.push_back({n.left, n.right, n.feature, static_cast<float>(n.threshold), n.subset});
+        needs_tilted_ = needs_tilted_ ||
+                        (model_.type == CascadeFeatureType::kHaar && model_.haar[n.feature].tilted);
       }
       for (double v : t.leaves) leaves_.push_back(static_cast<float>(v));
     }

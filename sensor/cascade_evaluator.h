@@ -53,6 +53,8 @@ class CascadeEvaluator {
   int LbpCode(const IntegralImages& ii, int f, int x, int y) const;
 
   int stage_count() const { return static_cast<int>(stages_.size()); }
+  /// True when a feature the stages use is tilted: images need IntegralImages::Of(…, true).
+  bool needs_tilted() const { return needs_tilted_; }
   const CascadeModel& model() const { return model_; }
 
  private:
@@ -74,6 +76,7 @@ class CascadeEvaluator {
   std::vector<float> leaves_;
   std::vector<Tree> trees_;
   std::vector<Stage> stages_;
+  bool needs_tilted_ = false;
 };
 
 }  // namespace mjr::sensor

@@ -43,12 +43,7 @@ std::vector<cv::Mat> NegativeSource::AcceptedIn(const sensor::CascadeEvaluator& 
   const cv::Mat& img = images_[i];
   const int ox = p % (width_ / 2), oy = p / (width_ / 2);
   std::vector<cv::Mat> out;
-  const bool tilted = [&] {
-    for (const sensor::HaarFeature& f : cascade.model().haar) {
-      if (f.tilted) return true;
-    }
-    return false;
-  }();
+  const bool tilted = cascade.needs_tilted();
   // Scales from "the image is about one window" to full resolution.
   double scale = std::max(static_cast<double>(width_ + ox) / img.cols,
                           static_cast<double>(height_ + oy) / img.rows);
@@ -143,7 +138,8 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
     size_t consumed = 0;
     while (static_cast<int>(pos.size()) < o.num_pos && consumed < positive_pool.size()) {
       const cv::Mat& p = positive_pool[consumed++];
-      if (current.Accepts(sensor::IntegralImages::Of(p, true), 0, 0)) pos.push_back(p);
+      if (current.Accepts(sensor::IntegralImages::Of(p, current.needs_tilted()), 0, 0))
+        pos.push_back(p);
     }
     if (static_cast<int>(pos.size()) < o.num_pos) {
       r.stop_reason = "too few positives: stage " + std::to_string(s) + " needs " +
