@@ -77,6 +77,9 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   cmd->add_option("--max-weak-count", o.stage.max_weak_count,
                   "Stumps per stage at most (-maxWeakCount)")
       ->capture_default_str();
+  cmd->add_option("--stall-rounds", o.stage.stall_rounds,
+                  "Rounds without fewer false alarms before a stage stalls")
+      ->capture_default_str();
   cmd->add_option("--mode", a->mode, "Haar features: BASIC, CORE or ALL (-mode)")
       ->capture_default_str();
   CLI::Option* w = cmd->add_option("--width", o.width, "Window width (-w)")->capture_default_str();

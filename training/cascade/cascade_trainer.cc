@@ -170,6 +170,14 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
       return r;
     }
     rep.result = TrainHaarStage(pool, o.width, o.height, pos, neg, o.stage);
+    if (rep.result.stalled) {
+      r.stop_reason =
+          "stalled at stage " + std::to_string(s) + ": the false-alarm rate stayed at " +
+          std::to_string(rep.result.false_alarm) + " for " + std::to_string(o.stage.stall_rounds) +
+          " rounds; the negatives look like the positives (check that the backgrounds hold no " +
+          "instance of the class)";
+      return r;
+    }
     r.model.stages.push_back(rep.result.stage);
     r.stages.push_back(rep);
     if (on_stage) on_stage(r);

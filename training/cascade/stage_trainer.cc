@@ -54,6 +54,7 @@ void StageOptions::Validate() const {
   RequireWithin("weight_trim_rate", weight_trim_rate, 1e-6, 1);
   RequireWithin("max_weak_count", max_weak_count, 1, 100000);
   RequireWithin("threads", threads, 0, 1024);
+  RequireWithin("stall_rounds", stall_rounds, 1, 100000);
 }
 
 StageResult TrainHaarStage(const std::vector<sensor::HaarFeature>& pool, int width, int height,
@@ -121,6 +122,8 @@ StageResult TrainHaarStage(const std::vector<sensor::HaarFeature>& pool, int wid
   std::vector<double> w(N, 1.0 / N), score(N, 0.0);
   std::vector<char> use(N, 1);
   std::vector<Split> best_of(threads);
+  double lowest_false_alarm = 2;
+  int since_lowest = 0;
   for (int round = 0; round < options.max_weak_count; ++round) {
     // Weight trimming: splits are found on the heaviest samples holding weight_trim_rate
     // of the weight.
@@ -215,6 +218,13 @@ StageResult TrainHaarStage(const std::vector<sensor::HaarFeature>& pool, int wid
     result.hit_rate = static_cast<double>(hits) / P;
     result.false_alarm = static_cast<double>(alarms) / (N - P);
     if (result.false_alarm <= options.max_false_alarm) break;
+    if (result.false_alarm < lowest_false_alarm) {
+      lowest_false_alarm = result.false_alarm;
+      since_lowest = 0;
+    } else if (++since_lowest >= options.stall_rounds) {
+      result.stalled = true;
+      break;
+    }
   }
   result.seconds_boosting = Seconds(t1, Clock::now());
   return result;

@@ -25,7 +25,10 @@ struct StageOptions {
   double max_false_alarm = 0.5;    ///< target fraction of negatives passing, (0, 1)
   double weight_trim_rate = 0.95;  ///< weight mass kept for finding splits, (0, 1]; 1 = off
   int max_weak_count = 100;        ///< stumps at most, >= 1
-  int threads = 0;                 ///< 0 = all cores
+  /// Rounds without a new lowest false-alarm rate after which the stage gives up as
+  /// stalled (negatives that look like the positives), >= 1.
+  int stall_rounds = 25;
+  int threads = 0;  ///< 0 = all cores
 
   /// Throws OptionError naming the first bad value.
   void Validate() const;
@@ -36,6 +39,7 @@ struct StageResult {
   sensor::CascadeStage stage;
   double hit_rate = 0;     ///< positives passing the stage
   double false_alarm = 0;  ///< negatives passing the stage
+  bool stalled = false;    ///< stall_rounds passed without lowering the false-alarm rate
   double seconds_features = 0, seconds_boosting = 0;
   long feature_evaluations = 0;
 };

@@ -77,6 +77,17 @@ TEST(CascadeTrainerTest, TooFewPositivesAndExhaustedNegativesStopWithTheirCause)
   EXPECT_NE(exhausted.stop_reason.find("negatives exhausted before stage 0"), std::string::npos)
       << exhausted.stop_reason;
   EXPECT_TRUE(tiny.exhausted());
+
+  // Backgrounds that are the positives themselves: no stump can lower the false alarms.
+  std::vector<cv::Mat> noise_pool;
+  for (int i = 0; i < 300; ++i) noise_pool.push_back(Noise(rng, kW, kH));
+  NegativeSource bg(noise_pool, kW, kH);
+  CascadeTrainOptions o = Options();
+  o.stage.stall_rounds = 8;
+  const CascadeTrainResult stalled = TrainCascade(noise_pool, bg, o);
+  EXPECT_TRUE(stalled.stages.empty());
+  EXPECT_NE(stalled.stop_reason.find("stalled at stage 0"), std::string::npos)
+      << stalled.stop_reason;
 }
 
 }  // namespace
