@@ -48,9 +48,7 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
   std::printf("%zu stages in %s/cascade.xml: %s\n", r.model.stages.size(), a.out.c_str(),
               r.stop_reason.c_str());
   // A run that stopped early for a cause keeps its finished stages but fails.
-  return r.stop_reason.rfind("finished", 0) == 0 || r.stop_reason.rfind("acceptance ratio", 0) == 0
-             ? 0
-             : 3;
+  return r.complete() ? 0 : 3;
 }
 
 }  // namespace

@@ -11,6 +11,14 @@
 #include "sensor/victim_sensor.h"
 
 namespace mjr::sensor {
+namespace {
+
+std::invalid_argument UnknownType(const std::string& type) {
+  return std::invalid_argument("unknown sensor type '" + type + "' (known: " + SensorTypeNames() +
+                               ")");
+}
+
+}  // namespace
 
 const std::vector<SensorType>& SensorTypes() {
   static const std::vector<SensorType> kTypes = {
@@ -37,8 +45,7 @@ std::string SensorTypeNames() {
 
 void SensorSettings::Set(const std::string& type, SensorOptions options) {
   if (!FindSensorType(type)) {
-    throw std::invalid_argument("unknown sensor type '" + type + "' (known: " + SensorTypeNames() +
-                                ")");
+    throw UnknownType(type);
   }
   options_[type] = std::move(options);
 }
@@ -47,9 +54,7 @@ SensorOptions SensorSettings::Options(const std::string& type) const {
   const auto it = options_.find(type);
   if (it != options_.end()) return it->second;
   const SensorType* t = FindSensorType(type);
-  if (!t)
-    throw std::invalid_argument("unknown sensor type '" + type + "' (known: " + SensorTypeNames() +
-                                ")");
+  if (!t) throw UnknownType(type);
   return t->defaults();
 }
 

@@ -142,6 +142,7 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
         pos.push_back(p);
     }
     if (static_cast<int>(pos.size()) < o.num_pos) {
+      r.stop = CascadeTrainResult::Stop::kTooFewPositives;
       r.stop_reason = "too few positives: stage " + std::to_string(s) + " needs " +
                       std::to_string(o.num_pos) + " the cascade still accepts, the pool of " +
                       std::to_string(positive_pool.size()) + " gave " + std::to_string(pos.size()) +
@@ -158,6 +159,7 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
         rep.windows_scanned > 0 ? static_cast<double>(neg.size()) / rep.windows_scanned : 0;
     rep.positives_consumed = static_cast<int>(consumed);
     if (static_cast<int>(neg.size()) < o.num_neg) {
+      r.stop = CascadeTrainResult::Stop::kNegativesExhausted;
       r.stop_reason = "negatives exhausted before stage " + std::to_string(s) + ": " +
                       std::to_string(neg.size()) + " of " + std::to_string(o.num_neg) +
                       " found in " + std::to_string(rep.windows_scanned) +
@@ -165,12 +167,14 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
       return r;
     }
     if (!r.model.stages.empty() && rep.acceptance_ratio <= required_ratio) {
+      r.stop = CascadeTrainResult::Stop::kAcceptance;
       r.stop_reason = "acceptance ratio " + std::to_string(rep.acceptance_ratio) +
                       " reached max_false_alarm^stages = " + std::to_string(required_ratio);
       return r;
     }
     rep.result = TrainHaarStage(pool, o.width, o.height, pos, neg, o.stage);
     if (rep.result.stalled) {
+      r.stop = CascadeTrainResult::Stop::kStalled;
       r.stop_reason =
           "stalled at stage " + std::to_string(s) + ": the false-alarm rate stayed at " +
           std::to_string(rep.result.false_alarm) + " for " + std::to_string(o.stage.stall_rounds) +

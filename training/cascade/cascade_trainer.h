@@ -74,7 +74,12 @@ struct StageReport {
 struct CascadeTrainResult {
   sensor::CascadeModel model;
   std::vector<StageReport> stages;
+  /// Why training stopped. kStages and kAcceptance are the two normal ends.
+  enum class Stop { kStages, kAcceptance, kTooFewPositives, kNegativesExhausted, kStalled };
+  Stop stop = Stop::kStages;
   std::string stop_reason;  ///< one line: the cause and, where there is one, the remedy
+  /// True when training ended normally (the stage count or the acceptance ratio).
+  bool complete() const { return stop == Stop::kStages || stop == Stop::kAcceptance; }
 };
 
 /// Trains from a pool of positive windows (width × height, CV_8UC1) and a negative source,

@@ -110,12 +110,7 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
   const CascadeTrainOptions& o = rq.options;
   o.stage.Validate();
   // Inputs first: nothing is written before they are read.
-  std::vector<cv::Mat> positives;
-  try {
-    positives = ReadVecFile(rq.vec, o.width, o.height);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(e.what());
-  }
+  const std::vector<cv::Mat> positives = ReadVecFile(rq.vec, o.width, o.height);
   NegativeSource negatives(ReadBackgrounds(rq.bg, o.width, o.height), o.width, o.height);
   const int features = static_cast<int>(GenerateHaarFeatures(o.width, o.height, o.mode).size());
 

@@ -67,6 +67,8 @@ TEST(CascadeTrainerTest, TooFewPositivesAndExhaustedNegativesStopWithTheirCause)
   NegativeSource plenty({Noise(rng, 48, 40)}, kW, kH);
   const CascadeTrainResult few = TrainCascade(pool, plenty, Options());
   EXPECT_TRUE(few.stages.empty());
+  EXPECT_EQ(few.stop, CascadeTrainResult::Stop::kTooFewPositives);
+  EXPECT_FALSE(few.complete());
   EXPECT_NE(few.stop_reason.find("too few positives: stage 0 needs 150"), std::string::npos)
       << few.stop_reason;
 
@@ -74,6 +76,7 @@ TEST(CascadeTrainerTest, TooFewPositivesAndExhaustedNegativesStopWithTheirCause)
   NegativeSource tiny({Noise(rng, kW, kH)}, kW, kH);  // one window per pass, 36 passes
   const CascadeTrainResult exhausted = TrainCascade(pool, tiny, Options());
   EXPECT_TRUE(exhausted.stages.empty());
+  EXPECT_EQ(exhausted.stop, CascadeTrainResult::Stop::kNegativesExhausted);
   EXPECT_NE(exhausted.stop_reason.find("negatives exhausted before stage 0"), std::string::npos)
       << exhausted.stop_reason;
   EXPECT_TRUE(tiny.exhausted());
@@ -86,6 +89,7 @@ TEST(CascadeTrainerTest, TooFewPositivesAndExhaustedNegativesStopWithTheirCause)
   o.stage.stall_rounds = 8;
   const CascadeTrainResult stalled = TrainCascade(noise_pool, bg, o);
   EXPECT_TRUE(stalled.stages.empty());
+  EXPECT_EQ(stalled.stop, CascadeTrainResult::Stop::kStalled);
   EXPECT_NE(stalled.stop_reason.find("stalled at stage 0"), std::string::npos)
       << stalled.stop_reason;
 }
