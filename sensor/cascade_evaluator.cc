@@ -60,9 +60,10 @@ double CascadeEvaluator::InverseNorm(const IntegralImages& ii, int x, int y) con
   const int* q = ii.sqsum.ptr<int>(0);
   const int step = static_cast<int>(ii.sqsum.step1());
   // 32-bit squared sums read as unsigned, as OpenCV does.
-  const unsigned valsqsum =
-      static_cast<unsigned>(q[ny * step + nx] - q[ny * step + nx + nw] - q[(ny + nh) * step + nx] +
-                            q[(ny + nh) * step + nx + nw]);
+  // In unsigned arithmetic: the 32-bit squared integral wraps on large images, and the
+  // window's difference is still exact modulo 2^32.
+  auto at = [&](int r, int c) { return static_cast<unsigned>(q[r * step + c]); };
+  const unsigned valsqsum = at(ny, nx) - at(ny, nx + nw) - at(ny + nh, nx) + at(ny + nh, nx + nw);
   const double area = static_cast<double>(nw) * nh;
   const double nf = area * valsqsum - static_cast<double>(valsum) * valsum;
   if (!(nf > 0)) return 0;
@@ -88,7 +89,9 @@ float CascadeEvaluator::HaarSum(const IntegralImages& ii, int f, int x, int y) c
 
 double CascadeEvaluator::HaarValue(const IntegralImages& ii, int f, int x, int y,
                                    double inverse_norm) const {
-  return static_cast<double>(HaarSum(ii, f, x, y)) * inverse_norm;
+  // OpenCV 4.6 keeps varianceNormFactor as a float and returns the product as a float.
+  const float v = HaarSum(ii, f, x, y) * static_cast<float>(inverse_norm);
+  return static_cast<double>(v);
 }
 
 int CascadeEvaluator::LbpCode(const IntegralImages& ii, int f, int x, int y) const {
@@ -133,6 +136,135 @@ int CascadeEvaluator::StagesPassed(const IntegralImages& ii, int x, int y) const
     if (sum < st.threshold) return si;
   }
   return stage_count();
+}
+
+WindowScanner::WindowScanner(const CascadeEvaluator& cascade, const IntegralImages& ii)
+    : cascade_(cascade),
+      sum_(ii.sum.ptr<int>(0)),
+      sqsum_(ii.sqsum.ptr<int>(0)),
+      cols_(ii.sum.cols),
+      rows_(ii.sum.rows),
+      step_(static_cast<int>(ii.sum.step1())),
+      stage_count_(cascade.stage_count()) {
+  const CascadeModel& m = cascade.model_;
+  const int step = step_;
+  if (static_cast<int>(ii.sqsum.step1()) != step ||
+      (!ii.tilted.empty() && static_cast<int>(ii.tilted.step1()) != step)) {
+    throw std::invalid_argument("WindowScanner: integral images of different strides");
+  }
+  auto at = [step](int x, int y) { return y * step + x; };
+  const int nx = 1, ny = 1, nw = m.width - 2, nh = m.height - 2;
+  norm_[0] = at(nx, ny);
+  norm_[1] = at(nx + nw, ny);
+  norm_[2] = at(nx, ny + nh);
+  norm_[3] = at(nx + nw, ny + nh);
+  norm_area_ = static_cast<double>(nw) * nh;
+  if (m.type == CascadeFeatureType::kHaar) {
+    if (cascade.needs_tilted_ && ii.tilted.empty())
+      throw std::invalid_argument("WindowScanner: the cascade needs the tilted integral");
+    haar_.reserve(cascade.nodes_.size());
+    for (const CascadeEvaluator::Node& n : cascade.nodes_) {
+      const HaarFeature& f = m.haar[n.feature];
+      HaarNode h{};
+      h.base = f.tilted ? ii.tilted.ptr<int>(0) : sum_;
+      h.rects = 2;
+      for (size_t r = 0; r < f.rects.size() && r < 3; ++r) {
+        const HaarRect& q = f.rects[r];
+        h.weight[r] = q.weight;
+        if (f.tilted) {
+          h.ofs[r][0] = at(q.x, q.y);
+          h.ofs[r][1] = at(q.x - q.h, q.y + q.h);
+          h.ofs[r][2] = at(q.x + q.w, q.y + q.w);
+          h.ofs[r][3] = at(q.x + q.w - q.h, q.y + q.w + q.h);
+        } else {
+          h.ofs[r][0] = at(q.x, q.y);
+          h.ofs[r][1] = at(q.x + q.w, q.y);
+          h.ofs[r][2] = at(q.x, q.y + q.h);
+          h.ofs[r][3] = at(q.x + q.w, q.y + q.h);
+        }
+      }
+      // A third rectangle with a negative weight adds weight · 0 in OpenCV: nothing.
+      if (f.rects.size() > 2 && f.rects[2].weight > 0) h.rects = 3;
+      h.threshold = n.threshold;
+      h.left = n.left;
+      h.right = n.right;
+      haar_.push_back(h);
+    }
+  } else {
+    lbp_.reserve(cascade.nodes_.size());
+    for (const CascadeEvaluator::Node& n : cascade.nodes_) {
+      const LbpFeature& f = m.lbp[n.feature];
+      LbpNode l{};
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) l.ofs[i * 4 + j] = at(f.x + j * f.w, f.y + i * f.h);
+      }
+      l.subset = n.subset.data();
+      l.left = n.left;
+      l.right = n.right;
+      lbp_.push_back(l);
+    }
+  }
+}
+
+int WindowScanner::StagesPassed(int x, int y) const {
+  const CascadeModel& m = cascade_.model_;
+  if (x < 0 || y < 0 || x + m.width >= cols_ || y + m.height >= rows_) return -1;
+  const int offset = y * step_ + x;
+  float inverse_norm = 0;
+  const bool haar = m.type == CascadeFeatureType::kHaar;
+  if (haar) {
+    const int* s = sum_ + offset;
+    const int valsum = s[norm_[0]] - s[norm_[1]] - s[norm_[2]] + s[norm_[3]];
+    const unsigned* q = reinterpret_cast<const unsigned*>(sqsum_) + offset;
+    const unsigned valsqsum = q[norm_[0]] - q[norm_[1]] - q[norm_[2]] + q[norm_[3]];
+    const double nf = norm_area_ * valsqsum - static_cast<double>(valsum) * valsum;
+    if (!(nf > 0)) return -1;
+    inverse_norm = static_cast<float>(1.0 / std::sqrt(nf));
+    if (!(norm_area_ * inverse_norm < 0.1)) return -1;
+  }
+  const std::vector<CascadeEvaluator::Stage>& stages = cascade_.stages_;
+  const std::vector<CascadeEvaluator::Tree>& trees = cascade_.trees_;
+  const float* leaves = cascade_.leaves_.data();
+  for (int si = 0; si < stage_count_; ++si) {
+    const CascadeEvaluator::Stage& st = stages[si];
+    double sum = 0;
+    for (int ti = st.first_tree; ti < st.first_tree + st.trees; ++ti) {
+      const CascadeEvaluator::Tree& t = trees[ti];
+      int idx = 0;
+      if (haar) {
+        do {
+          const HaarNode& n = haar_[t.first_node + idx];
+          const int* b = n.base + offset;
+          auto rect = [b](const int* o) {
+            return static_cast<float>(b[o[0]] - b[o[1]] - b[o[2]] + b[o[3]]);
+          };
+          float v = n.weight[0] * rect(n.ofs[0]) + n.weight[1] * rect(n.ofs[1]);
+          if (n.rects == 3) v += n.weight[2] * rect(n.ofs[2]);
+          v *= inverse_norm;
+          idx = v < n.threshold ? n.left : n.right;
+        } while (idx > 0);
+      } else {
+        do {
+          const LbpNode& n = lbp_[t.first_node + idx];
+          const int* s = sum_ + offset;
+          const int* o = n.ofs;
+          auto block = [s, o](int i, int j) {
+            return s[o[i * 4 + j]] - s[o[i * 4 + j + 1]] - s[o[(i + 1) * 4 + j]] +
+                   s[o[(i + 1) * 4 + j + 1]];
+          };
+          const int c = block(1, 1);
+          const int code = (block(0, 0) >= c ? 128 : 0) | (block(0, 1) >= c ? 64 : 0) |
+                           (block(0, 2) >= c ? 32 : 0) | (block(1, 2) >= c ? 16 : 0) |
+                           (block(2, 2) >= c ? 8 : 0) | (block(2, 1) >= c ? 4 : 0) |
+                           (block(2, 0) >= c ? 2 : 0) | (block(1, 0) >= c ? 1 : 0);
+          idx = (n.subset[code >> 5] & (1 << (code & 31))) ? n.left : n.right;
+        } while (idx > 0);
+      }
+      sum += leaves[t.first_leaf - idx];
+    }
+    if (sum < st.threshold) return si;
+  }
+  return stage_count_;
 }
 
 }  // namespace mjr::sensor

@@ -29,6 +29,8 @@ struct IntegralImages {
   int TiltedSum(int x, int y, int w, int h) const;
 };
 
+class WindowScanner;
+
 /// Evaluates windows of a model. Cheap to copy; keeps its own copy of the model's trees in
 /// the order they are evaluated.
 class CascadeEvaluator {
@@ -45,7 +47,8 @@ class CascadeEvaluator {
 
   /// OpenCV's 1/(A·σ) of the window (rounded to float as OpenCV does), 0 when σ = 0.
   double InverseNorm(const IntegralImages& ii, int x, int y) const;
-  /// Haar feature `f` at window (x, y), normalised: f(window) · InverseNorm.
+  /// Haar feature `f` at window (x, y), normalised as OpenCV does: the float product of
+  /// HaarSum and the float InverseNorm.
   double HaarValue(const IntegralImages& ii, int f, int x, int y, double inverse_norm) const;
   /// Unnormalised Haar feature sum (float arithmetic, as OpenCV).
   float HaarSum(const IntegralImages& ii, int f, int x, int y) const;
@@ -58,6 +61,7 @@ class CascadeEvaluator {
   const CascadeModel& model() const { return model_; }
 
  private:
+  friend class WindowScanner;
   struct Node {
     int left, right, feature;
     float threshold;
@@ -77,6 +81,42 @@ class CascadeEvaluator {
   std::vector<Tree> trees_;
   std::vector<Stage> stages_;
   bool needs_tilted_ = false;
+};
+
+/// A CascadeEvaluator bound to the integral images of one image: the corners of every
+/// feature its trees use are resolved to offsets for the image's row stride once, so a window
+/// costs only the reads of the features its stages reach. StagesPassed(x, y) equals
+/// CascadeEvaluator::StagesPassed(ii, x, y) for every window; this is the scan loop's form.
+/// Holds pointers into `cascade` and `ii`, which must outlive it.
+class WindowScanner {
+ public:
+  WindowScanner(const CascadeEvaluator& cascade, const IntegralImages& ii);
+  int StagesPassed(int x, int y) const;
+  bool Accepts(int x, int y) const { return StagesPassed(x, y) == stage_count_; }
+
+ private:
+  struct HaarNode {
+    const int* base;  // sum or tilted
+    int ofs[3][4];
+    float weight[3];
+    int rects;  // 2, or 3 when the third weight is positive (OpenCV reads it only then)
+    float threshold;
+    int left, right;
+  };
+  struct LbpNode {
+    int ofs[16];  // the 4 × 4 grid corners of the 3 × 3 blocks
+    const int* subset;
+    int left, right;
+  };
+  const CascadeEvaluator& cascade_;
+  const int* sum_;
+  const int* sqsum_;
+  int cols_, rows_, step_;  // of the integral images
+  int norm_[4];             // corners of the 1-pixel-inset norm rectangle
+  double norm_area_;
+  int stage_count_;
+  std::vector<HaarNode> haar_;
+  std::vector<LbpNode> lbp_;
 };
 
 }  // namespace mjr::sensor

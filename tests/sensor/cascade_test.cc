@@ -306,6 +306,42 @@ TEST(CascadeTest, OurEvaluatorAcceptsExactlyTheWindowsOpenCvAccepts) {
   }
 }
 
+TEST(CascadeTest, WindowScannerPassesTheSameStagesAsTheEvaluatorAtEveryPosition) {
+  // Every window of a rendered sheet (scaled down so the test stays short), stages passed
+  // compared, not only accept/reject: stock cascades with depth-2 trees and tilted
+  // features, and random Haar and LBP cascades on square and tall windows.
+  cv::Mat sheet = cv::imread(std::string(MJRESCUE_SOURCE_DIR) + "/docs/worlds/street.png",
+                             cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(sheet.empty());
+  cv::resize(sheet, sheet, cv::Size(160, 120), 0, 0, cv::INTER_AREA);
+  Rng rng(31);
+  std::vector<CascadeModel> models = {
+      LoadCascade(kOpenCvData + "haarcascades/haarcascade_frontalface_alt2.xml"),
+      LoadCascade(kOpenCvData + "haarcascades/haarcascade_fullbody.xml"),
+      LoadCascade(kOpenCvData + "lbpcascades/lbpcascade_frontalface_improved.xml")};
+  for (const auto& [W, H] : {std::pair{20, 20}, std::pair{20, 30}}) {
+    const std::vector<cv::Mat> sample = RenderedWindows(rng, W, H, 200);
+    models.push_back(RandomCascade(rng, CascadeFeatureType::kHaar, W, H, 3, 4, sample));
+    models.push_back(RandomCascade(rng, CascadeFeatureType::kLbp, W, H, 3, 4, sample));
+  }
+  for (size_t k = 0; k < models.size(); ++k) {
+    const CascadeEvaluator ev(models[k]);
+    const IntegralImages ii = IntegralImages::Of(sheet, true);
+    const WindowScanner scan(ev, ii);
+    int differ = 0, deep = 0;
+    // One position past each border too: both must refuse it.
+    for (int y = -1; y + models[k].height <= sheet.rows + 1; ++y) {
+      for (int x = -1; x + models[k].width <= sheet.cols + 1; ++x) {
+        const int a = ev.StagesPassed(ii, x, y);
+        differ += a != scan.StagesPassed(x, y);
+        deep += a >= 2;
+      }
+    }
+    EXPECT_EQ(differ, 0) << "model " << k;
+    EXPECT_GT(deep, 0) << "model " << k << ": no window reached the third stage";
+  }
+}
+
 TEST(CascadeTest, LowContrastWindowsAreRejectedBeforeAnyStage) {
   // OpenCV's gate: σ <= 10 grey levels never passes, whatever the cascade.
   Rng rng(2);
