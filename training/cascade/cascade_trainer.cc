@@ -3,8 +3,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -38,71 +43,194 @@ NegativeSource::NegativeSource(std::vector<cv::Mat> images, int width, int heigh
   }
 }
 
-std::vector<cv::Mat> NegativeSource::AcceptedIn(const sensor::CascadeEvaluator& cascade, size_t i,
-                                                int p, long* scanned) const {
-  const cv::Mat& img = images_[i];
-  const int ox = p % (width_ / 2), oy = p / (width_ / 2);
-  std::vector<cv::Mat> out;
+void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img,
+                          const std::vector<int>& passes, std::vector<Unit*>& out) const {
+  const int step_x = std::max(1, width_ / 2), step_y = std::max(1, height_ / 2);
   const bool tilted = cascade.needs_tilted();
-  // Scales from "the image is about one window" to full resolution.
-  double scale = std::max(static_cast<double>(width_ + ox) / img.cols,
-                          static_cast<double>(height_ + oy) / img.rows);
-  for (;; scale *= std::sqrt(2.0)) {
+  // The same scales for every pass, so that one integral image serves all of them.
+  const double first =
+      std::max(static_cast<double>(width_) / img.cols, static_cast<double>(height_) / img.rows);
+  cv::Mat scaled;
+  for (double scale = first;; scale *= std::sqrt(2.0)) {
     const double s = std::min(scale, 1.0);
-    cv::Mat scaled;
-    cv::resize(img, scaled,
-               cv::Size(std::max(width_ + ox, static_cast<int>(std::lround(img.cols * s))),
-                        std::max(height_ + oy, static_cast<int>(std::lround(img.rows * s)))),
-               0, 0, cv::INTER_LINEAR);
-    const sensor::IntegralImages ii = sensor::IntegralImages::Of(scaled, tilted);
-    for (int y = oy; y + height_ <= scaled.rows; y += std::max(1, height_ / 2)) {
-      for (int x = ox; x + width_ <= scaled.cols; x += std::max(1, width_ / 2)) {
-        ++*scanned;
-        if (cascade.Accepts(ii, x, y))
-          out.push_back(scaled(cv::Rect(x, y, width_, height_)).clone());
+    const cv::Mat* level = &img;
+    if (s < 1.0) {
+      cv::resize(img, scaled,
+                 cv::Size(std::max(width_, static_cast<int>(std::lround(img.cols * s))),
+                          std::max(height_, static_cast<int>(std::lround(img.rows * s)))),
+                 0, 0, cv::INTER_LINEAR);
+      level = &scaled;
+    }
+    const sensor::IntegralImages ii = sensor::IntegralImages::Of(*level, tilted);
+    const sensor::WindowScanner scan(cascade, ii);
+    for (size_t k = 0; k < passes.size(); ++k) {
+      const int ox = passes[k] % (width_ / 2), oy = passes[k] / (width_ / 2);
+      Unit& u = *out[k];
+      for (int y = oy; y + height_ <= level->rows; y += step_y) {
+        for (int x = ox; x + width_ <= level->cols; x += step_x) {
+          ++u.scanned;
+          if (scan.Accepts(x, y))
+            u.accepted.push_back((*level)(cv::Rect(x, y, width_, height_)).clone());
+        }
       }
     }
     if (s >= 1.0) break;
   }
-  return out;
 }
 
-void NegativeSource::Seek(std::pair<int, size_t> position) {
-  if (position.first < 0 || position.first > passes() ||
-      position.second >= std::max<size_t>(1, images_.size())) {
-    throw std::invalid_argument("negative sweep position " + std::to_string(position.first) + "/" +
-                                std::to_string(position.second) +
-                                " is outside this background set");
+void NegativeSource::Seek(long position) {
+  if (position < 0 || (!render_ && position > background_units())) {
+    throw std::invalid_argument("negative sweep position " + std::to_string(position) +
+                                " is outside this background set of " +
+                                std::to_string(background_units()) + " units");
   }
-  pass_ = position.first;
-  next_ = position.second;
+  next_ = position;
 }
 
 long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int threads,
-                          std::vector<cv::Mat>* out) {
+                          long max_windows, std::vector<cv::Mat>* out,
+                          const std::function<void(long, int)>& progress) {
   long scanned = 0;
   threads = std::max(1, threads);
-  while (static_cast<int>(out->size()) < n && !exhausted()) {
-    // The next `threads` images of this pass, in parallel; merged in sweep order.
-    const size_t batch = std::min(static_cast<size_t>(threads), images_.size() - next_);
-    std::vector<std::vector<cv::Mat>> found(batch);
-    std::vector<long> counts(batch, 0);
-    std::vector<std::thread> pool;
-    for (size_t k = 0; k < batch; ++k) {
-      pool.emplace_back([&, k] { found[k] = AcceptedIn(cascade, next_ + k, pass_, &counts[k]); });
+  const long images = static_cast<long>(images_.size());
+  std::vector<int> all_passes(passes());
+  for (int p = 0; p < passes(); ++p) all_passes[p] = p;
+  while (static_cast<int>(out->size()) < n && scanned < max_windows && !exhausted()) {
+    // Chunk size: from the windows a unit holds and the acceptance ratio measured so far,
+    // about the units still needed (at least a few per thread; many more when few windows
+    // pass, so that each image's pyramid serves many passes at once). Only speed depends
+    // on it: the windows taken are the first n in sweep order either way.
+    long units = 4L * threads;
+    if (windows_per_unit_ > 0 && acceptance_ > 0) {
+      const double needed = (n - static_cast<double>(out->size())) / acceptance_;
+      units = std::max(units, static_cast<long>(1.2 * needed / windows_per_unit_));
+    } else if (windows_per_unit_ > 0) {
+      units = std::max(units, 2 * last_units_);  // nothing accepted yet: twice as far
     }
-    for (std::thread& t : pool) t.join();
-    for (size_t k = 0; k < batch; ++k) {
-      scanned += counts[k];
-      for (cv::Mat& m : found[k]) {
-        if (static_cast<int>(out->size()) < n) out->push_back(std::move(m));
+    const bool frames_next = next_ >= background_units();
+    // Frames cost a render each: chunks of them stay short, so a stage renders few extra.
+    units = std::min(units, frames_next ? 64L : 64L * images + 1024);
+    long end = next_ + units;
+    if (!render_) end = std::min(end, background_units());
+    if (next_ < background_units()) end = std::min(end, background_units());  // one kind
+    const long count = end - next_;
+    last_units_ = count;
+    std::vector<Unit> found(count);
+
+    // Jobs: one per background image (all its passes in the chunk) or per rendered frame.
+    struct Job {
+      long image_or_frame;
+      std::vector<int> passes;
+      std::vector<Unit*> units;
+    };
+    std::vector<Job> jobs;
+    if (next_ < background_units()) {
+      std::vector<long> job_of(images, -1);
+      for (long u = next_; u < end; ++u) {
+        const long img = u % images;
+        if (job_of[img] < 0) {
+          job_of[img] = static_cast<long>(jobs.size());
+          jobs.push_back({img, {}, {}});
+        }
+        Job& j = jobs[job_of[img]];
+        j.passes.push_back(static_cast<int>(u / images));
+        j.units.push_back(&found[u - next_]);
+      }
+    } else {
+      for (long u = next_; u < end; ++u)
+        jobs.push_back({u - background_units(), {}, {&found[u - next_]}});
+    }
+    // Frames are rendered here, on the calling thread (a renderer's GL context belongs to
+    // the thread that made it), while the other threads scan the frames already rendered.
+    std::vector<cv::Mat> frames(jobs.size());
+    size_t rendered = 0;
+    bool stop = false;
+    std::mutex mutex;
+    std::condition_variable frame_ready;
+    std::atomic<size_t> next_job{0};
+    std::exception_ptr error;
+    auto fail = [&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+      next_job = jobs.size();
+      frame_ready.notify_all();
+    };
+    auto scan_job = [&](size_t j) {
+      Job& job = jobs[j];
+      if (!job.passes.empty()) {
+        Scan(cascade, images_[job.image_or_frame], job.passes, job.units);
+        return;
+      }
+      cv::Mat frame;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        frame_ready.wait(lock, [&] { return stop || rendered > j; });
+        if (stop) return;
+        frame = std::move(frames[j]);
+      }
+      std::vector<Unit> per_pass(all_passes.size());
+      std::vector<Unit*> ptrs;
+      for (Unit& u : per_pass) ptrs.push_back(&u);
+      Scan(cascade, frame, all_passes, ptrs);  // every offset of the frame
+      Unit& dst = *job.units[0];
+      for (Unit& u : per_pass) {
+        dst.scanned += u.scanned;
+        for (cv::Mat& m : u.accepted) dst.accepted.push_back(std::move(m));
+      }
+    };
+    auto work = [&] {
+      try {
+        for (size_t j; (j = next_job++) < jobs.size();) scan_job(j);
+      } catch (...) {
+        fail();
+      }
+    };
+    const bool rendering = next_ >= background_units();
+    std::vector<std::thread> pool;
+    for (int t = rendering ? 0 : 1; t < threads; ++t) pool.emplace_back(work);
+    if (rendering) {
+      try {
+        for (size_t j = 0; j < jobs.size() && !stop; ++j) {
+          cv::Mat frame = render_(jobs[j].image_or_frame);
+          if (frame.type() != CV_8UC1 || frame.cols < width_ || frame.rows < height_) {
+            throw std::runtime_error("rendered negative frame " +
+                                     std::to_string(jobs[j].image_or_frame) +
+                                     " is not a grey image of at least one window");
+          }
+          std::lock_guard<std::mutex> lock(mutex);
+          frames[j] = std::move(frame);
+          rendered = j + 1;
+          frame_ready.notify_all();
+        }
+      } catch (...) {
+        fail();
       }
     }
-    next_ += batch;
-    if (next_ >= images_.size()) {
-      next_ = 0;
-      ++pass_;
+    work();
+    for (std::thread& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+
+    // Merge in sweep order, up to the unit that completes n (or reaches max_windows).
+    long chunk_windows = 0, chunk_accepted = 0;
+    for (long k = 0; k < count; ++k) {
+      chunk_windows += found[k].scanned;
+      chunk_accepted += static_cast<long>(found[k].accepted.size());
     }
+    // A chunk's measurements size the next chunk of its kind; the first chunk of frames
+    // starts afresh.
+    const bool frames_after = next_ + count >= background_units() && !frames_next;
+    windows_per_unit_ = frames_after ? 0 : static_cast<double>(chunk_windows) / count;
+    acceptance_ = chunk_windows > 0 ? static_cast<double>(chunk_accepted) / chunk_windows : 0;
+    for (long k = 0; k < count; ++k) {
+      if (static_cast<int>(out->size()) >= n || scanned >= max_windows) break;
+      scanned += found[k].scanned;
+      for (cv::Mat& m : found[k].accepted) {
+        if (static_cast<int>(out->size()) < n) out->push_back(std::move(m));
+      }
+      ++next_;
+    }
+    if (progress) progress(scanned, static_cast<int>(out->size()));
   }
   return scanned;
 }
@@ -110,7 +238,8 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
 CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
                                 NegativeSource& negatives, const CascadeTrainOptions& o,
                                 const std::function<void(const CascadeTrainResult&)>& on_stage,
-                                const std::vector<sensor::CascadeStage>& done) {
+                                const std::vector<sensor::CascadeStage>& done,
+                                const MiningProgress& on_mining) {
   o.stage.Validate();
   if (o.num_pos < 1 || o.num_neg < 1 || o.num_stages < 1) {
     throw std::invalid_argument("num_pos, num_neg and num_stages must be >= 1");
@@ -127,7 +256,11 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
   r.model.params.weight_trim_rate = o.stage.weight_trim_rate;
   r.model.params.max_weak_count = o.stage.max_weak_count;
   r.model.params.haar_mode = HaarModeName(o.mode);
+  // traincascade's requiredLeafFARate. Once num_neg / required_ratio windows are scanned the
+  // acceptance ratio is at most required_ratio whatever the rest of the mining finds, so
+  // mining stops there.
   const double required_ratio = std::pow(o.stage.max_false_alarm, o.num_stages);
+  const long max_windows = static_cast<long>(std::min(9e18, std::ceil(o.num_neg / required_ratio)));
   r.model.stages = done;
   for (int s = static_cast<int>(done.size()); s < o.num_stages; ++s) {
     const sensor::CascadeEvaluator current(
@@ -153,11 +286,24 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
     std::vector<cv::Mat> neg;
     StageReport rep;
     rep.index = s;
-    rep.windows_scanned = negatives.Mine(current, o.num_neg, threads, &neg);
+    const long cap = r.model.stages.empty() ? std::numeric_limits<long>::max() : max_windows;
+    rep.windows_scanned =
+        negatives.Mine(current, o.num_neg, threads, cap, &neg, [&](long scanned, int found) {
+          if (on_mining) on_mining(s, scanned, found);
+        });
     rep.seconds_mining = std::chrono::duration<double>(Clock::now() - t0).count();
     rep.acceptance_ratio =
         rep.windows_scanned > 0 ? static_cast<double>(neg.size()) / rep.windows_scanned : 0;
     rep.positives_consumed = static_cast<int>(consumed);
+    if (static_cast<int>(neg.size()) < o.num_neg && rep.windows_scanned >= cap) {
+      r.stop = CascadeTrainResult::Stop::kAcceptance;
+      r.stop_reason =
+          "acceptance ratio below max_false_alarm^stages = " + std::to_string(required_ratio) +
+          " before stage " + std::to_string(s) + ": " + std::to_string(neg.size()) +
+          " negatives in " + std::to_string(rep.windows_scanned) + " windows";
+      r.final_mining = rep;
+      return r;
+    }
     if (static_cast<int>(neg.size()) < o.num_neg) {
       r.stop = CascadeTrainResult::Stop::kNegativesExhausted;
       r.stop_reason = "negatives exhausted before stage " + std::to_string(s) + ": " +
@@ -170,6 +316,7 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
       r.stop = CascadeTrainResult::Stop::kAcceptance;
       r.stop_reason = "acceptance ratio " + std::to_string(rep.acceptance_ratio) +
                       " reached max_false_alarm^stages = " + std::to_string(required_ratio);
+      r.final_mining = rep;
       return r;
     }
     rep.result = TrainHaarStage(pool, o.width, o.height, pos, neg, o.stage);

@@ -20,34 +20,55 @@
 
 namespace mjr::training {
 
-/// Windows of grey background images, swept in a fixed order: each image at scales from
-/// "the whole image is about one window" up to full resolution in steps of √2, windows
-/// stepping by half their size; every further pass starts at a new (dx, dy) offset, so a
-/// pass never repeats an earlier one's windows. Deterministic.
+/// Windows of grey images, swept in a fixed order of units. Unit u < passes() · images is
+/// background image u % images in pass u / images: the image at scales from "the whole
+/// image is one window" up to full resolution in steps of √2, windows stepping by half their
+/// size from the pass's offset (dx, dy) in [0, W/2) × [0, H/2), so no two passes share a
+/// window. Once the passes are used, and when a renderer is set, unit passes() · images + k
+/// is rendered frame k, scanned at every position (all offsets at once). Deterministic:
+/// what Mine returns depends only on the position, never on threads or chunking.
 class NegativeSource {
  public:
   /// `images`: CV_8UC1, each at least one window in size.
   NegativeSource(std::vector<cv::Mat> images, int width, int height);
 
-  /// Appends to `out` windows (width × height) that `cascade` accepts, until `out` holds `n`
-  /// or every pass is used; scans images on `threads` threads and keeps the sweep's order.
-  /// Returns the number of windows scanned. exhausted() tells whether the sweep ended.
-  long Mine(const sensor::CascadeEvaluator& cascade, int n, int threads, std::vector<cv::Mat>* out);
-  bool exhausted() const { return pass_ >= passes(); }
-  /// Where the sweep stands: the pass and the next image in it (for resuming).
-  std::pair<int, size_t> position() const { return {pass_, next_}; }
+  /// Frames rendered on demand after the backgrounds: render(k) gives frame k (CV_8UC1, at
+  /// least one window), the same k always the same frame. Called from one thread at a time.
+  void SetRenderer(std::function<cv::Mat(long)> render) { render_ = std::move(render); }
+
+  /// Appends to `out` the windows (width × height) that `cascade` accepts, in sweep order,
+  /// until `out` holds `n`, `max_windows` windows were scanned (checked between units), or
+  /// the sweep is used up. Scans on `threads` threads; `progress(scanned, found)` (may be
+  /// empty) is called now and then from this thread. Returns the number of windows scanned
+  /// in the units consumed. exhausted() tells whether the sweep ended.
+  long Mine(const sensor::CascadeEvaluator& cascade, int n, int threads, long max_windows,
+            std::vector<cv::Mat>* out, const std::function<void(long, int)>& progress = {});
+  bool exhausted() const { return !render_ && next_ >= background_units(); }
+  /// The next unit of the sweep (for resuming).
+  long position() const { return next_; }
   /// Continues a sweep from position(). Throws std::invalid_argument when out of range.
-  void Seek(std::pair<int, size_t> position);
+  void Seek(long position);
   int passes() const { return (width_ / 2) * (height_ / 2); }  ///< distinct offsets
+  long background_units() const { return static_cast<long>(passes()) * images_.size(); }
+  /// Frames rendered so far in the sweep (0 before the backgrounds are used up).
+  long frames_used() const { return std::max(0L, next_ - background_units()); }
 
  private:
-  // Every window of image i in pass p that `cascade` accepts, in sweep order.
-  std::vector<cv::Mat> AcceptedIn(const sensor::CascadeEvaluator& cascade, size_t i, int p,
-                                  long* scanned) const;
+  struct Unit {
+    std::vector<cv::Mat> accepted;
+    long scanned = 0;
+  };
+  // Scans `img` once per scale for the windows of every offset in `passes`; out[i] gets
+  // pass passes[i]'s accepted windows and count.
+  void Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img,
+            const std::vector<int>& passes, std::vector<Unit*>& out) const;
   std::vector<cv::Mat> images_;
   int width_, height_;
-  int pass_ = 0;
-  size_t next_ = 0;  // next image of the pass
+  long next_ = 0;
+  std::function<cv::Mat(long)> render_;
+  // Measured on the last chunk, only to size the next one.
+  double windows_per_unit_ = 0, acceptance_ = 0;
+  long last_units_ = 0;
 };
 
 /// Options of the whole cascade, with opencv_traincascade's defaults where it has them.
@@ -78,9 +99,14 @@ struct CascadeTrainResult {
   enum class Stop { kStages, kAcceptance, kTooFewPositives, kNegativesExhausted, kStalled };
   Stop stop = Stop::kStages;
   std::string stop_reason;  ///< one line: the cause and, where there is one, the remedy
+  /// The mining that ended training by acceptance ratio (its stage was not trained).
+  StageReport final_mining;
   /// True when training ended normally (the stage count or the acceptance ratio).
   bool complete() const { return stop == Stop::kStages || stop == Stop::kAcceptance; }
 };
+
+/// Called during mining for stage `stage`: windows scanned and negatives found so far.
+using MiningProgress = std::function<void(int stage, long scanned, int found)>;
 
 /// Trains from a pool of positive windows (width × height, CV_8UC1) and a negative source,
 /// after the `done` stages of an earlier run (whose sweep `negatives` continues; node
@@ -90,6 +116,7 @@ struct CascadeTrainResult {
 CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
                                 NegativeSource& negatives, const CascadeTrainOptions& options,
                                 const std::function<void(const CascadeTrainResult&)>& on_stage = {},
-                                const std::vector<sensor::CascadeStage>& done = {});
+                                const std::vector<sensor::CascadeStage>& done = {},
+                                const MiningProgress& on_mining = {});
 
 }  // namespace mjr::training

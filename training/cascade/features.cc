@@ -1,5 +1,6 @@
 #include "training/cascade/features.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mjr::training {
@@ -121,6 +122,33 @@ std::vector<sensor::LbpFeature> GenerateLbpFeatures(int W, int H) {
     }
   }
   return out;
+}
+
+sensor::CascadeModel GenerateFeaturePool(sensor::CascadeFeatureType type, int width, int height,
+                                         HaarMode mode, bool symmetric) {
+  sensor::CascadeModel m;
+  m.type = type;
+  m.width = width;
+  m.height = height;
+  m.params.haar_mode = HaarModeName(mode);
+  // Twice the bounding box's centre, compared with the window width: integers throughout.
+  auto left_or_axis = [width](int min_x, int max_x) { return min_x + max_x <= width; };
+  if (type == sensor::CascadeFeatureType::kHaar) {
+    for (HaarFeature& f : GenerateHaarFeatures(width, height, mode)) {
+      int lo = width, hi = 0;
+      for (const sensor::HaarRect& r : f.rects) {
+        // A tilted rectangle spans x − h .. x + w.
+        lo = std::min(lo, f.tilted ? r.x - r.h : r.x);
+        hi = std::max(hi, r.x + r.w);
+      }
+      if (!symmetric || left_or_axis(lo, hi)) m.haar.push_back(std::move(f));
+    }
+  } else {
+    for (const sensor::LbpFeature& f : GenerateLbpFeatures(width, height)) {
+      if (!symmetric || left_or_axis(f.x, f.x + 3 * f.w)) m.lbp.push_back(f);
+    }
+  }
+  return m;
 }
 
 }  // namespace mjr::training

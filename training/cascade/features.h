@@ -30,4 +30,12 @@ std::vector<sensor::HaarFeature> GenerateHaarFeatures(int width, int height, Haa
 /// where the grid fits, in traincascade's order (x, y, then w, h).
 std::vector<sensor::LbpFeature> GenerateLbpFeatures(int width, int height);
 
+/// The pool a cascade of `type` is trained from, as a model without stages (type, window
+/// size and features): the Haar features of `mode`, or the LBP features. `symmetric` (for
+/// objects with vertical symmetry, the dissertation's option) keeps only the features whose
+/// bounding box is centred in the left half of the window or on its axis: the right half
+/// mirrors the left, so the pool is about halved and stages train faster.
+sensor::CascadeModel GenerateFeaturePool(sensor::CascadeFeatureType type, int width, int height,
+                                         HaarMode mode, bool symmetric);
+
 }  // namespace mjr::training

@@ -58,22 +58,22 @@ fs::path StageFile(const fs::path& out, size_t i) {
   return out / ("stage" + std::to_string(i) + ".json");
 }
 
-ordered_json StageJson(const sensor::CascadeStage& s, std::pair<int, size_t> sweep) {
+ordered_json StageJson(const sensor::CascadeStage& s, long sweep) {
   ordered_json trees = ordered_json::array();
   for (const sensor::CascadeTree& t : s.trees) {
     trees.push_back({{"feature", t.nodes[0].feature},
                      {"threshold", t.nodes[0].threshold},
                      {"leaves", t.leaves}});
   }
-  return {{"threshold", s.threshold}, {"sweep", {sweep.first, sweep.second}}, {"stumps", trees}};
+  return {{"threshold", s.threshold}, {"sweep", sweep}, {"stumps", trees}};
 }
 
-sensor::CascadeStage ParseStage(const fs::path& file, int features, std::pair<int, size_t>* sweep) {
+sensor::CascadeStage ParseStage(const fs::path& file, int features, long* sweep) {
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadFileBytes(file));
     sensor::CascadeStage s;
     s.threshold = j.at("threshold").get<double>();
-    *sweep = {j.at("sweep").at(0).get<int>(), j.at("sweep").at(1).get<size_t>()};
+    *sweep = j.at("sweep").get<long>();
     for (const auto& t : j.at("stumps")) {
       sensor::CascadeTree tree;
       const int f = t.at("feature").get<int>();
@@ -132,7 +132,7 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
     WriteFileAtomic(params_file, params.dump(1) + "\n");
   }
   std::vector<sensor::CascadeStage> done;
-  std::pair<int, size_t> sweep{0, 0};
+  long sweep = 0;
   while (fs::exists(StageFile(rq.out, done.size())) &&
          static_cast<int>(done.size()) < o.num_stages) {
     done.push_back(ParseStage(StageFile(rq.out, done.size()), features, &sweep));

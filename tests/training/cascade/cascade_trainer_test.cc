@@ -4,9 +4,11 @@
 #include <opencv2/objdetect.hpp>
 
 #include <cstdio>
+#include <limits>
 
 #include "common/random.h"
 #include "tests/training/cascade/synthetic_windows.h"
+#include "training/cascade/features.h"
 
 namespace mjr::training {
 namespace {
@@ -92,6 +94,88 @@ TEST(CascadeTrainerTest, TooFewPositivesAndExhaustedNegativesStopWithTheirCause)
   EXPECT_EQ(stalled.stop, CascadeTrainResult::Stop::kStalled);
   EXPECT_NE(stalled.stop_reason.find("stalled at stage 0"), std::string::npos)
       << stalled.stop_reason;
+}
+
+// A cascade of one stump on a random feature that accepts about half of the noise windows.
+sensor::CascadeModel HalfCascade() {
+  sensor::CascadeModel m;
+  m.width = kW;
+  m.height = kH;
+  m.haar = GenerateHaarFeatures(kW, kH, HaarMode::kBasic);
+  m.stages.push_back({0, {{{{0, -1, 17, 0.0, {}}}, {-1, 1}}}});
+  return m;
+}
+
+TEST(CascadeTrainerTest, MiningTakesTheFirstAcceptedWindowsOfTheSweepWhateverTheThreads) {
+  Rng rng(8);
+  std::vector<cv::Mat> backgrounds;
+  for (int i = 0; i < 7; ++i) backgrounds.push_back(Noise(rng, 40 + 3 * i, 30 + 2 * i));
+  const sensor::CascadeEvaluator half(HalfCascade());
+  auto mine = [&](int threads, long start, int n, long* end) {
+    NegativeSource src(backgrounds, kW, kH);
+    src.Seek(start);
+    std::vector<cv::Mat> out;
+    src.Mine(half, n, threads, std::numeric_limits<long>::max(), &out);
+    *end = src.position();
+    return out;
+  };
+  long end1 = 0, end2 = 0;
+  const std::vector<cv::Mat> a = mine(1, 0, 500, &end1), b = mine(2, 0, 500, &end2);
+  ASSERT_EQ(a.size(), 500u);
+  ASSERT_EQ(b.size(), a.size());
+  EXPECT_EQ(end1, end2);
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(cv::norm(a[i], b[i], cv::NORM_INF), 0) << i;
+  // Resuming at the position continues the sweep: the same as mining from the start and
+  // skipping the units already used.
+  long end3 = 0, end4 = 0;
+  const std::vector<cv::Mat> c = mine(2, end1, 300, &end3);
+  NegativeSource whole(backgrounds, kW, kH);
+  std::vector<cv::Mat> all;
+  whole.Mine(half, 100000, 2, std::numeric_limits<long>::max(), &all);
+  EXPECT_TRUE(whole.exhausted());
+  const std::vector<cv::Mat> d = mine(2, end1, 300, &end4);
+  ASSERT_EQ(c.size(), 300u);
+  for (size_t i = 0; i < c.size(); ++i) ASSERT_EQ(cv::norm(c[i], d[i], cv::NORM_INF), 0) << i;
+  // Every window of the sweep is distinct in position, so the sweep holds passes × windows.
+  EXPECT_GT(all.size(), a.size() + c.size());
+
+  // max_windows stops at a unit boundary once that many windows were scanned.
+  NegativeSource capped(backgrounds, kW, kH);
+  std::vector<cv::Mat> few;
+  const long scanned = capped.Mine(half, 100000, 2, 1000, &few);
+  EXPECT_GE(scanned, 1000);
+  EXPECT_LT(scanned, 1000 + 2000);  // one unit holds fewer than 2000 windows here
+  EXPECT_FALSE(capped.exhausted());
+}
+
+TEST(CascadeTrainerTest, RenderedFramesContinueTheSweepWhenTheBackgroundsAreUsedUp) {
+  Rng rng(9);
+  const std::vector<cv::Mat> backgrounds = {Noise(rng, kW + 4, kH + 4)};
+  const sensor::CascadeEvaluator half(HalfCascade());
+  std::vector<long> asked;
+  auto render = [&](long k) {
+    asked.push_back(k);
+    Rng frame_rng(1000 + static_cast<uint64_t>(k));
+    return Noise(frame_rng, 60, 50);
+  };
+  NegativeSource src(backgrounds, kW, kH);
+  src.SetRenderer(render);
+  std::vector<cv::Mat> out;
+  src.Mine(half, 2000, 2, std::numeric_limits<long>::max(), &out);
+  ASSERT_EQ(out.size(), 2000u);
+  EXPECT_FALSE(src.exhausted());
+  EXPECT_GT(src.frames_used(), 0);
+  EXPECT_EQ(src.position(), src.background_units() + src.frames_used());
+  // Frames are asked for by number, so a resumed sweep renders the same ones again.
+  NegativeSource again(backgrounds, kW, kH);
+  again.SetRenderer(render);
+  again.Seek(src.background_units() + 1);
+  std::vector<cv::Mat> more;
+  const size_t before = asked.size();
+  again.Mine(half, 10, 1, std::numeric_limits<long>::max(), &more);
+  ASSERT_GT(asked.size(), before);
+  EXPECT_EQ(asked[before], 1);
+  ASSERT_EQ(more.size(), 10u);
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include <chrono>
 #include <fstream>
 
 #include "common/file_io.h"
@@ -50,10 +49,7 @@ std::string Args(const testing::TempDir& in, const std::filesystem::path& out, i
 TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
   testing::TempDir in;
   WriteInputs(in.path());
-  const auto t0 = std::chrono::steady_clock::now();
   const auto whole = testing::RunMjrescue(Args(in, in / "whole"));
-  const double whole_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   EXPECT_NE(whole.output.find("stage  0:"), std::string::npos) << whole.output;
   const std::string full = testing::ReadFile(in / "whole" / "cascade.xml");
@@ -74,9 +70,13 @@ TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
       << resumed.output;
   EXPECT_EQ(testing::ReadFile(in / "cut" / "cascade.xml"), full);
 
-  // kill -9 at a moment in the middle of the run, then the same command again.
-  const auto killed = testing::RunShell("timeout -s KILL " + std::to_string(0.6 * whole_s) + " '" +
-                                        std::string(MJRESCUE_BIN) + "' " + Args(in, in / "killed"));
+  // kill -9 in the middle of the run (as soon as its second stage is saved, whatever the
+  // machine's load), then the same command again.
+  const std::filesystem::path killed_dir = in / "killed";
+  const auto killed = testing::RunShell("'" + std::string(MJRESCUE_BIN) + "' " +
+                                        Args(in, killed_dir) + " >/dev/null & pid=$!; " +
+                                        "while [ ! -e '" + (killed_dir / "stage1.json").string() +
+                                        "' ]; do sleep 0.005; done; " + "kill -9 $pid; wait $pid");
   EXPECT_NE(killed.exit_code, 0) << "the run finished before the kill";
   const auto after = testing::RunMjrescue(Args(in, in / "killed"));
   ASSERT_EQ(after.exit_code, 0) << after.output;
