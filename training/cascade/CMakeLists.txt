@@ -2,6 +2,7 @@
 add_library(mjrescue_cascade
   cascade_trainer.cc
   features.cc
+  rendered_negatives.cc
   stage_trainer.cc
   train_run.cc
 )
