@@ -3,6 +3,7 @@
 add_library(mjrescue_sensor
   camera_sensor.cc
   cascade.cc
+  cascade_detector.cc
   cascade_evaluator.cc
   laser.cc
   odometry.cc

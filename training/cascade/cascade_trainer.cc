@@ -58,7 +58,7 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
       cv::resize(img, scaled,
                  cv::Size(std::max(width_, static_cast<int>(std::lround(img.cols * s))),
                           std::max(height_, static_cast<int>(std::lround(img.rows * s)))),
-                 0, 0, cv::INTER_LINEAR);
+                 0, 0, cv::INTER_LINEAR_EXACT);
       level = &scaled;
     }
     const sensor::IntegralImages ii = sensor::IntegralImages::Of(*level, tilted);

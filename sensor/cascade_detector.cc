@@ -1,0 +1,279 @@
+// CascadeDetector: the scan of OpenCV 4.6's detectMultiScale (CPU path) re-done over our
+// CascadeEvaluator, and the grouping of its groupRectangles. See cascade_detector.h.
+
+#include "sensor/cascade_detector.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+
+namespace mjr::sensor {
+namespace {
+
+constexpr double kGroupEps = 0.2;  // OpenCV's GROUP_EPS in detectMultiScale
+
+// OpenCV's cvRound: to nearest, ties to even (the default rounding mode). The float and the
+// double overloads differ where OpenCV's arithmetic is float (scales) or double (factors).
+int Round(float v) { return static_cast<int>(std::lrint(v)); }
+int Round(double v) { return static_cast<int>(std::lrint(v)); }
+
+std::string SizeText(cv::Size s) {
+  return std::to_string(s.width) + "x" + std::to_string(s.height);
+}
+
+[[noreturn]] void Bad(const std::string& what) {
+  throw std::invalid_argument("DetectOptions: " + what);
+}
+
+}  // namespace
+
+void DetectOptions::Validate() const {
+  if (!(std::isfinite(scale_factor) && scale_factor > 1)) {
+    std::ostringstream s;
+    s << "scale_factor (" << scale_factor << ") must be finite and > 1";
+    Bad(s.str());
+  }
+  if (min_neighbors < 0) Bad("min_neighbors (" + std::to_string(min_neighbors) + ") must be >= 0");
+  if (min_size.width < 0 || min_size.height < 0)
+    Bad("min_size (" + SizeText(min_size) + ") must not be negative");
+  if (max_size.width < 0 || max_size.height < 0)
+    Bad("max_size (" + SizeText(max_size) + ") must not be negative");
+  if (max_size.width > 0 && max_size.height > 0 &&
+      (min_size.width > max_size.width || min_size.height > max_size.height))
+    Bad("min_size (" + SizeText(min_size) + ") must not exceed max_size (" + SizeText(max_size) +
+        ")");
+}
+
+namespace internal {
+
+std::vector<float> DetectionScales(cv::Size image, cv::Size window, const DetectOptions& options) {
+  std::vector<float> all, scales;
+  // OpenCV returns before anything else when the model's window does not fit.
+  if (image.width < window.width || image.height < window.height) return scales;
+  const cv::Size max_size =
+      options.max_size.width == 0 || options.max_size.height == 0 ? image : options.max_size;
+
+  // Every scale whose window fits in the image. OpenCV multiplies a double factor and
+  // rounds the double window size; the list keeps the factors as floats.
+  for (double f = 1;; f *= options.scale_factor) {
+    const double w = window.width * f, h = window.height * f;
+    if (!(w <= image.width + 1.0 && h <= image.height + 1.0)) break;  // also stops at inf
+    if (Round(w) > image.width || Round(h) > image.height) break;
+    all.push_back(static_cast<float>(f));
+  }
+  // From here window sizes come from the float factors (int × float is float arithmetic).
+  auto window_at = [&](float s) {
+    return cv::Size(Round(window.width * s), Round(window.height * s));
+  };
+  for (float s : all) {
+    const cv::Size ws = window_at(s);
+    if (ws.width > max_size.width || ws.height > max_size.height) break;
+    if (ws.width < options.min_size.width || ws.height < options.min_size.height) continue;
+    scales.push_back(s);
+  }
+  // No scale between min_size and max_size (say min_size == max_size between two scales):
+  // OpenCV then scans the one scale whose window is nearest to min_size (squared distance,
+  // first of equals), whatever max_size says.
+  if (scales.empty() && !all.empty()) {
+    size_t best = 0;
+    double best_d = 0;
+    for (size_t i = 0; i < all.size(); ++i) {
+      const cv::Size ws = window_at(all[i]);
+      const double dw = options.min_size.width - ws.width, dh = options.min_size.height - ws.height;
+      const double d = dw * dw + dh * dh;
+      if (i == 0 || best_d > d) {
+        best = i;
+        best_d = d;
+      }
+    }
+    scales.push_back(all[best]);
+  }
+  return scales;
+}
+
+std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int group_threshold,
+                                      double eps, std::vector<int>* weights) {
+  if (group_threshold <= 0 || rects.empty()) {
+    if (weights) weights->assign(rects.size(), 1);
+    return rects;
+  }
+  // OpenCV's SimilarRects: every edge within eps × the mean of the smaller sides.
+  auto similar = [eps](const cv::Rect& a, const cv::Rect& b) {
+    const double delta = eps * (std::min(a.width, b.width) + std::min(a.height, b.height)) * 0.5;
+    return std::abs(a.x - b.x) <= delta && std::abs(a.y - b.y) <= delta &&
+           std::abs(a.x + a.width - b.x - b.width) <= delta &&
+           std::abs(a.y + a.height - b.y - b.height) <= delta;
+  };
+
+  // Clusters: connected components of the similarity graph (cv::partition), numbered in
+  // order of their first member.
+  const int n = static_cast<int>(rects.size());
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < i; ++j) {
+      if (similar(rects[i], rects[j])) {
+        const int a = find(i), b = find(j);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<int> class_of_root(n, -1);
+  std::vector<cv::Rect> sums;
+  std::vector<int> counts;
+  for (int i = 0; i < n; ++i) {
+    int& c = class_of_root[find(i)];
+    if (c < 0) {
+      c = static_cast<int>(sums.size());
+      sums.emplace_back();
+      counts.push_back(0);
+    }
+    sums[c].x += rects[i].x;
+    sums[c].y += rects[i].y;
+    sums[c].width += rects[i].width;
+    sums[c].height += rects[i].height;
+    ++counts[c];
+  }
+
+  // The mean of each cluster, as OpenCV computes it: float reciprocal, float products.
+  const int classes = static_cast<int>(sums.size());
+  std::vector<cv::Rect> means(classes);
+  for (int c = 0; c < classes; ++c) {
+    const float s = 1.f / static_cast<float>(counts[c]);
+    means[c] =
+        cv::Rect(Round(static_cast<float>(sums[c].x) * s), Round(static_cast<float>(sums[c].y) * s),
+                 Round(static_cast<float>(sums[c].width) * s),
+                 Round(static_cast<float>(sums[c].height) * s));
+  }
+
+  // Keep clusters with more than group_threshold members, but drop one that lies inside
+  // another such cluster's mean grown by eps when that one has more than max(3, n1) members,
+  // or when this one has fewer than 3 (a small face inside a large one).
+  std::vector<cv::Rect> out;
+  if (weights) weights->clear();
+  for (int i = 0; i < classes; ++i) {
+    const cv::Rect& r1 = means[i];
+    const int n1 = counts[i];
+    if (n1 <= group_threshold) continue;
+    bool inside = false;
+    for (int j = 0; j < classes && !inside; ++j) {
+      const int n2 = counts[j];
+      if (j == i || n2 <= group_threshold) continue;
+      const cv::Rect& r2 = means[j];
+      const int dx = Round(r2.width * eps), dy = Round(r2.height * eps);
+      inside = r1.x >= r2.x - dx && r1.y >= r2.y - dy && r1.x + r1.width <= r2.x + r2.width + dx &&
+               r1.y + r1.height <= r2.y + r2.height + dy && (n2 > std::max(3, n1) || n1 < 3);
+    }
+    if (inside) continue;
+    out.push_back(r1);
+    if (weights) weights->push_back(n1);
+  }
+  return out;
+}
+
+}  // namespace internal
+
+CascadeDetector::CascadeDetector(const CascadeModel& model) : evaluator_(model) {}
+
+std::vector<cv::Rect> CascadeDetector::Detect(const cv::Mat& grey, const DetectOptions& options,
+                                              std::vector<int>* neighbors) const {
+  options.Validate();
+  if (neighbors) neighbors->clear();
+  if (grey.empty()) return {};
+  if (grey.type() != CV_8UC1)
+    throw std::invalid_argument("CascadeDetector::Detect: expected a CV_8UC1 image, got type " +
+                                std::to_string(grey.type()));
+  const CascadeModel& model = evaluator_.model();
+  const cv::Size window(model.width, model.height);
+  const std::vector<float> scales = internal::DetectionScales(grey.size(), window, options);
+  if (scales.empty()) return {};
+
+  // OpenCV splits each scale's rows into the same number of stripes, one per 32 window
+  // positions of the first scale's row, each a whole number of steps high; rows past the
+  // last stripe are never scanned (it can drop the bottom row of windows).
+  auto resized_size = [&](float s) {
+    return cv::Size(Round(grey.cols / s), Round(grey.rows / s));  // int / float: float
+  };
+  auto working_size = [&](cv::Size resized) {  // window positions per row and column
+    return cv::Size(std::max(resized.width + 1 - window.width, 0),
+                    std::max(resized.height + 1 - window.height, 0));
+  };
+  const int stripes =
+      static_cast<int>(std::ceil(working_size(resized_size(scales[0])).width / 32.0));
+  if (stripes == 0) return {};
+
+  std::vector<cv::Rect> candidates;
+  for (const float s : scales) {
+    const cv::Size resized = resized_size(s);
+    const cv::Size positions = working_size(resized);
+    const int step = s >= 2 ? 1 : 2;
+    const int stripe = std::max((positions.height / step + stripes - 1) / stripes, 1) * step;
+    const int y_end = std::min(stripes * stripe, positions.height);
+    if (y_end <= 0) continue;
+
+    // The pyramid level: OpenCV 4.6 resizes the whole image to the rounded size with the
+    // bit-exact bilinear filter (plain INTER_LINEAR differs by a grey level here and there,
+    // which moves detections) and integrates it; its per-scale integrals, packed in one
+    // buffer, equal IntegralImages of the resized image.
+    cv::Mat level;
+    cv::resize(grey, level, resized, 0, 0, cv::INTER_LINEAR_EXACT);
+    const IntegralImages ii = IntegralImages::Of(level, evaluator_.needs_tilted());
+    const WindowScanner scanner(evaluator_, ii);
+    const cv::Size box(Round(window.width * s), Round(window.height * s));
+
+    // Rows in parallel, each into its own list, concatenated in row order: deterministic.
+    const int rows = (y_end + step - 1) / step;
+    std::vector<std::vector<cv::Rect>> found(rows);
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+      for (int r = range.start; r < range.end; ++r) {
+        const int y = r * step;
+        for (int x = 0; x < positions.width; x += step) {
+          const int passed = scanner.StagesPassed(x, y);
+          if (passed == evaluator_.stage_count()) {
+            found[r].emplace_back(Round(static_cast<float>(x) * s),
+                                  Round(static_cast<float>(y) * s), box.width, box.height);
+          }
+          // A window rejected by the first stage skips the next position too.
+          if (passed == 0) x += step;
+        }
+      }
+    });
+    for (const std::vector<cv::Rect>& row : found)
+      candidates.insert(candidates.end(), row.begin(), row.end());
+  }
+
+  // Group, then clip to the image (cv::CascadeClassifier clips after grouping).
+  std::vector<int> counts;
+  const std::vector<cv::Rect> grouped =
+      internal::GroupRectangles(candidates, options.min_neighbors, kGroupEps, &counts);
+  const cv::Rect image(0, 0, grey.cols, grey.rows);
+  std::vector<std::pair<cv::Rect, int>> kept;
+  for (size_t i = 0; i < grouped.size(); ++i) {
+    const cv::Rect r = grouped[i] & image;
+    if (r.area() > 0) kept.emplace_back(r, counts[i]);
+  }
+  std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.first.x, a.first.y, a.first.width, a.first.height, a.second) <
+           std::tie(b.first.x, b.first.y, b.first.width, b.first.height, b.second);
+  });
+  std::vector<cv::Rect> out;
+  out.reserve(kept.size());
+  for (const auto& [r, k] : kept) {
+    out.push_back(r);
+    if (neighbors) neighbors->push_back(k);
+  }
+  return out;
+}
+
+}  // namespace mjr::sensor

@@ -1,0 +1,67 @@
+#pragma once
+// Our multi-scale cascade detector: scans an image pyramid with a CascadeEvaluator and groups
+// the accepted windows, returning exactly the rectangles (and neighbour counts) that OpenCV
+// 4.6's cv::CascadeClassifier::detectMultiScale returns for the same cascade and parameters,
+// CPU path (../shared/reference/cascade_format.md, "The scan in detectMultiScale").
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "sensor/cascade.h"
+#include "sensor/cascade_evaluator.h"
+
+namespace mjr::sensor {
+
+/// The parameters of detectMultiScale, with OpenCV's defaults.
+struct DetectOptions {
+  double scale_factor = 1.1;  ///< ratio of consecutive pyramid scales; finite, > 1
+  /// A cluster of overlapping windows is reported when it has more than this many members;
+  /// 0 reports every accepted window ungrouped (duplicates included), as OpenCV does. >= 0.
+  int min_neighbors = 3;
+  /// Smallest window, pixels; 0 × 0 for none. Each component >= 0.
+  cv::Size min_size{};
+  /// Largest window, pixels; a zero width or height means the image size. Each component
+  /// >= 0, and >= min_size's when both are set.
+  cv::Size max_size{};
+
+  /// Throws std::invalid_argument naming the bad field and its value.
+  void Validate() const;
+};
+
+/// Detects a cascade's objects at all scales. Immutable after construction, so one detector
+/// may serve several threads; the result does not depend on the number of threads.
+class CascadeDetector {
+ public:
+  /// Throws CascadeError when `model` is invalid (CascadeModel::Validate).
+  explicit CascadeDetector(const CascadeModel& model);
+
+  /// The objects in `grey` (CV_8UC1; empty gives none), sorted by (x, y, width, height).
+  /// `neighbors`, when given, receives each rectangle's cluster size (1 for each window when
+  /// min_neighbors is 0). Throws std::invalid_argument on bad options or a non-grey image.
+  std::vector<cv::Rect> Detect(const cv::Mat& grey, const DetectOptions& options,
+                               std::vector<int>* neighbors = nullptr) const;
+
+  const CascadeEvaluator& evaluator() const { return evaluator_; }
+
+ private:
+  CascadeEvaluator evaluator_;
+};
+
+namespace internal {
+
+/// The pyramid scales OpenCV 4.6 scans for an image of `image` pixels and a model window of
+/// `window` pixels, as floats (OpenCV keeps them so; every size derived from them is
+/// rounded from float arithmetic). Empty when the window does not fit in the image.
+std::vector<float> DetectionScales(cv::Size image, cv::Size window, const DetectOptions& options);
+
+/// cv::groupRectangles(rects, weights, group_threshold, eps) of OpenCV 4.6: clusters of
+/// similar rectangles averaged, clusters with <= group_threshold members dropped, and so are
+/// small clusters inside larger ones. With group_threshold <= 0 the rectangles are returned
+/// unchanged with weight 1. `weights` receives the cluster sizes. Order: by cluster, in
+/// order of first member.
+std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int group_threshold,
+                                      double eps, std::vector<int>* weights);
+
+}  // namespace internal
+}  // namespace mjr::sensor
