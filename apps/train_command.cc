@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "training/cascade/train_run.h"
@@ -10,9 +11,23 @@ namespace mjr::app {
 namespace {
 
 struct TrainArgs {
-  std::string data, cls, vec, bg, out, mode = "BASIC";
+  std::string data, cls, vec, bg, out, mode = "BASIC", feature_type = "HAAR", boost = "GAB";
+  std::string render_size = "1024x768";
+  bool no_render = false;
   training::CascadeTrainOptions options;
+  training::RenderSettings render;
 };
+
+// "WxH" with both in 16..4096. Throws std::invalid_argument naming the value.
+void ParseSize(const std::string& text, int* w, int* h) {
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> *w >> x >> *h) || x != 'x' || !in.eof() || *w < 16 || *h < 16 || *w > 4096 ||
+      *h > 4096) {
+    throw std::invalid_argument("--render-size '" + text +
+                                "' must be WxH with each in 16..4096, e.g. 1024x768");
+  }
+}
 
 // Window sizes of the dissertation's classifiers (faces and hands 20×20, chairs 20×30,
 // plants 10×20), used when --width/--height are not given.
@@ -36,6 +51,8 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
     if (!width_given) a.options.width = w;
     if (!height_given) a.options.height = h;
     training::UseDataset(a.data, a.cls, &rq);
+    // On by default for a dataset: the simulator's negatives never run out.
+    rq.render.enabled = !a.no_render;
   } else {
     if (a.vec.empty() || a.bg.empty())
       throw std::invalid_argument("give --data DIR --class C, or --vec and --bg");
@@ -43,6 +60,16 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
     rq.bg = a.bg;
   }
   a.options.mode = training::ParseHaarMode(a.mode);
+  if (a.feature_type == "HAAR") {
+    a.options.type = sensor::CascadeFeatureType::kHaar;
+  } else if (a.feature_type == "LBP") {
+    a.options.type = sensor::CascadeFeatureType::kLbp;
+  } else {
+    throw std::invalid_argument("--feature-type '" + a.feature_type + "' must be HAAR or LBP");
+  }
+  a.options.stage.boost = training::ParseBoostType(a.boost);
+  rq.render.seed = a.render.seed;
+  ParseSize(a.render_size, &rq.render.width, &rq.render.height);
   rq.options = a.options;
   const training::CascadeTrainResult r = training::RunTraining(rq, stdout);
   std::printf("%zu stages in %s/cascade.xml: %s\n", r.model.stages.size(), a.out.c_str(),
@@ -84,6 +111,22 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   CLI::Option* h =
       cmd->add_option("--height", o.height, "Window height (-h)")->capture_default_str();
   cmd->add_option("--threads", o.stage.threads, "0 = all cores (-numThreads)")
+      ->capture_default_str();
+  cmd->add_option("--feature-type", a->feature_type, "HAAR or LBP (-featureType)")
+      ->capture_default_str();
+  cmd->add_option("--boost", a->boost, "DAB, RAB, LB or GAB (-bt)")->capture_default_str();
+  cmd->add_option("--max-depth", o.stage.max_depth, "Tree depth, 1 = stumps (-maxDepth)")
+      ->capture_default_str();
+  cmd->add_option("--precalc-mb", o.stage.precalc_mb,
+                  "Memory for cached feature values, MB (-precalcValBufSize)")
+      ->capture_default_str();
+  cmd->add_flag("--symmetric", o.symmetric,
+                "The object is vertically symmetric: features of the left half only");
+  cmd->add_flag("--no-render-negatives", a->no_render,
+                "With --data: mine only the dataset's backgrounds, never render more");
+  cmd->add_option("--render-size", a->render_size, "Size of rendered negative frames, WxH")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->render.seed, "Seed of the rendered negatives")
       ->capture_default_str();
   return [cmd, a, w, h]() -> int {
     return cmd->parsed() ? RunTrain(*a, w->count() > 0, h->count() > 0) : -1;

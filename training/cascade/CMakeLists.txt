@@ -8,4 +8,4 @@ add_library(mjrescue_cascade
 )
 mjrescue_module_headers(mjrescue_cascade training/cascade)
 target_compile_options(mjrescue_cascade PRIVATE ${MJRESCUE_WARNINGS})
-target_link_libraries(mjrescue_cascade PUBLIC mjrescue_sensor PRIVATE mjrescue_dataset opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+target_link_libraries(mjrescue_cascade PUBLIC mjrescue_sensor PRIVATE mjrescue_dataset mjrescue_sim opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

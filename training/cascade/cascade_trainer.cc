@@ -18,14 +18,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A cascade that accepts every window σ > 10 (before the first stage).
-sensor::CascadeModel AcceptAll(int width, int height,
-                               const std::vector<sensor::HaarFeature>& pool) {
-  sensor::CascadeModel m;
-  m.width = width;
-  m.height = height;
-  m.haar = {pool.front()};
-  m.stages.push_back({-1e9, {{{{0, -1, 0, 0, {}}}, {0, 0}}}});
+// A cascade that accepts every window (for Haar, every window σ > 10: OpenCV's gate) before
+// the first stage.
+sensor::CascadeModel AcceptAll(const sensor::CascadeModel& pool) {
+  sensor::CascadeModel m = pool;
+  m.stages = {{-1e9, {{{{0, -1, 0, 0, {}}}, {0, 0}}}}};
   return m;
 }
 
@@ -244,13 +241,16 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
   if (o.num_pos < 1 || o.num_neg < 1 || o.num_stages < 1) {
     throw std::invalid_argument("num_pos, num_neg and num_stages must be >= 1");
   }
-  const std::vector<sensor::HaarFeature> pool = GenerateHaarFeatures(o.width, o.height, o.mode);
+  const sensor::CascadeModel pool =
+      GenerateFeaturePool(o.type, o.width, o.height, o.mode, o.symmetric);
+  if (pool.feature_count() == 0)
+    throw std::invalid_argument("the window is too small for any feature");
   const int threads =
       o.stage.threads > 0 ? o.stage.threads : std::max(1u, std::thread::hardware_concurrency());
   CascadeTrainResult r;
-  r.model.width = o.width;
-  r.model.height = o.height;
-  r.model.haar = pool;
+  r.model = pool;
+  r.model.params.boost_type = BoostTypeName(o.stage.boost);
+  r.model.params.max_depth = o.stage.max_depth;
   r.model.params.min_hit_rate = o.stage.min_hit_rate;
   r.model.params.max_false_alarm = o.stage.max_false_alarm;
   r.model.params.weight_trim_rate = o.stage.weight_trim_rate;
@@ -259,12 +259,11 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
   // traincascade's requiredLeafFARate. Once num_neg / required_ratio windows are scanned the
   // acceptance ratio is at most required_ratio whatever the rest of the mining finds, so
   // mining stops there.
-  const double required_ratio = std::pow(o.stage.max_false_alarm, o.num_stages);
+  const double required_ratio = std::pow(o.stage.max_false_alarm, o.num_stages) / o.stage.max_depth;
   const long max_windows = static_cast<long>(std::min(9e18, std::ceil(o.num_neg / required_ratio)));
   r.model.stages = done;
   for (int s = static_cast<int>(done.size()); s < o.num_stages; ++s) {
-    const sensor::CascadeEvaluator current(
-        r.model.stages.empty() ? AcceptAll(o.width, o.height, pool) : r.model);
+    const sensor::CascadeEvaluator current(r.model.stages.empty() ? AcceptAll(pool) : r.model);
     // Positives still accepted, from the start of the pool each stage; the rejected ones
     // are skipped, so later stages reach further into the pool.
     std::vector<cv::Mat> pos;
@@ -297,10 +296,10 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
     rep.positives_consumed = static_cast<int>(consumed);
     if (static_cast<int>(neg.size()) < o.num_neg && rep.windows_scanned >= cap) {
       r.stop = CascadeTrainResult::Stop::kAcceptance;
-      r.stop_reason =
-          "acceptance ratio below max_false_alarm^stages = " + std::to_string(required_ratio) +
-          " before stage " + std::to_string(s) + ": " + std::to_string(neg.size()) +
-          " negatives in " + std::to_string(rep.windows_scanned) + " windows";
+      r.stop_reason = "acceptance ratio below max_false_alarm^stages / max_depth = " +
+                      std::to_string(required_ratio) + " before stage " + std::to_string(s) + ": " +
+                      std::to_string(neg.size()) + " negatives in " +
+                      std::to_string(rep.windows_scanned) + " windows";
       r.final_mining = rep;
       return r;
     }
@@ -314,12 +313,14 @@ CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
     }
     if (!r.model.stages.empty() && rep.acceptance_ratio <= required_ratio) {
       r.stop = CascadeTrainResult::Stop::kAcceptance;
-      r.stop_reason = "acceptance ratio " + std::to_string(rep.acceptance_ratio) +
-                      " reached max_false_alarm^stages = " + std::to_string(required_ratio);
+      r.stop_reason =
+          "acceptance ratio " + std::to_string(rep.acceptance_ratio) +
+          " reached max_false_alarm^stages / max_depth = " + std::to_string(required_ratio);
       r.final_mining = rep;
       return r;
     }
-    rep.result = TrainHaarStage(pool, o.width, o.height, pos, neg, o.stage);
+    rep.result = TrainStage(pool, pos, neg, o.stage);
+    rep.result.sums.clear();  // per-sample sums: only for checks, not kept per stage
     if (rep.result.stalled) {
       r.stop = CascadeTrainResult::Stop::kStalled;
       r.stop_reason =

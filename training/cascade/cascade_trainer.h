@@ -74,9 +74,11 @@ class NegativeSource {
 /// Options of the whole cascade, with opencv_traincascade's defaults where it has them.
 struct CascadeTrainOptions {
   int width = 20, height = 20;  ///< window, pixels
-  HaarMode mode = HaarMode::kBasic;
-  int num_pos = 2000;  ///< positives per stage
-  int num_neg = 1000;  ///< negatives per stage
+  sensor::CascadeFeatureType type = sensor::CascadeFeatureType::kHaar;
+  HaarMode mode = HaarMode::kBasic;  ///< Haar only
+  bool symmetric = false;            ///< features of the left half only (GenerateFeaturePool)
+  int num_pos = 2000;                ///< positives per stage
+  int num_neg = 1000;                ///< negatives per stage
   int num_stages = 20;
   StageOptions stage;
 };
@@ -110,9 +112,9 @@ using MiningProgress = std::function<void(int stage, long scanned, int found)>;
 
 /// Trains from a pool of positive windows (width × height, CV_8UC1) and a negative source,
 /// after the `done` stages of an earlier run (whose sweep `negatives` continues; node
-/// features index GenerateHaarFeatures(width, height, mode)). `on_stage` is called after
-/// each new stage (for progress lines and saving). Throws std::invalid_argument /
-/// OptionError on bad options.
+/// features index GenerateFeaturePool(type, width, height, mode, symmetric)). `on_stage` is called
+/// after each new stage (for progress lines and saving). Throws std::invalid_argument / OptionError
+/// on bad options.
 CascadeTrainResult TrainCascade(const std::vector<cv::Mat>& positive_pool,
                                 NegativeSource& negatives, const CascadeTrainOptions& options,
                                 const std::function<void(const CascadeTrainResult&)>& on_stage = {},

@@ -3,11 +3,17 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <sys/resource.h>
+
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/file_io.h"
+#include "common/progress_bar.h"
+#include "sim/egl_context.h"
+#include "training/cascade/rendered_negatives.h"
 #include "training/dataset/vec_file.h"
 
 namespace mjr::training {
@@ -16,18 +22,27 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-ordered_json ParamsJson(const CascadeTrainOptions& o) {
-  return {{"format", "mjrescue-train/1"},
+ordered_json ParamsJson(const TrainRequest& rq) {
+  const CascadeTrainOptions& o = rq.options;
+  return {{"format", "mjrescue-train/2"},
           {"width", o.width},
           {"height", o.height},
+          {"feature_type", o.type == sensor::CascadeFeatureType::kHaar ? "HAAR" : "LBP"},
           {"mode", HaarModeName(o.mode)},
+          {"symmetric", o.symmetric},
+          {"boost", BoostTypeName(o.stage.boost)},
+          {"max_depth", o.stage.max_depth},
           {"num_pos", o.num_pos},
           {"num_neg", o.num_neg},
           {"num_stages", o.num_stages},
           {"min_hit_rate", o.stage.min_hit_rate},
           {"max_false_alarm", o.stage.max_false_alarm},
           {"weight_trim_rate", o.stage.weight_trim_rate},
-          {"max_weak_count", o.stage.max_weak_count}};
+          {"max_weak_count", o.stage.max_weak_count},
+          {"rendered_negatives", rq.render.enabled},
+          {"render_width", rq.render.enabled ? rq.render.width : 0},
+          {"render_height", rq.render.enabled ? rq.render.height : 0},
+          {"seed", rq.render.enabled ? rq.render.seed : 0}};
 }
 
 std::vector<cv::Mat> ReadBackgrounds(const fs::path& bg, int width, int height) {
@@ -58,33 +73,48 @@ fs::path StageFile(const fs::path& out, size_t i) {
   return out / ("stage" + std::to_string(i) + ".json");
 }
 
-ordered_json StageJson(const sensor::CascadeStage& s, long sweep) {
+// A stage as trees of nodes [left, right, feature, threshold] (Haar) or [left, right, feature,
+// [8 subset words]] (LBP), with the sweep position after its mining.
+ordered_json StageJson(const sensor::CascadeStage& s, bool lbp, long sweep) {
   ordered_json trees = ordered_json::array();
   for (const sensor::CascadeTree& t : s.trees) {
-    trees.push_back({{"feature", t.nodes[0].feature},
-                     {"threshold", t.nodes[0].threshold},
-                     {"leaves", t.leaves}});
+    ordered_json nodes = ordered_json::array();
+    for (const sensor::CascadeNode& n : t.nodes) {
+      if (lbp) {
+        nodes.push_back({n.left, n.right, n.feature, n.subset});
+      } else {
+        nodes.push_back({n.left, n.right, n.feature, n.threshold});
+      }
+    }
+    trees.push_back({{"nodes", nodes}, {"leaves", t.leaves}});
   }
-  return {{"threshold", s.threshold}, {"sweep", sweep}, {"stumps", trees}};
+  return {{"threshold", s.threshold}, {"sweep", sweep}, {"trees", trees}};
 }
 
-sensor::CascadeStage ParseStage(const fs::path& file, int features, long* sweep) {
+sensor::CascadeStage ParseStage(const fs::path& file, bool lbp, long* sweep) {
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadFileBytes(file));
     sensor::CascadeStage s;
     s.threshold = j.at("threshold").get<double>();
     *sweep = j.at("sweep").get<long>();
-    for (const auto& t : j.at("stumps")) {
+    for (const auto& t : j.at("trees")) {
       sensor::CascadeTree tree;
-      const int f = t.at("feature").get<int>();
-      if (f < 0 || f >= features)
-        throw std::runtime_error("feature " + std::to_string(f) + " outside the pool");
-      tree.nodes.push_back({0, -1, f, t.at("threshold").get<double>(), {}});
+      for (const auto& n : t.at("nodes")) {
+        sensor::CascadeNode node;
+        node.left = n.at(0).get<int>();
+        node.right = n.at(1).get<int>();
+        node.feature = n.at(2).get<int>();
+        if (lbp) {
+          node.subset = n.at(3).get<std::array<int, 8>>();
+        } else {
+          node.threshold = n.at(3).get<double>();
+        }
+        tree.nodes.push_back(node);
+      }
       tree.leaves = t.at("leaves").get<std::vector<double>>();
-      if (tree.leaves.size() != 2) throw std::runtime_error("a stump needs 2 leaves");
       s.trees.push_back(tree);
     }
-    if (s.trees.empty()) throw std::runtime_error("no stumps");
+    if (s.trees.empty()) throw std::runtime_error("no trees");
     return s;
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": cannot resume from this stage file (" + e.what() +
@@ -92,9 +122,48 @@ sensor::CascadeStage ParseStage(const fs::path& file, int features, long* sweep)
   }
 }
 
+// Peak resident memory of this process, MB.
+double PeakMemoryMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+// Negative frames rendered on demand, on the calling thread, from an EGL context made on
+// the first frame asked for: a run whose backgrounds suffice never starts a renderer.
+class LazyRenderer {
+ public:
+  explicit LazyRenderer(const TrainRequest& rq) : rq_(rq) {}
+  cv::Mat operator()(long k) {
+    if (!negatives_) {
+      egl_ = EglContext::Create();
+      egl_->MakeCurrent();
+      RenderedNegativesOptions ro;
+      ro.width = rq_.render.width;
+      ro.height = rq_.render.height;
+      ro.frames_per_scene = rq_.render.frames_per_scene;
+      ro.world_dir = rq_.render.world_dir;
+      negatives_ = std::make_unique<RenderedNegatives>(rq_.render.dataset, rq_.render.cls,
+                                                       rq_.render.seed, ro);
+    }
+    return negatives_->Frame(k);
+  }
+  ~LazyRenderer() {
+    if (egl_) egl_->MakeCurrent();
+    negatives_.reset();  // its GL objects need the context current
+  }
+
+ private:
+  const TrainRequest& rq_;
+  std::unique_ptr<EglContext> egl_;
+  std::unique_ptr<RenderedNegatives> negatives_;
+};
+
 }  // namespace
 
 void UseDataset(const fs::path& dir, const std::string& cls, TrainRequest* request) {
+  request->render.dataset = dir;
+  request->render.cls = cls;
   const fs::path d = dir / "opencv" / cls;
   request->vec = d / (cls + ".vec");
   request->bg = d / "bg.txt";
@@ -112,10 +181,24 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
   // Inputs first: nothing is written before they are read.
   const std::vector<cv::Mat> positives = ReadVecFile(rq.vec, o.width, o.height);
   NegativeSource negatives(ReadBackgrounds(rq.bg, o.width, o.height), o.width, o.height);
-  const int features = static_cast<int>(GenerateHaarFeatures(o.width, o.height, o.mode).size());
+  const bool lbp = o.type == sensor::CascadeFeatureType::kLbp;
+  std::shared_ptr<LazyRenderer> renderer;
+  if (rq.render.enabled) {
+    if (rq.render.dataset.empty())
+      throw std::runtime_error("rendered negatives need a dataset (--data), not --vec/--bg");
+    // Checked now, so that a bad dataset fails before training rather than at the stage
+    // whose backgrounds run out.
+    if (!fs::is_regular_file(rq.render.dataset / "job.json")) {
+      throw std::runtime_error((rq.render.dataset / "job.json").string() +
+                               ": missing, so negatives cannot be rendered (give "
+                               "--no-render-negatives to mine the backgrounds only)");
+    }
+    renderer = std::make_shared<LazyRenderer>(rq);
+    negatives.SetRenderer([renderer](long k) { return (*renderer)(k); });
+  }
 
   // The run folder: its options must be these; finished stages are resumed.
-  const ordered_json params = ParamsJson(o);
+  const ordered_json params = ParamsJson(rq);
   const fs::path params_file = rq.out / "params.json";
   if (fs::exists(params_file)) {
     const nlohmann::json old = nlohmann::json::parse(ReadFileBytes(params_file), nullptr, false);
@@ -135,34 +218,79 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
   long sweep = 0;
   while (fs::exists(StageFile(rq.out, done.size())) &&
          static_cast<int>(done.size()) < o.num_stages) {
-    done.push_back(ParseStage(StageFile(rq.out, done.size()), features, &sweep));
+    done.push_back(ParseStage(StageFile(rq.out, done.size()), lbp, &sweep));
+  }
+  if (!done.empty()) {
+    // The stages read back must form a valid cascade over this run's feature pool.
+    sensor::CascadeModel check =
+        GenerateFeaturePool(o.type, o.width, o.height, o.mode, o.symmetric);
+    check.stages = done;
+    try {
+      check.Validate(rq.out.string());
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string(e.what()) + " (cannot resume from this run folder)");
+    }
   }
   negatives.Seek(sweep);
   if (progress && !done.empty())
     std::fprintf(progress, "resuming after %zu finished stages\n", done.size());
 
+  // How many positives the stages may need: each stage may reject up to 1 − min_hit_rate
+  // of the positives it is trained on, and those are replaced from the pool.
+  const long need =
+      std::lround(o.num_pos * (1.0 + (o.num_stages - 1) * (1.0 - o.stage.min_hit_rate)));
+  if (progress) {
+    std::fprintf(progress,
+                 "positives: %zu in the pool; %d stages of %d may need up to %ld "
+                 "(num_pos * (1 + (stages - 1) * (1 - min_hit_rate)))\n",
+                 positives.size(), o.num_stages, o.num_pos, need);
+  }
+  std::unique_ptr<ProgressBar> bar;
+  int bar_stage = -1;
+  long frames_before = negatives.frames_used();
   CascadeTrainResult r = TrainCascade(
       positives, negatives, o,
       [&](const CascadeTrainResult& so_far) {
         const StageReport& s = so_far.stages.back();
-        WriteFileAtomic(StageFile(rq.out, s.index),
-                        StageJson(so_far.model.stages.back(), negatives.position()).dump(1) + "\n");
+        WriteFileAtomic(
+            StageFile(rq.out, s.index),
+            StageJson(so_far.model.stages.back(), lbp, negatives.position()).dump(1) + "\n");
         WriteFileAtomic(rq.out / "cascade.xml", sensor::CascadeToXml(so_far.model));
+        if (bar) bar->Finish();
+        bar.reset();
         if (!progress) return;
         const StageResult& sr = s.result;
+        const long frames = negatives.frames_used() - frames_before;
+        frames_before = negatives.frames_used();
         std::fprintf(
             progress,
-            "stage %2d: %3zu stumps  hit %.4f  false alarm %.4f  acceptance %.3e (%ld windows)  "
-            "mining %.1f s (%.2f M windows/s)  features %.1f s (%.0f M evals/s)  boosting %.1f s\n",
+            "stage %2d: %3zu trees  hit %.4f  false alarm %.4f  acceptance %.3e (%ld windows, "
+            "%ld frames rendered)  mining %.1f s (%.2f M windows/s)  features %.1f s (%.0f M "
+            "evals/s)  boosting %.1f s  peak %.0f MB\n",
             s.index, sr.stage.trees.size(), sr.hit_rate, sr.false_alarm, s.acceptance_ratio,
-            s.windows_scanned, s.seconds_mining,
+            s.windows_scanned, frames, s.seconds_mining,
             s.seconds_mining > 0 ? s.windows_scanned / s.seconds_mining / 1e6 : 0,
             sr.seconds_features,
             sr.seconds_features > 0 ? sr.feature_evaluations / sr.seconds_features / 1e6 : 0,
-            sr.seconds_boosting);
+            sr.seconds_boosting, PeakMemoryMb());
         std::fflush(progress);
       },
-      done);
+      done,
+      [&](int stage, long scanned, int found) {
+        if (!progress) return;
+        if (stage != bar_stage) {
+          bar = std::make_unique<ProgressBar>(o.num_neg, 0, progress,
+                                              ProgressStyle{"negatives", "neg/s", 0, 24});
+          bar_stage = stage;
+        }
+        (void)scanned;
+        bar->Update(found);
+      });
+  if (bar) bar->Finish();
+  if (r.stop == CascadeTrainResult::Stop::kTooFewPositives) {
+    r.stop_reason += " (these stages may need up to " + std::to_string(need) + " positives)";
+  }
+  if (progress) std::fprintf(progress, "peak memory %.0f MB\n", PeakMemoryMb());
   if (!r.model.stages.empty())
     WriteFileAtomic(rq.out / "cascade.xml", sensor::CascadeToXml(r.model));
   return r;

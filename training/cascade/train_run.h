@@ -9,6 +9,7 @@
 // Every file is written atomically, so a kill at any moment leaves a folder that resumes,
 // and a resumed run gives the same bytes as an uninterrupted one.
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -17,17 +18,31 @@
 
 namespace mjr::training {
 
+/// Negatives rendered on demand once the backgrounds are used up (RenderedNegatives).
+struct RenderSettings {
+  bool enabled = false;
+  std::filesystem::path dataset;  ///< the dataset folder (job.json) of mjrescue generate
+  std::string cls;
+  uint64_t seed = 1;
+  /// Frame size, pixels: larger frames give more windows per render, cheaper per window.
+  int width = 1024, height = 768;
+  int frames_per_scene = 48;        ///< frames rendered from one built scene
+  std::filesystem::path world_dir;  ///< folder that relative MJCF world names resolve against
+};
+
 /// What to train from and where to.
 struct TrainRequest {
   std::filesystem::path out;  ///< the run folder
   std::filesystem::path vec;  ///< positives: an opencv_createsamples .vec of width × height
   std::filesystem::path bg;   ///< negatives: bg.txt, one image path per line (relative to it)
   CascadeTrainOptions options;
+  RenderSettings render;
 };
 
 /// Where a mjrescue generate dataset keeps a class's OpenCV inputs:
-/// DIR/opencv/<cls>/<cls>.vec and DIR/opencv/<cls>/bg.txt. Throws std::runtime_error
-/// naming what is missing.
+/// DIR/opencv/<cls>/<cls>.vec and DIR/opencv/<cls>/bg.txt; also sets the dataset and class
+/// that negatives are rendered from (request->render; enabling it is the caller's choice).
+/// Throws std::runtime_error naming what is missing.
 void UseDataset(const std::filesystem::path& dir, const std::string& cls, TrainRequest* request);
 
 /// Trains (resuming from `out`), printing one line per stage to `progress` (may be null).

@@ -73,10 +73,12 @@ TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
   // kill -9 in the middle of the run (as soon as its second stage is saved, whatever the
   // machine's load), then the same command again.
   const std::filesystem::path killed_dir = in / "killed";
-  const auto killed = testing::RunShell("'" + std::string(MJRESCUE_BIN) + "' " +
-                                        Args(in, killed_dir) + " >/dev/null & pid=$!; " +
-                                        "while [ ! -e '" + (killed_dir / "stage1.json").string() +
-                                        "' ]; do sleep 0.005; done; " + "kill -9 $pid; wait $pid");
+  std::string script = "'";
+  script += MJRESCUE_BIN;
+  script += "' " + Args(in, killed_dir) + " >/dev/null & pid=$!; while [ ! -e '";
+  script += (killed_dir / "stage1.json").string();
+  script += "' ]; do sleep 0.005; done; kill -9 $pid; wait $pid";
+  const auto killed = testing::RunShell(script);
   EXPECT_NE(killed.exit_code, 0) << "the run finished before the kill";
   const auto after = testing::RunMjrescue(Args(in, in / "killed"));
   ASSERT_EQ(after.exit_code, 0) << after.output;
