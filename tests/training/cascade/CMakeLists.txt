@@ -1,5 +1,5 @@
 mjrescue_test(training/cascade features_test LIBS mjrescue_cascade)
 mjrescue_test(training/cascade stage_trainer_test LIBS mjrescue_cascade opencv_objdetect)
 mjrescue_test(training/cascade cascade_trainer_test LIBS mjrescue_cascade opencv_objdetect)
-mjrescue_test(training/cascade train_run_test LIBS mjrescue_cascade mjrescue_dataset opencv_imgcodecs)
+mjrescue_test(training/cascade train_run_test LIBS mjrescue_cascade mjrescue_dataset opencv_imgcodecs opencv_objdetect)
 mjrescue_test(training/cascade rendered_negatives_test LIBS mjrescue_cascade mjrescue_dataset opencv_imgcodecs)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/objdetect.hpp>
 
 #include <fstream>
 
@@ -40,10 +41,10 @@ void WriteInputs(const std::filesystem::path& dir) {
 }
 
 std::string Args(const testing::TempDir& in, const std::filesystem::path& out, int num_pos = 150,
-                 int num_neg = 150) {
+                 int num_neg = 150, int num_stages = 8) {
   return "train --vec " + (in / "pos.vec").string() + " --bg " + (in / "bg.txt").string() +
          " --out " + out.string() + " --width 12 --height 12 --num-pos " + std::to_string(num_pos) +
-         " --num-neg " + std::to_string(num_neg) + " --num-stages 8 --threads 2";
+         " --num-neg " + std::to_string(num_neg) + " --num-stages " + std::to_string(num_stages) + " --threads 2";
 }
 
 TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
@@ -52,6 +53,11 @@ TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
   const auto whole = testing::RunMjrescue(Args(in, in / "whole"));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   EXPECT_NE(whole.output.find("stage  0:"), std::string::npos) << whole.output;
+  // Said before training: 8 stages of 150 at the default minimum hit rate 0.995 may need
+  // 150 · (1 + 7 · 0.005) = 155.25 positives.
+  EXPECT_NE(whole.output.find("positives: 400 in the pool; 8 stages of 150 may need up to 155"),
+            std::string::npos)
+      << whole.output;
   const std::string full = testing::ReadFile(in / "whole" / "cascade.xml");
   ASSERT_FALSE(full.empty());
   int stages = 0;
@@ -104,6 +110,37 @@ TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
                         "--model=whole/cascade.xml --data=vis/");
   EXPECT_EQ(vis.exit_code, 0) << vis.output;
   EXPECT_TRUE(std::filesystem::exists(in / "vis" / "stage_0.png")) << vis.output;
+}
+
+TEST(TrainRunTest, LbpRealBoostedTreesAreRecordedLoadedAndResumed) {
+  testing::TempDir in;
+  WriteInputs(in.path());
+  const std::string extra = " --feature-type LBP --boost RAB --max-depth 2";
+  const auto whole = testing::RunMjrescue(Args(in, in / "lbp", 150, 150, 3) + extra);
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const std::string params = testing::ReadFile(in / "lbp" / "params.json");
+  EXPECT_NE(params.find("\"feature_type\": \"LBP\""), std::string::npos) << params;
+  EXPECT_NE(params.find("\"boost\": \"RAB\""), std::string::npos) << params;
+  EXPECT_NE(params.find("\"max_depth\": 2"), std::string::npos) << params;
+  const std::string xml = testing::ReadFile(in / "lbp" / "cascade.xml");
+  EXPECT_NE(xml.find("<featureType>LBP</featureType>"), std::string::npos);
+  EXPECT_NE(xml.find("<boostType>RAB</boostType>"), std::string::npos);
+  EXPECT_NE(xml.find("<maxDepth>2</maxDepth>"), std::string::npos);
+  cv::CascadeClassifier cv_cascade;
+  EXPECT_TRUE(cv_cascade.load((in / "lbp" / "cascade.xml").string()));
+
+  // A run folder of LBP trees resumes to the same bytes.
+  std::filesystem::copy(in / "lbp", in / "cut");
+  std::filesystem::remove(in / "cut" / "stage2.json");
+  std::filesystem::remove(in / "cut" / "cascade.xml");
+  const auto resumed = testing::RunMjrescue(Args(in, in / "cut", 150, 150, 3) + extra);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(testing::ReadFile(in / "cut" / "cascade.xml"), xml);
+
+  // Haar features (not LBP) in the same folder are refused.
+  const auto other = testing::RunMjrescue(Args(in, in / "lbp", 150, 150, 3));
+  EXPECT_NE(other.exit_code, 0);
+  EXPECT_NE(other.output.find("feature_type"), std::string::npos) << other.output;
 }
 
 TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
