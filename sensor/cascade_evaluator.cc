@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -159,6 +160,7 @@ WindowScanner::WindowScanner(const CascadeEvaluator& cascade, const IntegralImag
   norm_[2] = at(nx, ny + nh);
   norm_[3] = at(nx + nw, ny + nh);
   norm_area_ = static_cast<double>(nw) * nh;
+  reject_below_ = 100.0 * norm_area_ * norm_area_ * (1.0 - 1e-6);
   if (m.type == CascadeFeatureType::kHaar) {
     if (cascade.needs_tilted_ && ii.tilted.empty())
       throw std::invalid_argument("WindowScanner: the cascade needs the tilted integral");
@@ -167,7 +169,6 @@ WindowScanner::WindowScanner(const CascadeEvaluator& cascade, const IntegralImag
       const HaarFeature& f = m.haar[n.feature];
       HaarNode h{};
       h.base = f.tilted ? ii.tilted.ptr<int>(0) : sum_;
-      h.rects = 2;
       for (size_t r = 0; r < f.rects.size() && r < 3; ++r) {
         const HaarRect& q = f.rects[r];
         h.weight[r] = q.weight;
@@ -184,7 +185,10 @@ WindowScanner::WindowScanner(const CascadeEvaluator& cascade, const IntegralImag
         }
       }
       // A third rectangle with a negative weight adds weight · 0 in OpenCV: nothing.
-      if (f.rects.size() > 2 && f.rects[2].weight > 0) h.rects = 3;
+      if (f.rects.size() < 3 || !(f.rects[2].weight > 0)) {
+        h.weight[2] = 0.0f;
+        std::copy(h.ofs[0], h.ofs[0] + 4, h.ofs[2]);
+      }
       h.threshold = n.threshold;
       h.left = n.left;
       h.right = n.right;
@@ -204,6 +208,17 @@ WindowScanner::WindowScanner(const CascadeEvaluator& cascade, const IntegralImag
       lbp_.push_back(l);
     }
   }
+  trees_.reserve(cascade.trees_.size());
+  for (const CascadeEvaluator::Tree& t : cascade.trees_) {
+    const CascadeEvaluator::Node& root = cascade.nodes_[t.first_node];
+    const bool stump = root.left <= 0 && root.right <= 0;
+    trees_.push_back({t.first_node, t.first_leaf, stump});
+    if (stump && !haar_.empty()) {
+      HaarNode& h = haar_[t.first_node];
+      h.leaf[0] = cascade.leaves_[t.first_leaf - root.left];
+      h.leaf[1] = cascade.leaves_[t.first_leaf - root.right];
+    }
+  }
 }
 
 int WindowScanner::StagesPassed(int x, int y) const {
@@ -218,30 +233,39 @@ int WindowScanner::StagesPassed(int x, int y) const {
     const unsigned* q = reinterpret_cast<const unsigned*>(sqsum_) + offset;
     const unsigned valsqsum = q[norm_[0]] - q[norm_[1]] - q[norm_[2]] + q[norm_[3]];
     const double nf = norm_area_ * valsqsum - static_cast<double>(valsum) * valsum;
-    if (!(nf > 0)) return -1;
+    // The gate below passes only nf > 100 · area² (up to float rounding of 1/√nf, far below
+    // 1e-6): windows well under that are rejected without the square root.
+    if (!(nf > reject_below_)) return -1;
     inverse_norm = static_cast<float>(1.0 / std::sqrt(nf));
     if (!(norm_area_ * inverse_norm < 0.1)) return -1;
   }
   const std::vector<CascadeEvaluator::Stage>& stages = cascade_.stages_;
-  const std::vector<CascadeEvaluator::Tree>& trees = cascade_.trees_;
   const float* leaves = cascade_.leaves_.data();
+  // OpenCV's value: (w0·r0 + w1·r1) + w2·r2 in float, times the float 1/(A·σ).
+  auto haar_value = [offset, inverse_norm](const HaarNode& n) {
+    const int* b = n.base + offset;
+    auto rect = [b](const int* o) {
+      return static_cast<float>(b[o[0]] - b[o[1]] - b[o[2]] + b[o[3]]);
+    };
+    float v = n.weight[0] * rect(n.ofs[0]) + n.weight[1] * rect(n.ofs[1]);
+    v += n.weight[2] * rect(n.ofs[2]);
+    return v * inverse_norm;
+  };
   for (int si = 0; si < stage_count_; ++si) {
     const CascadeEvaluator::Stage& st = stages[si];
     double sum = 0;
     for (int ti = st.first_tree; ti < st.first_tree + st.trees; ++ti) {
-      const CascadeEvaluator::Tree& t = trees[ti];
+      const ScanTree& t = trees_[ti];
       int idx = 0;
       if (haar) {
+        if (t.stump) {
+          const HaarNode& n = haar_[t.first_node];
+          sum += n.leaf[!(haar_value(n) < n.threshold)];
+          continue;
+        }
         do {
           const HaarNode& n = haar_[t.first_node + idx];
-          const int* b = n.base + offset;
-          auto rect = [b](const int* o) {
-            return static_cast<float>(b[o[0]] - b[o[1]] - b[o[2]] + b[o[3]]);
-          };
-          float v = n.weight[0] * rect(n.ofs[0]) + n.weight[1] * rect(n.ofs[1]);
-          if (n.rects == 3) v += n.weight[2] * rect(n.ofs[2]);
-          v *= inverse_norm;
-          idx = v < n.threshold ? n.left : n.right;
+          idx = haar_value(n) < n.threshold ? n.left : n.right;
         } while (idx > 0);
       } else {
         do {

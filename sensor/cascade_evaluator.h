@@ -98,11 +98,21 @@ class WindowScanner {
   struct HaarNode {
     const int* base;  // sum or tilted
     int ofs[3][4];
+    // A third rectangle OpenCV does not read (absent, or of negative weight) gets weight 0
+    // and the first one's corners: adding 0 · sum leaves the value's bits as they were, and
+    // the loop has no branch on the rectangle count.
     float weight[3];
-    int rects;  // 2, or 3 when the third weight is positive (OpenCV reads it only then)
     float threshold;
     int left, right;
+    float leaf[2];  // a stump's leaves: [value < threshold, value >= threshold]
   };
+  // Per tree of the cascade: its first node and leaf, and whether it is a stump (one node,
+  // both children leaves), evaluated without a data-dependent branch.
+  struct ScanTree {
+    int first_node, first_leaf;
+    bool stump;
+  };
+  std::vector<ScanTree> trees_;
   struct LbpNode {
     int ofs[16];  // the 4 × 4 grid corners of the 3 × 3 blocks
     const int* subset;
@@ -114,6 +124,7 @@ class WindowScanner {
   int cols_, rows_, step_;  // of the integral images
   int norm_[4];             // corners of the 1-pixel-inset norm rectangle
   double norm_area_;
+  double reject_below_;  // nf below it: σ ≤ 10 for certain
   int stage_count_;
   std::vector<HaarNode> haar_;
   std::vector<LbpNode> lbp_;

@@ -308,8 +308,8 @@ TEST(CascadeTest, OurEvaluatorAcceptsExactlyTheWindowsOpenCvAccepts) {
 
 TEST(CascadeTest, WindowScannerPassesTheSameStagesAsTheEvaluatorAtEveryPosition) {
   // Every window of a rendered sheet (scaled down so the test stays short), stages passed
-  // compared, not only accept/reject: stock cascades with depth-2 trees and tilted
-  // features, and random Haar and LBP cascades on square and tall windows.
+  // compared, not only accept/reject: stock cascades of stumps, of depth-2 trees and with
+  // tilted features, and random Haar and LBP cascades on square and tall windows.
   cv::Mat sheet = cv::imread(std::string(MJRESCUE_SOURCE_DIR) + "/docs/worlds/street.png",
                              cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(sheet.empty());
@@ -317,6 +317,7 @@ TEST(CascadeTest, WindowScannerPassesTheSameStagesAsTheEvaluatorAtEveryPosition)
   Rng rng(31);
   std::vector<CascadeModel> models = {
       LoadCascade(kOpenCvData + "haarcascades/haarcascade_frontalface_alt2.xml"),
+      LoadCascade(kOpenCvData + "haarcascades/haarcascade_frontalface_default.xml"),  // stumps
       LoadCascade(kOpenCvData + "haarcascades/haarcascade_fullbody.xml"),
       LoadCascade(kOpenCvData + "lbpcascades/lbpcascade_frontalface_improved.xml")};
   for (const auto& [W, H] : {std::pair{20, 20}, std::pair{20, 30}}) {

@@ -40,15 +40,23 @@ NegativeSource::NegativeSource(std::vector<cv::Mat> images, int width, int heigh
   }
 }
 
-void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img,
-                          const std::vector<int>& passes, std::vector<Unit*>& out) const {
+void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img, double phase,
+                          bool full_resolution, const std::vector<Unit*>& slots) const {
   const int step_x = std::max(1, width_ / 2), step_y = std::max(1, height_ / 2);
   const bool tilted = cascade.needs_tilted();
+  // The offsets of each row class y mod step_y, in ascending x: one dense sweep of a level
+  // visits every pass's windows in (y, x) order, reading the integrals row by row instead
+  // of once per pass.
+  std::vector<std::vector<std::pair<int, Unit*>>> row_slots(step_y);
+  for (int p = 0; p < static_cast<int>(slots.size()); ++p) {
+    if (slots[p]) row_slots[p / step_x].push_back({p % step_x, slots[p]});
+  }
   // The same scales for every pass, so that one integral image serves all of them.
   const double first =
       std::max(static_cast<double>(width_) / img.cols, static_cast<double>(height_) / img.rows);
   cv::Mat scaled;
-  for (double scale = first;; scale *= std::sqrt(2.0)) {
+  for (double scale = first * phase;; scale *= std::sqrt(2.0)) {
+    if (scale >= 1.0 && !full_resolution) break;
     const double s = std::min(scale, 1.0);
     const cv::Mat* level = &img;
     if (s < 1.0) {
@@ -60,18 +68,36 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
     }
     const sensor::IntegralImages ii = sensor::IntegralImages::Of(*level, tilted);
     const sensor::WindowScanner scan(cascade, ii);
-    for (size_t k = 0; k < passes.size(); ++k) {
-      const int ox = passes[k] % (width_ / 2), oy = passes[k] / (width_ / 2);
-      Unit& u = *out[k];
-      for (int y = oy; y + height_ <= level->rows; y += step_y) {
-        for (int x = ox; x + width_ <= level->cols; x += step_x) {
-          ++u.scanned;
+    for (int y = 0; y + height_ <= level->rows; ++y) {
+      const std::vector<std::pair<int, Unit*>>& row = row_slots[y % step_y];
+      if (row.empty()) continue;
+      for (int bx = 0; bx + row[0].first + width_ <= level->cols; bx += step_x) {
+        for (const auto& [ox, unit] : row) {
+          const int x = bx + ox;
+          if (x + width_ > level->cols) break;
+          ++unit->scanned;
           if (scan.Accepts(x, y))
-            u.accepted.push_back((*level)(cv::Rect(x, y, width_, height_)).clone());
+            unit->accepted.push_back((*level)(cv::Rect(x, y, width_, height_)).clone());
         }
       }
     }
     if (s >= 1.0) break;
+  }
+}
+
+void NegativeSource::ScanFrame(const sensor::CascadeEvaluator& cascade, const cv::Mat& frame,
+                               Unit* unit) const {
+  const std::vector<Unit*> every_offset(passes(), unit);
+  cv::Mat mirrored;
+  cv::flip(frame, mirrored, 1);
+  // View v: scale chain v / 2 (chain c starts 2^(c/8) above the first, so the four chains
+  // together step by 2^(1/8)), of the frame (even v) or its mirror image (odd v). Only
+  // chain 0 reaches full resolution; the others stop short of it, where their windows
+  // would be chain 0's.
+  for (int view = 0; view < kFrameViews; ++view) {
+    const int chain = view / 2;
+    Scan(cascade, view % 2 ? mirrored : frame, std::pow(2.0, chain / 8.0), chain == 0,
+         every_offset);
   }
 }
 
@@ -90,8 +116,6 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
   long scanned = 0;
   threads = std::max(1, threads);
   const long images = static_cast<long>(images_.size());
-  std::vector<int> all_passes(passes());
-  for (int p = 0; p < passes(); ++p) all_passes[p] = p;
   while (static_cast<int>(out->size()) < n && scanned < max_windows && !exhausted()) {
     // Chunk size: from the windows a unit holds and the acceptance ratio measured so far,
     // about the units still needed (at least a few per thread; many more when few windows
@@ -156,7 +180,9 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
     auto scan_job = [&](size_t j) {
       Job& job = jobs[j];
       if (!job.passes.empty()) {
-        Scan(cascade, images_[job.image_or_frame], job.passes, job.units);
+        std::vector<Unit*> slots(passes(), nullptr);
+        for (size_t k = 0; k < job.passes.size(); ++k) slots[job.passes[k]] = job.units[k];
+        Scan(cascade, images_[job.image_or_frame], 1.0, true, slots);
         return;
       }
       cv::Mat frame;
@@ -166,15 +192,7 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
         if (stop) return;
         frame = std::move(frames[j]);
       }
-      std::vector<Unit> per_pass(all_passes.size());
-      std::vector<Unit*> ptrs;
-      for (Unit& u : per_pass) ptrs.push_back(&u);
-      Scan(cascade, frame, all_passes, ptrs);  // every offset of the frame
-      Unit& dst = *job.units[0];
-      for (Unit& u : per_pass) {
-        dst.scanned += u.scanned;
-        for (cv::Mat& m : u.accepted) dst.accepted.push_back(std::move(m));
-      }
+      ScanFrame(cascade, frame, job.units[0]);
     };
     auto work = [&] {
       try {

@@ -25,10 +25,15 @@ namespace mjr::training {
 /// image is one window" up to full resolution in steps of √2, windows stepping by half their
 /// size from the pass's offset (dx, dy) in [0, W/2) × [0, H/2), so no two passes share a
 /// window. Once the passes are used, and when a renderer is set, unit passes() · images + k
-/// is rendered frame k, scanned at every position (all offsets at once). Deterministic:
-/// what Mine returns depends only on the position, never on threads or chunking.
+/// is rendered frame k, scanned at every position in kFrameViews views: the frame and its
+/// mirror image, each on four √2 scale chains started 2^(c/8) apart (c = 0..3; only chain 0
+/// reaches full resolution), so that one render yields more than six times a frame's
+/// windows, none twice. Deterministic: what Mine returns depends only on the position, never on
+/// threads or chunking.
 class NegativeSource {
  public:
+  static constexpr int kFrameViews = 8;
+
   /// `images`: CV_8UC1, each at least one window in size.
   NegativeSource(std::vector<cv::Mat> images, int width, int height);
 
@@ -58,10 +63,13 @@ class NegativeSource {
     std::vector<cv::Mat> accepted;
     long scanned = 0;
   };
-  // Scans `img` once per scale for the windows of every offset in `passes`; out[i] gets
-  // pass passes[i]'s accepted windows and count.
-  void Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img,
-            const std::vector<int>& passes, std::vector<Unit*>& out) const;
+  // Scans `img` at the scales first · phase · √2^k below 1 (and at 1 when
+  // `full_resolution`), first making the whole image one window; slots[p] (null: skip) gets
+  // pass p's windows and count, each unit's in (scale, y, x) order.
+  void Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img, double phase,
+            bool full_resolution, const std::vector<Unit*>& slots) const;
+  // A rendered frame's kFrameViews views, every offset of each, into one unit.
+  void ScanFrame(const sensor::CascadeEvaluator& cascade, const cv::Mat& frame, Unit* unit) const;
   std::vector<cv::Mat> images_;
   int width_, height_;
   long next_ = 0;

@@ -178,19 +178,30 @@ struct LevelSamples {
   std::vector<double> w, s;  // s: LB only
 };
 
+// Two interleaved copies of the histograms (`copy` doubles apart: even samples into the
+// first, odd ones into the second, then added up), so that neighbouring samples in the same
+// bin do not wait on each other's store.
 template <bool kDense, bool kPairs>
-void Accumulate(const uint8_t* fb, const LevelSamples& ls, double* hist) {
+void Accumulate(const uint8_t* fb, const LevelSamples& ls, double* hist, size_t copy) {
   const int m = static_cast<int>(ls.w.size());
-  for (int j = 0; j < m; ++j) {
+  double* second = hist + copy;
+  auto add = [&](double* h, int j) {
     const int bin = fb[kDense ? j : ls.idx[j]];
     if (kPairs) {
-      double* h = hist + ls.offset[j] + 2 * bin;
-      h[0] += ls.w[j];
-      h[1] += ls.s[j];
+      double* p = h + ls.offset[j] + 2 * bin;
+      p[0] += ls.w[j];
+      p[1] += ls.s[j];
     } else {
-      hist[ls.offset[j] + bin] += ls.w[j];
+      h[ls.offset[j] + bin] += ls.w[j];
     }
+  };
+  int j = 0;
+  for (; j + 1 < m; j += 2) {
+    add(hist, j);
+    add(second, j + 1);
   }
+  if (j < m) add(hist, j);
+  for (size_t i = 0; i < copy; ++i) hist[i] += second[i];
 }
 
 // Grows one tree greedily, level by level: at each level one pass over the feature pool
@@ -239,7 +250,7 @@ std::vector<GrowNode> GrowTree(const RoundData& d, std::vector<ThreadBuffers>& t
 
     // Every open node's best split over the pool.
     for (ThreadBuffers& tb : tbs) {
-      tb.hist.resize(static_cast<size_t>(K) * kBins * 2);
+      tb.hist.resize(static_cast<size_t>(K) * kBins * 2 * 2);  // two copies
       tb.node.resize(kBins * 2);
       tb.best.assign(K, Split{});
     }
@@ -249,10 +260,13 @@ std::vector<GrowNode> GrowTree(const RoundData& d, std::vector<ThreadBuffers>& t
       if (f >= d.cached) tb.evaluations += N;
       double* hist = tb.hist.data();
       std::fill(tb.hist.begin(), tb.hist.end(), 0.0);
+      const size_t copy = tb.hist.size() / 2;
       if (dense) {
-        pairs ? Accumulate<true, true>(fb, ls, hist) : Accumulate<true, false>(fb, ls, hist);
+        pairs ? Accumulate<true, true>(fb, ls, hist, copy)
+              : Accumulate<true, false>(fb, ls, hist, copy);
       } else {
-        pairs ? Accumulate<false, true>(fb, ls, hist) : Accumulate<false, false>(fb, ls, hist);
+        pairs ? Accumulate<false, true>(fb, ls, hist, copy)
+              : Accumulate<false, false>(fb, ls, hist, copy);
       }
       for (int k = 0; k < K; ++k) {
         const double* h = hist + static_cast<size_t>(k) * kBins * 2;

@@ -1,8 +1,10 @@
 #include "training/cascade/cascade_trainer.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -146,6 +148,86 @@ TEST(CascadeTrainerTest, MiningTakesTheFirstAcceptedWindowsOfTheSweepWhateverThe
   EXPECT_GE(scanned, 1000);
   EXPECT_LT(scanned, 1000 + 2000);  // one unit holds fewer than 2000 windows here
   EXPECT_FALSE(capped.exhausted());
+}
+
+// The sweep as NegativeSource's header describes it, written out window by window with
+// the plain evaluator: `img` at the scales first · phase · √2^k (and at full resolution when
+// `full`), windows from (ox, oy) in steps of (sx, sy), in (scale, y, x) order.
+void ReferenceSweep(const sensor::CascadeEvaluator& ev, const cv::Mat& img, double phase, bool full,
+                    int ox, int oy, int sx, int sy, std::vector<cv::Mat>* accepted, long* scanned) {
+  const double first =
+      std::max(static_cast<double>(kW) / img.cols, static_cast<double>(kH) / img.rows);
+  for (double scale = first * phase;; scale *= std::sqrt(2.0)) {
+    if (scale >= 1.0 && !full) break;
+    cv::Mat level = img, scaled;
+    if (scale < 1.0) {
+      cv::resize(img, scaled,
+                 cv::Size(std::max(kW, static_cast<int>(std::lround(img.cols * scale))),
+                          std::max(kH, static_cast<int>(std::lround(img.rows * scale)))),
+                 0, 0, cv::INTER_LINEAR_EXACT);
+      level = scaled;
+    }
+    const sensor::IntegralImages ii = sensor::IntegralImages::Of(level, ev.needs_tilted());
+    for (int y = oy; y + kH <= level.rows; y += sy) {
+      for (int x = ox; x + kW <= level.cols; x += sx) {
+        ++*scanned;
+        if (ev.Accepts(ii, x, y)) accepted->push_back(level(cv::Rect(x, y, kW, kH)).clone());
+      }
+    }
+    if (scale >= 1.0) break;
+  }
+}
+
+void ExpectSameWindows(const std::vector<cv::Mat>& a, const std::vector<cv::Mat>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(cv::norm(a[i], b[i], cv::NORM_INF), 0) << i;
+}
+
+TEST(CascadeTrainerTest, TheSweepIsEveryPassOfEveryImageThenEveryViewOfEachFrame) {
+  Rng rng(12);
+  const std::vector<cv::Mat> backgrounds = {Noise(rng, 47, 31), Noise(rng, 30, 52)};
+  const sensor::CascadeEvaluator half(HalfCascade());
+  std::vector<cv::Mat> expected;
+  long expected_scanned = 0;
+  const int passes = (kW / 2) * (kH / 2);
+  for (long u = 0; u < passes * 2L; ++u) {
+    const int p = static_cast<int>(u / 2);
+    ReferenceSweep(half, backgrounds[u % 2], 1.0, true, p % (kW / 2), p / (kW / 2), kW / 2, kH / 2,
+                   &expected, &expected_scanned);
+  }
+  NegativeSource src(backgrounds, kW, kH);
+  std::vector<cv::Mat> got;
+  EXPECT_EQ(src.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &got), expected_scanned);
+  EXPECT_TRUE(src.exhausted());
+  ExpectSameWindows(got, expected);
+
+  // Frame 0: the frame and its mirror on the √2 chain, then both on the chains started
+  // 2^(1/8), 2^(2/8) and 2^(3/8) higher (without full resolution), every offset.
+  const cv::Mat frame = Noise(rng, 61, 45);
+  cv::Mat mirrored;
+  cv::flip(frame, mirrored, 1);
+  std::vector<cv::Mat> frame_windows;
+  long frame_scanned = 0;
+  for (int chain = 0; chain < 4; ++chain) {
+    for (const cv::Mat& img : {frame, mirrored}) {
+      ReferenceSweep(half, img, std::pow(2.0, chain / 8.0), chain == 0, 0, 0, 1, 1, &frame_windows,
+                     &frame_scanned);
+    }
+  }
+  NegativeSource rendered(backgrounds, kW, kH);
+  rendered.SetRenderer([&](long k) { return k == 0 ? frame : Noise(rng, 61, 45); });
+  rendered.Seek(rendered.background_units());
+  std::vector<cv::Mat> from_frame;
+  EXPECT_EQ(rendered.Mine(half, static_cast<int>(frame_windows.size()), 1,
+                          std::numeric_limits<long>::max(), &from_frame),
+            frame_scanned);
+  EXPECT_EQ(rendered.frames_used(), 1);
+  ExpectSameWindows(from_frame, frame_windows);
+  // The views hold more than six times the plain frame's windows.
+  long plain = 0;
+  std::vector<cv::Mat> unused;
+  ReferenceSweep(half, frame, 1.0, true, 0, 0, 1, 1, &unused, &plain);
+  EXPECT_GT(frame_scanned, 6 * plain);
 }
 
 TEST(CascadeTrainerTest, RenderedFramesContinueTheSweepWhenTheBackgroundsAreUsedUp) {
