@@ -82,7 +82,7 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
 
 std::function<int()> AddTrainCommand(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
-  CLI::App* cmd = app.add_subcommand("train", "Train a Haar cascade (resumes in --out)");
+  CLI::App* cmd = app.add_subcommand("train", "Train a Haar or LBP cascade (resumes in --out)");
   cmd->add_option("--data", a->data, "Dataset folder of mjrescue generate");
   cmd->add_option("--class", a->cls, "Class of the dataset (face_frontal, chair, ...)");
   cmd->add_option("--vec", a->vec, "Positives: opencv_createsamples .vec file");

@@ -213,10 +213,10 @@ WindowScanner::WindowScanner(const CascadeEvaluator& cascade, const IntegralImag
     const CascadeEvaluator::Node& root = cascade.nodes_[t.first_node];
     const bool stump = root.left <= 0 && root.right <= 0;
     trees_.push_back({t.first_node, t.first_leaf, stump});
-    if (stump && !haar_.empty()) {
-      HaarNode& h = haar_[t.first_node];
-      h.leaf[0] = cascade.leaves_[t.first_leaf - root.left];
-      h.leaf[1] = cascade.leaves_[t.first_leaf - root.right];
+    if (stump) {
+      float* leaf = haar_.empty() ? lbp_[t.first_node].leaf : haar_[t.first_node].leaf;
+      leaf[0] = cascade.leaves_[t.first_leaf - root.left];
+      leaf[1] = cascade.leaves_[t.first_leaf - root.right];
     }
   }
 }
@@ -268,20 +268,29 @@ int WindowScanner::StagesPassed(int x, int y) const {
           idx = haar_value(n) < n.threshold ? n.left : n.right;
         } while (idx > 0);
       } else {
-        do {
-          const LbpNode& n = lbp_[t.first_node + idx];
+        // The 16 grid corners read once; the 9 block sums from them.
+        auto goes_left = [this, offset](const LbpNode& n) {
           const int* s = sum_ + offset;
-          const int* o = n.ofs;
-          auto block = [s, o](int i, int j) {
-            return s[o[i * 4 + j]] - s[o[i * 4 + j + 1]] - s[o[(i + 1) * 4 + j]] +
-                   s[o[(i + 1) * 4 + j + 1]];
+          int v[16];
+          for (int k = 0; k < 16; ++k) v[k] = s[n.ofs[k]];
+          auto block = [&v](int i, int j) {
+            return v[i * 4 + j] - v[i * 4 + j + 1] - v[(i + 1) * 4 + j] + v[(i + 1) * 4 + j + 1];
           };
           const int c = block(1, 1);
           const int code = (block(0, 0) >= c ? 128 : 0) | (block(0, 1) >= c ? 64 : 0) |
                            (block(0, 2) >= c ? 32 : 0) | (block(1, 2) >= c ? 16 : 0) |
                            (block(2, 2) >= c ? 8 : 0) | (block(2, 1) >= c ? 4 : 0) |
                            (block(2, 0) >= c ? 2 : 0) | (block(1, 0) >= c ? 1 : 0);
-          idx = (n.subset[code >> 5] & (1 << (code & 31))) ? n.left : n.right;
+          return (n.subset[code >> 5] >> (code & 31)) & 1;
+        };
+        if (t.stump) {
+          const LbpNode& n = lbp_[t.first_node];
+          sum += n.leaf[goes_left(n) ^ 1];
+          continue;
+        }
+        do {
+          const LbpNode& n = lbp_[t.first_node + idx];
+          idx = goes_left(n) ? n.left : n.right;
         } while (idx > 0);
       }
       sum += leaves[t.first_leaf - idx];

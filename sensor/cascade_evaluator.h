@@ -117,6 +117,7 @@ class WindowScanner {
     int ofs[16];  // the 4 × 4 grid corners of the 3 × 3 blocks
     const int* subset;
     int left, right;
+    float leaf[2];  // a stump's leaves: [code in the subset, not in it]
   };
   const CascadeEvaluator& cascade_;
   const int* sum_;

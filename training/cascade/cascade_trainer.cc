@@ -190,7 +190,7 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
         std::unique_lock<std::mutex> lock(mutex);
         frame_ready.wait(lock, [&] { return stop || rendered > j; });
         if (stop) return;
-        frame = std::move(frames[j]);
+        frame = frames[j];  // shared: kept for the next chunk if this one stops before it
       }
       ScanFrame(cascade, frame, job.units[0]);
     };
@@ -207,7 +207,9 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
     if (rendering) {
       try {
         for (size_t j = 0; j < jobs.size() && !stop; ++j) {
-          cv::Mat frame = render_(jobs[j].image_or_frame);
+          const auto spare = spare_frames_.find(jobs[j].image_or_frame);
+          cv::Mat frame =
+              spare != spare_frames_.end() ? spare->second : render_(jobs[j].image_or_frame);
           if (frame.type() != CV_8UC1 || frame.cols < width_ || frame.rows < height_) {
             throw std::runtime_error("rendered negative frame " +
                                      std::to_string(jobs[j].image_or_frame) +
@@ -244,6 +246,15 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
         if (static_cast<int>(out->size()) < n) out->push_back(std::move(m));
       }
       ++next_;
+    }
+    // Frames rendered but not consumed (the stage had its negatives before them) serve the
+    // next chunk, usually the next stage's first, instead of being rendered again.
+    if (rendering) {
+      spare_frames_.clear();
+      for (size_t j = 0; j < jobs.size(); ++j) {
+        if (jobs[j].image_or_frame >= frames_used())
+          spare_frames_[jobs[j].image_or_frame] = frames[j];
+      }
     }
     if (progress) progress(scanned, static_cast<int>(out->size()));
   }

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,7 @@ class NegativeSource {
   int width_, height_;
   long next_ = 0;
   std::function<cv::Mat(long)> render_;
+  std::map<long, cv::Mat> spare_frames_;  // rendered, not yet consumed: frame number → frame
   // Measured on the last chunk, only to size the next one.
   double windows_per_unit_ = 0, acceptance_ = 0;
   long last_units_ = 0;

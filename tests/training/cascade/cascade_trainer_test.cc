@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -248,6 +249,15 @@ TEST(CascadeTrainerTest, RenderedFramesContinueTheSweepWhenTheBackgroundsAreUsed
   EXPECT_FALSE(src.exhausted());
   EXPECT_GT(src.frames_used(), 0);
   EXPECT_EQ(src.position(), src.background_units() + src.frames_used());
+  // The next stage's mining continues where this one stopped, and the frames rendered but
+  // not consumed are not rendered again.
+  std::vector<cv::Mat> next_stage;
+  src.Mine(half, 2000, 2, std::numeric_limits<long>::max(), &next_stage);
+  ASSERT_EQ(next_stage.size(), 2000u);
+  std::vector<long> sorted = asked;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end())
+      << "a frame was rendered twice";
   // Frames are asked for by number, so a resumed sweep renders the same ones again.
   NegativeSource again(backgrounds, kW, kH);
   again.SetRenderer(render);

@@ -269,6 +269,16 @@ TEST(StageTrainerTest, FastFeatureValuesEqualTheEvaluatorsForEveryFeature) {
   EXPECT_EQ(mismatches, 0);
 }
 
+// Trains one stage on two threads and checks that it meets its rates.
+StageResult TrainMeetingRates(const sensor::CascadeModel& features, const TrainingSet& set,
+                              StageOptions o) {
+  o.threads = 2;
+  const StageResult r = TrainStage(features, set.pos, set.neg, o);
+  EXPECT_GE(r.hit_rate, o.min_hit_rate);
+  EXPECT_LE(r.false_alarm, o.max_false_alarm);
+  return r;
+}
+
 TEST(StageTrainerTest, EveryBoostTypeSeparatesThePatternFromNoise) {
   const TrainingSet set = PatternAndNoise(5);
   const sensor::CascadeModel features = Model(GenerateHaarFeatures(kW, kH, HaarMode::kBasic), {});
@@ -277,10 +287,7 @@ TEST(StageTrainerTest, EveryBoostTypeSeparatesThePatternFromNoise) {
     SCOPED_TRACE(BoostTypeName(type));
     StageOptions o;
     o.boost = type;
-    o.threads = 2;
-    const StageResult r = TrainStage(features, set.pos, set.neg, o);
-    EXPECT_GE(r.hit_rate, o.min_hit_rate);
-    EXPECT_LE(r.false_alarm, o.max_false_alarm);
+    const StageResult r = TrainMeetingRates(features, set, o);
     EXPECT_FALSE(r.stalled);
     ExpectEvaluatorsAgreeWithTheTrainer(features, r, set);
   }
@@ -294,10 +301,7 @@ TEST(StageTrainerTest, DepthTwoTreesAreEvaluatedAsTrained) {
     StageOptions o;
     o.boost = type;
     o.max_depth = 2;
-    o.threads = 2;
-    const StageResult r = TrainStage(features, set.pos, set.neg, o);
-    EXPECT_GE(r.hit_rate, o.min_hit_rate);
-    EXPECT_LE(r.false_alarm, o.max_false_alarm);
+    const StageResult r = TrainMeetingRates(features, set, o);
     size_t deep = 0;
     for (const sensor::CascadeTree& t : r.stage.trees) {
       ASSERT_LE(t.nodes.size(), 3u);
@@ -316,10 +320,7 @@ TEST(StageTrainerTest, LbpStagesSeparateThePatternAndTheEvaluatorsAgree) {
     SCOPED_TRACE(depth);
     StageOptions o;
     o.max_depth = depth;
-    o.threads = 2;
-    const StageResult r = TrainStage(features, set.pos, set.neg, o);
-    EXPECT_GE(r.hit_rate, o.min_hit_rate);
-    EXPECT_LE(r.false_alarm, o.max_false_alarm);
+    const StageResult r = TrainMeetingRates(features, set, o);
     for (const sensor::CascadeTree& t : r.stage.trees) {
       for (const sensor::CascadeNode& n : t.nodes)
         EXPECT_NE(n.subset, (std::array<int, 8>{})) << "a split sends some codes left";
