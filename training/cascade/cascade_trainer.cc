@@ -76,8 +76,10 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
           const int x = bx + ox;
           if (x + width_ > level->cols) break;
           ++unit->scanned;
-          if (scan.Accepts(x, y))
+          if (scan.Accepts(x, y)) {
             unit->accepted.push_back((*level)(cv::Rect(x, y, width_, height_)).clone());
+            unit->accepted_at.push_back(unit->scanned);
+          }
         }
       }
     }
@@ -241,10 +243,14 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
     acceptance_ = chunk_windows > 0 ? static_cast<double>(chunk_accepted) / chunk_windows : 0;
     for (long k = 0; k < count; ++k) {
       if (static_cast<int>(out->size()) >= n || scanned >= max_windows) break;
-      scanned += found[k].scanned;
-      for (cv::Mat& m : found[k].accepted) {
-        if (static_cast<int>(out->size()) < n) out->push_back(std::move(m));
-      }
+      Unit& u = found[k];
+      const size_t take = std::min(u.accepted.size(), static_cast<size_t>(n) - out->size());
+      for (size_t i = 0; i < take; ++i) out->push_back(std::move(u.accepted[i]));
+      // The windows the sweep needed: up to the n-th accepted one when this unit completes
+      // n (the rest of the unit is skipped all the same), as traincascade's acceptance
+      // ratio counts them.
+      scanned +=
+          static_cast<int>(out->size()) == n && take > 0 ? u.accepted_at[take - 1] : u.scanned;
       ++next_;
     }
     // Frames rendered but not consumed (the stage had its negatives before them) serve the

@@ -45,8 +45,11 @@ class NegativeSource {
   /// Appends to `out` the windows (width × height) that `cascade` accepts, in sweep order,
   /// until `out` holds `n`, `max_windows` windows were scanned (checked between units), or
   /// the sweep is used up. Scans on `threads` threads; `progress(scanned, found)` (may be
-  /// empty) is called now and then from this thread. Returns the number of windows scanned
-  /// in the units consumed. exhausted() tells whether the sweep ended.
+  /// empty) is called now and then from this thread. Returns the number of windows the
+  /// sweep needed: those of the units consumed, the last one only up to the n-th accepted
+  /// window when it completes n (the acceptance ratio is n over this, as traincascade's).
+  /// The next call starts at the next unit either way. exhausted() tells whether the sweep
+  /// ended.
   long Mine(const sensor::CascadeEvaluator& cascade, int n, int threads, long max_windows,
             std::vector<cv::Mat>* out, const std::function<void(long, int)>& progress = {});
   bool exhausted() const { return !render_ && next_ >= background_units(); }
@@ -62,6 +65,7 @@ class NegativeSource {
  private:
   struct Unit {
     std::vector<cv::Mat> accepted;
+    std::vector<long> accepted_at;  // windows of the unit scanned up to each accepted one
     long scanned = 0;
   };
   // Scans `img` at the scales first · phase · √2^k below 1 (and at 1 when

@@ -154,8 +154,10 @@ TEST(CascadeTrainerTest, MiningTakesTheFirstAcceptedWindowsOfTheSweepWhateverThe
 // The sweep as NegativeSource's header describes it, written out window by window with
 // the plain evaluator: `img` at the scales first · phase · √2^k (and at full resolution when
 // `full`), windows from (ox, oy) in steps of (sx, sy), in (scale, y, x) order.
+// accepted_at (when given) gets *scanned as it stood at each accepted window.
 void ReferenceSweep(const sensor::CascadeEvaluator& ev, const cv::Mat& img, double phase, bool full,
-                    int ox, int oy, int sx, int sy, std::vector<cv::Mat>* accepted, long* scanned) {
+                    int ox, int oy, int sx, int sy, std::vector<cv::Mat>* accepted, long* scanned,
+                    std::vector<long>* accepted_at = nullptr) {
   const double first =
       std::max(static_cast<double>(kW) / img.cols, static_cast<double>(kH) / img.rows);
   for (double scale = first * phase;; scale *= std::sqrt(2.0)) {
@@ -172,7 +174,9 @@ void ReferenceSweep(const sensor::CascadeEvaluator& ev, const cv::Mat& img, doub
     for (int y = oy; y + kH <= level.rows; y += sy) {
       for (int x = ox; x + kW <= level.cols; x += sx) {
         ++*scanned;
-        if (ev.Accepts(ii, x, y)) accepted->push_back(level(cv::Rect(x, y, kW, kH)).clone());
+        if (!ev.Accepts(ii, x, y)) continue;
+        accepted->push_back(level(cv::Rect(x, y, kW, kH)).clone());
+        if (accepted_at) accepted_at->push_back(*scanned);
       }
     }
     if (scale >= 1.0) break;
@@ -189,18 +193,26 @@ TEST(CascadeTrainerTest, TheSweepIsEveryPassOfEveryImageThenEveryViewOfEachFrame
   const std::vector<cv::Mat> backgrounds = {Noise(rng, 47, 31), Noise(rng, 30, 52)};
   const sensor::CascadeEvaluator half(HalfCascade());
   std::vector<cv::Mat> expected;
+  std::vector<long> expected_at;
   long expected_scanned = 0;
   const int passes = (kW / 2) * (kH / 2);
   for (long u = 0; u < passes * 2L; ++u) {
     const int p = static_cast<int>(u / 2);
     ReferenceSweep(half, backgrounds[u % 2], 1.0, true, p % (kW / 2), p / (kW / 2), kW / 2, kH / 2,
-                   &expected, &expected_scanned);
+                   &expected, &expected_scanned, &expected_at);
   }
   NegativeSource src(backgrounds, kW, kH);
   std::vector<cv::Mat> got;
   EXPECT_EQ(src.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &got), expected_scanned);
   EXPECT_TRUE(src.exhausted());
   ExpectSameWindows(got, expected);
+  // Mining 500: the windows counted are those up to the 500th accepted one, as
+  // traincascade's acceptance ratio counts them.
+  NegativeSource first(backgrounds, kW, kH);
+  std::vector<cv::Mat> five_hundred;
+  ASSERT_GT(expected.size(), 500u);
+  EXPECT_EQ(first.Mine(half, 500, 2, std::numeric_limits<long>::max(), &five_hundred),
+            expected_at[499]);
 
   // Frame 0: the frame and its mirror on the √2 chain, then both on the chains started
   // 2^(1/8), 2^(2/8) and 2^(3/8) higher (without full resolution), every offset.
@@ -208,11 +220,12 @@ TEST(CascadeTrainerTest, TheSweepIsEveryPassOfEveryImageThenEveryViewOfEachFrame
   cv::Mat mirrored;
   cv::flip(frame, mirrored, 1);
   std::vector<cv::Mat> frame_windows;
+  std::vector<long> frame_at;
   long frame_scanned = 0;
   for (int chain = 0; chain < 4; ++chain) {
     for (const cv::Mat& img : {frame, mirrored}) {
       ReferenceSweep(half, img, std::pow(2.0, chain / 8.0), chain == 0, 0, 0, 1, 1, &frame_windows,
-                     &frame_scanned);
+                     &frame_scanned, &frame_at);
     }
   }
   NegativeSource rendered(backgrounds, kW, kH);
@@ -221,7 +234,7 @@ TEST(CascadeTrainerTest, TheSweepIsEveryPassOfEveryImageThenEveryViewOfEachFrame
   std::vector<cv::Mat> from_frame;
   EXPECT_EQ(rendered.Mine(half, static_cast<int>(frame_windows.size()), 1,
                           std::numeric_limits<long>::max(), &from_frame),
-            frame_scanned);
+            frame_at.back());
   EXPECT_EQ(rendered.frames_used(), 1);
   ExpectSameWindows(from_frame, frame_windows);
   // The views hold more than six times the plain frame's windows.
