@@ -130,38 +130,37 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
     } else if (windows_per_unit_ > 0) {
       units = std::max(units, 2 * last_units_);  // nothing accepted yet: twice as far
     }
-    const bool frames_next = next_ >= background_units();
+    // A chunk is of one kind: backgrounds, or rendered frames once those are used up.
+    const bool rendering = next_ >= background_units();
     // Frames cost a render each: chunks of them stay short, so a stage renders few extra.
-    units = std::min(units, frames_next ? 64L : 64L * images + 1024);
+    units = std::min(units, rendering ? 64L : 64L * images + 1024);
     long end = next_ + units;
-    if (!render_) end = std::min(end, background_units());
-    if (next_ < background_units()) end = std::min(end, background_units());  // one kind
+    if (!rendering) end = std::min(end, background_units());
     const long count = end - next_;
     last_units_ = count;
     std::vector<Unit> found(count);
 
-    // Jobs: one per background image (all its passes in the chunk) or per rendered frame.
+    // Jobs: one per background image (slots[p]: the unit of its pass p in the chunk, null
+    // for the others) or per rendered frame (its unit).
     struct Job {
       long image_or_frame;
-      std::vector<int> passes;
-      std::vector<Unit*> units;
+      std::vector<Unit*> slots;
+      Unit* frame_unit = nullptr;
     };
     std::vector<Job> jobs;
-    if (next_ < background_units()) {
+    if (!rendering) {
       std::vector<long> job_of(images, -1);
       for (long u = next_; u < end; ++u) {
         const long img = u % images;
         if (job_of[img] < 0) {
           job_of[img] = static_cast<long>(jobs.size());
-          jobs.push_back({img, {}, {}});
+          jobs.push_back({img, std::vector<Unit*>(passes(), nullptr)});
         }
-        Job& j = jobs[job_of[img]];
-        j.passes.push_back(static_cast<int>(u / images));
-        j.units.push_back(&found[u - next_]);
+        jobs[job_of[img]].slots[u / images] = &found[u - next_];
       }
     } else {
       for (long u = next_; u < end; ++u)
-        jobs.push_back({u - background_units(), {}, {&found[u - next_]}});
+        jobs.push_back({u - background_units(), {}, &found[u - next_]});
     }
     // Frames are rendered here, on the calling thread (a renderer's GL context belongs to
     // the thread that made it), while the other threads scan the frames already rendered.
@@ -181,10 +180,8 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
     };
     auto scan_job = [&](size_t j) {
       Job& job = jobs[j];
-      if (!job.passes.empty()) {
-        std::vector<Unit*> slots(passes(), nullptr);
-        for (size_t k = 0; k < job.passes.size(); ++k) slots[job.passes[k]] = job.units[k];
-        Scan(cascade, images_[job.image_or_frame], 1.0, true, slots);
+      if (!rendering) {
+        Scan(cascade, images_[job.image_or_frame], 1.0, true, job.slots);
         return;
       }
       cv::Mat frame;
@@ -194,7 +191,7 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
         if (stop) return;
         frame = frames[j];  // shared: kept for the next chunk if this one stops before it
       }
-      ScanFrame(cascade, frame, job.units[0]);
+      ScanFrame(cascade, frame, job.frame_unit);
     };
     auto work = [&] {
       try {
@@ -203,7 +200,6 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
         fail();
       }
     };
-    const bool rendering = next_ >= background_units();
     std::vector<std::thread> pool;
     for (int t = rendering ? 0 : 1; t < threads; ++t) pool.emplace_back(work);
     if (rendering) {
@@ -238,7 +234,7 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
     }
     // A chunk's measurements size the next chunk of its kind; the first chunk of frames
     // starts afresh.
-    const bool frames_after = next_ + count >= background_units() && !frames_next;
+    const bool frames_after = next_ + count >= background_units() && !rendering;
     windows_per_unit_ = frames_after ? 0 : static_cast<double>(chunk_windows) / count;
     acceptance_ = chunk_windows > 0 ? static_cast<double>(chunk_accepted) / chunk_windows : 0;
     for (long k = 0; k < count; ++k) {

@@ -265,7 +265,7 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
         std::fprintf(
             progress,
             "stage %2d: %3zu trees  hit %.4f  false alarm %.4f  acceptance %.3e (%ld windows, "
-            "%ld frames rendered)  mining %.1f s (%.2f M windows/s)  features %.1f s (%.0f M "
+            "%ld rendered frames)  mining %.1f s (%.2f M windows/s)  features %.1f s (%.0f M "
             "evals/s)  boosting %.1f s  peak %.0f MB\n",
             s.index, sr.stage.trees.size(), sr.hit_rate, sr.false_alarm, s.acceptance_ratio,
             s.windows_scanned, frames, s.seconds_mining,
@@ -276,14 +276,13 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
         std::fflush(progress);
       },
       done,
-      [&](int stage, long scanned, int found) {
+      [&](int stage, long /*scanned*/, int found) {
         if (!progress) return;
         if (stage != bar_stage) {
           bar = std::make_unique<ProgressBar>(o.num_neg, 0, progress,
                                               ProgressStyle{"negatives", "neg/s", 0, 24});
           bar_stage = stage;
         }
-        (void)scanned;
         bar->Update(found);
       });
   if (bar) bar->Finish();
