@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -49,6 +50,21 @@ void DetectOptions::Validate() const {
       (min_size.width > max_size.width || min_size.height > max_size.height))
     Bad("min_size (" + SizeText(min_size) + ") must not exceed max_size (" + SizeText(max_size) +
         ")");
+  if (edges.enabled) {
+    const EdgePruning& e = edges;
+    if (!(std::isfinite(e.canny_low) && e.canny_low >= 0 && std::isfinite(e.canny_high) &&
+          e.canny_high >= e.canny_low)) {
+      std::ostringstream s;
+      s << "Canny thresholds (" << e.canny_low << ", " << e.canny_high
+        << ") must be finite, >= 0 and low <= high";
+      Bad(s.str());
+    }
+    if (!(e.min_density >= 0 && e.min_density <= 1)) {
+      std::ostringstream s;
+      s << "min_edge_density (" << e.min_density << ") must be in [0, 1]";
+      Bad(s.str());
+    }
+  }
 }
 
 namespace internal {
@@ -99,9 +115,21 @@ std::vector<float> DetectionScales(cv::Size image, cv::Size window, const Detect
 }
 
 std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int group_threshold,
-                                      double eps, std::vector<int>* weights) {
+                                      double eps, std::vector<int>* weights,
+                                      const std::vector<double>* level_weights,
+                                      std::vector<double>* out_level_weights) {
+  if (level_weights && level_weights->size() != rects.size())
+    throw std::invalid_argument("GroupRectangles: " + std::to_string(level_weights->size()) +
+                                " level weights for " + std::to_string(rects.size()) +
+                                " rectangles");
   if (group_threshold <= 0 || rects.empty()) {
     if (weights) weights->assign(rects.size(), 1);
+    if (out_level_weights) {
+      if (level_weights)
+        *out_level_weights = *level_weights;
+      else
+        out_level_weights->assign(rects.size(), 0);
+    }
     return rects;
   }
   // OpenCV's SimilarRects: every edge within eps × the mean of the smaller sides.
@@ -113,7 +141,10 @@ std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int gr
   };
 
   // Clusters: connected components of the similarity graph (cv::partition), numbered in
-  // order of their first member.
+  // order of their first member. Components do not depend on the order pairs are joined in,
+  // so the pairs are found in a sweep by x: a rectangle similar to r lies at most
+  // eps · (r.width + r.height) / 2 to its right (that bounds delta), which keeps a scan of
+  // tens of thousands of windows (ROC with few stages) far from quadratic.
   const int n = static_cast<int>(rects.size());
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -121,29 +152,38 @@ std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int gr
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < i; ++j) {
-      if (similar(rects[i], rects[j])) {
-        const int a = find(i), b = find(j);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  std::vector<int> by_x(n);
+  std::iota(by_x.begin(), by_x.end(), 0);
+  std::stable_sort(by_x.begin(), by_x.end(),
+                   [&rects](int a, int b) { return rects[a].x < rects[b].x; });
+  for (int a = 0; a < n; ++a) {
+    const cv::Rect& ra = rects[by_x[a]];
+    const double reach = eps * (ra.width + ra.height) * 0.5;
+    for (int b = a + 1; b < n && rects[by_x[b]].x - ra.x <= reach; ++b) {
+      if (similar(ra, rects[by_x[b]])) {
+        const int i = find(by_x[a]), j = find(by_x[b]);
+        if (i != j) parent[std::max(i, j)] = std::min(i, j);
       }
     }
   }
   std::vector<int> class_of_root(n, -1);
   std::vector<cv::Rect> sums;
   std::vector<int> counts;
+  std::vector<double> best_weight;
   for (int i = 0; i < n; ++i) {
     int& c = class_of_root[find(i)];
     if (c < 0) {
       c = static_cast<int>(sums.size());
       sums.emplace_back();
       counts.push_back(0);
+      best_weight.push_back(-std::numeric_limits<double>::infinity());
     }
     sums[c].x += rects[i].x;
     sums[c].y += rects[i].y;
     sums[c].width += rects[i].width;
     sums[c].height += rects[i].height;
     ++counts[c];
+    if (level_weights) best_weight[c] = std::max(best_weight[c], (*level_weights)[i]);
   }
 
   // The mean of each cluster, as OpenCV computes it: float reciprocal, float products.
@@ -162,6 +202,7 @@ std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int gr
   // or when this one has fewer than 3 (a small face inside a large one).
   std::vector<cv::Rect> out;
   if (weights) weights->clear();
+  if (out_level_weights) out_level_weights->clear();
   for (int i = 0; i < classes; ++i) {
     const cv::Rect& r1 = means[i];
     const int n1 = counts[i];
@@ -178,6 +219,7 @@ std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int gr
     if (inside) continue;
     out.push_back(r1);
     if (weights) weights->push_back(n1);
+    if (out_level_weights) out_level_weights->push_back(level_weights ? best_weight[i] : 0);
   }
   return out;
 }
@@ -186,18 +228,48 @@ std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int gr
 
 CascadeDetector::CascadeDetector(const CascadeModel& model) : evaluator_(model) {}
 
-std::vector<cv::Rect> CascadeDetector::Detect(const cv::Mat& grey, const DetectOptions& options,
-                                              std::vector<int>* neighbors) const {
+// What one scan of an image found: the accepted windows of the whole cascade with their
+// last stage's sums, or (all_stages) every window that passed at least one stage with the
+// sums of all the stages it was evaluated on, `stride` values per window.
+struct CascadeDetector::Scan {
+  std::vector<cv::Rect> boxes;
+  std::vector<int> passed;
+  std::vector<double> sums;
+  int stride = 1;
+  DetectStats stats;
+};
+
+CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOptions& options,
+                                           bool all_stages) const {
   options.Validate();
-  if (neighbors) neighbors->clear();
-  if (grey.empty()) return {};
+  Scan out;
+  const int stages = evaluator_.stage_count();
+  out.stride = all_stages ? std::max(stages, 1) : 1;
+  if (grey.empty()) return out;
   if (grey.type() != CV_8UC1)
     throw std::invalid_argument("CascadeDetector::Detect: expected a CV_8UC1 image, got type " +
                                 std::to_string(grey.type()));
   const CascadeModel& model = evaluator_.model();
   const cv::Size window(model.width, model.height);
   const std::vector<float> scales = internal::DetectionScales(grey.size(), window, options);
-  if (scales.empty()) return {};
+  if (scales.empty()) return out;
+
+  // Edge pruning: the count of Canny edge pixels of the original image in each window, from
+  // the integral of the edge map.
+  cv::Mat edge_sum;
+  if (options.edges.enabled) {
+    cv::Mat edges;
+    cv::Canny(grey, edges, options.edges.canny_low, options.edges.canny_high);
+    cv::integral(edges / 255, edge_sum, CV_32S);
+  }
+  auto too_flat = [&](const cv::Rect& r) {
+    const cv::Rect c = r & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (c.area() <= 0) return true;
+    const int n = edge_sum.at<int>(c.y, c.x) - edge_sum.at<int>(c.y, c.x + c.width) -
+                  edge_sum.at<int>(c.y + c.height, c.x) +
+                  edge_sum.at<int>(c.y + c.height, c.x + c.width);
+    return n < options.edges.min_density * c.area();
+  };
 
   // OpenCV splits each scale's rows into the same number of stripes, one per 32 window
   // positions of the first scale's row, each a whole number of steps high; rows past the
@@ -211,9 +283,14 @@ std::vector<cv::Rect> CascadeDetector::Detect(const cv::Mat& grey, const DetectO
   };
   const int stripes =
       static_cast<int>(std::ceil(working_size(resized_size(scales[0])).width / 32.0));
-  if (stripes == 0) return {};
+  if (stripes == 0) return out;
 
-  std::vector<cv::Rect> candidates;
+  struct Row {
+    std::vector<cv::Rect> boxes;
+    std::vector<int> passed;
+    std::vector<double> sums;
+    long windows = 0, pruned = 0;
+  };
   for (const float s : scales) {
     const cv::Size resized = resized_size(s);
     const cv::Size positions = working_size(resized);
@@ -234,44 +311,107 @@ std::vector<cv::Rect> CascadeDetector::Detect(const cv::Mat& grey, const DetectO
 
     // Rows in parallel, each into its own list, concatenated in row order: deterministic.
     const int rows = (y_end + step - 1) / step;
-    std::vector<std::vector<cv::Rect>> found(rows);
+    std::vector<Row> found(rows);
     cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+      std::vector<double> sums(std::max(stages, 1));
       for (int r = range.start; r < range.end; ++r) {
         const int y = r * step;
+        Row& row = found[r];
         for (int x = 0; x < positions.width; x += step) {
-          const int passed = scanner.StagesPassed(x, y);
-          if (passed == evaluator_.stage_count()) {
-            found[r].emplace_back(Round(static_cast<float>(x) * s),
-                                  Round(static_cast<float>(y) * s), box.width, box.height);
+          const cv::Rect rect(Round(static_cast<float>(x) * s), Round(static_cast<float>(y) * s),
+                              box.width, box.height);
+          ++row.windows;
+          // A pruned window counts as rejected by the first stage: it skips the next
+          // position too.
+          if (options.edges.enabled && too_flat(rect)) {
+            ++row.pruned;
+            x += step;
+            continue;
+          }
+          const int passed = scanner.StagesPassed(x, y, sums.data());
+          if (all_stages ? passed >= 1 : passed == stages) {
+            row.boxes.push_back(rect);
+            row.passed.push_back(passed);
+            if (all_stages)
+              row.sums.insert(row.sums.end(), sums.begin(), sums.begin() + out.stride);
+            else
+              row.sums.push_back(stages > 0 ? sums[stages - 1] : 0);
           }
           // A window rejected by the first stage skips the next position too.
           if (passed == 0) x += step;
         }
       }
     });
-    for (const std::vector<cv::Rect>& row : found)
-      candidates.insert(candidates.end(), row.begin(), row.end());
+    for (Row& row : found) {
+      out.boxes.insert(out.boxes.end(), row.boxes.begin(), row.boxes.end());
+      out.passed.insert(out.passed.end(), row.passed.begin(), row.passed.end());
+      out.sums.insert(out.sums.end(), row.sums.begin(), row.sums.end());
+      out.stats.windows += row.windows;
+      out.stats.pruned += row.pruned;
+    }
   }
+  return out;
+}
 
+std::vector<Detection> CascadeDetector::Group(const cv::Mat& grey, const DetectOptions& options,
+                                              const std::vector<cv::Rect>& boxes,
+                                              const std::vector<double>& weights) const {
   // Group, then clip to the image (cv::CascadeClassifier clips after grouping).
   std::vector<int> counts;
-  const std::vector<cv::Rect> grouped =
-      internal::GroupRectangles(candidates, options.min_neighbors, kGroupEps, &counts);
+  std::vector<double> scores;
+  const std::vector<cv::Rect> grouped = internal::GroupRectangles(
+      boxes, options.min_neighbors, kGroupEps, &counts, &weights, &scores);
   const cv::Rect image(0, 0, grey.cols, grey.rows);
-  std::vector<std::pair<cv::Rect, int>> kept;
+  std::vector<Detection> kept;
   for (size_t i = 0; i < grouped.size(); ++i) {
     const cv::Rect r = grouped[i] & image;
-    if (r.area() > 0) kept.emplace_back(r, counts[i]);
+    if (r.area() > 0) kept.push_back({r, counts[i], scores[i]});
   }
-  std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) {
-    return std::tie(a.first.x, a.first.y, a.first.width, a.first.height, a.second) <
-           std::tie(b.first.x, b.first.y, b.first.width, b.first.height, b.second);
+  std::sort(kept.begin(), kept.end(), [](const Detection& a, const Detection& b) {
+    return std::tie(a.box.x, a.box.y, a.box.width, a.box.height, a.neighbors, a.score) <
+           std::tie(b.box.x, b.box.y, b.box.width, b.box.height, b.neighbors, b.score);
   });
+  return kept;
+}
+
+std::vector<Detection> CascadeDetector::DetectScored(const cv::Mat& grey,
+                                                     const DetectOptions& options,
+                                                     DetectStats* stats) const {
+  const Scan scan = Run(grey, options, false);
+  if (stats) *stats = scan.stats;
+  if (scan.boxes.empty()) return {};
+  return Group(grey, options, scan.boxes, scan.sums);
+}
+
+std::vector<cv::Rect> CascadeDetector::Detect(const cv::Mat& grey, const DetectOptions& options,
+                                              std::vector<int>* neighbors) const {
+  const std::vector<Detection> found = DetectScored(grey, options);
+  if (neighbors) neighbors->clear();
   std::vector<cv::Rect> out;
-  out.reserve(kept.size());
-  for (const auto& [r, k] : kept) {
-    out.push_back(r);
-    if (neighbors) neighbors->push_back(k);
+  out.reserve(found.size());
+  for (const Detection& d : found) {
+    out.push_back(d.box);
+    if (neighbors) neighbors->push_back(d.neighbors);
+  }
+  return out;
+}
+
+std::vector<std::vector<Detection>> CascadeDetector::DetectByStages(
+    const cv::Mat& grey, const DetectOptions& options) const {
+  const Scan scan = Run(grey, options, true);
+  const int stages = evaluator_.stage_count();
+  std::vector<std::vector<Detection>> out(stages);
+  std::vector<cv::Rect> boxes;
+  std::vector<double> weights;
+  for (int k = 1; k <= stages; ++k) {
+    boxes.clear();
+    weights.clear();
+    for (size_t w = 0; w < scan.boxes.size(); ++w) {
+      if (scan.passed[w] < k) continue;
+      boxes.push_back(scan.boxes[w]);
+      weights.push_back(scan.sums[w * scan.stride + k - 1]);
+    }
+    if (!boxes.empty()) out[k - 1] = Group(grey, options, boxes, weights);
   }
   return out;
 }

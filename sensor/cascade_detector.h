@@ -13,6 +13,16 @@
 
 namespace mjr::sensor {
 
+/// Edge pruning (ours; OpenCV 4 ignores CASCADE_DO_CANNY_PRUNING): windows in which too few
+/// pixels are Canny edges of the original image are dropped before the cascade runs
+/// (dissertation section 6.3.2).
+struct EdgePruning {
+  bool enabled = false;
+  double canny_low = 50;     ///< cv::Canny hysteresis thresholds, grey-level gradients
+  double canny_high = 150;   ///< >= canny_low
+  double min_density = 0.05; ///< share of the window's pixels that must be edges, [0, 1]
+};
+
 /// The parameters of detectMultiScale, with OpenCV's defaults.
 struct DetectOptions {
   double scale_factor = 1.1;  ///< ratio of consecutive pyramid scales; finite, > 1
@@ -24,9 +34,27 @@ struct DetectOptions {
   /// Largest window, pixels; a zero width or height means the image size. Each component
   /// >= 0, and >= min_size's when both are set.
   cv::Size max_size{};
+  EdgePruning edges;  ///< off by default (OpenCV's behaviour)
 
   /// Throws std::invalid_argument naming the bad field and its value.
   void Validate() const;
+};
+
+/// One detection: a cluster of accepted windows.
+struct Detection {
+  cv::Rect box;       ///< pixels, clipped to the image
+  int neighbors = 0;  ///< windows in the cluster (1 when min_neighbors is 0)
+  /// OpenCV's level weight (detectMultiScale3 with outputRejectLevels): the largest sum of
+  /// the last stage over the cluster's windows. Higher is more confident.
+  double score = 0;
+};
+
+/// What a detection scanned.
+struct DetectStats {
+  long windows = 0;  ///< window positions visited, over all scales
+  /// Of them, dropped by edge pruning before the cascade (each such window also skips the
+  /// next position, as a first-stage rejection does).
+  long pruned = 0;
 };
 
 /// Detects a cascade's objects at all scales. Immutable after construction, so one detector
@@ -42,9 +70,25 @@ class CascadeDetector {
   std::vector<cv::Rect> Detect(const cv::Mat& grey, const DetectOptions& options,
                                std::vector<int>* neighbors = nullptr) const;
 
+  /// The same detections with their scores, in the same order; `stats` (optional) receives
+  /// the window counts.
+  std::vector<Detection> DetectScored(const cv::Mat& grey, const DetectOptions& options,
+                                      DetectStats* stats = nullptr) const;
+
+  /// The detections of the cascade cut to its first k stages, for every k in
+  /// 1..stage_count(): element k − 1 equals DetectScored of that k-stage cascade (one scan
+  /// serves them all). For ROC curves.
+  std::vector<std::vector<Detection>> DetectByStages(const cv::Mat& grey,
+                                                     const DetectOptions& options) const;
+
   const CascadeEvaluator& evaluator() const { return evaluator_; }
 
  private:
+  struct Scan;
+  Scan Run(const cv::Mat& grey, const DetectOptions& options, bool all_stages) const;
+  std::vector<Detection> Group(const cv::Mat& grey, const DetectOptions& options,
+                               const std::vector<cv::Rect>& boxes,
+                               const std::vector<double>& weights) const;
   CascadeEvaluator evaluator_;
 };
 
@@ -60,8 +104,12 @@ std::vector<float> DetectionScales(cv::Size image, cv::Size window, const Detect
 /// small clusters inside larger ones. With group_threshold <= 0 the rectangles are returned
 /// unchanged with weight 1. `weights` receives the cluster sizes. Order: by cluster, in
 /// order of first member.
+/// `level_weights`, when given (one per rectangle), makes it OpenCV's variant with level
+/// weights: `out_level_weights` receives each kept cluster's largest member weight.
 std::vector<cv::Rect> GroupRectangles(const std::vector<cv::Rect>& rects, int group_threshold,
-                                      double eps, std::vector<int>* weights);
+                                      double eps, std::vector<int>* weights,
+                                      const std::vector<double>* level_weights = nullptr,
+                                      std::vector<double>* out_level_weights = nullptr);
 
 }  // namespace internal
 }  // namespace mjr::sensor

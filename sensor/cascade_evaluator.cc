@@ -221,7 +221,8 @@ WindowScanner::WindowScanner(const CascadeEvaluator& cascade, const IntegralImag
   }
 }
 
-int WindowScanner::StagesPassed(int x, int y) const {
+template <bool kSums>
+int WindowScanner::Scan(int x, int y, double* sums) const {
   const CascadeModel& m = cascade_.model_;
   if (x < 0 || y < 0 || x + m.width >= cols_ || y + m.height >= rows_) return -1;
   const int offset = y * step_ + x;
@@ -295,9 +296,16 @@ int WindowScanner::StagesPassed(int x, int y) const {
       }
       sum += leaves[t.first_leaf - idx];
     }
+    if constexpr (kSums) sums[si] = sum;
     if (sum < st.threshold) return si;
   }
   return stage_count_;
+}
+
+int WindowScanner::StagesPassed(int x, int y) const { return Scan<false>(x, y, nullptr); }
+
+int WindowScanner::StagesPassed(int x, int y, double* stage_sums) const {
+  return Scan<true>(x, y, stage_sums);
 }
 
 }  // namespace mjr::sensor

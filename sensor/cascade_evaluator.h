@@ -92,9 +92,17 @@ class WindowScanner {
  public:
   WindowScanner(const CascadeEvaluator& cascade, const IntegralImages& ii);
   int StagesPassed(int x, int y) const;
+  /// The same, writing the sum of every stage evaluated (the passed ones and the one that
+  /// rejected the window) to stage_sums[0..], which must hold stage_count() values; nothing
+  /// is written for a window that does not fit or fails the variance gate. The last stage's
+  /// sum of an accepted window is OpenCV's level weight (detectMultiScale3).
+  int StagesPassed(int x, int y, double* stage_sums) const;
   bool Accepts(int x, int y) const { return StagesPassed(x, y) == stage_count_; }
+  int stage_count() const { return stage_count_; }
 
  private:
+  template <bool kSums>
+  int Scan(int x, int y, double* sums) const;
   struct HaarNode {
     const int* base;  // sum or tilted
     int ofs[3][4];

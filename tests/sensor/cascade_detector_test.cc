@@ -3,7 +3,8 @@
 // faces, and for synthetic cascades that accept half the windows on random images of many
 // sizes (which pins the scan pattern down window by window); the scale list's corner cases;
 // our grouping against cv::groupRectangles; independence from the thread count; and the
-// options' validation.
+// options' validation; scores equal to detectMultiScale3's level weights, the k-stage
+// detections of one scan equal to those of cut cascades, and edge pruning.
 
 #include "sensor/cascade_detector.h"
 
@@ -360,6 +361,110 @@ TEST(CascadeDetectorTest, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_TRUE(std::is_sorted(one.begin(), one.end(), [](const cv::Rect& a, const cv::Rect& b) {
     return std::tie(a.x, a.y, a.width, a.height) < std::tie(b.x, b.y, b.width, b.height);
   }));
+}
+
+TEST(CascadeDetectorTest, ScoresAreOpenCvsLevelWeights) {
+  // detectMultiScale3 with outputRejectLevels: the rectangles are the plain ones and each
+  // weight is the largest last-stage sum of its cluster.
+  const cv::Mat image = FaceScene(
+      "office", {320, 240}, {{1, 100, 5, 10}, {10, 110, 115, 30}, {22, 50, 250, 170}});
+  for (const char* file : {kAlt2, kLbpFace}) {
+    SCOPED_TRACE(file);
+    const CascadeDetector ours(LoadCascade(kOpenCvData + file));
+    cv::CascadeClassifier opencv(kOpenCvData + file);
+    int compared = 0;
+    for (int mn : {0, 3}) {
+      std::vector<cv::Rect> rects;
+      std::vector<int> levels;
+      std::vector<double> weights;
+      opencv.detectMultiScale(image, rects, levels, weights, 1.1, mn, 0, {}, {}, true);
+      std::vector<std::tuple<int, int, int, int, double>> want, got;
+      for (size_t i = 0; i < rects.size(); ++i)
+        want.emplace_back(rects[i].x, rects[i].y, rects[i].width, rects[i].height, weights[i]);
+      for (const Detection& d : ours.DetectScored(image, Options(1.1, mn)))
+        got.emplace_back(d.box.x, d.box.y, d.box.width, d.box.height, d.score);
+      std::sort(want.begin(), want.end());
+      std::sort(got.begin(), got.end());
+      ASSERT_EQ(got.size(), want.size()) << "min_neighbors " << mn;
+      for (size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(std::get<0>(got[i]), std::get<0>(want[i]));
+        EXPECT_EQ(std::get<1>(got[i]), std::get<1>(want[i]));
+        EXPECT_NEAR(std::get<4>(got[i]), std::get<4>(want[i]), 1e-9) << "detection " << i;
+        ++compared;
+      }
+    }
+    EXPECT_GE(compared, 3);  // not vacuous: the painted faces are found
+  }
+}
+
+TEST(CascadeDetectorTest, DetectionsByStagesEqualCutCascades) {
+  const CascadeModel full = LoadCascade(kOpenCvData + kAlt2);
+  const cv::Mat image = FaceScene("street", {257, 193}, {{13, 100, 5, 5}, {25, 105, 130, 70}});
+  const DetectOptions o = Options(1.2, 3);
+  const std::vector<std::vector<Detection>> by_k = CascadeDetector(full).DetectByStages(image, o);
+  ASSERT_EQ(by_k.size(), full.stages.size());
+  for (int k : {1, 2, 7, static_cast<int>(full.stages.size())}) {
+    CascadeModel cut = full;
+    cut.stages.resize(k);
+    const std::vector<Detection> want = CascadeDetector(cut).DetectScored(image, o);
+    const std::vector<Detection>& got = by_k[k - 1];
+    ASSERT_EQ(got.size(), want.size()) << "k " << k;
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].box, want[i].box) << "k " << k;
+      EXPECT_EQ(got[i].neighbors, want[i].neighbors) << "k " << k;
+      EXPECT_EQ(got[i].score, want[i].score) << "k " << k;
+    }
+  }
+  // Fewer stages accept more: one stage finds far more than the whole cascade.
+  EXPECT_GT(by_k.front().size(), by_k.back().size());
+}
+
+TEST(CascadeDetectorTest, EdgePruningDropsFlatWindowsAndKeepsTexturedOnes) {
+  // Left half: pixel noise (edges everywhere). Right half: smooth waves (gradients of
+  // at most 2.4 grey levels per pixel, far below the Canny thresholds: no edges). An LBP
+  // cascade that accepts about a quarter of all windows, with no variance gate, fires on
+  // both halves; with pruning, nothing on the waves and exactly the same windows inside the
+  // textured half (rows are scanned left to right, so the textured half is visited at the
+  // same positions either way).
+  const int W = 240, H = 120, half = W / 2;
+  cv::Mat image(H, W, CV_8UC1);
+  Rng rng(5);
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < half; ++x) image.at<uchar>(y, x) = static_cast<uchar>(rng.UniformInt(0, 255));
+    for (int x = half; x < W; ++x) {
+      image.at<uchar>(y, x) =
+          cv::saturate_cast<uchar>(120 + 30 * std::sin(x * 2 * CV_PI / 80) * std::cos(y * 0.05));
+    }
+  }
+  const CascadeDetector detector(HalfCascade(CascadeFeatureType::kLbp, 24, 24, 2424));
+  DetectOptions plain = Options(1.2, 0);
+  DetectOptions pruned = plain;
+  pruned.edges.enabled = true;
+  DetectStats plain_stats, pruned_stats;
+  const std::vector<Detection> all = detector.DetectScored(image, plain, &plain_stats);
+  const std::vector<Detection> kept = detector.DetectScored(image, pruned, &pruned_stats);
+  auto inside = [](const std::vector<Detection>& d, int x0, int x1) {
+    std::vector<cv::Rect> out;
+    for (const Detection& e : d) {
+      if (e.box.x >= x0 && e.box.x + e.box.width <= x1) out.push_back(e.box);
+    }
+    return out;
+  };
+  EXPECT_GT(inside(all, half, W).size(), 10u);  // the cascade does fire on the waves
+  EXPECT_TRUE(inside(kept, half, W).empty());
+  EXPECT_GT(inside(all, 0, half).size(), 10u);
+  EXPECT_EQ(inside(kept, 0, half), inside(all, 0, half));
+  EXPECT_EQ(plain_stats.pruned, 0);
+  // About the waves' share of the visited positions is pruned.
+  EXPECT_GT(pruned_stats.pruned, pruned_stats.windows / 4);
+  EXPECT_LT(pruned_stats.pruned, pruned_stats.windows * 3 / 4);
+
+  DetectOptions bad = pruned;
+  bad.edges.min_density = 1.5;
+  EXPECT_THROW(detector.DetectScored(image, bad), std::invalid_argument);
+  bad = pruned;
+  bad.edges.canny_low = 200;
+  EXPECT_THROW(detector.DetectScored(image, bad), std::invalid_argument);
 }
 
 TEST(CascadeDetectorTest, BadOptionsAndImagesAreRejectedByName) {
