@@ -19,6 +19,7 @@
 #include "scenes/placement.h"
 #include "scenes/scenario.h"
 #include "scenes/world.h"
+#include "sensor/exposure.h"
 #include "sim/egl_context.h"
 #include "sim/frame_io.h"
 #include "sim/model.h"
@@ -35,6 +36,7 @@ struct ScenesArgs {
   int tile_width = 320, tile_height = 240;
   int views = 5;
   bool shadows = true;
+  bool no_exposure = false;
 };
 
 double Ms(std::chrono::steady_clock::time_point t0) {
@@ -158,6 +160,8 @@ int RunPreview(const ScenesArgs& a) {
   for (const auto& o : scene.objects) targets.push_back(o.bounds_W);
   std::vector<cv::Mat> tiles;
   double render_ms = 0;
+  sensor::ExposureOptions exposure;
+  exposure.enabled = !a.no_exposure;
   Rng rng = Rng::Derive(scene.seed, "preview");
   for (size_t t = 0; t < targets.size() && static_cast<int>(tiles.size()) < a.views; ++t) {
     const auto cam = ViewOf(scene, targets[t], rng);
@@ -165,8 +169,12 @@ int RunPreview(const ScenesArgs& a) {
     t0 = std::chrono::steady_clock::now();
     const Frame f = renderer.Render(sim.data.get(), *cam, kRenderRgb);
     render_ms += Ms(t0);
+    // The robot camera's auto-exposure, as in generate and the run loop.
+    cv::Mat rgb = f.rgb.clone();
+    Rng noise = Rng::Derive(scene.seed, "preview_exposure", tiles.size());
+    sensor::ApplyExposure(rgb, exposure, noise);
     cv::Mat bgr;
-    cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
     char text[128];
     std::snprintf(text, sizeof text, "(%.1f, %.1f, 0.5) yaw %.0f", cam->p_WC.x(), cam->p_WC.y(),
                   cam->yaw_deg);
@@ -250,6 +258,8 @@ std::function<int()> AddScenesCommand(CLI::App& app) {
       ->capture_default_str();
   prev->add_flag(
       "--no-shadows", [args](int64_t) { args->shadows = false; }, "Render without shadows");
+  prev->add_flag("--no-exposure", args->no_exposure,
+                 "Show the views as rendered, without the robot camera's auto-exposure");
   return [list, exp, prev, args]() -> int {
     if (list->parsed()) return RunList();
     if (exp->parsed()) return RunExport(*args);

@@ -5,6 +5,7 @@ add_library(mjrescue_sensor
   cascade.cc
   cascade_detector.cc
   cascade_evaluator.cc
+  exposure.cc
   laser.cc
   odometry.cc
   sensor_registry.cc

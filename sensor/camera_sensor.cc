@@ -16,7 +16,8 @@ nlohmann::ordered_json Box(const PixelBox& b) { return {b.x, b.y, b.w, b.h}; }
 nlohmann::ordered_json FrameJson(const CameraFrame& f) {
   nlohmann::ordered_json data = {{"frame", f.index},
                                  {"width", f.frame.intrinsics.width},
-                                 {"height", f.frame.intrinsics.height}};
+                                 {"height", f.frame.intrinsics.height},
+                                 {"exposure_gain", RoundTo(f.exposure.gain, 1e-4)}};
   if (!f.labels) return data;
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
   for (const ObjectLabel& o : f.labels->objects) {
@@ -37,14 +38,20 @@ nlohmann::ordered_json FrameJson(const CameraFrame& f) {
 
 }  // namespace
 
-void CameraOptions::Validate() const { RequireWithin("rate_hz", rate_hz, 1e-3, 1000); }
+void CameraOptions::Validate() const {
+  RequireWithin("rate_hz", rate_hz, 1e-3, 1000);
+  exposure.Validate();
+}
 
 CameraOptions CameraOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
-  const YamlMap m = reader.Map(node, "sensors.camera", {"rate_hz", "labels", "shadows"});
+  const YamlMap m =
+      reader.Map(node, "sensors.camera", {"rate_hz", "labels", "shadows", "exposure"});
   CameraOptions o;
   o.rate_hz = m.Double("rate_hz", o.rate_hz);
   o.labels = m.Bool("labels", o.labels);
   o.shadows = m.Bool("shadows", o.shadows);
+  if (m.Has("exposure"))
+    o.exposure = ExposureOptions::FromYaml(reader, m["exposure"], "sensors.camera.exposure");
   m.Validate([&] { o.Validate(); });
   return o;
 }
@@ -59,6 +66,7 @@ SensorType CameraSensorType() {
           throw std::invalid_argument("saving camera frames needs a frames folder");
         }
         out.save_dir = c.frames_dir / c.config->name;
+        out.seed = c.seed;
         const scenes::RobotCameraConfig& cam = c.config->camera;
         return std::make_unique<CameraSensor>(
             c.model, RobotNames::Camera(c.config->name), c.config->name, cam, o,
@@ -114,6 +122,9 @@ void CameraSensor::Update(const mjModel* m, const mjData* d, double t_s, SensorO
   CameraFrame f;
   f.index = frames_++;
   f.frame = renderer_->Render(dm, spec, channels);
+  Rng noise = Rng::Derive(output_.seed, "exposure:" + robot_, static_cast<uint64_t>(f.index));
+  f.frame.rgb = f.frame.rgb.clone();  // the renderer may reuse its buffer
+  f.exposure = ApplyExposure(f.frame.rgb, config_.exposure, noise);
   if (labeller_) {
     f.labels = labeller_->Label(d, f.frame, *renderer_);
     if (output_.save_every > 0 && f.index % output_.save_every == 0) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "scenes/robots_config.h"
+#include "sensor/exposure.h"
 #include "sensor/sensor_registry.h"
 #include "sim/labels.h"
 #include "sim/renderer.h"
@@ -20,11 +21,12 @@ namespace mjr::sensor {
 
 /// Options of the camera sensor (`sensors: camera:` in a scenario); image size and field of
 /// view come from the robot's `camera:`:
-///   camera: {rate_hz: 10, labels: true, shadows: false}
+///   camera: {rate_hz: 10, labels: true, shadows: false, exposure: {auto: true, ...}}
 struct CameraOptions {
   double rate_hz = 10;   ///< frames per simulated second, in [0.001, 1000]
   bool labels = true;    ///< compute ground-truth labels of each frame (costs render passes)
   bool shadows = false;  ///< render shadows (slow on llvmpipe)
+  ExposureOptions exposure;  ///< auto-exposure of each frame (sensor/exposure.h), on by default
 
   /// Throws OptionError naming the first bad value.
   void Validate() const;
@@ -35,7 +37,8 @@ struct CameraOptions {
 /// One rendered camera frame. Cheap to copy (cv::Mat shares pixels).
 struct CameraFrame {
   long index = 0;                     ///< frame number of this camera, from 0
-  Frame frame;                        ///< RGB always; depth and ids when labels are on
+  Frame frame;                        ///< RGB (exposed) always; depth and ids when labels are on
+  ExposureResult exposure;            ///< what auto-exposure did to the RGB image
   std::optional<FrameLabels> labels;  ///< ground truth, when labels are on
   std::string saved;                  ///< folder name the frame was saved under, "" = not saved
 };
@@ -48,6 +51,7 @@ SensorType CameraSensorType();
 struct CameraOutputOptions {
   int save_every = 0;              ///< save every Nth frame (0 = none); needs labels
   std::filesystem::path save_dir;  ///< frames go to save_dir/<frame index, 6 digits>/
+  uint64_t seed = 0;  ///< run seed: frame k's sensor noise is Rng::Derive(seed, "exposure:<robot>", k)
 };
 
 /// Renders one robot camera. Needs a current OpenGL context (EglContext) for its whole

@@ -25,5 +25,5 @@ mjrescue_module_headers(mjrescue_dataset training/dataset)
 target_compile_options(mjrescue_dataset PRIVATE ${MJRESCUE_WARNINGS})
 target_compile_definitions(mjrescue_dataset PRIVATE MJRESCUE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mjrescue_dataset
-  PUBLIC mjrescue_sim mujoco::mujoco opencv_core nlohmann_json::nlohmann_json
+  PUBLIC mjrescue_sim mjrescue_sensor mujoco::mujoco opencv_core nlohmann_json::nlohmann_json
   PRIVATE mjrescue_scenes yaml-cpp opencv_imgproc opencv_imgcodecs)

@@ -20,7 +20,10 @@ nlohmann::ordered_json MakeCoco(const std::vector<ImageRecord>& records, const D
                       {"world", r.world},
                       {"scene_seed", r.scene_seed},
                       {"kind", r.kind},
-                      {"class", r.cls}});
+                      {"class", r.cls},
+                      {"exposure_gain", r.exposure_gain},
+                      {"mean_grey_raw", r.mean_grey_raw},
+                      {"mean_grey", r.mean_grey}});
     for (const auto& s : r.samples) {
       nlohmann::ordered_json a;
       a["id"] = ann_id++;
@@ -29,7 +32,7 @@ nlohmann::ordered_json MakeCoco(const std::vector<ImageRecord>& records, const D
       a["bbox"] = {s.bbox.x, s.bbox.y, s.bbox.w, s.bbox.h};
       a["area"] = s.area;
       a["segmentation"] = {{"size", {r.height, r.width}}, {"counts", s.rle}};
-      a["iscrowd"] = 0;
+      a["iscrowd"] = s.ignore ? 1 : 0;
       a["attributes"] = {
           {"visible_fraction", s.visible_fraction},
           {"truncation", s.truncation},
@@ -41,7 +44,9 @@ nlohmann::ordered_json MakeCoco(const std::vector<ImageRecord>& records, const D
           {"training_bbox",
            {s.training_bbox.x, s.training_bbox.y, s.training_bbox.w, s.training_bbox.h}},
           {"object", s.object},
-          {"part", s.part ? nlohmann::ordered_json(*s.part) : nlohmann::ordered_json()}};
+          {"part", s.part ? nlohmann::ordered_json(*s.part) : nlohmann::ordered_json()},
+          {"window_sigma", s.window_sigma},
+          {"window_sigma_raw", s.window_sigma_raw}};
       anns.push_back(a);
     }
   }

@@ -149,6 +149,7 @@ nlohmann::ordered_json DatasetConfig::ToJson() const {
                   {"max_truncation", filters.max_truncation},
                   {"yaw_bins", bins}};
   j["randomise"] = {{"lighting", randomise.lighting}, {"colours", randomise.colours}};
+  j["exposure"] = exposure.ToJson();
   j["negatives_dir"] = negatives_dir;
   return j;
 }
@@ -186,6 +187,11 @@ DatasetConfig DatasetConfig::FromJson(const nlohmann::json& j, const std::string
     c.randomise.lighting = j.at("randomise").at("lighting").get<bool>();
     c.randomise.colours = j.at("randomise").at("colours").get<bool>();
     c.negatives_dir = j.at("negatives_dir").get<std::string>();
+    if (const auto e = j.find("exposure"); e != j.end()) {
+      c.exposure = sensor::ExposureOptions::FromJson(*e, source);
+    } else {
+      c.exposure.enabled = false;
+    }
     c.Validate();
     return c;
   } catch (const nlohmann::json::exception& e) {
@@ -199,7 +205,8 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
   const YAML::Node root = c.Parse(yaml);
   c.CheckMap(
       root,
-      {"name", "image", "worlds", "classes", "viewpoint", "filters", "randomise", "negatives_dir"},
+      {"name", "image", "worlds", "classes", "viewpoint", "filters", "randomise", "exposure",
+       "negatives_dir"},
       {}, "the top level");
   DatasetConfig cfg;
   if (const auto x = root["name"]) cfg.name = c.String(x, "name");
@@ -261,6 +268,9 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     c.CheckMap(r, {"lighting", "colours"}, {}, "randomise");
     if (const auto x = r["lighting"]) cfg.randomise.lighting = c.Bool(x, "randomise.lighting");
     if (const auto x = r["colours"]) cfg.randomise.colours = c.Bool(x, "randomise.colours");
+  }
+  if (const auto x = root["exposure"]) {
+    cfg.exposure = sensor::ExposureOptions::FromYaml(c, x, "exposure");
   }
   if (const auto x = root["negatives_dir"]) {
     cfg.negatives_dir = c.String(x, "negatives_dir");

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "sensor/exposure.h"
+
 namespace mjr::training {
 
 /// A bad configuration; what() is "<file>:<line>:<column>: <reason>" when the place is known.
@@ -67,6 +69,9 @@ struct DatasetConfig {
   ViewpointOptions viewpoint;
   FilterOptions filters;
   RandomiseOptions randomise;
+  /// The camera's auto-exposure (`exposure:`), on by default; a manifest without the key
+  /// (datasets made before it existed) reads as off.
+  sensor::ExposureOptions exposure;
   std::string negatives_dir;  ///< external negative photographs, "" = none
   /// Absolute paths of the worlds given as MJCF files (resolved against the config's folder).
   std::map<std::string, std::filesystem::path> world_files;

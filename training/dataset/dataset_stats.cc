@@ -5,10 +5,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "common/file_io.h"
@@ -83,16 +86,34 @@ std::string FormatDatasetStats(const fs::path& dir) {
     world_images[im.at("world").get<std::string>()]++;
     kind_images[im.at("kind").get<std::string>() + " " + im.at("class").get<std::string>()]++;
   }
-  std::map<std::string, int> per_class;
+  std::map<std::string, int> per_class, ignored_per_class;
   std::map<std::string, std::map<std::string, int>> per_world_class;
+  // Distinct objects per class: (world, scene seed, object name) of its counted boxes.
+  std::map<std::string, std::set<std::tuple<std::string, uint64_t, std::string>>> distinct;
+  // Windows OpenCV's cascades reject outright (σ <= 10 grey levels), before and after the
+  // camera's exposure, among the counted boxes where it was measured.
+  std::map<std::string, std::array<int, 3>> flat;  // measured, flat before, flat after
   std::vector<double> size, dist, yaw, vis;
   for (const auto& a : coco.at("annotations")) {
     const std::string cls = cat_name.at(a.at("category_id").get<int>());
+    const auto& at = a.at("attributes");
+    if (a.value("iscrowd", 0) != 0) {
+      ignored_per_class[cls]++;
+      continue;
+    }
     per_class[cls]++;
     per_world_class[image_world.at(a.at("image_id").get<int>())][cls]++;
+    distinct[cls].emplace(at.at("world").get<std::string>(), at.at("scene_seed").get<uint64_t>(),
+                          at.at("object").get<std::string>());
+    const double before = at.value("window_sigma_raw", -1.0), after = at.value("window_sigma", -1.0);
+    if (before >= 0 && after >= 0) {
+      auto& f = flat[cls];
+      ++f[0];
+      f[1] += before <= 10;
+      f[2] += after <= 10;
+    }
     const auto& b = a.at("bbox");
     size.push_back(std::max(b.at(2).get<double>(), b.at(3).get<double>()));
-    const auto& at = a.at("attributes");
     dist.push_back(at.at("distance_m").get<double>());
     vis.push_back(at.at("visible_fraction").get<double>());
     if (!at.at("face_yaw_deg").is_null()) yaw.push_back(at.at("face_yaw_deg").get<double>());
@@ -101,8 +122,24 @@ std::string FormatDatasetStats(const fs::path& dir) {
                     " images, " + std::to_string(coco.at("annotations").size()) + " annotations\n";
   out += "images by purpose:\n";
   for (const auto& [k, n] : kind_images) out += "  " + k + ": " + std::to_string(n) + "\n";
-  out += "annotations per class:\n";
-  for (const auto& [k, n] : per_class) out += "  " + k + ": " + std::to_string(n) + "\n";
+  out += "annotations per class (distinct objects; ignore boxes):\n";
+  for (const auto& [k, n] : per_class) {
+    out += "  " + k + ": " + std::to_string(n) + " (" + std::to_string(distinct[k].size()) +
+           " distinct; " + std::to_string(ignored_per_class[k]) + " ignored)\n";
+  }
+  for (const auto& [k, n] : ignored_per_class) {
+    if (!per_class.count(k)) out += "  " + k + ": 0 (" + std::to_string(n) + " ignored)\n";
+  }
+  if (!flat.empty()) {
+    out += "windows with sigma <= 10 grey levels (rejected by OpenCV cascades), before -> after "
+           "exposure:\n";
+    char line[160];
+    for (const auto& [k, f] : flat) {
+      std::snprintf(line, sizeof line, "  %s: %d -> %d of %d (%.1f%% -> %.1f%%)\n", k.c_str(),
+                    f[1], f[2], f[0], 100.0 * f[1] / f[0], 100.0 * f[2] / f[0]);
+      out += line;
+    }
+  }
   out += "per world (images; annotations per class):\n";
   for (const auto& [w, n] : world_images) {
     out += "  " + w + ": " + std::to_string(n) + " images;";

@@ -108,9 +108,9 @@ void FinaliseDataset(const fs::path& dir, const DatasetConfig& cfg, uint64_t see
 
   // OpenCV: info.dat, bg.txt, normalised samples and .vec per configured class.
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
-  std::map<std::string, int> annotations_per_class;
+  std::map<std::string, int> annotations_per_class, ignored_per_class;
   for (const auto& r : records) {
-    for (const auto& s : r.samples) annotations_per_class[s.cls]++;
+    for (const auto& s : r.samples) (s.ignore ? ignored_per_class : annotations_per_class)[s.cls]++;
   }
   for (const auto& cc : cfg.classes) {
     const ClassSpec& spec = ClassTable()[ClassIndex(cc.name)];
@@ -137,6 +137,7 @@ void FinaliseDataset(const fs::path& dir, const DatasetConfig& cfg, uint64_t see
                        {"negatives_rendered", negatives},
                        {"negatives_external", static_cast<int>(external.size())},
                        {"annotations", annotations_per_class[cc.name]},
+                       {"ignored", ignored_per_class[cc.name]},
                        {"sample_size", {spec.sample_w, spec.sample_h}}};
   }
 

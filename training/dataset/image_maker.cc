@@ -2,10 +2,12 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
 
+#include "sensor/exposure.h"
 #include "training/dataset/classes.h"
 #include "training/dataset/rle.h"
 #include "training/dataset/sample_filters.h"
@@ -221,14 +223,14 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     r.pitch_deg = cam->pitch_deg;
     r.fovy_deg = cfg_.fovy_deg;
     r.target = target_sample;
-    for (const Sample& s : samples) {
-      const ObjectLabel& o = labels.objects[s.object];
+    auto record_of = [&](const ObjectLabel& o, int class_index, const PixelBox& box,
+                         const PixelBox& training_box, bool ignore) {
       SampleRecord sr;
-      sr.cls = ClassTable()[s.class_index].name;
+      sr.cls = ClassTable()[class_index].name;
       sr.object = o.name;
       sr.part = o.part;
-      sr.bbox = s.box;
-      sr.training_bbox = s.training_box;
+      sr.bbox = box;
+      sr.training_bbox = training_box;
       const std::vector<uint32_t> counts = EncodeRle(VisibleMask(o, labels, frame, index));
       sr.area = RleArea(counts);
       sr.rle = RleToString(counts);
@@ -236,11 +238,52 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
       sr.truncation = o.truncation;
       sr.distance_m = o.distance_m;
       sr.face_yaw_deg = o.face_yaw_deg;
-      r.samples.push_back(sr);
+      sr.ignore = ignore;
+      return sr;
+    };
+    for (const Sample& s : samples) {
+      r.samples.push_back(record_of(labels.objects[s.object], s.class_index, s.box,
+                                    s.training_box, false));
+    }
+    // Honest ground truth: every other visible object of a configured class's family (a
+    // profile head in a frontal set, a head 40% occluded, a hand too small) is written as
+    // an ignore box, so a detection on it is neither true nor false.
+    for (size_t oi = 0; oi < labels.objects.size(); ++oi) {
+      const ObjectLabel& o = labels.objects[oi];
+      if (o.bbox_visible.w <= 0 || o.bbox_visible.h <= 0) continue;
+      for (const ClassCounts& cc : cfg_.classes) {
+        const int ci = ClassIndex(cc.name);
+        if (!IsMaterialOf(o, ClassTable()[ci])) continue;
+        const bool sampled = std::any_of(samples.begin(), samples.end(), [&](const Sample& s) {
+          return s.object == static_cast<int>(oi) && s.class_index == ci;
+        });
+        if (!sampled) r.samples.push_back(record_of(o, ci, o.bbox_visible, o.bbox_visible, true));
+      }
     }
     watch.Lap(Counters::kRecord);
     const Frame rgb = renderer_->Render(d, *cam, kRenderRgb);
-    cv::cvtColor(rgb.rgb, out.bgr, cv::COLOR_RGB2BGR);
+    // The camera's auto-exposure, with its own noise stream per image.
+    cv::Mat exposed = rgb.rgb.clone();
+    Rng exposure_rng = Rng::Derive(run_seed_, "exposure", static_cast<uint64_t>(job.index));
+    const sensor::ExposureResult er = sensor::ApplyExposure(exposed, cfg_.exposure, exposure_rng);
+    r.exposure_gain = er.gain;
+    r.mean_grey_raw = er.mean_before;
+    r.mean_grey = er.mean_after;
+    cv::Mat grey_raw, grey;
+    cv::cvtColor(rgb.rgb, grey_raw, cv::COLOR_RGB2GRAY);
+    cv::cvtColor(exposed, grey, cv::COLOR_RGB2GRAY);
+    const cv::Rect image_rect(0, 0, grey.cols, grey.rows);
+    for (SampleRecord& sr : r.samples) {
+      const PixelBox& b = sr.training_bbox;
+      const cv::Rect w = cv::Rect(b.x, b.y, b.w, b.h) & image_rect;
+      if (w.area() <= 0) continue;
+      cv::Scalar mean, sd;
+      cv::meanStdDev(grey(w), mean, sd);
+      sr.window_sigma = sd[0];
+      cv::meanStdDev(grey_raw(w), mean, sd);
+      sr.window_sigma_raw = sd[0];
+    }
+    cv::cvtColor(exposed, out.bgr, cv::COLOR_RGB2BGR);
     watch.Lap(Counters::kRgb);
     out.renders = renders;
     return out;

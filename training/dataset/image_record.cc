@@ -51,9 +51,14 @@ nlohmann::ordered_json ImageRecord::ToJson() const {
     o["distance_m"] = r.distance_m;
     o["face_yaw_deg"] =
         r.face_yaw_deg ? nlohmann::ordered_json(*r.face_yaw_deg) : nlohmann::ordered_json();
+    o["ignore"] = r.ignore;
+    o["window_sigma"] = r.window_sigma;
+    o["window_sigma_raw"] = r.window_sigma_raw;
     s.push_back(o);
   }
   j["samples"] = s;
+  j["exposure"] = {
+      {"gain", exposure_gain}, {"mean_grey_raw", mean_grey_raw}, {"mean_grey", mean_grey}};
   return j;
 }
 
@@ -90,7 +95,16 @@ ImageRecord ImageRecord::FromJson(const nlohmann::json& j, const std::string& so
       s.truncation = o.at("truncation").get<double>();
       s.distance_m = o.at("distance_m").get<double>();
       if (!o.at("face_yaw_deg").is_null()) s.face_yaw_deg = o.at("face_yaw_deg").get<double>();
+      // Records written before these fields existed read as measured nothing, ignore none.
+      s.ignore = o.value("ignore", false);
+      s.window_sigma = o.value("window_sigma", -1.0);
+      s.window_sigma_raw = o.value("window_sigma_raw", -1.0);
       r.samples.push_back(s);
+    }
+    if (const auto e = j.find("exposure"); e != j.end()) {
+      r.exposure_gain = e->at("gain").get<double>();
+      r.mean_grey_raw = e->at("mean_grey_raw").get<double>();
+      r.mean_grey = e->at("mean_grey").get<double>();
     }
     return r;
   } catch (const nlohmann::json::exception& e) {

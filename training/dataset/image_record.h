@@ -28,6 +28,13 @@ struct SampleRecord {
   double truncation = 0;               ///< [0, 1]
   double distance_m = 0;               ///< camera centre to object centre, metres
   std::optional<double> face_yaw_deg;  ///< heads only, degrees (sim/labels.h convention)
+  /// An instance of the class's family outside its filters (another yaw, too small, too
+  /// occluded or truncated): not a training sample, and for scoring neither to be found
+  /// nor a false detection (COCO iscrowd 1). training_bbox is then the tight box.
+  bool ignore = false;
+  /// Standard deviation of the grey levels in the training box, after and before the
+  /// camera's exposure (OpenCV's cascades reject windows with σ <= 10); -1 = not measured.
+  double window_sigma = -1, window_sigma_raw = -1;
 };
 
 /// One generated image.
@@ -45,6 +52,9 @@ struct ImageRecord {
   double yaw_deg = 0, pitch_deg = 0, fovy_deg = 0;  ///< camera pose and FOV, degrees
   int target = -1;  ///< positives: index into samples of the class's sample
   std::vector<SampleRecord> samples;
+  double exposure_gain = 1;    ///< gain the camera's auto-exposure applied (1 = none)
+  double mean_grey_raw = -1;   ///< mean grey level of the rendered image, 0..255 (-1 unknown)
+  double mean_grey = -1;       ///< mean grey level of the written image, 0..255 (-1 unknown)
 
   nlohmann::ordered_json ToJson() const;
   /// Throws std::runtime_error naming `source` for missing or mistyped fields.

@@ -10,6 +10,7 @@ std::string YoloLabelText(const ImageRecord& r) {
   std::string out;
   char line[128];
   for (const auto& s : r.samples) {
+    if (s.ignore) continue;  // YOLO has no ignore flag: such boxes are left out
     const double cx = (s.bbox.x + 0.5 * s.bbox.w) / r.width;
     const double cy = (s.bbox.y + 0.5 * s.bbox.h) / r.height;
     std::snprintf(line, sizeof line, "%d %.6f %.6f %.6f %.6f\n", ClassIndex(s.cls), cx, cy,
