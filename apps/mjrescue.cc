@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "apps/dataset_command.h"
+#include "apps/detect_command.h"
+#include "apps/eval_command.h"
 #include "apps/generate_command.h"
 #include "apps/render_command.h"
 #include "apps/run_command.h"
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
       mjr::app::AddRenderCommand(app),  mjr::app::AddGenerateCommand(app),
       mjr::app::AddDatasetCommand(app), mjr::app::AddScenesCommand(app),
       mjr::app::AddRunCommand(app),     mjr::app::AddTrainCommand(app),
+      mjr::app::AddDetectCommand(app),  mjr::app::AddEvalCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -25,3 +25,8 @@ target_link_libraries(run_bench PRIVATE mjrescue_run mjrescue_scenes mjrescue_si
 add_executable(train_bench train_bench.cc)
 target_compile_options(train_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(train_bench PRIVATE mjrescue_cascade)
+
+add_executable(detect_bench detect_bench.cc)
+target_compile_options(detect_bench PRIVATE ${MJRESCUE_WARNINGS})
+target_compile_definitions(detect_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(detect_bench PRIVATE mjrescue_sensor opencv_objdetect opencv_imgproc opencv_imgcodecs)

@@ -10,6 +10,7 @@ PACKAGES=(
   libopencv-dev opencv-data libeigen3-dev libassimp-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev
+  libplplot-dev
 )
 
 missing=()

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -31,13 +33,15 @@ struct Layer {
 const std::vector<Layer>& House() {
   static const std::vector<Layer> kHouse = {
       {"apps",
-       {"run", "training/cascade", "training/dataset", "mapping", "sensor", "scenes", "sim",
-        "common"}},
+       {"run", "training/eval", "training/cascade", "training/dataset", "mapping", "sensor",
+        "scenes", "sim", "common"}},
       {"bench",
-       {"run", "training/cascade", "training/dataset", "mapping", "sensor", "scenes", "sim",
-        "common"}},
+       {"run", "training/eval", "training/cascade", "training/dataset", "mapping", "sensor",
+        "scenes", "sim", "common"}},
       {"run",
-       {"training/cascade", "training/dataset", "mapping", "sensor", "scenes", "sim", "common"}},
+       {"training/eval", "training/cascade", "training/dataset", "mapping", "sensor", "scenes",
+        "sim", "common"}},
+      {"training/eval", {"training/dataset", "sensor", "scenes", "sim", "common"}},
       {"training/cascade", {"training/dataset", "sensor", "scenes", "sim", "common"}},
       {"training/dataset", {"sensor", "scenes", "sim", "common"}},
       {"mapping", {"sensor", "scenes", "sim", "common"}},
@@ -156,8 +160,10 @@ TEST(LayeringTest, AnUpwardArrowIsFound) {
   ASSERT_EQ(g.count("sim"), 1u);
   EXPECT_EQ(g.at("sim").size(), 2u);
   EXPECT_EQ(g.at("sim").at("scenes"), "sim/a.cc:2:   #include \"scenes/world.h\"");
-  EXPECT_EQ(House()[8].module, "sim");
-  EXPECT_FALSE(House()[8].may_include.count("scenes"));
+  const auto sim = std::find_if(House().begin(), House().end(),
+                                [](const Layer& l) { return l.module == "sim"; });
+  ASSERT_NE(sim, House().end());
+  EXPECT_FALSE(sim->may_include.count("scenes"));
 }
 
 }  // namespace

@@ -1,2 +1,3 @@
 add_subdirectory(dataset)
 add_subdirectory(cascade)
+add_subdirectory(eval)

@@ -12,7 +12,9 @@ viewpoint:
   max_box_fraction: 0.8
   aim_jitter_deg: 6
   clearance_m: 0.2
-  images_per_scene: 16
+  # Four images per built scene: a test set of 300 positives shows well over 100 distinct
+  # victims (mjrescue dataset stats counts them), so no few faces decide a score.
+  images_per_scene: 4
   max_attempts: 300
 filters:
   min_box_px: 20

@@ -18,6 +18,7 @@ nlohmann::ordered_json MakeCoco(const std::vector<ImageRecord>& records, const D
                       {"width", r.width},
                       {"height", r.height},
                       {"world", r.world},
+                      {"lighting", r.lighting},
                       {"scene_seed", r.scene_seed},
                       {"kind", r.kind},
                       {"class", r.cls},

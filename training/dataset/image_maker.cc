@@ -211,6 +211,7 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     r.index = job.index;
     r.image = ImageName(job.index);
     r.world = scene_->world;
+    r.lighting = scene_->lighting;
     r.scene_seed = scene_->seed;
     r.image_seed = image_seed;
     r.kind = job.positive ? "positive" : "negative";

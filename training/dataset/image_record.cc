@@ -24,6 +24,7 @@ nlohmann::ordered_json ImageRecord::ToJson() const {
   j["index"] = index;
   j["image"] = image;
   j["world"] = world;
+  j["lighting"] = lighting;
   j["scene_seed"] = scene_seed;
   j["image_seed"] = image_seed;
   j["kind"] = kind;
@@ -68,6 +69,7 @@ ImageRecord ImageRecord::FromJson(const nlohmann::json& j, const std::string& so
     r.index = j.at("index").get<int>();
     r.image = j.at("image").get<std::string>();
     r.world = j.at("world").get<std::string>();
+    r.lighting = j.value("lighting", std::string());
     r.scene_seed = j.at("scene_seed").get<uint64_t>();
     r.image_seed = j.at("image_seed").get<uint64_t>();
     r.kind = j.at("kind").get<std::string>();

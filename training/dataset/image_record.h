@@ -42,6 +42,7 @@ struct ImageRecord {
   int index = 0;              ///< job number
   std::string image;          ///< file name under images/
   std::string world;          ///< world name
+  std::string lighting;       ///< the scene's lighting variant, "" = unknown
   uint64_t scene_seed = 0;    ///< seed the world was built from
   uint64_t image_seed = 0;    ///< first draw of the image's own stream (identifies it)
   std::string kind;           ///< "positive" | "negative"

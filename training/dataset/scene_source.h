@@ -20,6 +20,7 @@ namespace mjr::training {
 struct SceneInstance {
   std::string world;  ///< world name as configured
   uint64_t seed = 0;  ///< seed the scene was built from
+  std::string lighting;  ///< the world's lighting variant ("sun", "lamps", "emergency"), "" = unknown
   MjModelPtr model;
   MjDataPtr data;
   /// True if a disc of radius clearance_m around (x, y) (world metres) is free floor.

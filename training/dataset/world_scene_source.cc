@@ -31,6 +31,7 @@ class WorldSceneSource : public SceneSource {
     SceneInstance s;
     s.world = world;
     s.seed = seed;
+    s.lighting = built.lighting;
     s.model = scenes::LoadDocument(built.doc, world);
     s.data = MakeData(s.model.get());
     const scenes::FloorPlan floor = built.floor;

@@ -1,0 +1,3 @@
+mjrescue_test(training/eval metrics_test LIBS mjrescue_eval)
+mjrescue_test(training/eval report_test LIBS mjrescue_eval opencv_imgcodecs opencv_imgproc)
+mjrescue_test(training/eval evaluate_test LIBS mjrescue_eval mjrescue_dataset opencv_imgcodecs opencv_imgproc)

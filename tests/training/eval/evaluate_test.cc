@@ -1,0 +1,190 @@
+// Evaluate end to end on a hand-made dataset: records and images written here (no
+// rendering), a one-stump cascade that fires on bright squares, and the numbers the
+// matching must give; the one-line failures of a bad class, folder, dataset or cascade.
+
+#include "training/eval/evaluate.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "sensor/cascade.h"
+#include "training/dataset/image_record.h"
+
+namespace mjr::training {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 20x20 cascade of two one-stump stages on f = 4 · centre 10x10 − whole window, OpenCV-
+// normalised: f > 0 (stage 1) and f > 1.6 (stage 2). A 10x10 white square centred in the
+// window gives f = 76500 / sqrt(324 · 6502500 − 25500²) = 2.0, and shifted by 2 pixels (the
+// scan step) 1.47: so scanning the one scale of 20-pixel windows with min_neighbors 0, each
+// square is found exactly once, by the 20x20 window around it.
+sensor::CascadeModel SquareCascade() {
+  sensor::CascadeModel m;
+  m.type = sensor::CascadeFeatureType::kHaar;
+  m.width = 20;
+  m.height = 20;
+  // Value = 4 · centre − whole window; normalised by OpenCV's 1/(area · σ).
+  m.haar.push_back({{{0, 0, 20, 20, -1.f}, {5, 5, 10, 10, 4.f}}, false});
+  for (double threshold : {0.0, 1.6}) {
+    sensor::CascadeNode node;
+    node.left = 0;
+    node.right = -1;
+    node.feature = 0;
+    node.threshold = threshold;
+    m.stages.push_back({0.0, {{{node}, {-1.0, 1.0}}}});
+  }
+  return m;
+}
+
+SampleRecord Sample(const std::string& cls, cv::Rect box, bool ignore, double distance) {
+  SampleRecord s;
+  s.cls = cls;
+  s.object = "victim:0";
+  s.part = "head";
+  s.bbox = {box.x, box.y, box.width, box.height};
+  s.training_bbox = s.bbox;
+  s.ignore = ignore;
+  s.distance_m = distance;
+  return s;
+}
+
+class EvaluateTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("mjrescue_evaluate_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "records");
+    fs::create_directories(dir_ / "images");
+    const std::string xml = sensor::CascadeToXml(SquareCascade());
+    std::ofstream(dir_ / "square.xml") << xml;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // An image of 160x120 black with 10x10 white squares centred in the given 20x20 boxes.
+  void AddImage(int index, const std::vector<cv::Rect>& squares, std::vector<SampleRecord> samples,
+                const std::string& cls = "face_frontal") {
+    cv::Mat img(120, 160, CV_8UC3, cv::Scalar(0, 0, 0));
+    for (const cv::Rect& r : squares)
+      cv::rectangle(img, cv::Rect(r.x + 5, r.y + 5, 10, 10), cv::Scalar(255, 255, 255), cv::FILLED);
+    ImageRecord rec;
+    rec.index = index;
+    rec.image = "00000" + std::to_string(index) + ".png";
+    rec.world = index == 0 ? "house" : "rubble";
+    rec.lighting = "lamps";
+    rec.kind = samples.empty() ? "negative" : "positive";
+    rec.cls = cls;
+    rec.width = 160;
+    rec.height = 120;
+    rec.samples = std::move(samples);
+    cv::imwrite((dir_ / "images" / rec.image).string(), img);
+    std::ofstream(dir_ / "records" / ("00000" + std::to_string(index) + ".json"))
+        << rec.ToJson().dump();
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(EvaluateTest, CountsTrueFalseAndIgnoredDetectionsByHand) {
+  // Image 0: a counted square and an ignored one. Image 1: a square nobody labelled (a
+  // false detection) and a counted box with nothing in it (a miss). Image 2: a negative,
+  // empty. Each square is found once (one cluster) and nothing else is.
+  AddImage(0, {{20, 20, 20, 20}, {100, 60, 20, 20}},
+           {Sample("face_frontal", {20, 20, 20, 20}, false, 1.5),
+            Sample("face_frontal", {100, 60, 20, 20}, true, 2.5)});
+  AddImage(1, {{60, 40, 20, 20}}, {Sample("face_frontal", {120, 10, 20, 20}, false, 3.5)});
+  AddImage(2, {}, {});
+  EvalRequest rq;
+  rq.data = dir_;
+  rq.cls = "face_frontal";
+  rq.cascades = {EvalCascade::Parse((dir_ / "square.xml").string())};
+  rq.detect.scale_factor = 1.2;
+  rq.detect.min_neighbors = 0;
+  rq.detect.max_size = {20, 20};
+  const std::vector<EvalResult> results = Evaluate(rq);
+  ASSERT_EQ(results.size(), 1u);
+  const Summary& s = results[0].report.summary;
+  EXPECT_EQ(s.images, 3);
+  EXPECT_EQ(s.positives, 2);        // the two counted boxes
+  EXPECT_EQ(s.true_positives, 1);   // the square in image 0
+  EXPECT_EQ(s.false_positives, 1);  // the unlabelled square
+  EXPECT_EQ(s.ignored, 1);          // the square in the ignore box
+  EXPECT_DOUBLE_EQ(s.recall, 0.5);
+  EXPECT_DOUBLE_EQ(s.false_share, 0.5);
+  EXPECT_DOUBLE_EQ(s.fppi, 1.0 / 3);
+  // Recall by distance: the found box is at 1.5 m, the missed one at 3.5 m.
+  const auto& d = results[0].report.by_distance;
+  ASSERT_GE(d.size(), 4u);
+  EXPECT_EQ(d[1].positives, 1);
+  EXPECT_EQ(d[1].found, 1);
+  EXPECT_EQ(d[3].positives, 1);
+  EXPECT_EQ(d[3].found, 0);
+  // The ROC: one point per stage, recall and false detections never rising with stages.
+  const auto& roc = results[0].report.roc;
+  ASSERT_EQ(roc.size(), 2u);
+  EXPECT_TRUE(RocIsMonotone(roc));
+  EXPECT_DOUBLE_EQ(roc.back().recall, s.recall);
+  EXPECT_FALSE(results[0].contact_sheet.empty());  // one miss and one false detection
+}
+
+TEST_F(EvaluateTest, MirroredCascadeBoxesComeBackToTheImage) {
+  // A square off centre: found at the same place whether the image is mirrored or not.
+  AddImage(0, {{10, 30, 20, 20}}, {Sample("face_left", {10, 30, 20, 20}, false, 1)}, "face_left");
+  EvalRequest rq;
+  rq.data = dir_;
+  rq.cls = "face_left";
+  rq.cascades = {EvalCascade::Parse((dir_ / "square.xml").string() + ":mirror")};
+  rq.detect.min_neighbors = 0;
+  rq.detect.max_size = {20, 20};
+  rq.roc = false;
+  const std::vector<EvalResult> results = Evaluate(rq);
+  EXPECT_EQ(results[0].report.name, "square_mirror");
+  EXPECT_EQ(results[0].report.summary.true_positives, 1);
+  EXPECT_EQ(results[0].report.summary.false_positives, 0);
+}
+
+std::string Failure(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST_F(EvaluateTest, BadInputFailsWithOneClearLine) {
+  std::vector<std::string> files;
+  EXPECT_EQ(Failure([&] { LoadTruth(dir_, "face_frontal", &files); }),
+            dir_.string() + ": no image made for class 'face_frontal' (the dataset is empty)");
+  AddImage(0, {}, {}, "chair");
+  EXPECT_EQ(Failure([&] { LoadTruth(dir_, "face_frontal", &files); }),
+            dir_.string() + ": no image made for class 'face_frontal' (it has chair)");
+  EXPECT_EQ(Failure([&] { LoadTruth(dir_, "faces", &files); }).rfind("unknown class 'faces' (known: ", 0), 0u);
+  EXPECT_EQ(Failure([&] { LoadTruth(dir_ / "images", "chair", &files); }),
+            (dir_ / "images").string() +
+                ": not a dataset (no records/ folder; make one with mjrescue generate)");
+  EXPECT_EQ(Failure([&] { EvalCascade::Parse((dir_ / "nope.xml").string()); }),
+            "--cascade " + (dir_ / "nope.xml").string() + ": no such file '" +
+                (dir_ / "nope.xml").string() + "'");
+  // A corrupt cascade: named by file and element.
+  std::ofstream(dir_ / "bad.xml") << "<?xml version=\"1.0\"?><opencv_storage><cascade>"
+                                     "<stageType>BOOST</stageType></cascade></opencv_storage>";
+  EvalRequest rq;
+  rq.data = dir_;
+  rq.cls = "chair";
+  rq.cascades = {EvalCascade::Parse((dir_ / "bad.xml").string())};
+  const std::string bad = Failure([&] { Evaluate(rq); });
+  EXPECT_EQ(bad.rfind((dir_ / "bad.xml").string() + ": ", 0), 0u) << bad;
+  EXPECT_EQ(bad.find('\n'), std::string::npos) << bad;
+}
+
+}  // namespace
+}  // namespace mjr::training

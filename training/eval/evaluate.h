@@ -1,0 +1,67 @@
+#pragma once
+// `mjrescue eval`: scores cascades on a dataset made by `mjrescue generate`. The dataset's
+// records give the truth of each image made for the class: its counted boxes (samples that
+// passed the class's filters) and its ignore boxes (the rest of the class's family in view).
+// Each cascade's detections are matched as training/eval/metrics.h says. Its ROC by depth
+// comes from one more scan per image that gives the windows accepted by its first k stages
+// for every k, scored at the level of windows (before grouping): with k stages a counted box
+// is found when an accepted window overlaps it (IoU >= min_iou), and a window overlapping no
+// counted or ignore box is false; fppi is false windows per image, false_share their share
+// of the windows. Fewer stages accept a superset of windows, so the curve is monotone.
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sensor/cascade_detector.h"
+#include "training/eval/report.h"
+
+namespace mjr::training {
+
+/// One cascade to score. A path ending in ":mirror" runs the cascade on the mirrored image
+/// and mirrors its boxes back (a left-profile cascade used for right profiles).
+struct EvalCascade {
+  std::string spec;  ///< as given: "file.xml" or "file.xml:mirror"
+  std::filesystem::path file;
+  bool mirror = false;
+  std::string name;  ///< report name: the file's stem, "_mirror" appended when mirrored
+
+  /// Parses a spec. Throws std::invalid_argument naming it when the file does not exist.
+  static EvalCascade Parse(const std::string& spec);
+};
+
+/// What to score.
+struct EvalRequest {
+  std::filesystem::path data;  ///< a dataset folder (records/, images/)
+  std::string cls;             ///< a ClassTable() class
+  std::vector<EvalCascade> cascades;
+  sensor::DetectOptions detect;
+  double min_iou = 0.5;
+  bool roc = true;      ///< the first-k-stages curve (one more scan per image)
+  int sheet_tiles = 24; ///< contact sheet: half worst misses, half highest-scored false ones
+};
+
+/// One cascade's result: the report and its contact sheet.
+struct EvalResult {
+  CascadeReport report;
+  cv::Mat contact_sheet;
+};
+
+/// Loads the truth of the request's class from `data`'s records. Throws std::runtime_error
+/// with one line for an unknown class (naming the known ones), a folder that is not a
+/// dataset, or a dataset with no image made for the class.
+std::vector<ImageResult> LoadTruth(const std::filesystem::path& data, const std::string& cls,
+                                   std::vector<std::string>* image_files);
+
+/// Scores every cascade. `progress` (optional) is called after each image of each cascade
+/// with (cascade index, images done, images in all).
+std::vector<EvalResult> Evaluate(const EvalRequest& request,
+                                 const std::function<void(int, int, int)>& progress = {});
+
+/// The one-line summary table (Markdown) of several results, as `mjrescue eval` prints.
+std::string SummaryTable(const std::vector<EvalResult>& results);
+
+}  // namespace mjr::training
