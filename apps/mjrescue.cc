@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cascade_command.h"
 #include "apps/dataset_command.h"
 #include "apps/detect_command.h"
 #include "apps/eval_command.h"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
       mjr::app::AddDatasetCommand(app), mjr::app::AddScenesCommand(app),
       mjr::app::AddRunCommand(app),     mjr::app::AddTrainCommand(app),
       mjr::app::AddDetectCommand(app),  mjr::app::AddEvalCommand(app),
+      mjr::app::AddCascadeCommand(app),
   };
   try {
     app.parse(argc, argv);

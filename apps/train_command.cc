@@ -16,6 +16,7 @@ struct TrainArgs {
   bool no_render = false;
   training::CascadeTrainOptions options;
   training::RenderSettings render;
+  training::PositiveAugment augment;
 };
 
 // "WxH" with both in 16..4096. Throws std::invalid_argument naming the value.
@@ -69,6 +70,8 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
   }
   a.options.stage.boost = training::ParseBoostType(a.boost);
   rq.render.seed = a.render.seed;
+  rq.augment = a.augment;
+  rq.augment.seed = a.render.seed;
   ParseSize(a.render_size, &rq.render.width, &rq.render.height);
   rq.options = a.options;
   const training::CascadeTrainResult r = training::RunTraining(rq, stdout);
@@ -126,8 +129,17 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
                 "With --data: mine only the dataset's backgrounds, never render more");
   cmd->add_option("--render-size", a->render_size, "Size of rendered negative frames, WxH")
       ->capture_default_str();
-  cmd->add_option("--seed", a->render.seed, "Seed of the rendered negatives")
+  cmd->add_option("--seed", a->render.seed, "Seed of the rendered negatives and of the jitter")
       ->capture_default_str();
+  cmd->add_option("--jitter-copies", a->augment.jitter_copies,
+                  "With --data: this many shifted and scaled crops of each positive as well")
+      ->capture_default_str();
+  cmd->add_option("--jitter-shift", a->augment.shift, "Jitter shift, share of the box side")
+      ->capture_default_str();
+  cmd->add_option("--jitter-scale", a->augment.scale, "Jitter scale, up to 1 + this either way")
+      ->capture_default_str();
+  cmd->add_flag("--mirror-positives", a->augment.mirror,
+                "With --data: each positive crop mirrored as well (left-right symmetric classes)");
   return [cmd, a, w, h]() -> int {
     return cmd->parsed() ? RunTrain(*a, w->count() > 0, h->count() > 0) : -1;
   };

@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 
 #include <map>
+#include <utility>
 
 #include "common/file_io.h"
 
@@ -371,6 +372,59 @@ std::string CascadeToXml(const CascadeModel& model) {
 
 void SaveCascade(const CascadeModel& model, const std::filesystem::path& file) {
   WriteFileAtomic(file, CascadeToXml(model));
+}
+
+CascadeModel MirrorCascade(const CascadeModel& model) {
+  CascadeModel m = model;
+  const int W = model.width;
+  for (size_t fi = 0; fi < m.haar.size(); ++fi) {
+    HaarFeature& f = m.haar[fi];
+    for (HaarRect& r : f.rects) {
+      if (f.tilted) {
+        // The 45-degree rectangle's pixels (OpenCV's tilted sums, whose apex lies between
+        // two columns) reflect to those of the rectangle at W - x + 1 with sides swapped;
+        // one touching the window's left edge has no mirror inside the window.
+        if (r.x - r.h < 1)
+          throw CascadeError("MirrorCascade: tilted feature " + std::to_string(fi) +
+                             " touches the window's left edge: its mirror would leave the "
+                             "window (train with --mode BASIC or CORE to mirror)");
+        r.x = W - r.x + 1;
+        std::swap(r.w, r.h);
+      } else {
+        r.x = W - r.x - r.w;
+      }
+    }
+  }
+  for (LbpFeature& f : m.lbp) f.x = W - f.x - 3 * f.w;
+  if (m.type == CascadeFeatureType::kLbp) {
+    // Code bits (row, column) of the 3x3 blocks: 128 (0,0), 64 (0,1), 32 (0,2), 16 (1,2),
+    // 8 (2,2), 4 (2,1), 2 (2,0), 1 (1,0). Mirroring swaps columns 0 and 2.
+    auto mirror_code = [](int c) {
+      int out = c & (64 | 4);
+      if (c & 128) out |= 32;
+      if (c & 32) out |= 128;
+      if (c & 16) out |= 1;
+      if (c & 1) out |= 16;
+      if (c & 8) out |= 2;
+      if (c & 2) out |= 8;
+      return out;
+    };
+    for (CascadeStage& st : m.stages) {
+      for (CascadeTree& t : st.trees) {
+        for (CascadeNode& n : t.nodes) {
+          std::array<int, 8> subset{};
+          for (int c = 0; c < 256; ++c) {
+            if ((n.subset[c >> 5] >> (c & 31)) & 1) {
+              const int d = mirror_code(c);
+              subset[d >> 5] |= static_cast<int>(1u << (d & 31));
+            }
+          }
+          n.subset = subset;
+        }
+      }
+    }
+  }
+  return m;
 }
 
 }  // namespace mjr::sensor

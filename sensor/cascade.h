@@ -103,4 +103,13 @@ std::string CascadeToXml(const CascadeModel& model);
 /// Writes CascadeToXml(model) to `file` atomically. Throws OutputError.
 void SaveCascade(const CascadeModel& model, const std::filesystem::path& file);
 
+/// The cascade of the mirror image: every feature reflected about the window's vertical
+/// axis (upright rectangles x → W − x − w; 45° rectangles x → W − x + 1 with w and h
+/// swapped; LBP grids x → W − x − 3w with the code's bits permuted), so the window at (x, y)
+/// of an image gets exactly the feature values, and the verdict, that the original cascade
+/// gives the window at (image width − x − W, y) of the image mirrored left to right. A
+/// left-profile cascade becomes a right-profile one. Throws CascadeError for a 45° feature
+/// touching the window's left edge, whose mirror would leave the window.
+CascadeModel MirrorCascade(const CascadeModel& model);
+
 }  // namespace mjr::sensor

@@ -467,6 +467,49 @@ TEST(CascadeDetectorTest, EdgePruningDropsFlatWindowsAndKeepsTexturedOnes) {
   EXPECT_THROW(detector.DetectScored(image, bad), std::invalid_argument);
 }
 
+TEST(CascadeDetectorTest, MirroredCascadeSeesTheMirrorImage) {
+  // Every window of an image and its mirror: the mirrored cascade on the mirrored image
+  // passes exactly as many stages as the original on the original (Haar upright and 45°
+  // features, LBP codes, stock and synthetic cascades).
+  Rng rng(77);
+  // HalfCascade's 45° feature touches the window's left edge (no mirror): moved right by 1.
+  auto movable = [](CascadeModel m) {
+    for (HaarRect& r : m.haar[1].rects) r.x += 1;
+    return m;
+  };
+  std::vector<std::pair<std::string, CascadeModel>> models = {
+      {"half haar", movable(HalfCascade(CascadeFeatureType::kHaar, 20, 20, 11))},
+      {"half haar tall", movable(HalfCascade(CascadeFeatureType::kHaar, 14, 28, 12))},
+      {"half lbp", HalfCascade(CascadeFeatureType::kLbp, 24, 24, 13)},
+      {"alt2", LoadCascade(kOpenCvData + kAlt2)},
+      {"lbp face", LoadCascade(kOpenCvData + kLbpFace)}};
+  for (const auto& [name, model] : models) {
+    SCOPED_TRACE(name);
+    const CascadeModel mirrored = MirrorCascade(model);
+    const CascadeEvaluator a(model), b(mirrored);
+    const cv::Mat image = RandomScene(rng, {97, 61});
+    cv::Mat flipped;
+    cv::flip(image, flipped, 1);
+    const IntegralImages ia = IntegralImages::Of(image, true), ib = IntegralImages::Of(flipped, true);
+    int windows = 0, accepted = 0;
+    for (int y = 0; y + model.height < image.rows; ++y) {
+      for (int x = 0; x + model.width < image.cols; ++x) {
+        const int xm = image.cols - x - model.width;
+        const int want = a.StagesPassed(ia, x, y);
+        ASSERT_EQ(b.StagesPassed(ib, xm, y), want) << "window " << x << "," << y;
+        ++windows;
+        accepted += want == a.stage_count();
+      }
+    }
+    EXPECT_GT(windows, 500);
+    if (name.rfind("half", 0) == 0) EXPECT_GT(accepted, windows / 20);  // both outcomes seen
+  }
+  // A 45° feature at the window's left edge has no mirror inside the window.
+  CascadeModel edge = HalfCascade(CascadeFeatureType::kHaar, 20, 20, 11);
+  edge.haar[1].rects = {{3, 1, 3, 3, -1.f}, {3, 1, 1, 1, 9.f}};
+  EXPECT_THROW(MirrorCascade(edge), CascadeError);
+}
+
 TEST(CascadeDetectorTest, BadOptionsAndImagesAreRejectedByName) {
   auto message = [](const DetectOptions& o) {
     try {

@@ -5,6 +5,8 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -12,8 +14,12 @@
 
 #include "common/file_io.h"
 #include "common/progress_bar.h"
+#include "common/random.h"
 #include "sim/egl_context.h"
 #include "training/cascade/rendered_negatives.h"
+#include "training/dataset/classes.h"
+#include "training/dataset/image_record.h"
+#include "training/dataset/opencv_writer.h"
 #include "training/dataset/vec_file.h"
 
 namespace mjr::training {
@@ -24,7 +30,7 @@ using nlohmann::ordered_json;
 
 ordered_json ParamsJson(const TrainRequest& rq) {
   const CascadeTrainOptions& o = rq.options;
-  return {{"format", "mjrescue-train/2"},
+  ordered_json j = {{"format", "mjrescue-train/2"},
           {"width", o.width},
           {"height", o.height},
           {"feature_type", o.type == sensor::CascadeFeatureType::kHaar ? "HAAR" : "LBP"},
@@ -43,7 +49,17 @@ ordered_json ParamsJson(const TrainRequest& rq) {
           {"render_width", rq.render.enabled ? rq.render.width : 0},
           {"render_height", rq.render.enabled ? rq.render.height : 0},
           {"seed", rq.render.enabled ? rq.render.seed : 0}};
+  // Only runs that augment record it, so folders of earlier runs still resume.
+  if (rq.augment.enabled()) {
+    j["augment"] = {{"jitter_copies", rq.augment.jitter_copies},
+                    {"shift", rq.augment.shift},
+                    {"scale", rq.augment.scale},
+                    {"mirror", rq.augment.mirror},
+                    {"seed", rq.augment.seed}};
+  }
+  return j;
 }
+
 
 std::vector<cv::Mat> ReadBackgrounds(const fs::path& bg, int width, int height) {
   std::ifstream in(bg);
@@ -161,6 +177,61 @@ class LazyRenderer {
 
 }  // namespace
 
+std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::string& cls,
+                                        const PositiveAugment& a, int width, int height) {
+  if (a.jitter_copies < 0 || !(a.shift >= 0 && a.shift <= 0.5) || !(a.scale >= 0 && a.scale <= 1))
+    throw std::invalid_argument("positive jitter: copies >= 0, shift in [0, 0.5], scale in [0, 1]");
+  const int ci = ClassIndex(cls);
+  if (ci < 0) throw std::runtime_error("unknown class '" + cls + "' (known: " + ClassNames() + ")");
+  const ClassSpec& spec = ClassTable()[ci];
+  if (spec.sample_w != width || spec.sample_h != height)
+    throw std::runtime_error("positive jitter: the window " + std::to_string(width) + "x" +
+                             std::to_string(height) + " is not class " + cls + "'s sample size " +
+                             std::to_string(spec.sample_w) + "x" + std::to_string(spec.sample_h));
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dataset / "records")) {
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<cv::Mat> out;
+  for (const fs::path& f : files) {
+    const ImageRecord r = ReadImageRecord(f);
+    if (r.cls != cls || r.kind != "positive" || r.target < 0) continue;
+    const fs::path image_file = dataset / "images" / r.image;
+    const cv::Mat bgr = cv::imread(image_file.string(), cv::IMREAD_COLOR);
+    if (bgr.empty()) throw std::runtime_error(image_file.string() + ": cannot read the image");
+    const PixelBox& box = r.samples[r.target].training_bbox;
+    std::vector<cv::Mat> crops = {NormalisedSample(bgr, box, spec)};
+    Rng rng = Rng::Derive(a.seed, "jitter", static_cast<uint64_t>(r.index));
+    for (int c = 0; c < a.jitter_copies; ++c) {
+      const double k = std::exp(rng.Uniform(-std::log1p(a.scale), std::log1p(a.scale)));
+      const double dx = rng.Uniform(-a.shift, a.shift) * box.w;
+      const double dy = rng.Uniform(-a.shift, a.shift) * box.h;
+      PixelBox j;
+      j.w = std::max(1, static_cast<int>(std::lround(box.w * k)));
+      j.h = std::max(1, static_cast<int>(std::lround(box.h * k)));
+      j.x = static_cast<int>(std::lround(box.x + 0.5 * box.w + dx - 0.5 * j.w));
+      j.y = static_cast<int>(std::lround(box.y + 0.5 * box.h + dy - 0.5 * j.h));
+      if (j.x < 0 || j.y < 0 || j.x + j.w > bgr.cols || j.y + j.h > bgr.rows) continue;
+      crops.push_back(NormalisedSample(bgr, j, spec));
+    }
+    for (const cv::Mat& m : crops) {
+      out.push_back(m);
+      if (a.mirror) {
+        cv::Mat flipped;
+        cv::flip(m, flipped, 1);
+        out.push_back(flipped);
+      }
+    }
+  }
+  if (out.empty()) throw std::runtime_error(dataset.string() + ": no positive image of class " + cls);
+  // Shuffled (seeded), so the positives a stage takes come from every image, not the first.
+  Rng order = Rng::Derive(a.seed, "jitter_order");
+  for (size_t i = out.size(); i > 1; --i)
+    std::swap(out[i - 1], out[static_cast<size_t>(order.UniformInt(0, static_cast<int64_t>(i) - 1))]);
+  return out;
+}
+
 void UseDataset(const fs::path& dir, const std::string& cls, TrainRequest* request) {
   request->render.dataset = dir;
   request->render.cls = cls;
@@ -179,7 +250,12 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
   const CascadeTrainOptions& o = rq.options;
   o.stage.Validate();
   // Inputs first: nothing is written before they are read.
-  const std::vector<cv::Mat> positives = ReadVecFile(rq.vec, o.width, o.height);
+  if (rq.augment.enabled() && rq.render.dataset.empty())
+    throw std::runtime_error("positive jitter and mirroring need a dataset (--data), not --vec");
+  const std::vector<cv::Mat> positives =
+      rq.augment.enabled()
+          ? AugmentedPositives(rq.render.dataset, rq.render.cls, rq.augment, o.width, o.height)
+          : ReadVecFile(rq.vec, o.width, o.height);
   NegativeSource negatives(ReadBackgrounds(rq.bg, o.width, o.height), o.width, o.height);
   const bool lbp = o.type == sensor::CascadeFeatureType::kLbp;
   std::shared_ptr<LazyRenderer> renderer;

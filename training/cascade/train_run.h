@@ -13,6 +13,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "training/cascade/cascade_trainer.h"
 
@@ -30,6 +33,22 @@ struct RenderSettings {
   std::filesystem::path world_dir;  ///< folder that relative MJCF world names resolve against
 };
 
+/// Positives made from a dataset's images instead of its .vec (needs --data): each positive's
+/// training box as in the .vec, then `jitter_copies` crops of it shifted by up to `shift` of
+/// its side and scaled by up to `scale` (log-uniform), and with `mirror` each of those
+/// mirrored left to right; then shuffled. Seeded: the draws of image k come from
+/// Rng::Derive(seed, "jitter", k), the order from Rng::Derive(seed, "jitter_order"). Jitter
+/// teaches the cascade the neighbouring windows of an object, which grouping (min_neighbors)
+/// needs.
+struct PositiveAugment {
+  int jitter_copies = 0;  ///< >= 0
+  double shift = 0.06;    ///< of the box side, in [0, 0.5]
+  double scale = 0.1;     ///< log-uniform in [1 / (1 + scale), 1 + scale]; in [0, 1]
+  bool mirror = false;    ///< also each crop mirrored (for classes symmetric left-right)
+  uint64_t seed = 1;
+  bool enabled() const { return jitter_copies > 0 || mirror; }
+};
+
 /// What to train from and where to.
 struct TrainRequest {
   std::filesystem::path out;  ///< the run folder
@@ -37,7 +56,16 @@ struct TrainRequest {
   std::filesystem::path bg;   ///< negatives: bg.txt, one image path per line (relative to it)
   CascadeTrainOptions options;
   RenderSettings render;
+  PositiveAugment augment;  ///< used with a dataset (render.dataset) only
 };
+
+/// The positives of PositiveAugment for class `cls` of the dataset folder `dataset`, each
+/// width × height grey. Throws std::runtime_error naming a missing image, a class without
+/// positives or a window that is not the class's sample size; std::invalid_argument for
+/// values out of range.
+std::vector<cv::Mat> AugmentedPositives(const std::filesystem::path& dataset,
+                                        const std::string& cls, const PositiveAugment& a,
+                                        int width, int height);
 
 /// Where a mjrescue generate dataset keeps a class's OpenCV inputs:
 /// DIR/opencv/<cls>/<cls>.vec and DIR/opencv/<cls>/bg.txt; also sets the dataset and class

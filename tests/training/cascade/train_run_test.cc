@@ -14,6 +14,9 @@
 #include "common/random.h"
 #include "tests/test_support.h"
 #include "tests/training/cascade/synthetic_windows.h"
+#include "tests/training/dataset/training_test_scene.h"
+#include "training/dataset/dataset_config.h"
+#include "training/dataset/dataset_generator.h"
 #include "training/dataset/vec_file.h"
 
 namespace mjr::training {
@@ -160,6 +163,55 @@ TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
   EXPECT_EQ(few.exit_code, 3) << few.output;
   EXPECT_NE(few.output.find("too few positives: stage 0 needs 1000"), std::string::npos)
       << few.output;
+}
+
+TEST(TrainRunTest, JitteredAndMirroredPositivesComeFromTheDataset) {
+  // Two face positives rendered in the test room: the pool holds each one's .vec sample and
+  // up to `copies` jittered crops, each with its mirror; it is seeded, and shuffled.
+  testing::TempDir tmp;
+  std::ofstream(tmp / "room.xml") << testing::kTrainingSceneXml;
+  std::ofstream(tmp / "config.yaml")
+      << "name: jitter_test\nimage: {width: 160, height: 120, fovy_deg: 50}\n"
+         "worlds: [room.xml]\nclasses:\n  face_frontal: {positives: 2, negatives: 1}\n"
+         "viewpoint: {images_per_scene: 3, max_attempts: 200}\n"
+         "filters: {min_box_px: 16, min_visible_fraction: 0.9, max_truncation: 0.0}\n";
+  testing::Gl();
+  GenerateOptions g;
+  g.out = tmp / "data";
+  g.seed = 5;
+  g.progress = nullptr;
+  GenerateDataset(LoadDatasetConfig(tmp / "config.yaml"), g);
+  const std::vector<cv::Mat> vec =
+      ReadVecFile(tmp / "data" / "opencv" / "face_frontal" / "face_frontal.vec", 20, 20);
+  ASSERT_EQ(vec.size(), 2u);
+
+  PositiveAugment a;
+  a.jitter_copies = 3;
+  a.mirror = true;
+  const std::vector<cv::Mat> pool = AugmentedPositives(tmp / "data", "face_frontal", a, 20, 20);
+  EXPECT_GE(pool.size(), 4u);   // at least each sample and its mirror
+  EXPECT_LE(pool.size(), 16u);  // 2 images x (1 + 3 copies) x 2
+  EXPECT_EQ(pool.size() % 2, 0u);
+  auto same = [](const cv::Mat& x, const cv::Mat& y) { return cv::norm(x, y, cv::NORM_INF) == 0; };
+  auto count = [&](const cv::Mat& m) {
+    return std::count_if(pool.begin(), pool.end(), [&](const cv::Mat& p) { return same(p, m); });
+  };
+  for (const cv::Mat& v : vec) {
+    cv::Mat flipped;
+    cv::flip(v, flipped, 1);
+    EXPECT_GE(count(v), 1);
+    EXPECT_GE(count(flipped), 1);
+  }
+  const std::vector<cv::Mat> again = AugmentedPositives(tmp / "data", "face_frontal", a, 20, 20);
+  ASSERT_EQ(again.size(), pool.size());
+  for (size_t i = 0; i < pool.size(); ++i) EXPECT_TRUE(same(again[i], pool[i])) << i;
+  a.seed = 6;
+  const std::vector<cv::Mat> other = AugmentedPositives(tmp / "data", "face_frontal", a, 20, 20);
+  bool differs = other.size() != pool.size();
+  for (size_t i = 0; !differs && i < pool.size(); ++i) differs = !same(other[i], pool[i]);
+  EXPECT_TRUE(differs);
+  EXPECT_THROW(AugmentedPositives(tmp / "data", "chair", a, 20, 30), std::runtime_error);
+  EXPECT_THROW(AugmentedPositives(tmp / "data", "face_frontal", a, 24, 24), std::runtime_error);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Reproduces one shipped cascade from a fixed seed: generates the class's train set from the
+# train worlds, trains the cascade, generates the test set from the test worlds (car_park,
+# house, rubble; never seen in training) and scores it beside OpenCV's stock cascades for the
+# same job. Usage (from the repository root, after a build):
+#
+#   training/models/reproduce.sh CLASS [WORK_DIR]
+#
+# CLASS: face_frontal, face_left, face_right, face_lying, hand, chair or plant.
+# Writes training/models/CLASS.xml and training/models/CLASS/ (the eval report); the data
+# and the training run go to WORK_DIR (default data/models). Re-running resumes.
+set -euo pipefail
+cls=${1:?usage: reproduce.sh CLASS [WORK_DIR]}
+work=${2:-data/models}
+bin=${MJRESCUE:-build/apps/mjrescue}
+export EGL_PLATFORM=${EGL_PLATFORM:-surfaceless}
+stock=/usr/share/opencv4
+# Per class: images per purpose in the train set, positives and negatives per stage,
+# trainer options, and the stock cascades that do the same job.
+case "$cls" in
+  face_frontal) count=3000 pos=2000 neg=4000 opts="--mode ALL"
+    refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
+  face_left|face_right|face_lying) count=3000 pos=2000 neg=4000 opts="--mode ALL"
+    refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
+  hand) count=2200 pos=2000 neg=4000 opts="--mode ALL" refs="" ;;
+  chair) count=1500 pos=1300 neg=3000 opts="--mode ALL" refs="" ;;
+  plant) count=1000 pos=900 neg=2000 opts="--mode ALL" refs="" ;;
+  *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
+esac
+[ "$cls" = face_lying ] && refs=""
+gen() {  # config out [count]
+  local resume=""
+  [ -d "$2" ] && resume="--resume"
+  "$bin" generate "$1" --out "$2" --seed 1 ${3:+--count $3} $resume
+}
+gen "training/configs/${cls}_train.yaml" "$work/${cls}_train" "$count"
+"$bin" train --data "$work/${cls}_train" --class "$cls" --out "$work/${cls}_run" \
+  --num-pos "$pos" --num-neg "$neg" --num-stages 20 --seed 1 $opts
+cp "$work/${cls}_run/cascade.xml" "training/models/${cls}.xml"
+gen "training/configs/${cls}_test.yaml" "$work/${cls}_test"
+"$bin" dataset stats "$work/${cls}_test" --sheet "$work/${cls}_test/contact_sheet.png" | sed -n 1,8p
+cascades=(--cascade "training/models/${cls}.xml")
+for r in $refs; do cascades+=(--cascade "$r"); done
+"$bin" eval "${cascades[@]}" --data "$work/${cls}_test" --class "$cls" --out "training/models/${cls}"
