@@ -17,17 +17,21 @@ export EGL_PLATFORM=${EGL_PLATFORM:-surfaceless}
 stock=/usr/share/opencv4
 # Per class: images per purpose in the train set, positives and negatives per stage,
 # trainer options, and the stock cascades that do the same job.
+jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
 case "$cls" in
-  face_frontal) count=3000 pos=2000 neg=4000 opts="--mode ALL"
+  face_frontal) count=3000 pos=4000 neg=4000 opts="--mode ALL $jitter"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
-  face_left|face_right|face_lying) count=3000 pos=2000 neg=4000 opts="--mode ALL"
+  # Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
+  # ones) so that `mjrescue cascade mirror` can turn a left-profile cascade into a right one.
+  face_left|face_right) count=3000 pos=4000 neg=4000
+    opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2"
     refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
-  hand) count=2200 pos=2000 neg=4000 opts="--mode ALL" refs="" ;;
-  chair) count=1500 pos=1300 neg=3000 opts="--mode ALL" refs="" ;;
-  plant) count=1000 pos=900 neg=2000 opts="--mode ALL" refs="" ;;
+  face_lying) count=3000 pos=4000 neg=4000 opts="--mode ALL $jitter" refs="" ;;
+  hand) count=2200 pos=4000 neg=4000 opts="--mode ALL $jitter" refs="" ;;
+  chair) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
+  plant) count=1000 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
-[ "$cls" = face_lying ] && refs=""
 gen() {  # config out [count]
   local resume=""
   [ -d "$2" ] && resume="--resume"

@@ -1,3 +1,4 @@
 mjrescue_test(training/eval metrics_test LIBS mjrescue_eval)
 mjrescue_test(training/eval report_test LIBS mjrescue_eval opencv_imgcodecs opencv_imgproc)
 mjrescue_test(training/eval evaluate_test LIBS mjrescue_eval mjrescue_dataset opencv_imgcodecs opencv_imgproc)
+mjrescue_test(training/eval shipped_models_test LIBS mjrescue_eval mjrescue_dataset opencv_objdetect opencv_imgcodecs opencv_imgproc)
