@@ -155,7 +155,8 @@ TEST_F(GenerateTest, CocoHasTheFieldsCocoToolsRead) {
     EXPECT_GE(a["category_id"].get<int>(), 1);
     EXPECT_LE(a["category_id"].get<int>(), 8);
     EXPECT_EQ(a["bbox"].size(), 4u);
-    EXPECT_EQ(a["iscrowd"], 0);
+    // 0 for samples, 1 for ignore boxes (the rest of a class's family in view).
+    EXPECT_TRUE(a["iscrowd"] == 0 || a["iscrowd"] == 1) << a["iscrowd"];
     EXPECT_EQ(a["segmentation"]["size"], nlohmann::json({150, 200}));  // [height, width]
     EXPECT_TRUE(a["segmentation"]["counts"].is_string());
     for (const char* k :
@@ -166,6 +167,7 @@ TEST_F(GenerateTest, CocoHasTheFieldsCocoToolsRead) {
 }
 
 TEST_F(GenerateTest, BoxesContainTheirMasksAndObeyTheFilters) {
+  int ignored = 0;
   std::map<int, std::string> cat;
   for (const auto& c : coco_["categories"]) cat[c["id"]] = c["name"];
   for (const auto& a : coco_["annotations"]) {
@@ -182,6 +184,13 @@ TEST_F(GenerateTest, BoxesContainTheirMasksAndObeyTheFilters) {
     EXPECT_GT(cv::countNonZero(mask.col(x + w - 1)), 0);
     EXPECT_GT(cv::countNonZero(mask.row(y)), 0);
     EXPECT_GT(cv::countNonZero(mask.row(y + h - 1)), 0);
+    // Ignore boxes keep their tight box as training box and need not pass the filters.
+    if (a["iscrowd"] == 1) {
+      const auto& t = a["attributes"]["training_bbox"];
+      EXPECT_EQ(t, a["bbox"]);
+      ++ignored;
+      continue;
+    }
     // Training box: exact aspect, contains the tight box, inside the image.
     const auto& t = a["attributes"]["training_bbox"];
     const int tx = t[0], ty = t[1], tw = t[2], th = t[3];
@@ -198,6 +207,8 @@ TEST_F(GenerateTest, BoxesContainTheirMasksAndObeyTheFilters) {
       EXPECT_LE(yaw, spec.yaw_max_deg);
     }
   }
+  // The test scene's victims show heads outside the face classes' bins: not vacuous.
+  EXPECT_GT(ignored, 0);
 }
 
 TEST_F(GenerateTest, VecFileHoldsTheNormalisedTrainingCrops) {
@@ -336,7 +347,10 @@ TEST_F(GenerateTest, StatsPrintCountsHistogramsAndDrawASheet) {
                              Dir("sheet.png").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("10 images"));
-  EXPECT_THAT(r.output, HasSubstr("annotations per class:"));
+  EXPECT_THAT(r.output, HasSubstr("annotations per class (distinct objects; ignore boxes):"));
+  // One victim's head is both face_frontal samples (two images of one scene).
+  EXPECT_THAT(r.output, HasSubstr("  face_frontal: 2 (1 distinct;"));
+  EXPECT_THAT(r.output, HasSubstr("windows with sigma <= 10 grey levels"));
   EXPECT_THAT(r.output, HasSubstr("room.xml: 10 images;"));
   EXPECT_THAT(r.output, HasSubstr("box size, larger side, px"));
   EXPECT_THAT(r.output, HasSubstr("face yaw, deg"));
