@@ -80,6 +80,22 @@ namespace {
 // 1.7 grey levels at gamma 2.2, finer than 8 bits need anywhere above it).
 constexpr int kEncodeBins = 65536;
 
+// The encoding table of `gamma`, built once per thread and gamma (every frame of a camera
+// uses the same one; 65,537 pow calls are not per-frame work).
+const std::vector<uint8_t>& EncodeTable(double gamma) {
+  thread_local double built_for = 0;
+  thread_local std::vector<uint8_t> table;
+  if (table.empty() || built_for != gamma) {
+    table.resize(kEncodeBins + 1);
+    for (int i = 0; i <= kEncodeBins; ++i) {
+      table[i] =
+          cv::saturate_cast<uint8_t>(255.0 * std::pow(i / double(kEncodeBins), 1.0 / gamma));
+    }
+    built_for = gamma;
+  }
+  return table;
+}
+
 }  // namespace
 
 ExposureResult ApplyExposure(cv::Mat& rgb, const ExposureOptions& options, Rng& rng, bool bgr) {
@@ -124,10 +140,7 @@ ExposureResult ApplyExposure(cv::Mat& rgb, const ExposureOptions& options, Rng& 
   r.gain = metered > 0 ? std::clamp(want / metered, options.min_gain, options.max_gain)
                        : options.max_gain;
 
-  std::vector<uint8_t> encode(kEncodeBins + 1);
-  for (int i = 0; i <= kEncodeBins; ++i) {
-    encode[i] = cv::saturate_cast<uint8_t>(255.0 * std::pow(i / double(kEncodeBins), 1.0 / g));
-  }
+  const std::vector<uint8_t>& encode = EncodeTable(g);
   auto to_byte = [&](double lin) {
     const double c = std::clamp(lin, 0.0, 1.0);
     return encode[static_cast<int>(std::lround(c * kEncodeBins))];
