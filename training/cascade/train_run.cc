@@ -273,19 +273,28 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
     negatives.SetRenderer([renderer](long k) { return (*renderer)(k); });
   }
 
-  // The run folder: its options must be these; finished stages are resumed.
+  // The run folder: its options must be these; finished stages are resumed. Only the
+  // number of stages may change: more extends a finished cascade (its stages are kept as
+  // they are), fewer cuts it.
   const ordered_json params = ParamsJson(rq);
   const fs::path params_file = rq.out / "params.json";
   if (fs::exists(params_file)) {
     const nlohmann::json old = nlohmann::json::parse(ReadFileBytes(params_file), nullptr, false);
     if (old.is_discarded()) throw std::runtime_error(params_file.string() + ": not JSON");
     for (const auto& [key, value] : params.items()) {
+      if (key == "num_stages") continue;
       if (!old.contains(key) || old.at(key) != nlohmann::json(value)) {
         throw std::runtime_error(
             params_file.string() + ": this run folder was started with other options (" + key +
             " " + (old.contains(key) ? old.at(key).dump() : "unset") + ", now " +
             nlohmann::json(value).dump() + "); use another --out or the same options");
       }
+    }
+    if (!old.contains("num_stages") || old.at("num_stages") != params.at("num_stages")) {
+      if (progress)
+        std::fprintf(progress, "%s: number of stages changed to %d\n", params_file.c_str(),
+                     o.num_stages);
+      WriteFileAtomic(params_file, params.dump(1) + "\n");
     }
   } else {
     WriteFileAtomic(params_file, params.dump(1) + "\n");

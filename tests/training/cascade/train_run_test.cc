@@ -96,6 +96,21 @@ TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
   }
 
+  // A finished 2-stage run extended to 8 stages in its folder: its two stages are kept and
+  // the result is the 8-stage run's cascade.
+  const auto short_run = testing::RunMjrescue(Args(in, in / "extend", 150, 150, 2));
+  ASSERT_EQ(short_run.exit_code, 0) << short_run.output;
+  const std::string stage1 = testing::ReadFile(in / "extend" / "stage1.json");
+  EXPECT_FALSE(std::filesystem::exists(in / "extend" / "stage2.json"));
+  const auto extended = testing::RunMjrescue(Args(in, in / "extend"));
+  ASSERT_EQ(extended.exit_code, 0) << extended.output;
+  EXPECT_NE(extended.output.find("number of stages changed to 8"), std::string::npos)
+      << extended.output;
+  EXPECT_NE(extended.output.find("resuming after 2 finished stages"), std::string::npos)
+      << extended.output;
+  EXPECT_EQ(testing::ReadFile(in / "extend" / "stage1.json"), stage1);
+  EXPECT_EQ(testing::ReadFile(in / "extend" / "cascade.xml"), full);
+
   // Other options in the same folder are refused, naming the difference.
   const auto other = testing::RunMjrescue(Args(in, in / "whole", 150, 100));
   EXPECT_NE(other.exit_code, 0);
