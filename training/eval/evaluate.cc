@@ -64,7 +64,12 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
     for (const SampleRecord& s : r.samples) {
       if (s.cls != cls) continue;
       TruthBox t;
-      t.box = cv::Rect(s.bbox.x, s.bbox.y, s.bbox.w, s.bbox.h);
+      // A cascade answers with boxes of its window's aspect, so a counted object is matched
+      // by its fixed-aspect training box (the box its training crops were cut with), as
+      // the Caltech pedestrian benchmark standardises its boxes' aspect; a wide plant's
+      // tight box is not a failure of a 1:2 detector. Ignore boxes are tight.
+      const PixelBox& b = s.ignore ? s.bbox : s.training_bbox;
+      t.box = cv::Rect(b.x, b.y, b.w, b.h);
       t.kind = s.ignore ? TruthBox::kIgnore : TruthBox::kCounted;
       t.distance_m = s.distance_m;
       im.truth.push_back(t);

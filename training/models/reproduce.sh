@@ -22,13 +22,18 @@ case "$cls" in
   face_frontal) count=3000 pos=4000 neg=4000 opts="--mode ALL $jitter"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
   # Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
-  # ones) so that `mjrescue cascade mirror` can turn a left-profile cascade into a right one.
-  face_left|face_right) count=3000 pos=4000 neg=4000
+  # ones) so that `mjrescue cascade mirror` turns the left-profile cascade into the right one.
+  face_left) count=2000 pos=4000 neg=4000
     opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2"
     refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
-  face_lying) count=3000 pos=4000 neg=4000 opts="--mode ALL $jitter" refs="" ;;
-  hand) count=2200 pos=4000 neg=4000 opts="--mode ALL $jitter" refs="" ;;
-  chair) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
+  face_right) count=0 refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
+  face_lying) count=2000 pos=4000 neg=4000 opts="--mode ALL $jitter" refs="" ;;
+  hand) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
+  # Chairs are thin frames on a background that shows through: shifted crops cut the legs
+  # off, so jitter in scale only a little.
+  chair) count=1500 pos=3000 neg=3000
+    opts="--mode ALL --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives"
+    refs="" ;;
   plant) count=1000 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
@@ -37,10 +42,19 @@ gen() {  # config out [count]
   [ -d "$2" ] && resume="--resume"
   "$bin" generate "$1" --out "$2" --seed 1 ${3:+--count $3} $resume
 }
-gen "training/configs/${cls}_train.yaml" "$work/${cls}_train" "$count"
-"$bin" train --data "$work/${cls}_train" --class "$cls" --out "$work/${cls}_run" \
-  --num-pos "$pos" --num-neg "$neg" --num-stages 20 --seed 1 $opts
-cp "$work/${cls}_run/cascade.xml" "training/models/${cls}.xml"
+if [ "$cls" = face_right ]; then
+  # The right-profile cascade is the left one mirrored (reproduce face_left first).
+  "$bin" cascade mirror training/models/face_left.xml training/models/face_right.xml
+else
+  gen "training/configs/${cls}_train.yaml" "$work/${cls}_train" "$count"
+  rc=0
+  "$bin" train --data "$work/${cls}_train" --class "$cls" --out "$work/${cls}_run" \
+    --num-pos "$pos" --num-neg "$neg" --num-stages 20 --seed 1 $opts || rc=$?
+  # Exit code 3: training stopped early for the cause it printed; its stages are kept.
+  [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
+  [ "$rc" -eq 0 ] || echo "reproduce.sh: $cls: training stopped early; scoring its finished stages" >&2
+  cp "$work/${cls}_run/cascade.xml" "training/models/${cls}.xml"
+fi
 gen "training/configs/${cls}_test.yaml" "$work/${cls}_test"
 "$bin" dataset stats "$work/${cls}_test" --sheet "$work/${cls}_test/contact_sheet.png" | sed -n 1,8p
 cascades=(--cascade "training/models/${cls}.xml")

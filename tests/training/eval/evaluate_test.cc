@@ -135,6 +135,24 @@ TEST_F(EvaluateTest, CountsTrueFalseAndIgnoredDetectionsByHand) {
   EXPECT_FALSE(results[0].contact_sheet.empty());  // one miss and one false detection
 }
 
+TEST_F(EvaluateTest, CountedObjectsAreMatchedByTheirFixedAspectTrainingBox) {
+  // A square found by its 20x20 window; the object's tight box is 44x20 around it (IoU
+  // 400 / 880 = 0.45, no match), its training box the 20x20 window (IoU 1). Matching by
+  // the training box finds it.
+  SampleRecord wide = Sample("face_frontal", {8, 20, 44, 20}, false, 1.5);
+  wide.training_bbox = {20, 20, 20, 20};
+  AddImage(0, {{20, 20, 20, 20}}, {wide});
+  EvalRequest rq;
+  rq.data = dir_;
+  rq.cls = "face_frontal";
+  rq.cascades = {EvalCascade::Parse((dir_ / "square.xml").string())};
+  rq.detect.min_neighbors = 0;
+  rq.detect.max_size = {20, 20};
+  const Summary& s = Evaluate(rq).at(0).report.summary;
+  EXPECT_EQ(s.true_positives, 1);
+  EXPECT_EQ(s.false_positives, 0);
+}
+
 TEST_F(EvaluateTest, MirroredCascadeBoxesComeBackToTheImage) {
   // A square off centre: found at the same place whether the image is mirrored or not.
   AddImage(0, {{10, 30, 20, 20}}, {Sample("face_left", {10, 30, 20, 20}, false, 1)}, "face_left");

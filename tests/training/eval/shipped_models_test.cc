@@ -1,5 +1,5 @@
-// The shipped cascades (training/models/*.xml): each loads in OpenCV, and the frontal-face
-// one finds the face in frames rendered from a test world it never saw, through OpenCV's
+// The shipped cascades (training/models/*.xml): each loads in OpenCV, the right-profile one
+// is the left one mirrored, and the frontal-face one finds the face in frames rendered from a test world it never saw, through OpenCV's
 // own detectMultiScale with the default detect parameters.
 
 #include <gtest/gtest.h>
@@ -36,6 +36,13 @@ TEST(ShippedModelsTest, EveryCascadeLoadsInOpenCvAndHere) {
     ++n;
   }
   EXPECT_GE(n, 1);
+}
+
+TEST(ShippedModelsTest, RightProfileCascadeIsTheLeftOneMirrored) {
+  // reproduce.sh face_right writes `mjrescue cascade mirror face_left.xml face_right.xml`.
+  const sensor::CascadeModel left = sensor::LoadCascade(kModels / "face_left.xml");
+  EXPECT_EQ(testing::ReadFile(kModels / "face_right.xml"),
+            sensor::CascadeToXml(sensor::MirrorCascade(left)));
 }
 
 TEST(ShippedModelsTest, FrontalFaceCascadeFindsRenderedFacesOfATestWorld) {
