@@ -51,12 +51,7 @@ class RenderedNegativesTest : public ::testing::Test {
     tmp_ = new mjr::testing::TempDir();
     std::ofstream(*tmp_ / "room.xml") << mjr::testing::kTrainingSceneXml;
     std::ofstream(*tmp_ / "config.yaml") << kConfig;
-    mjr::testing::Gl();
-    GenerateOptions o;
-    o.out = Data();
-    o.seed = 5;
-    o.progress = nullptr;
-    GenerateDataset(LoadDatasetConfig(*tmp_ / "config.yaml"), o);
+    mjr::testing::GenerateQuietly(*tmp_ / "config.yaml", Data(), 5);
   }
   static void TearDownTestSuite() {
     delete tmp_;

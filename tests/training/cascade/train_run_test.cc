@@ -190,12 +190,7 @@ TEST(TrainRunTest, JitteredAndMirroredPositivesComeFromTheDataset) {
          "worlds: [room.xml]\nclasses:\n  face_frontal: {positives: 2, negatives: 1}\n"
          "viewpoint: {images_per_scene: 3, max_attempts: 200}\n"
          "filters: {min_box_px: 16, min_visible_fraction: 0.9, max_truncation: 0.0}\n";
-  testing::Gl();
-  GenerateOptions g;
-  g.out = tmp / "data";
-  g.seed = 5;
-  g.progress = nullptr;
-  GenerateDataset(LoadDatasetConfig(tmp / "config.yaml"), g);
+  testing::GenerateQuietly(tmp / "config.yaml", tmp / "data", 5);
   const std::vector<cv::Mat> vec =
       ReadVecFile(tmp / "data" / "opencv" / "face_frontal" / "face_frontal.vec", 20, 20);
   ASSERT_EQ(vec.size(), 2u);

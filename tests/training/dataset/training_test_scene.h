@@ -1,11 +1,16 @@
 #pragma once
 // A small labelled scene for the training tests: a walled 8 m x 8 m room with an upright
 // victim (head in a child body whose +x is the face direction), a victim lying down, a
-// chair and a potted plant, plus a test configuration that uses it.
+// chair and a potted plant, plus a test configuration that uses it, and a quiet generate.
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "tests/test_support.h"
+#include "training/dataset/dataset_config.h"
+#include "training/dataset/dataset_generator.h"
 
 namespace mjr::testing {
 
@@ -85,6 +90,18 @@ inline std::filesystem::path WriteTrainingTestFiles(const std::filesystem::path&
   std::ofstream(dir / "room.xml") << kTrainingSceneXml;
   std::ofstream(dir / "config.yaml") << TrainingTestConfig(extra);
   return dir / "config.yaml";
+}
+
+/// Generates the dataset of the configuration `config` into `out` under `seed`, with no
+/// progress output (on the test GL context).
+inline void GenerateQuietly(const std::filesystem::path& config, const std::filesystem::path& out,
+                            uint64_t seed) {
+  Gl();
+  training::GenerateOptions g;
+  g.out = out;
+  g.seed = seed;
+  g.progress = nullptr;
+  training::GenerateDataset(training::LoadDatasetConfig(config), g);
 }
 
 }  // namespace mjr::testing

@@ -12,6 +12,7 @@
 
 #include "sensor/cascade.h"
 #include "tests/test_support.h"
+#include "tests/training/dataset/training_test_scene.h"
 #include "training/dataset/dataset_config.h"
 #include "training/dataset/dataset_generator.h"
 #include "training/dataset/image_record.h"
@@ -53,12 +54,7 @@ TEST(ShippedModelsTest, FrontalFaceCascadeFindsRenderedFacesOfATestWorld) {
          "worlds: [house]\nclasses:\n  face_frontal: {positives: 6, negatives: 0}\n"
          "viewpoint: {images_per_scene: 3, max_attempts: 300}\n"
          "filters: {min_box_px: 30, min_visible_fraction: 0.9, max_truncation: 0.0}\n";
-  testing::Gl();
-  GenerateOptions g;
-  g.out = tmp / "data";
-  g.seed = 11;
-  g.progress = nullptr;
-  GenerateDataset(LoadDatasetConfig(tmp / "config.yaml"), g);
+  testing::GenerateQuietly(tmp / "config.yaml", tmp / "data", 11);
   cv::CascadeClassifier opencv((kModels / "face_frontal.xml").string());
   ASSERT_FALSE(opencv.empty());
   int faces = 0, found = 0;
