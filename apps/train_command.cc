@@ -14,6 +14,7 @@ struct TrainArgs {
   std::string data, cls, vec, bg, out, mode = "BASIC", feature_type = "HAAR", boost = "GAB";
   std::string render_size = "1024x768";
   bool no_render = false;
+  bool negatives_from_positives = false;
   training::CascadeTrainOptions options;
   training::RenderSettings render;
   training::PositiveAugment augment;
@@ -71,6 +72,7 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
   a.options.stage.boost = training::ParseBoostType(a.boost);
   rq.render.seed = a.render.seed;
   rq.augment = a.augment;
+  rq.negatives_from_positives = a.negatives_from_positives;
   rq.augment.seed = a.render.seed;
   ParseSize(a.render_size, &rq.render.width, &rq.render.height);
   rq.options = a.options;
@@ -127,6 +129,8 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
                 "The object is vertically symmetric: features of the left half only");
   cmd->add_flag("--no-render-negatives", a->no_render,
                 "With --data: mine only the dataset's backgrounds, never render more");
+  cmd->add_flag("--negatives-from-positives", a->negatives_from_positives,
+                "With --data: mine the positive images too, outside every labelled instance");
   cmd->add_option("--render-size", a->render_size, "Size of rendered negative frames, WxH")
       ->capture_default_str();
   cmd->add_option("--seed", a->render.seed, "Seed of the rendered negatives and of the jitter")

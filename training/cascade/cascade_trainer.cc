@@ -40,8 +40,18 @@ NegativeSource::NegativeSource(std::vector<cv::Mat> images, int width, int heigh
   }
 }
 
+void NegativeSource::SetExclusions(std::vector<std::vector<cv::Rect>> boxes) {
+  if (boxes.size() != images_.size()) {
+    throw std::invalid_argument("negative exclusions: " + std::to_string(boxes.size()) +
+                                " lists of boxes for " + std::to_string(images_.size()) +
+                                " background images");
+  }
+  exclusions_ = std::move(boxes);
+}
+
 void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img, double phase,
-                          bool full_resolution, const std::vector<Unit*>& slots) const {
+                          bool full_resolution, const std::vector<Unit*>& slots,
+                          const std::vector<cv::Rect>* exclude) const {
   const int step_x = std::max(1, width_ / 2), step_y = std::max(1, height_ / 2);
   const bool tilted = cascade.needs_tilted();
   // The offsets of each row class y mod step_y, in ascending x: one dense sweep of a level
@@ -68,6 +78,20 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
     }
     const sensor::IntegralImages ii = sensor::IntegralImages::Of(*level, tilted);
     const sensor::WindowScanner scan(cascade, ii);
+    // The excluded boxes on this level: window (x, y) overlaps box b when
+    // x < (b.x + b.w)·sx and x + width > b.x·sx, and likewise in y.
+    const double sx = static_cast<double>(level->cols) / img.cols;
+    const double sy = static_cast<double>(level->rows) / img.rows;
+    std::vector<cv::Rect> empty;
+    const std::vector<cv::Rect>& boxes = exclude ? *exclude : empty;
+    auto excluded = [&](int x, int y) {
+      for (const cv::Rect& b : boxes) {
+        if (x < (b.x + b.width) * sx && x + width_ > b.x * sx && y < (b.y + b.height) * sy &&
+            y + height_ > b.y * sy)
+          return true;
+      }
+      return false;
+    };
     for (int y = 0; y + height_ <= level->rows; ++y) {
       const std::vector<std::pair<int, Unit*>>& row = row_slots[y % step_y];
       if (row.empty()) continue;
@@ -75,6 +99,7 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
         for (const auto& [ox, unit] : row) {
           const int x = bx + ox;
           if (x + width_ > level->cols) break;
+          if (!boxes.empty() && excluded(x, y)) continue;
           ++unit->scanned;
           if (scan.Accepts(x, y)) {
             unit->accepted.push_back((*level)(cv::Rect(x, y, width_, height_)).clone());
@@ -181,7 +206,8 @@ long NegativeSource::Mine(const sensor::CascadeEvaluator& cascade, int n, int th
     auto scan_job = [&](size_t j) {
       Job& job = jobs[j];
       if (!rendering) {
-        Scan(cascade, images_[job.image_or_frame], 1.0, true, job.slots);
+        Scan(cascade, images_[job.image_or_frame], 1.0, true, job.slots,
+             exclusions_.empty() ? nullptr : &exclusions_[job.image_or_frame]);
         return;
       }
       cv::Mat frame;

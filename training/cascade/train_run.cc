@@ -49,6 +49,7 @@ ordered_json ParamsJson(const TrainRequest& rq) {
           {"render_width", rq.render.enabled ? rq.render.width : 0},
           {"render_height", rq.render.enabled ? rq.render.height : 0},
           {"seed", rq.render.enabled ? rq.render.seed : 0}};
+  if (rq.negatives_from_positives) j["negatives_from_positives"] = true;
   // Only runs that augment record it, so folders of earlier runs still resume.
   if (rq.augment.enabled()) {
     j["augment"] = {{"jitter_copies", rq.augment.jitter_copies},
@@ -177,6 +178,41 @@ class LazyRenderer {
 
 }  // namespace
 
+// The dataset's records, in file order.
+std::vector<fs::path> RecordFiles(const fs::path& dataset) {
+  const fs::path dir = dataset / "records";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir.string() + ": not found");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
+                            std::vector<cv::Mat>* images,
+                            std::vector<std::vector<cv::Rect>>* exclusions) {
+  size_t found = 0;
+  for (const fs::path& f : RecordFiles(dataset)) {
+    const ImageRecord r = ReadImageRecord(f);
+    if (r.cls != cls || r.kind != "positive") continue;
+    const fs::path image_file = dataset / "images" / r.image;
+    cv::Mat grey = cv::imread(image_file.string(), cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) throw std::runtime_error(image_file.string() + ": cannot read the image");
+    std::vector<cv::Rect> boxes;
+    for (const SampleRecord& s : r.samples) {
+      for (const PixelBox& b : {s.bbox, s.training_bbox}) boxes.emplace_back(b.x, b.y, b.w, b.h);
+    }
+    images->push_back(std::move(grey));
+    exclusions->push_back(std::move(boxes));
+    ++found;
+  }
+  if (found == 0)
+    throw std::runtime_error(dataset.string() + ": no positive image of class " + cls);
+}
+
 std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::string& cls,
                                         const PositiveAugment& a, int width, int height) {
   if (a.jitter_copies < 0 || !(a.shift >= 0 && a.shift <= 0.5) || !(a.scale >= 0 && a.scale <= 1))
@@ -188,13 +224,8 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
     throw std::runtime_error("positive jitter: the window " + std::to_string(width) + "x" +
                              std::to_string(height) + " is not class " + cls + "'s sample size " +
                              std::to_string(spec.sample_w) + "x" + std::to_string(spec.sample_h));
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dataset / "records")) {
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
   std::vector<cv::Mat> out;
-  for (const fs::path& f : files) {
+  for (const fs::path& f : RecordFiles(dataset)) {
     const ImageRecord r = ReadImageRecord(f);
     if (r.cls != cls || r.kind != "positive" || r.target < 0) continue;
     const fs::path image_file = dataset / "images" / r.image;
@@ -256,7 +287,31 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
       rq.augment.enabled()
           ? AugmentedPositives(rq.render.dataset, rq.render.cls, rq.augment, o.width, o.height)
           : ReadVecFile(rq.vec, o.width, o.height);
-  NegativeSource negatives(ReadBackgrounds(rq.bg, o.width, o.height), o.width, o.height);
+  std::vector<cv::Mat> backgrounds = ReadBackgrounds(rq.bg, o.width, o.height);
+  std::vector<std::vector<cv::Rect>> exclusions;
+  if (rq.negatives_from_positives) {
+    if (rq.render.dataset.empty())
+      throw std::runtime_error("negatives from positive images need a dataset (--data), not --vec");
+    std::vector<cv::Mat> shown;
+    std::vector<std::vector<cv::Rect>> boxes;
+    PositiveImageNegatives(rq.render.dataset, rq.render.cls, &shown, &boxes);
+    // Interleaved (background 0, positive image 0, background 1, ...), so that every
+    // stage's mining, the first ones' included, meets both kinds.
+    std::vector<cv::Mat> merged;
+    for (size_t i = 0; i < std::max(backgrounds.size(), shown.size()); ++i) {
+      if (i < backgrounds.size()) {
+        merged.push_back(std::move(backgrounds[i]));
+        exclusions.emplace_back();
+      }
+      if (i < shown.size()) {
+        merged.push_back(std::move(shown[i]));
+        exclusions.push_back(std::move(boxes[i]));
+      }
+    }
+    backgrounds = std::move(merged);
+  }
+  NegativeSource negatives(std::move(backgrounds), o.width, o.height);
+  if (rq.negatives_from_positives) negatives.SetExclusions(std::move(exclusions));
   const bool lbp = o.type == sensor::CascadeFeatureType::kLbp;
   std::shared_ptr<LazyRenderer> renderer;
   if (rq.render.enabled) {

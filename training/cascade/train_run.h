@@ -57,7 +57,21 @@ struct TrainRequest {
   CascadeTrainOptions options;
   RenderSettings render;
   PositiveAugment augment;  ///< used with a dataset (render.dataset) only
+  /// With a dataset: its positive images of the class join the backgrounds (interleaved
+  /// with them: background 0, positive image 0, background 1, ...), mined outside
+  /// every labelled instance of the class's family (PositiveImageNegatives). Their bodies,
+  /// furniture and clutter around the object are negatives that images without the class
+  /// never show.
+  bool negatives_from_positives = false;
 };
+
+/// The positive images of class `cls` in the dataset folder `dataset` (grey), and for each
+/// the boxes to skip when mining it: the tight and the training box of every sample its
+/// record lists (counted and ignored instances alike). Throws std::runtime_error naming an
+/// unreadable image or record, or a class without positive images.
+void PositiveImageNegatives(const std::filesystem::path& dataset, const std::string& cls,
+                            std::vector<cv::Mat>* images,
+                            std::vector<std::vector<cv::Rect>>* exclusions);
 
 /// The positives of PositiveAugment for class `cls` of the dataset folder `dataset`, each
 /// width × height grey. Throws std::runtime_error naming a missing image, a class without

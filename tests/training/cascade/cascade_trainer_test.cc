@@ -155,9 +155,12 @@ TEST(CascadeTrainerTest, MiningTakesTheFirstAcceptedWindowsOfTheSweepWhateverThe
 // the plain evaluator: `img` at the scales first · phase · √2^k (and at full resolution when
 // `full`), windows from (ox, oy) in steps of (sx, sy), in (scale, y, x) order.
 // accepted_at (when given) gets *scanned as it stood at each accepted window.
+// Windows overlapping one of `exclude` (image pixels: a window of a level scaled by s covers
+// its rectangle divided by s) are skipped.
 void ReferenceSweep(const sensor::CascadeEvaluator& ev, const cv::Mat& img, double phase, bool full,
                     int ox, int oy, int sx, int sy, std::vector<cv::Mat>* accepted, long* scanned,
-                    std::vector<long>* accepted_at = nullptr) {
+                    std::vector<long>* accepted_at = nullptr,
+                    const std::vector<cv::Rect>& exclude = {}) {
   const double first =
       std::max(static_cast<double>(kW) / img.cols, static_cast<double>(kH) / img.rows);
   for (double scale = first * phase;; scale *= std::sqrt(2.0)) {
@@ -171,8 +174,14 @@ void ReferenceSweep(const sensor::CascadeEvaluator& ev, const cv::Mat& img, doub
       level = scaled;
     }
     const sensor::IntegralImages ii = sensor::IntegralImages::Of(level, ev.needs_tilted());
+    const double kx = static_cast<double>(level.cols) / img.cols;
+    const double ky = static_cast<double>(level.rows) / img.rows;
     for (int y = oy; y + kH <= level.rows; y += sy) {
       for (int x = ox; x + kW <= level.cols; x += sx) {
+        const cv::Rect2d in_image(x / kx, y / ky, kW / kx, kH / ky);
+        bool skip = false;
+        for (const cv::Rect& b : exclude) skip |= (in_image & cv::Rect2d(b)).area() > 0;
+        if (skip) continue;
         ++*scanned;
         if (!ev.Accepts(ii, x, y)) continue;
         accepted->push_back(level(cv::Rect(x, y, kW, kH)).clone());
@@ -242,6 +251,45 @@ TEST(CascadeTrainerTest, TheSweepIsEveryPassOfEveryImageThenEveryViewOfEachFrame
   std::vector<cv::Mat> unused;
   ReferenceSweep(half, frame, 1.0, true, 0, 0, 1, 1, &unused, &plain);
   EXPECT_GT(frame_scanned, 6 * plain);
+}
+
+TEST(CascadeTrainerTest, WindowsOverlappingAnExcludedBoxAreNeitherMinedNorCounted) {
+  // Image 0 is flat (σ 0: OpenCV's gate rejects every window) but for a noise patch, which
+  // is excluded; image 1 is noise with one corner excluded.
+  Rng rng(21);
+  cv::Mat patched(40, 50, CV_8UC1, cv::Scalar(128));
+  const cv::Rect patch(14, 9, 20, 18);
+  Noise(rng, patch.width, patch.height).copyTo(patched(patch));
+  const cv::Mat noise = Noise(rng, 37, 29);
+  const std::vector<cv::Mat> backgrounds = {patched, noise};
+  const std::vector<std::vector<cv::Rect>> boxes = {{patch}, {cv::Rect(0, 0, 15, 11)}};
+  const sensor::CascadeEvaluator half(HalfCascade());
+  std::vector<cv::Mat> expected;
+  long expected_scanned = 0;
+  const int passes = (kW / 2) * (kH / 2);
+  for (long u = 0; u < passes * 2L; ++u) {
+    const int p = static_cast<int>(u / 2);
+    ReferenceSweep(half, backgrounds[u % 2], 1.0, true, p % (kW / 2), p / (kW / 2), kW / 2, kH / 2,
+                   &expected, &expected_scanned, nullptr, boxes[u % 2]);
+  }
+  NegativeSource src(backgrounds, kW, kH);
+  src.SetExclusions(boxes);
+  std::vector<cv::Mat> got;
+  EXPECT_EQ(src.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &got), expected_scanned);
+  ExpectSameWindows(got, expected);
+  // The patch is the only texture of image 0, so it gives nothing once excluded: every
+  // window mined is image 1's (none is flat).
+  for (const cv::Mat& w : got) {
+    cv::Scalar mean, sd;
+    cv::meanStdDev(w, mean, sd);
+    EXPECT_GT(sd[0], 10);
+  }
+  NegativeSource open(backgrounds, kW, kH);
+  std::vector<cv::Mat> all;
+  const long all_scanned = open.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &all);
+  EXPECT_GT(all_scanned, expected_scanned);
+  EXPECT_GT(all.size(), got.size());
+  EXPECT_THROW(src.SetExclusions({{patch}}), std::invalid_argument);
 }
 
 TEST(CascadeTrainerTest, RenderedFramesContinueTheSweepWhenTheBackgroundsAreUsedUp) {

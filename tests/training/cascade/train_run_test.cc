@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 #include "common/file_io.h"
@@ -17,6 +18,7 @@
 #include "tests/training/dataset/training_test_scene.h"
 #include "training/dataset/dataset_config.h"
 #include "training/dataset/dataset_generator.h"
+#include "training/dataset/image_record.h"
 #include "training/dataset/vec_file.h"
 
 namespace mjr::training {
@@ -171,6 +173,15 @@ TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(in / "run"));
 
+  // Negatives from positive images need a dataset's records, which a .vec has not.
+  testing::TempDir in3;
+  WriteInputs(in3.path());
+  const auto no_data =
+      testing::RunMjrescue(Args(in3, in3 / "run") + " --negatives-from-positives");
+  EXPECT_NE(no_data.exit_code, 0);
+  EXPECT_NE(no_data.output.find("need a dataset (--data)"), std::string::npos) << no_data.output;
+  EXPECT_FALSE(std::filesystem::exists(in3 / "run"));
+
   // Too few positives: the run stops with the cause and keeps what it finished.
   testing::TempDir in2;
   WriteInputs(in2.path());
@@ -180,9 +191,10 @@ TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
       << few.output;
 }
 
-TEST(TrainRunTest, JitteredAndMirroredPositivesComeFromTheDataset) {
+TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset) {
   // Two face positives rendered in the test room: the pool holds each one's .vec sample and
-  // up to `copies` jittered crops, each with its mirror; it is seeded, and shuffled.
+  // up to `copies` jittered crops, each with its mirror; it is seeded, and shuffled. The
+  // two positive images also serve as negatives outside every labelled head.
   testing::TempDir tmp;
   std::ofstream(tmp / "room.xml") << testing::kTrainingSceneXml;
   std::ofstream(tmp / "config.yaml")
@@ -222,6 +234,31 @@ TEST(TrainRunTest, JitteredAndMirroredPositivesComeFromTheDataset) {
   EXPECT_TRUE(differs);
   EXPECT_THROW(AugmentedPositives(tmp / "data", "chair", a, 20, 30), std::runtime_error);
   EXPECT_THROW(AugmentedPositives(tmp / "data", "face_frontal", a, 24, 24), std::runtime_error);
+
+  std::vector<cv::Mat> shown;
+  std::vector<std::vector<cv::Rect>> skip;
+  PositiveImageNegatives(tmp / "data", "face_frontal", &shown, &skip);
+  ASSERT_EQ(shown.size(), 2u);
+  ASSERT_EQ(skip.size(), 2u);
+  std::vector<ImageRecord> positives;
+  for (const auto& e : std::filesystem::directory_iterator(tmp / "data" / "records")) {
+    const ImageRecord r = ReadImageRecord(e.path());
+    if (r.kind == "positive") positives.push_back(r);
+  }
+  std::sort(positives.begin(), positives.end(),
+            [](const ImageRecord& x, const ImageRecord& y) { return x.index < y.index; });
+  ASSERT_EQ(positives.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    const ImageRecord& r = positives[i];
+    EXPECT_EQ(shown[i].type(), CV_8UC1);
+    EXPECT_EQ(shown[i].size(), cv::Size(r.width, r.height));
+    // Tight and training box of every sample, the target's among them.
+    ASSERT_EQ(skip[i].size(), 2 * r.samples.size());
+    const PixelBox& t = r.samples[r.target].training_bbox;
+    EXPECT_NE(std::find(skip[i].begin(), skip[i].end(), cv::Rect(t.x, t.y, t.w, t.h)),
+              skip[i].end());
+  }
+  EXPECT_THROW(PositiveImageNegatives(tmp / "data", "chair", &shown, &skip), std::runtime_error);
 }
 
 }  // namespace
