@@ -142,6 +142,9 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--jitter-scale", a->augment.scale, "Jitter scale, up to 1 + this either way")
       ->capture_default_str();
+  cmd->add_option("--jitter-rotate", a->augment.rotate_deg,
+                  "Jitter rotation in the image plane, up to this many degrees either way")
+      ->capture_default_str();
   cmd->add_flag("--mirror-positives", a->augment.mirror,
                 "With --data: each positive crop mirrored as well (left-right symmetric classes)");
   return [cmd, a, w, h]() -> int {

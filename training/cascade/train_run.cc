@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <sys/resource.h>
 
@@ -57,6 +58,7 @@ ordered_json ParamsJson(const TrainRequest& rq) {
                     {"scale", rq.augment.scale},
                     {"mirror", rq.augment.mirror},
                     {"seed", rq.augment.seed}};
+    if (rq.augment.rotate_deg > 0) j["augment"]["rotate_deg"] = rq.augment.rotate_deg;
   }
   return j;
 }
@@ -215,8 +217,11 @@ void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
 
 std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::string& cls,
                                         const PositiveAugment& a, int width, int height) {
-  if (a.jitter_copies < 0 || !(a.shift >= 0 && a.shift <= 0.5) || !(a.scale >= 0 && a.scale <= 1))
-    throw std::invalid_argument("positive jitter: copies >= 0, shift in [0, 0.5], scale in [0, 1]");
+  if (a.jitter_copies < 0 || !(a.shift >= 0 && a.shift <= 0.5) || !(a.scale >= 0 && a.scale <= 1) ||
+      !(a.rotate_deg >= 0 && a.rotate_deg <= 90))
+    throw std::invalid_argument(
+        "positive jitter: copies >= 0, shift in [0, 0.5], scale in [0, 1], rotation in [0, 90] "
+        "degrees");
   const int ci = ClassIndex(cls);
   if (ci < 0) throw std::runtime_error("unknown class '" + cls + "' (known: " + ClassNames() + ")");
   const ClassSpec& spec = ClassTable()[ci];
@@ -243,8 +248,20 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
       j.h = std::max(1, static_cast<int>(std::lround(box.h * k)));
       j.x = static_cast<int>(std::lround(box.x + 0.5 * box.w + dx - 0.5 * j.w));
       j.y = static_cast<int>(std::lround(box.y + 0.5 * box.h + dy - 0.5 * j.h));
+      const double angle = a.rotate_deg > 0 ? rng.Uniform(-a.rotate_deg, a.rotate_deg) : 0;
       if (j.x < 0 || j.y < 0 || j.x + j.w > bgr.cols || j.y + j.h > bgr.rows) continue;
-      crops.push_back(NormalisedSample(bgr, j, spec));
+      if (angle == 0) {
+        crops.push_back(NormalisedSample(bgr, j, spec));
+        continue;
+      }
+      // The box's content turned about its centre: the rotation, then a shift that puts
+      // the box at the patch's origin.
+      cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(j.x + 0.5f * j.w, j.y + 0.5f * j.h), angle, 1);
+      m.at<double>(0, 2) -= j.x;
+      m.at<double>(1, 2) -= j.y;
+      cv::Mat patch;
+      cv::warpAffine(bgr, patch, m, cv::Size(j.w, j.h), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+      crops.push_back(NormalisedSample(patch, PixelBox{0, 0, j.w, j.h}, spec));
     }
     for (const cv::Mat& m : crops) {
       out.push_back(m);

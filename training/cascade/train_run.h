@@ -35,7 +35,8 @@ struct RenderSettings {
 
 /// Positives made from a dataset's images instead of its .vec (needs --data): each positive's
 /// training box as in the .vec, then `jitter_copies` crops of it shifted by up to `shift` of
-/// its side and scaled by up to `scale` (log-uniform), and with `mirror` each of those
+/// its side, scaled by up to `scale` (log-uniform) and turned by up to `rotate_deg`, and with
+/// `mirror` each of those
 /// mirrored left to right; then shuffled. Seeded: the draws of image k come from
 /// Rng::Derive(seed, "jitter", k), the order from Rng::Derive(seed, "jitter_order"). Jitter
 /// teaches the cascade the neighbouring windows of an object, which grouping (min_neighbors)
@@ -45,6 +46,10 @@ struct PositiveAugment {
   double shift = 0.06;    ///< of the box side, in [0, 0.5]
   double scale = 0.1;     ///< log-uniform in [1 / (1 + scale), 1 + scale]; in [0, 1]
   bool mirror = false;    ///< also each crop mirrored (for classes symmetric left-right)
+  /// Each jittered crop also turned in the image plane by up to this many degrees either
+  /// way (uniform; about the crop's centre, edges reflected), in [0, 90]; 0 = none. Drawn
+  /// only when above 0, so runs without rotation keep their crops.
+  double rotate_deg = 0;
   uint64_t seed = 1;
   bool enabled() const { return jitter_copies > 0 || mirror; }
 };

@@ -232,6 +232,20 @@ TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset)
   bool differs = other.size() != pool.size();
   for (size_t i = 0; !differs && i < pool.size(); ++i) differs = !same(other[i], pool[i]);
   EXPECT_TRUE(differs);
+  // Turned copies: the .vec samples stay (each image's first crop is never turned), the
+  // copies change, and more than 90 degrees is refused.
+  PositiveAugment turned = a;
+  turned.rotate_deg = 30;
+  const std::vector<cv::Mat> rot = AugmentedPositives(tmp / "data", "face_frontal", turned, 20, 20);
+  for (const cv::Mat& v : vec) {
+    EXPECT_GE(std::count_if(rot.begin(), rot.end(), [&](const cv::Mat& p) { return same(p, v); }), 1);
+  }
+  size_t shared = 0;
+  for (const cv::Mat& p : rot) shared += count(p) > 0;
+  EXPECT_LT(shared, rot.size());
+  turned.rotate_deg = 91;
+  EXPECT_THROW(AugmentedPositives(tmp / "data", "face_frontal", turned, 20, 20),
+               std::invalid_argument);
   EXPECT_THROW(AugmentedPositives(tmp / "data", "chair", a, 20, 30), std::runtime_error);
   EXPECT_THROW(AugmentedPositives(tmp / "data", "face_frontal", a, 24, 24), std::runtime_error);
 
