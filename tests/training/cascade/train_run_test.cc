@@ -82,9 +82,10 @@ TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
   EXPECT_EQ(testing::ReadFile(in / "cut" / "cascade.xml"), full);
 
   // kill -9 in the middle of the run (as soon as its second stage is saved, whatever the
-  // machine's load), then the same command again.
+  // machine's load: the run is niced so that the watching shell gets the CPU first), then
+  // the same command again.
   const std::filesystem::path killed_dir = in / "killed";
-  std::string script = "'";
+  std::string script = "nice -n 19 '";
   script += MJRESCUE_BIN;
   script += "' " + Args(in, killed_dir) + " >/dev/null & pid=$!; while [ ! -e '";
   script += (killed_dir / "stage1.json").string();
