@@ -18,13 +18,16 @@ stock=/usr/share/opencv4
 # Per class: images per purpose in the train set, positives and negatives per stage,
 # trainer options, and the stock cascades that do the same job.
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
+stages=20
 case "$cls" in
-  face_frontal) count=3000 pos=4000 neg=4000 opts="--mode ALL $jitter"
+  # Negatives from the positive images too (victims' bodies); 18 stages, chosen on the
+  # validation set (training/configs/face_frontal_val.yaml).
+  face_frontal) count=3000 pos=4000 neg=4000 stages=18 opts="--mode ALL $jitter --negatives-from-positives"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
   # Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
   # ones) so that `mjrescue cascade mirror` turns the left-profile cascade into the right one.
   face_left) count=2000 pos=4000 neg=4000
-    opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2"
+    opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives"
     refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
   face_right) count=0 refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
   face_lying) count=2000 pos=4000 neg=4000 opts="--mode ALL $jitter" refs="" ;;
@@ -49,7 +52,7 @@ else
   gen "training/configs/${cls}_train.yaml" "$work/${cls}_train" "$count"
   rc=0
   "$bin" train --data "$work/${cls}_train" --class "$cls" --out "$work/${cls}_run" \
-    --num-pos "$pos" --num-neg "$neg" --num-stages 20 --seed 1 $opts || rc=$?
+    --num-pos "$pos" --num-neg "$neg" --num-stages "$stages" --seed 1 $opts || rc=$?
   # Exit code 3: training stopped early for the cause it printed; its stages are kept.
   [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
   [ "$rc" -eq 0 ] || echo "reproduce.sh: $cls: training stopped early; scoring its finished stages" >&2
