@@ -78,28 +78,37 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
     }
     const sensor::IntegralImages ii = sensor::IntegralImages::Of(*level, tilted);
     const sensor::WindowScanner scan(cascade, ii);
-    // The excluded boxes on this level: window (x, y) overlaps box b when
-    // x < (b.x + b.w)·sx and x + width > b.x·sx, and likewise in y.
+    // The excluded boxes on this level, [x0, x1) × [y0, y1): window (x, y) overlaps one when
+    // x < x1, x + width > x0, and likewise in y. Each row keeps those its y overlaps, so
+    // the windows of rows without any are not checked at all.
+    struct Span {
+      double x0, x1, y0, y1;
+    };
     const double sx = static_cast<double>(level->cols) / img.cols;
     const double sy = static_cast<double>(level->rows) / img.rows;
-    std::vector<cv::Rect> empty;
-    const std::vector<cv::Rect>& boxes = exclude ? *exclude : empty;
-    auto excluded = [&](int x, int y) {
-      for (const cv::Rect& b : boxes) {
-        if (x < (b.x + b.width) * sx && x + width_ > b.x * sx && y < (b.y + b.height) * sy &&
-            y + height_ > b.y * sy)
-          return true;
-      }
-      return false;
-    };
+    std::vector<Span> spans, row_spans;
+    if (exclude) {
+      for (const cv::Rect& b : *exclude)
+        spans.push_back({b.x * sx, (b.x + b.width) * sx, b.y * sy, (b.y + b.height) * sy});
+    }
     for (int y = 0; y + height_ <= level->rows; ++y) {
       const std::vector<std::pair<int, Unit*>>& row = row_slots[y % step_y];
       if (row.empty()) continue;
+      row_spans.clear();
+      for (const Span& b : spans) {
+        if (y < b.y1 && y + height_ > b.y0) row_spans.push_back(b);
+      }
+      auto excluded = [&](int x) {
+        for (const Span& b : row_spans) {
+          if (x < b.x1 && x + width_ > b.x0) return true;
+        }
+        return false;
+      };
       for (int bx = 0; bx + row[0].first + width_ <= level->cols; bx += step_x) {
         for (const auto& [ox, unit] : row) {
           const int x = bx + ox;
           if (x + width_ > level->cols) break;
-          if (!boxes.empty() && excluded(x, y)) continue;
+          if (!row_spans.empty() && excluded(x)) continue;
           ++unit->scanned;
           if (scan.Accepts(x, y)) {
             unit->accepted.push_back((*level)(cv::Rect(x, y, width_, height_)).clone());

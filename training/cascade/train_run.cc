@@ -180,19 +180,6 @@ class LazyRenderer {
 
 }  // namespace
 
-// The dataset's records, in file order.
-std::vector<fs::path> RecordFiles(const fs::path& dataset) {
-  const fs::path dir = dataset / "records";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir.string() + ": not found");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
                             std::vector<cv::Mat>* images,
                             std::vector<std::vector<cv::Rect>>* exclusions) {

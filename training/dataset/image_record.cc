@@ -1,5 +1,6 @@
 #include "training/dataset/image_record.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -126,6 +127,19 @@ ImageRecord ReadImageRecord(const std::filesystem::path& file) {
     throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
   }
   return ImageRecord::FromJson(j, file.string());
+}
+
+std::vector<std::filesystem::path> RecordFiles(const std::filesystem::path& dataset) {
+  const std::filesystem::path dir = dataset / "records";
+  if (!std::filesystem::is_directory(dir))
+    throw std::runtime_error(dataset.string() +
+                             ": not a dataset (no records/ folder; make one with mjrescue generate)");
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace mjr::training

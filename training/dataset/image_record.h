@@ -65,4 +65,8 @@ struct ImageRecord {
 /// Reads records/<name>. Throws std::runtime_error naming the file.
 ImageRecord ReadImageRecord(const std::filesystem::path& file);
 
+/// The record files (*.json) of the dataset folder `dataset`, sorted by name (job order).
+/// Throws std::runtime_error naming the folder when it has no records/.
+std::vector<std::filesystem::path> RecordFiles(const std::filesystem::path& dataset);
+
 }  // namespace mjr::training

@@ -41,15 +41,7 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
                                    std::vector<std::string>* image_files) {
   if (ClassIndex(cls) < 0)
     throw std::runtime_error("unknown class '" + cls + "' (known: " + ClassNames() + ")");
-  const fs::path records = data / "records";
-  if (!fs::is_directory(records))
-    throw std::runtime_error(data.string() +
-                             ": not a dataset (no records/ folder; make one with mjrescue generate)");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(records)) {
-    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = RecordFiles(data);
   std::vector<ImageResult> out;
   std::vector<std::string> classes_seen;
   image_files->clear();
