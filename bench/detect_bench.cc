@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -47,8 +48,8 @@ double Median(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
+int Run(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]).rfind("--", 0) == 0) {
     std::fprintf(stderr, "usage: detect_bench IMAGES_DIR [--frames N] [--threads N] CASCADE...\n");
     return 2;
   }
@@ -76,6 +77,10 @@ int main(int argc, char** argv) {
     cascades.push_back("/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml");
   }
   if (threads > 0) cv::setNumThreads(threads);
+  if (!fs::is_directory(dir)) {
+    std::fprintf(stderr, "detect_bench: %s: not a folder of images\n", dir.c_str());
+    return 1;
+  }
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() == ".png" || e.path().extension() == ".jpg") files.push_back(e.path());
@@ -129,4 +134,13 @@ int main(int argc, char** argv) {
                 cols[5]);
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "detect_bench: %s\n", e.what());
+    return 1;
+  }
 }
