@@ -6,6 +6,7 @@
 #include <string>
 
 #include "training/cascade/train_run.h"
+#include "training/dataset/classes.h"
 
 namespace mjr::app {
 namespace {
@@ -31,16 +32,14 @@ void ParseSize(const std::string& text, int* w, int* h) {
   }
 }
 
-// Window sizes of the dissertation's classifiers (faces and hands 20×20, chairs 20×30,
-// plants 10×20), used when --width/--height are not given.
+// The class's sample size (training/dataset/classes.cc: faces and hands 20×20, chairs
+// 20×30, plants 15×20), used when --width/--height are not given; unknown classes keep
+// the defaults (UseDataset rejects them).
 void DefaultWindow(const std::string& cls, int* w, int* h) {
-  if (cls == "chair") {
-    *w = 20;
-    *h = 30;
-  } else if (cls == "plant") {
-    *w = 10;
-    *h = 20;
-  }
+  const int i = training::ClassIndex(cls);
+  if (i < 0) return;
+  *w = training::ClassTable()[i].sample_w;
+  *h = training::ClassTable()[i].sample_h;
 }
 
 int RunTrain(TrainArgs a, bool width_given, bool height_given) {

@@ -1,5 +1,6 @@
 # The dissertation's plant classifier, test set (Table 5.1: 100 positives,
-# 500 negatives): potted plants, 1:2 training boxes, 10x20 samples. 400x300 images from the test worlds.
+# 500 negatives): potted plants, 3:4 training boxes, 15x20 samples
+# (the dissertation: 1:2, 10x20). 400x300 images from the test worlds.
 # Generate: mjrescue generate training/configs/plant_test.yaml --out data/plant_test
 name: plant_test
 image: {width: 400, height: 300, fovy_deg: 45}

@@ -1,5 +1,6 @@
 # The dissertation's plant classifier, train set (Table 5.1: 400 positives,
-# 1000 negatives): potted plants, 1:2 training boxes, 10x20 samples. 400x300 images from the train worlds.
+# 1000 negatives): potted plants, 3:4 training boxes, 15x20 samples
+# (the dissertation: 1:2, 10x20). 400x300 images from the train worlds.
 # Generate: mjrescue generate training/configs/plant_train.yaml --out data/plant_train
 name: plant_train
 image: {width: 400, height: 300, fovy_deg: 45}

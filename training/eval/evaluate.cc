@@ -15,6 +15,7 @@
 #include "sensor/cascade.h"
 #include "training/dataset/classes.h"
 #include "training/dataset/image_record.h"
+#include "training/dataset/training_box.h"
 
 namespace mjr::training {
 
@@ -50,6 +51,7 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
     if (std::find(classes_seen.begin(), classes_seen.end(), r.cls) == classes_seen.end())
       classes_seen.push_back(r.cls);
     if (r.cls != cls) continue;
+    const ClassSpec& spec = ClassTable()[ClassIndex(cls)];
     ImageResult im;
     im.world = r.world;
     im.lighting = r.lighting.empty() ? "unknown" : r.lighting;
@@ -59,8 +61,16 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
       // A cascade answers with boxes of its window's aspect, so a counted object is matched
       // by its fixed-aspect training box (the box its training crops were cut with), as
       // the Caltech pedestrian benchmark standardises its boxes' aspect; a wide plant's
-      // tight box is not a failure of a 1:2 detector. Ignore boxes are tight.
-      const PixelBox& b = s.ignore ? s.bbox : s.training_bbox;
+      // tight box is not a failure of a 3:4 detector. An ignore box is put in the same
+      // convention (the class's training box around its tight box, context included), so
+      // that a detection of a hand too small to count, answered with the hand's
+      // surroundings, is ignored; it stays tight where that box would not fit the image.
+      PixelBox b = s.training_bbox;
+      if (s.ignore) {
+        const auto fit = FitTrainingBox(s.bbox, spec.aspect_w, spec.aspect_h, r.width, r.height,
+                                        spec.context_pct);
+        b = fit ? *fit : s.bbox;
+      }
       t.box = cv::Rect(b.x, b.y, b.w, b.h);
       t.kind = s.ignore ? TruthBox::kIgnore : TruthBox::kCounted;
       t.distance_m = s.distance_m;

@@ -95,8 +95,10 @@ TEST(DatasetConfigTest, ClassTableHasTheDissertationAspects) {
   EXPECT_EQ(chair.sample_w, 20);
   EXPECT_EQ(chair.sample_h, 30);
   const ClassSpec& plant = t[ClassIndex("plant")];
-  EXPECT_EQ(plant.aspect_w * 2, plant.aspect_h);
-  EXPECT_EQ(plant.sample_w, 10);
+  // Plants: 3:4, not the dissertation's 1:2 (tight boxes run from 0.3 to 1.24 wide per
+  // unit of height, median 0.79; a 1:2 box padded the wide half of them 2.5 times).
+  EXPECT_EQ(plant.aspect_w * 4, plant.aspect_h * 3);
+  EXPECT_EQ(plant.sample_w, 15);
   EXPECT_EQ(plant.sample_h, 20);
   for (const auto& c : t) {
     EXPECT_EQ(c.sample_w * c.aspect_h, c.sample_h * c.aspect_w)
