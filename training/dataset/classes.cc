@@ -3,16 +3,13 @@
 namespace mjr::training {
 
 const std::vector<ClassSpec>& ClassTable() {
-  // name, object class, source, yaw bin, aspect w:h, sample w x h (dissertation 5.2.3),
-  // context (training box side against the tight box's, per cent). Hands take twice their
-  // size: a hand is the rounded end of a limb, told from the limb's middle only by where
-  // the limb stops, so the window must show the limb running into it and the space beyond.
+  // name, object class, source, yaw bin, aspect w:h, sample w x h (dissertation 5.2.3).
   static const std::vector<ClassSpec> table = {
       {"face_frontal", "victim", ClassSource::kHeadUpright, -20, 20, 1, 1, 20, 20},
       {"face_left", "victim", ClassSource::kHeadUpright, 60, 120, 1, 1, 20, 20},
       {"face_right", "victim", ClassSource::kHeadUpright, -120, -60, 1, 1, 20, 20},
       {"face_lying", "victim", ClassSource::kHeadLying, -180, 180, 1, 1, 20, 20},
-      {"hand", "victim", ClassSource::kHandPart, -180, 180, 1, 1, 20, 20, 200},
+      {"hand", "victim", ClassSource::kHandPart, -180, 180, 1, 1, 20, 20},
       {"chair", "chair", ClassSource::kInstance, -180, 180, 2, 3, 20, 30},
       {"plant", "plant", ClassSource::kInstance, -180, 180, 3, 4, 15, 20},
       {"victim", "victim", ClassSource::kInstance, -180, 180, 1, 1, 24, 24},

@@ -40,7 +40,6 @@ struct ClassSpec {
   int aspect_h = 1;           ///< training box aspect ratio, height part
   int sample_w = 20;          ///< normalised sample (.vec) width, pixels
   int sample_h = 20;          ///< normalised sample (.vec) height, pixels
-  int context_pct = 100;      ///< training box side against the tight box's, per cent
 };
 
 /// Tilt of the head's +z axis from world +z beyond which a head counts as lying, degrees.

@@ -7,15 +7,13 @@
 namespace mjr::training {
 
 std::optional<PixelBox> FitTrainingBox(const PixelBox& tight, int aspect_w, int aspect_h,
-                                       int image_w, int image_h, int context_pct) {
-  MJR_CHECK(aspect_w >= 1 && aspect_h >= 1 && context_pct >= 100);
+                                       int image_w, int image_h) {
+  MJR_CHECK(aspect_w >= 1 && aspect_h >= 1);
   MJR_CHECK_MSG(!tight.empty() && tight.x >= 0 && tight.y >= 0 && tight.x + tight.w <= image_w &&
                     tight.y + tight.h <= image_h,
                 "box " << tight.x << "," << tight.y << "," << tight.w << "," << tight.h);
-  // Smallest integer scale that covers both sides, grown by the context (in integers:
-  // ceil(side * context_pct / (100 * aspect))).
-  const int dw = 100 * aspect_w, dh = 100 * aspect_h;
-  const int k = std::max((tight.w * context_pct + dw - 1) / dw, (tight.h * context_pct + dh - 1) / dh);
+  // Smallest integer scale that covers both sides.
+  const int k = std::max((tight.w + aspect_w - 1) / aspect_w, (tight.h + aspect_h - 1) / aspect_h);
   PixelBox b;
   b.w = aspect_w * k;
   b.h = aspect_h * k;

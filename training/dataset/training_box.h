@@ -11,16 +11,15 @@ namespace mjr::training {
 
 /// Fits a box of aspect aspect_w:aspect_h (exact in integers) around `tight` in an image of
 /// image_w x image_h pixels:
-///  1. size: the smallest k with aspect_w*k >= c*tight.w and aspect_h*k >= c*tight.h, where
-///     c = context_pct / 100, gives width aspect_w*k and height aspect_h*k (so the short
-///     side grows; c > 1 adds the surroundings on every side);
+///  1. size: the smallest k with aspect_w*k >= tight.w and aspect_h*k >= tight.h gives
+///     width aspect_w*k and height aspect_h*k (so the short side grows);
 ///  2. position: centred on the tight box, the extra split with the smaller half on the
 ///     left/top (floor);
 ///  3. shifted (not shrunk) to lie inside the image;
 ///  4. none if it is larger than the image.
 /// The result always contains `tight`. Preconditions: tight non-empty and inside the image,
-/// aspect parts >= 1, context_pct >= 100.
+/// aspect parts >= 1.
 std::optional<PixelBox> FitTrainingBox(const PixelBox& tight, int aspect_w, int aspect_h,
-                                       int image_w, int image_h, int context_pct = 100);
+                                       int image_w, int image_h);
 
 }  // namespace mjr::training

@@ -62,13 +62,12 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
       // by its fixed-aspect training box (the box its training crops were cut with), as
       // the Caltech pedestrian benchmark standardises its boxes' aspect; a wide plant's
       // tight box is not a failure of a 3:4 detector. An ignore box is put in the same
-      // convention (the class's training box around its tight box, context included), so
-      // that a detection of a hand too small to count, answered with the hand's
-      // surroundings, is ignored; it stays tight where that box would not fit the image.
+      // convention (the class's training box around its tight box), so that a detection of
+      // a wide plant too occluded to count is ignored as a tall one's is; it stays tight
+      // where that box would not fit the image.
       PixelBox b = s.training_bbox;
       if (s.ignore) {
-        const auto fit = FitTrainingBox(s.bbox, spec.aspect_w, spec.aspect_h, r.width, r.height,
-                                        spec.context_pct);
+        const auto fit = FitTrainingBox(s.bbox, spec.aspect_w, spec.aspect_h, r.width, r.height);
         b = fit ? *fit : s.bbox;
       }
       t.box = cv::Rect(b.x, b.y, b.w, b.h);

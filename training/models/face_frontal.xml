@@ -16,5200 +16,5879 @@
     <maxCatCount>0</maxCatCount>
     <featSize>1</featSize>
     <mode>ALL</mode></featureParams>
-  <stageNum>18</stageNum>
+  <stageNum>19</stageNum>
   <stages>
     <_>
-      <maxWeakCount>11</maxWeakCount>
-      <stageThreshold>-1.2893885225057602e+00</stageThreshold>
+      <maxWeakCount>12</maxWeakCount>
+      <stageThreshold>-1.2946482673287392e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 0 1.6573430970311165e-02</internalNodes>
+            0 -1 0 1.6573615372180939e-02</internalNodes>
           <leafValues>
-            -3.9495131373405457e-01 6.6924887895584106e-01</leafValues></_>
+            -4.0388077497482300e-01 6.7277574539184570e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 1 -4.5141223818063736e-02</internalNodes>
+            0 -1 1 -3.2308250665664673e-02</internalNodes>
           <leafValues>
-            6.2516033649444580e-01 -3.0866670608520508e-01</leafValues></_>
+            5.8197009563446045e-01 -3.1410878896713257e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 2 -1.2795176357030869e-02</internalNodes>
+            0 -1 2 -3.9969235658645630e-03</internalNodes>
           <leafValues>
-            6.2046116590499878e-01 -2.1502548456192017e-01</leafValues></_>
+            3.5654592514038086e-01 -4.2418903112411499e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 3 -1.3526489026844501e-02</internalNodes>
+            0 -1 3 -2.3306759074330330e-02</internalNodes>
           <leafValues>
-            5.3876012563705444e-01 -2.2671025991439819e-01</leafValues></_>
+            5.1978754997253418e-01 -2.7234807610511780e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 4 1.5188360586762428e-02</internalNodes>
+            0 -1 4 -1.9269751384854317e-02</internalNodes>
           <leafValues>
-            -2.6021927595138550e-01 6.0169392824172974e-01</leafValues></_>
+            5.5497944355010986e-01 -1.9730538129806519e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 5 1.1974319815635681e-02</internalNodes>
+            0 -1 5 -1.7332818359136581e-02</internalNodes>
           <leafValues>
-            -1.4020591974258423e-01 5.9020745754241943e-01</leafValues></_>
+            6.0717791318893433e-01 -1.9524890184402466e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 6 -4.2890999466180801e-03</internalNodes>
+            0 -1 6 -5.0809416919946671e-02</internalNodes>
           <leafValues>
-            3.0560910701751709e-01 -3.4358921647071838e-01</leafValues></_>
+            6.5601980686187744e-01 -1.7117218673229218e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 7 -9.2130843549966812e-03</internalNodes>
+            0 -1 7 3.1702276319265366e-02</internalNodes>
           <leafValues>
-            4.7344130277633667e-01 -2.1195085346698761e-01</leafValues></_>
+            -1.8008603155612946e-01 5.5768191814422607e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 8 1.5894813463091850e-02</internalNodes>
+            0 -1 8 -1.4701855368912220e-02</internalNodes>
           <leafValues>
-            -1.3885961472988129e-01 5.9641456604003906e-01</leafValues></_>
+            6.3093030452728271e-01 -1.3448455929756165e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 9 -2.1798668429255486e-02</internalNodes>
+            0 -1 9 1.0029502213001251e-02</internalNodes>
           <leafValues>
-            4.9144268035888672e-01 -2.2102528810501099e-01</leafValues></_>
+            -1.3648118078708649e-01 6.3221311569213867e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 10 -1.8437648192048073e-02</internalNodes>
+            0 -1 10 -1.3070850633084774e-02</internalNodes>
           <leafValues>
-            4.8907926678657532e-01 -1.6277506947517395e-01</leafValues></_></weakClassifiers></_>
+            6.0127991437911987e-01 -1.2452720850706100e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 11 1.5791043639183044e-02</internalNodes>
+          <leafValues>
+            -1.7875196039676666e-01 4.7844889760017395e-01</leafValues></_></weakClassifiers></_>
     <_>
-      <maxWeakCount>14</maxWeakCount>
-      <stageThreshold>-1.3159492239356041e+00</stageThreshold>
+      <maxWeakCount>15</maxWeakCount>
+      <stageThreshold>-1.4379723742604256e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 11 -1.0841877013444901e-01</internalNodes>
+            0 -1 12 -9.1825060546398163e-02</internalNodes>
           <leafValues>
-            7.3009639978408813e-01 -3.9334487915039062e-01</leafValues></_>
+            6.8817204236984253e-01 -3.6852207779884338e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 12 5.1832556724548340e-02</internalNodes>
+            0 -1 13 5.4347123950719833e-02</internalNodes>
           <leafValues>
-            -2.9279011487960815e-01 5.9765350818634033e-01</leafValues></_>
+            -3.4842151403427124e-01 5.6704664230346680e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 13 -8.4737792611122131e-02</internalNodes>
+            0 -1 14 -1.0111784934997559e-01</internalNodes>
           <leafValues>
-            6.9296401739120483e-01 -2.4252107739448547e-01</leafValues></_>
+            6.8308407068252563e-01 -2.0456366240978241e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 14 2.0786136388778687e-01</internalNodes>
+            0 -1 15 2.3692333698272705e-01</internalNodes>
           <leafValues>
-            -1.2628298997879028e-01 6.4683765172958374e-01</leafValues></_>
+            -1.5872977674007416e-01 6.8374747037887573e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 15 4.3982714414596558e-02</internalNodes>
+            0 -1 16 -5.7266779243946075e-02</internalNodes>
           <leafValues>
-            -1.8885062634944916e-01 5.1707208156585693e-01</leafValues></_>
+            5.4120051860809326e-01 -1.7944122850894928e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 6.9259910378605127e-04</internalNodes>
+            0 -1 17 3.2339524477720261e-02</internalNodes>
           <leafValues>
-            1.4854954183101654e-01 -5.6991386413574219e-01</leafValues></_>
+            -1.8580780923366547e-01 4.3555524945259094e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 -5.3218624088913202e-04</internalNodes>
+            0 -1 18 4.8789046704769135e-02</internalNodes>
           <leafValues>
-            -5.9614676237106323e-01 2.1721462905406952e-01</leafValues></_>
+            -1.5430507063865662e-01 5.6207072734832764e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 17 -2.9908262193202972e-02</internalNodes>
+            0 -1 19 -8.8941364083439112e-04</internalNodes>
           <leafValues>
-            4.0714865922927856e-01 -2.6918208599090576e-01</leafValues></_>
+            -5.6806612014770508e-01 1.3064713776111603e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 18 -1.2054169923067093e-01</internalNodes>
+            0 -1 20 5.4450344759970903e-04</internalNodes>
           <leafValues>
-            6.8522572517395020e-01 -6.8071968853473663e-02</leafValues></_>
+            1.5698188543319702e-01 -5.2050632238388062e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 19 4.9049025401473045e-03</internalNodes>
+            0 -1 21 -3.5091117024421692e-02</internalNodes>
           <leafValues>
-            -1.9563384354114532e-01 3.2860592007637024e-01</leafValues></_>
+            3.9451012015342712e-01 -2.0830141007900238e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 20 4.0614744648337364e-04</internalNodes>
+            0 -1 22 -1.6486950218677521e-02</internalNodes>
           <leafValues>
-            1.4936283230781555e-01 -4.7619232535362244e-01</leafValues></_>
+            4.3568521738052368e-01 -1.9237035512924194e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 20 -2.6380261988379061e-04</internalNodes>
+            0 -1 8 2.2973595187067986e-02</internalNodes>
           <leafValues>
-            -4.2670974135398865e-01 1.6718785464763641e-01</leafValues></_>
+            -1.0826088488101959e-01 6.6997998952865601e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 21 9.5159178599715233e-03</internalNodes>
+            0 -1 23 -6.6913947463035583e-02</internalNodes>
           <leafValues>
-            -1.8080063164234161e-01 3.5908943414688110e-01</leafValues></_>
+            5.7936298847198486e-01 -9.9309735000133514e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 22 -3.0304759275168180e-03</internalNodes>
+            0 -1 24 -2.3218333721160889e-02</internalNodes>
           <leafValues>
-            -5.6502562761306763e-01 1.1540941148996353e-01</leafValues></_></weakClassifiers></_>
+            5.3161054849624634e-01 -1.2824913859367371e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 25 1.7844684422016144e-02</internalNodes>
+          <leafValues>
+            -6.4447171986103058e-02 6.2830978631973267e-01</leafValues></_></weakClassifiers></_>
     <_>
-      <maxWeakCount>22</maxWeakCount>
-      <stageThreshold>-1.3991627208888531e+00</stageThreshold>
+      <maxWeakCount>21</maxWeakCount>
+      <stageThreshold>-1.3259146064519882e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 23 3.4873813390731812e-02</internalNodes>
+            0 -1 26 -5.1483798772096634e-02</internalNodes>
           <leafValues>
-            -3.7763300538063049e-01 5.1222383975982666e-01</leafValues></_>
+            5.1733332872390747e-01 -3.1040000915527344e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 24 1.0474569164216518e-02</internalNodes>
+            0 -1 27 1.2497493997216225e-02</internalNodes>
           <leafValues>
-            -3.5475465655326843e-01 4.2394384741783142e-01</leafValues></_>
+            -2.9769706726074219e-01 4.5238301157951355e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 25 1.0772619396448135e-02</internalNodes>
+            0 -1 28 8.5577759891748428e-03</internalNodes>
           <leafValues>
-            -2.5281366705894470e-01 4.8483839631080627e-01</leafValues></_>
+            -3.0031627416610718e-01 4.0331935882568359e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 26 4.6553504467010498e-01</internalNodes>
+            0 -1 29 -4.7694046050310135e-02</internalNodes>
           <leafValues>
-            -1.7747487127780914e-01 6.2782108783721924e-01</leafValues></_>
+            3.9778435230255127e-01 -2.2755683958530426e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 27 -2.5014564394950867e-02</internalNodes>
+            0 -1 30 2.7157859876751900e-03</internalNodes>
           <leafValues>
-            4.7907540202140808e-01 -1.7473642528057098e-01</leafValues></_>
+            -2.0292676985263824e-01 4.1011855006217957e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 28 -1.5395956579595804e-03</internalNodes>
+            0 -1 31 -1.6625858843326569e-02</internalNodes>
           <leafValues>
-            3.0110165476799011e-01 -2.4406501650810242e-01</leafValues></_>
+            5.5935937166213989e-01 -1.2764061987400055e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 29 -3.4048255532979965e-02</internalNodes>
+            0 -1 32 1.5367259271442890e-02</internalNodes>
           <leafValues>
-            5.1287823915481567e-01 -1.1985210329294205e-01</leafValues></_>
+            -1.3252370059490204e-01 4.1658893227577209e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 30 -9.5172077417373657e-03</internalNodes>
+            0 -1 33 -2.1805364638566971e-02</internalNodes>
           <leafValues>
-            4.6966543793678284e-01 -1.6613140702247620e-01</leafValues></_>
+            5.1319330930709839e-01 -1.0947795957326889e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 31 5.6464457884430885e-03</internalNodes>
+            0 -1 34 -9.0230464935302734e-02</internalNodes>
           <leafValues>
-            -1.8429708480834961e-01 3.4697371721267700e-01</leafValues></_>
+            4.1365447640419006e-01 -1.6150070726871490e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 32 5.0828349776566029e-03</internalNodes>
+            0 -1 35 5.9152305126190186e-02</internalNodes>
           <leafValues>
-            -1.9530570507049561e-01 3.2331886887550354e-01</leafValues></_>
+            -2.1269211173057556e-01 5.0340086221694946e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 33 -3.7981998920440674e-01</internalNodes>
+            0 -1 36 -1.3875503093004227e-02</internalNodes>
           <leafValues>
-            5.0125253200531006e-01 -9.8438307642936707e-02</leafValues></_>
+            5.4145264625549316e-01 -9.8687626421451569e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 34 2.5667283684015274e-02</internalNodes>
+            0 -1 37 3.6403615958988667e-03</internalNodes>
           <leafValues>
-            -2.2198212146759033e-01 3.2585626840591431e-01</leafValues></_>
+            -1.7949940264225006e-01 2.9535660147666931e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 35 4.2528072372078896e-03</internalNodes>
+            0 -1 38 -6.5941298380494118e-03</internalNodes>
           <leafValues>
-            -1.1497014760971069e-01 4.2076817154884338e-01</leafValues></_>
+            3.5651195049285889e-01 -1.5208518505096436e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 36 6.1165019869804382e-03</internalNodes>
+            0 -1 39 -1.7979316413402557e-02</internalNodes>
           <leafValues>
-            9.7370050847530365e-02 -6.5310853719711304e-01</leafValues></_>
+            4.7551590204238892e-01 -1.1520817130804062e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 37 1.0533061809837818e-02</internalNodes>
+            0 -1 40 6.2948569655418396e-02</internalNodes>
           <leafValues>
-            5.8124426752328873e-02 -6.6720843315124512e-01</leafValues></_>
+            -9.8552361130714417e-02 5.4920226335525513e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 38 -3.0427407473325729e-02</internalNodes>
+            0 -1 41 -2.4954420514404774e-03</internalNodes>
           <leafValues>
-            2.8249475359916687e-01 -1.6422922909259796e-01</leafValues></_>
+            1.9070051610469818e-01 -2.9002618789672852e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 39 -1.0177689790725708e-01</internalNodes>
+            0 -1 42 1.5037351287901402e-02</internalNodes>
           <leafValues>
-            4.4105541706085205e-01 -1.5637823939323425e-01</leafValues></_>
+            -9.1988161206245422e-02 4.8441803455352783e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 40 -5.9096394106745720e-03</internalNodes>
+            0 -1 43 1.4846841804683208e-02</internalNodes>
           <leafValues>
-            2.9344144463539124e-01 -1.6431418061256409e-01</leafValues></_>
+            -1.6667990386486053e-01 2.7405053377151489e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 41 -4.0691488538868725e-04</internalNodes>
+            0 -1 44 8.6752057075500488e-01</internalNodes>
           <leafValues>
-            2.2566837072372437e-01 -2.2847874462604523e-01</leafValues></_>
+            -8.9113891124725342e-02 6.0811406373977661e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 42 -6.3816858455538750e-03</internalNodes>
+            0 -1 45 -9.5452722162008286e-03</internalNodes>
           <leafValues>
-            -5.8289486169815063e-01 9.4292744994163513e-02</leafValues></_>
+            -5.8762925863265991e-01 7.9101875424385071e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 43 -1.6392578836530447e-03</internalNodes>
+            0 -1 46 -9.3130692839622498e-03</internalNodes>
           <leafValues>
-            2.8111401200294495e-01 -1.7741772532463074e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 44 -2.3878508806228638e-01</internalNodes>
-          <leafValues>
-            6.2497669458389282e-01 -7.3938086628913879e-02</leafValues></_></weakClassifiers></_>
+            2.8957685828208923e-01 -1.4026896655559540e-01</leafValues></_></weakClassifiers></_>
     <_>
-      <maxWeakCount>23</maxWeakCount>
-      <stageThreshold>-1.5075440034270287e+00</stageThreshold>
+      <maxWeakCount>29</maxWeakCount>
+      <stageThreshold>-1.3801556974649429e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 45 -1.5472487546503544e-02</internalNodes>
+            0 -1 47 -2.0705793052911758e-02</internalNodes>
           <leafValues>
-            5.8188152313232422e-01 -2.7745985984802246e-01</leafValues></_>
+            5.7061654329299927e-01 -2.2842639684677124e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 46 8.1924684345722198e-03</internalNodes>
+            0 -1 48 -1.3497069478034973e-02</internalNodes>
           <leafValues>
-            -2.6399168372154236e-01 4.7923186421394348e-01</leafValues></_>
+            4.8836916685104370e-01 -2.1906234323978424e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 47 -2.4584416300058365e-02</internalNodes>
+            0 -1 49 1.3831593096256256e-02</internalNodes>
           <leafValues>
-            6.4583402872085571e-01 -1.5260279178619385e-01</leafValues></_>
+            -1.8719725310802460e-01 4.9188336730003357e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 48 1.0548405349254608e-02</internalNodes>
+            0 -1 50 -1.0020252317190170e-02</internalNodes>
           <leafValues>
-            -1.7108432948589325e-01 5.9168821573257446e-01</leafValues></_>
+            5.0513064861297607e-01 -1.2356714904308319e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 49 1.0422283783555031e-02</internalNodes>
+            0 -1 51 5.0728201866149902e-02</internalNodes>
           <leafValues>
-            -1.9686974585056305e-01 3.8465020060539246e-01</leafValues></_>
+            -2.2856664657592773e-01 3.3777499198913574e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 50 -5.7277886662632227e-04</internalNodes>
+            0 -1 52 -6.5165892243385315e-02</internalNodes>
           <leafValues>
-            3.1629589200019836e-01 -2.3332880437374115e-01</leafValues></_>
+            6.5779483318328857e-01 -1.0343211144208908e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 51 -2.2584782913327217e-02</internalNodes>
+            0 -1 53 9.5175895839929581e-03</internalNodes>
           <leafValues>
-            5.2535057067871094e-01 -1.2660418450832367e-01</leafValues></_>
+            -1.3845959305763245e-01 3.7698292732238770e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 52 3.6302387714385986e-02</internalNodes>
+            0 -1 54 -1.2958799488842487e-02</internalNodes>
           <leafValues>
-            -1.8916149437427521e-01 4.3100532889366150e-01</leafValues></_>
+            4.1980263590812683e-01 -1.7608027160167694e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 53 3.4915070980787277e-02</internalNodes>
+            0 -1 55 1.2383139692246914e-03</internalNodes>
           <leafValues>
-            -1.9098000228404999e-01 3.8064712285995483e-01</leafValues></_>
+            -2.1166726946830750e-01 2.8414750099182129e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 54 1.6773624811321497e-03</internalNodes>
+            0 -1 56 1.1543092131614685e-01</internalNodes>
           <leafValues>
-            -1.4247915148735046e-01 4.3633511662483215e-01</leafValues></_>
+            -1.0889256000518799e-01 4.1387715935707092e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 55 -3.9336964255198836e-04</internalNodes>
+            0 -1 57 -1.1341290548443794e-02</internalNodes>
           <leafValues>
-            2.2485613822937012e-01 -3.0001094937324524e-01</leafValues></_>
+            3.2908844947814941e-01 -2.4921435117721558e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 56 -6.1236083507537842e-02</internalNodes>
+            0 -1 58 1.4267270453274250e-03</internalNodes>
           <leafValues>
-            6.2729173898696899e-01 -9.1040752828121185e-02</leafValues></_>
+            1.0791995376348495e-01 -4.4515553116798401e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 57 3.7519559264183044e-02</internalNodes>
+            0 -1 59 8.9838448911905289e-03</internalNodes>
           <leafValues>
-            -7.5482718646526337e-02 6.4605826139450073e-01</leafValues></_>
+            7.0958547294139862e-02 -5.5620598793029785e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 58 -1.1128460988402367e-02</internalNodes>
+            0 -1 60 1.0003510862588882e-02</internalNodes>
           <leafValues>
-            3.1575876474380493e-01 -1.6762025654315948e-01</leafValues></_>
+            -8.6440302431583405e-02 5.0209671258926392e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 59 7.0703169330954552e-03</internalNodes>
+            0 -1 61 3.0383241176605225e-01</internalNodes>
           <leafValues>
-            1.0104078799486160e-01 -6.2644338607788086e-01</leafValues></_>
+            6.1866782605648041e-02 -7.0262277126312256e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 60 2.0413096994161606e-02</internalNodes>
+            0 -1 62 2.3308566305786371e-03</internalNodes>
           <leafValues>
-            -1.5719759464263916e-01 4.1538393497467041e-01</leafValues></_>
+            8.9419059455394745e-02 -4.7562170028686523e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 61 -2.8725627809762955e-02</internalNodes>
+            0 -1 63 -6.5516834147274494e-03</internalNodes>
           <leafValues>
-            2.6360285282135010e-01 -2.0738977193832397e-01</leafValues></_>
+            3.3891049027442932e-01 -1.2794323265552521e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 62 1.3739500194787979e-02</internalNodes>
+            0 -1 64 1.4966828748583794e-02</internalNodes>
           <leafValues>
-            -1.1924449354410172e-01 4.6257647871971130e-01</leafValues></_>
+            -1.0696823149919510e-01 4.8288571834564209e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 63 -1.3773217797279358e-02</internalNodes>
+            0 -1 65 -5.0043538212776184e-03</internalNodes>
           <leafValues>
-            4.2152324318885803e-01 -1.1252950131893158e-01</leafValues></_>
+            3.4498551487922668e-01 -1.2064624577760696e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 64 -1.2247262522578239e-02</internalNodes>
+            0 -1 66 -4.5678070187568665e-01</internalNodes>
           <leafValues>
-            4.4226145744323730e-01 -1.1503681540489197e-01</leafValues></_>
+            4.5394253730773926e-01 -1.0264281183481216e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 65 5.0253644585609436e-03</internalNodes>
+            0 -1 67 3.7863827310502529e-03</internalNodes>
           <leafValues>
-            9.2599175870418549e-02 -6.5055310726165771e-01</leafValues></_>
+            -1.2997077405452728e-01 3.8801994919776917e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 66 1.0999657213687897e-02</internalNodes>
+            0 -1 68 -4.4169276952743530e-03</internalNodes>
           <leafValues>
-            -1.0725529491901398e-01 5.5405598878860474e-01</leafValues></_>
+            1.7669969797134399e-01 -2.7810016274452209e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 67 1.4994656667113304e-02</internalNodes>
+            0 -1 69 -2.2257626056671143e-02</internalNodes>
           <leafValues>
-            -1.5396028757095337e-01 3.1395065784454346e-01</leafValues></_></weakClassifiers></_>
+            4.0157911181449890e-01 -1.2078534066677094e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 70 -5.0493830349296331e-04</internalNodes>
+          <leafValues>
+            -4.3673571944236755e-01 1.0285066068172455e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 71 1.0824759490787983e-02</internalNodes>
+          <leafValues>
+            -1.5647852420806885e-01 2.8386792540550232e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 72 -9.2720640823245049e-03</internalNodes>
+          <leafValues>
+            3.1251615285873413e-01 -1.3456690311431885e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 73 -3.9883013814687729e-03</internalNodes>
+          <leafValues>
+            -5.5749833583831787e-01 7.8917093575000763e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 74 6.0432292520999908e-03</internalNodes>
+          <leafValues>
+            6.4208917319774628e-02 -5.7002514600753784e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 75 -3.4187268465757370e-04</internalNodes>
+          <leafValues>
+            1.9535307586193085e-01 -1.9726896286010742e-01</leafValues></_></weakClassifiers></_>
     <_>
-      <maxWeakCount>33</maxWeakCount>
-      <stageThreshold>-1.3900635242462158e+00</stageThreshold>
+      <maxWeakCount>32</maxWeakCount>
+      <stageThreshold>-1.3193967007100582e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 68 -8.9104034006595612e-02</internalNodes>
+            0 -1 76 -8.6927935481071472e-02</internalNodes>
           <leafValues>
-            6.0526317358016968e-01 -2.7640202641487122e-01</leafValues></_>
+            5.5663037300109863e-01 -2.5022649765014648e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 69 -9.3292947858572006e-03</internalNodes>
+            0 -1 77 2.4393420666456223e-02</internalNodes>
           <leafValues>
-            3.0024373531341553e-01 -2.8834310173988342e-01</leafValues></_>
+            -1.8647964298725128e-01 3.6600697040557861e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 70 -2.6080619543790817e-02</internalNodes>
+            0 -1 78 -1.6042329370975494e-02</internalNodes>
           <leafValues>
-            3.4425255656242371e-01 -2.1520961821079254e-01</leafValues></_>
+            4.4121187925338745e-01 -1.4738711714744568e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 71 1.6419254243373871e-02</internalNodes>
+            0 -1 79 5.8432020246982574e-02</internalNodes>
           <leafValues>
-            -2.3517367243766785e-01 3.6542829871177673e-01</leafValues></_>
+            -1.8682298064231873e-01 4.6279031038284302e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 72 -2.2748716175556183e-02</internalNodes>
+            0 -1 80 -3.0551793053746223e-02</internalNodes>
           <leafValues>
-            6.5071052312850952e-01 -6.5777614712715149e-02</leafValues></_>
+            4.6779283881187439e-01 -1.2725777924060822e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 73 2.6384109631180763e-02</internalNodes>
+            0 -1 81 7.4763342738151550e-02</internalNodes>
           <leafValues>
-            -1.6884028911590576e-01 3.7080448865890503e-01</leafValues></_>
+            -1.8223434686660767e-01 3.7630617618560791e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 74 1.7497474327683449e-02</internalNodes>
+            0 -1 82 -6.0481518507003784e-02</internalNodes>
           <leafValues>
-            -8.5366547107696533e-02 6.3176220655441284e-01</leafValues></_>
+            4.6513146162033081e-01 -1.1188627034425735e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 75 -6.9411238655447960e-03</internalNodes>
+            0 -1 73 4.4170618057250977e-03</internalNodes>
           <leafValues>
-            -5.8886188268661499e-01 9.8280936479568481e-02</leafValues></_>
+            7.4005208909511566e-02 -6.3510876893997192e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 -4.1643537580966949e-02</internalNodes>
+            0 -1 83 3.8659034762531519e-03</internalNodes>
           <leafValues>
-            3.6526635289192200e-01 -1.5657483041286469e-01</leafValues></_>
+            6.7848317325115204e-02 -7.4244123697280884e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 77 -8.6026107892394066e-03</internalNodes>
+            0 -1 84 1.1585215106606483e-02</internalNodes>
           <leafValues>
-            2.1275635063648224e-01 -2.6105728745460510e-01</leafValues></_>
+            -1.0827958583831787e-01 4.6666765213012695e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 78 5.4936939850449562e-03</internalNodes>
+            0 -1 85 2.4257475137710571e-01</internalNodes>
           <leafValues>
-            -1.3790066540241241e-01 3.9258798956871033e-01</leafValues></_>
+            -1.0995268821716309e-01 4.5795342326164246e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 79 -1.2668859958648682e-01</internalNodes>
+            0 -1 86 -8.7975449860095978e-02</internalNodes>
           <leafValues>
-            4.4088670611381531e-01 -1.0831902921199799e-01</leafValues></_>
+            -6.6995412111282349e-01 9.8542079329490662e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 80 -1.2621666304767132e-02</internalNodes>
+            0 -1 87 3.5704143811017275e-03</internalNodes>
           <leafValues>
-            4.3333572149276733e-01 -1.2846101820468903e-01</leafValues></_>
+            5.7666752487421036e-02 -6.2049525976181030e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 81 9.4639919698238373e-03</internalNodes>
+            0 -1 88 -3.1765738967806101e-03</internalNodes>
           <leafValues>
-            9.3424998223781586e-02 -5.5031186342239380e-01</leafValues></_>
+            2.0849472284317017e-01 -2.0280896127223969e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 82 2.3051731288433075e-02</internalNodes>
+            0 -1 89 3.5618171095848083e-02</internalNodes>
           <leafValues>
-            -1.2826578319072723e-01 3.6680483818054199e-01</leafValues></_>
+            -1.1856525391340256e-01 3.5174649953842163e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 83 -6.5088532865047455e-03</internalNodes>
+            0 -1 90 4.4522056123241782e-04</internalNodes>
           <leafValues>
-            -5.3167682886123657e-01 9.5772139728069305e-02</leafValues></_>
+            -2.5510749220848083e-01 1.8973478674888611e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 84 6.2856759177520871e-04</internalNodes>
+            0 -1 91 -2.6129597425460815e-01</internalNodes>
           <leafValues>
-            -1.9880795478820801e-01 2.0722907781600952e-01</leafValues></_>
+            6.8238836526870728e-01 -7.2989739477634430e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 56 -4.6877671033143997e-02</internalNodes>
+            0 -1 92 2.4608308449387550e-03</internalNodes>
           <leafValues>
-            4.6090114116668701e-01 -9.5939360558986664e-02</leafValues></_>
+            7.2266094386577606e-02 -6.8570947647094727e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 85 -2.2473547607660294e-02</internalNodes>
+            0 -1 93 8.6128665134310722e-03</internalNodes>
           <leafValues>
-            3.7136653065681458e-01 -1.1986822634935379e-01</leafValues></_>
+            -1.4901635050773621e-01 2.7167028188705444e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 86 9.3404352664947510e-03</internalNodes>
+            0 -1 94 -6.3045686110854149e-03</internalNodes>
           <leafValues>
-            -1.8085590004920959e-01 3.0029338598251343e-01</leafValues></_>
+            2.6260268688201904e-01 -1.4289763569831848e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 87 -1.0441013425588608e-01</internalNodes>
+            0 -1 95 1.0658010840415955e-02</internalNodes>
           <leafValues>
-            -6.1473268270492554e-01 7.2617948055267334e-02</leafValues></_>
+            7.4616819620132446e-02 -5.8290761709213257e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 88 3.4649871289730072e-02</internalNodes>
+            0 -1 96 4.8388130962848663e-02</internalNodes>
           <leafValues>
-            -9.1836564242839813e-02 5.3705275058746338e-01</leafValues></_>
+            -9.9062204360961914e-02 4.3758594989776611e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 89 -1.1377649381756783e-02</internalNodes>
+            0 -1 97 3.5488402936607599e-03</internalNodes>
           <leafValues>
-            -5.3008192777633667e-01 8.6925789713859558e-02</leafValues></_>
+            8.7104544043540955e-02 -4.9826291203498840e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 75 5.2374806255102158e-03</internalNodes>
+            0 -1 98 -6.4703650423325598e-05</internalNodes>
           <leafValues>
-            6.7482978105545044e-02 -5.4498463869094849e-01</leafValues></_>
+            1.5386641025543213e-01 -2.3526640236377716e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 90 1.6667905729264021e-03</internalNodes>
+            0 -1 99 1.6531677916646004e-02</internalNodes>
           <leafValues>
-            -1.8211087584495544e-01 2.1193505823612213e-01</leafValues></_>
+            -1.3397653400897980e-01 2.8957271575927734e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 91 2.2373134270310402e-03</internalNodes>
+            0 -1 100 -4.2320679873228073e-02</internalNodes>
           <leafValues>
-            1.0206490755081177e-01 -3.9749461412429810e-01</leafValues></_>
+            3.4192454814910889e-01 -1.2711390852928162e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 92 4.3766801245510578e-03</internalNodes>
+            0 -1 101 9.8781548440456390e-03</internalNodes>
           <leafValues>
-            1.1457692831754684e-01 -3.6676409840583801e-01</leafValues></_>
+            -1.8755193054676056e-01 2.5110757350921631e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 93 1.2923097237944603e-02</internalNodes>
+            0 -1 102 -1.5783733688294888e-03</internalNodes>
           <leafValues>
-            -1.3625983893871307e-01 2.9955524206161499e-01</leafValues></_>
+            -4.8799520730972290e-01 8.3895534276962280e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 94 1.7645961046218872e-01</internalNodes>
+            0 -1 103 -1.0431579314172268e-02</internalNodes>
           <leafValues>
-            -1.0211678594350815e-01 3.6183804273605347e-01</leafValues></_>
+            3.0798819661140442e-01 -1.3336089253425598e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 95 -1.8809627741575241e-02</internalNodes>
+            0 -1 104 1.1241754982620478e-03</internalNodes>
           <leafValues>
-            4.2777597904205322e-01 -9.4045780599117279e-02</leafValues></_>
+            8.5970386862754822e-02 -4.4943824410438538e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 96 1.7854439094662666e-02</internalNodes>
+            0 -1 105 6.4008594490587711e-03</internalNodes>
           <leafValues>
-            -6.7418858408927917e-02 5.5649822950363159e-01</leafValues></_>
+            -1.0942845791578293e-01 3.6542087793350220e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 97 3.9186477661132812e-03</internalNodes>
+            0 -1 106 -1.3712113723158836e-02</internalNodes>
           <leafValues>
-            9.3317866325378418e-02 -4.2450812458992004e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 98 -2.1699653938412666e-02</internalNodes>
-          <leafValues>
-            2.6996845006942749e-01 -1.4215368032455444e-01</leafValues></_></weakClassifiers></_>
-    <_>
-      <maxWeakCount>34</maxWeakCount>
-      <stageThreshold>-1.3302039280533791e+00</stageThreshold>
-      <weakClassifiers>
-        <_>
-          <internalNodes>
-            0 -1 99 -4.2287558317184448e-02</internalNodes>
-          <leafValues>
-            4.4845035672187805e-01 -2.9309633374214172e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 100 -3.2042451202869415e-02</internalNodes>
-          <leafValues>
-            3.4370732307434082e-01 -2.5000932812690735e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 101 -2.2041987627744675e-02</internalNodes>
-          <leafValues>
-            5.9332942962646484e-01 -1.0791190713644028e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 102 8.9999169111251831e-02</internalNodes>
-          <leafValues>
-            -1.6278564929962158e-01 4.3811735510826111e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 103 -7.6399631798267365e-02</internalNodes>
-          <leafValues>
-            5.6961685419082642e-01 -1.1571424454450607e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 101 1.0782087221741676e-02</internalNodes>
-          <leafValues>
-            -1.0041745007038116e-01 4.5866087079048157e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 104 -6.5321451984345913e-04</internalNodes>
-          <leafValues>
-            -4.7815516591072083e-01 1.2463375926017761e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 105 -1.8176384270191193e-02</internalNodes>
-          <leafValues>
-            5.2412462234497070e-01 -1.0370164364576340e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 106 -1.9300125539302826e-02</internalNodes>
-          <leafValues>
-            3.3772373199462891e-01 -1.3161696493625641e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 107 1.4517962932586670e-02</internalNodes>
-          <leafValues>
-            -2.3378379642963409e-01 2.3023593425750732e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 108 1.0384492576122284e-02</internalNodes>
-          <leafValues>
-            -1.5295177698135376e-01 3.0245518684387207e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 109 1.0317530250176787e-03</internalNodes>
-          <leafValues>
-            7.6966933906078339e-02 -4.9489796161651611e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 110 -4.5153487008064985e-04</internalNodes>
-          <leafValues>
-            -4.3566614389419556e-01 1.0909198969602585e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 111 -8.4809139370918274e-03</internalNodes>
-          <leafValues>
-            2.7632173895835876e-01 -1.7123170197010040e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 112 -9.6726454794406891e-03</internalNodes>
-          <leafValues>
-            -5.6975162029266357e-01 8.5109591484069824e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 113 -1.6164701431989670e-02</internalNodes>
-          <leafValues>
-            3.9789530634880066e-01 -1.0700719058513641e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 114 1.2512547895312309e-02</internalNodes>
-          <leafValues>
-            -1.2841837108135223e-01 3.5188430547714233e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 115 4.3120766058564186e-03</internalNodes>
-          <leafValues>
-            6.3199266791343689e-02 -6.1301159858703613e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 116 -1.9380840967642143e-05</internalNodes>
-          <leafValues>
-            1.6212566196918488e-01 -2.4515566229820251e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 117 9.5608690753579140e-03</internalNodes>
-          <leafValues>
-            -1.0796748846769333e-01 4.0055492520332336e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 118 -2.5816002860665321e-02</internalNodes>
-          <leafValues>
-            3.4145617485046387e-01 -1.3426105678081512e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 47 1.3433422893285751e-02</internalNodes>
-          <leafValues>
-            -9.5588773488998413e-02 4.2845872044563293e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 119 7.6525931945070624e-04</internalNodes>
-          <leafValues>
-            1.0369795560836792e-01 -4.5558038353919983e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 120 -7.8469533473253250e-03</internalNodes>
-          <leafValues>
-            3.6895501613616943e-01 -1.2353695183992386e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 121 -3.6491482751443982e-04</internalNodes>
-          <leafValues>
-            1.8141984939575195e-01 -2.2258391976356506e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 122 5.5114831775426865e-03</internalNodes>
-          <leafValues>
-            -1.3226811587810516e-01 3.8811543583869934e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 123 6.2795788049697876e-02</internalNodes>
-          <leafValues>
-            -8.5502922534942627e-02 5.1003664731979370e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 124 -1.0032306890934706e-03</internalNodes>
-          <leafValues>
-            1.8293997645378113e-01 -2.4049597978591919e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 125 -1.1578657664358616e-02</internalNodes>
-          <leafValues>
-            4.7419863939285278e-01 -8.4725789725780487e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 126 1.6219073440879583e-03</internalNodes>
-          <leafValues>
-            7.9330004751682281e-02 -5.9156614542007446e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 127 -8.0349540803581476e-04</internalNodes>
-          <leafValues>
-            -4.3884643912315369e-01 8.0185286700725555e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 128 -3.0505990982055664e-01</internalNodes>
-          <leafValues>
-            -8.0002665519714355e-01 4.0195833891630173e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 129 1.7596092075109482e-03</internalNodes>
-          <leafValues>
-            8.6854040622711182e-02 -3.8859778642654419e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 130 4.3796147219836712e-03</internalNodes>
-          <leafValues>
-            5.5431444197893143e-02 -6.2005710601806641e-01</leafValues></_></weakClassifiers></_>
+            3.2017344236373901e-01 -1.5384441614151001e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>36</maxWeakCount>
-      <stageThreshold>-1.2943812981247902e+00</stageThreshold>
+      <stageThreshold>-1.3123153932392597e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 131 -1.5974977612495422e-01</internalNodes>
+            0 -1 107 -4.6497799456119537e-02</internalNodes>
           <leafValues>
-            4.7154191136360168e-01 -2.6798665523529053e-01</leafValues></_>
+            6.4981949329376221e-01 -1.7040075361728668e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 132 -6.3733910210430622e-03</internalNodes>
+            0 -1 108 -1.3697689771652222e-01</internalNodes>
           <leafValues>
-            -4.2654395103454590e-01 1.7630374431610107e-01</leafValues></_>
+            5.7433962821960449e-01 -1.1930258572101593e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 133 1.4031440950930119e-03</internalNodes>
+            0 -1 109 1.6277088224887848e-01</internalNodes>
           <leafValues>
-            -2.5494346022605896e-01 2.4124270677566528e-01</leafValues></_>
+            -1.6761420667171478e-01 4.5211541652679443e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 134 -7.7780182473361492e-03</internalNodes>
+            0 -1 110 7.0066735148429871e-02</internalNodes>
           <leafValues>
-            3.4995982050895691e-01 -1.5614160895347595e-01</leafValues></_>
+            -8.3509072661399841e-02 6.0545569658279419e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 135 4.6134199947118759e-03</internalNodes>
+            0 -1 111 -1.6860265750437975e-03</internalNodes>
           <leafValues>
-            3.4044981002807617e-02 -6.8820202350616455e-01</leafValues></_>
+            2.1995079517364502e-01 -2.2494035959243774e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 136 -2.4885803461074829e-02</internalNodes>
+            0 -1 112 9.4462297856807709e-03</internalNodes>
           <leafValues>
-            5.1485055685043335e-01 -1.0993572324514389e-01</leafValues></_>
+            8.2216016948223114e-02 -5.5471885204315186e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 137 -8.6269415915012360e-03</internalNodes>
+            0 -1 113 1.7535332590341568e-02</internalNodes>
           <leafValues>
-            -6.4238029718399048e-01 9.2848263680934906e-02</leafValues></_>
+            -1.1113020777702332e-01 4.2243373394012451e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 138 -8.8893070816993713e-02</internalNodes>
+            0 -1 114 2.2329213097691536e-03</internalNodes>
           <leafValues>
-            3.2566684484481812e-01 -1.4062400162220001e-01</leafValues></_>
+            -2.1327111124992371e-01 2.8287217020988464e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 139 2.6536378264427185e-01</internalNodes>
+            0 -1 115 -1.0318702552467585e-03</internalNodes>
           <leafValues>
-            -9.9502213299274445e-02 4.8357412219047546e-01</leafValues></_>
+            -5.4675614833831787e-01 1.0506858676671982e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 140 -2.5066852569580078e-02</internalNodes>
+            0 -1 116 -2.0429480820894241e-02</internalNodes>
           <leafValues>
-            4.2400842905044556e-01 -1.0686034709215164e-01</leafValues></_>
+            4.6783205866813660e-01 -1.0338678210973740e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 141 1.1090732179582119e-02</internalNodes>
+            0 -1 117 5.0176270306110382e-03</internalNodes>
           <leafValues>
-            -1.1364877223968506e-01 4.0135648846626282e-01</leafValues></_>
+            7.9217143356800079e-02 -5.8955556154251099e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 142 -7.8227487392723560e-04</internalNodes>
+            0 -1 118 -8.8705290108919144e-03</internalNodes>
           <leafValues>
-            1.6760398447513580e-01 -2.5834837555885315e-01</leafValues></_>
+            -6.5402853488922119e-01 6.2877953052520752e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 143 -5.4641086608171463e-03</internalNodes>
+            0 -1 119 -4.6573779545724392e-03</internalNodes>
           <leafValues>
-            -5.3577917814254761e-01 7.4223637580871582e-02</leafValues></_>
+            3.5755577683448792e-01 -1.2382572889328003e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 144 -1.8484264612197876e-02</internalNodes>
+            0 -1 115 4.4257083209231496e-04</internalNodes>
           <leafValues>
-            5.2053725719451904e-01 -8.1909172236919403e-02</leafValues></_>
+            1.2235210835933685e-01 -3.6201193928718567e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 145 -1.5742797404527664e-02</internalNodes>
+            0 -1 9 1.5324538573622704e-02</internalNodes>
           <leafValues>
-            3.4215387701988220e-01 -1.3197834789752960e-01</leafValues></_>
+            -7.9942494630813599e-02 4.8353037238121033e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 146 1.1334918439388275e-02</internalNodes>
+            0 -1 120 -1.8254064023494720e-02</internalNodes>
           <leafValues>
-            -1.3498237729072571e-01 2.9371845722198486e-01</leafValues></_>
+            3.5618340969085693e-01 -1.1746466159820557e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 147 -2.6147857308387756e-01</internalNodes>
+            0 -1 121 2.0380198955535889e-02</internalNodes>
           <leafValues>
-            4.8748821020126343e-01 -8.7729193270206451e-02</leafValues></_>
+            7.8390762209892273e-02 -4.5253634452819824e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 148 3.2856394536793232e-03</internalNodes>
+            0 -1 122 -1.2292217463254929e-02</internalNodes>
           <leafValues>
-            1.1280795931816101e-01 -4.1152298450469971e-01</leafValues></_>
+            -5.9070098400115967e-01 6.4428038895130157e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 149 1.2601187452673912e-02</internalNodes>
+            0 -1 123 -3.4770360798574984e-04</internalNodes>
           <leafValues>
-            -9.8246991634368896e-02 4.7658905386924744e-01</leafValues></_>
+            1.7342285811901093e-01 -2.2538143396377563e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 150 -2.7111381292343140e-02</internalNodes>
+            0 -1 124 2.2283564321696758e-03</internalNodes>
           <leafValues>
-            5.3622549772262573e-01 -6.3946992158889771e-02</leafValues></_>
+            6.7033216357231140e-02 -5.3228360414505005e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 151 1.7747290432453156e-02</internalNodes>
+            0 -1 125 1.6969148418866098e-05</internalNodes>
           <leafValues>
-            6.5109416842460632e-02 -6.4154535531997681e-01</leafValues></_>
+            -2.2295083105564117e-01 1.4950093626976013e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 152 1.4906328869983554e-03</internalNodes>
+            0 -1 126 -1.0753751732409000e-02</internalNodes>
           <leafValues>
-            -1.5368603169918060e-01 2.6702916622161865e-01</leafValues></_>
+            2.8866669535636902e-01 -1.4027400314807892e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 153 2.4843132123351097e-03</internalNodes>
+            0 -1 127 -5.6390250101685524e-03</internalNodes>
           <leafValues>
-            8.7879613041877747e-02 -5.4378879070281982e-01</leafValues></_>
+            2.9114869236946106e-01 -1.3907928764820099e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 154 4.7860465943813324e-02</internalNodes>
+            0 -1 128 3.1393088400363922e-02</internalNodes>
           <leafValues>
-            6.5961144864559174e-02 -5.5742883682250977e-01</leafValues></_>
+            -1.5773640573024750e-01 2.1814869344234467e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 155 -1.1181277036666870e-01</internalNodes>
+            0 -1 129 6.9087008014321327e-03</internalNodes>
           <leafValues>
-            -5.3604739904403687e-01 5.9689518064260483e-02</leafValues></_>
+            6.1956226825714111e-02 -5.5975735187530518e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 156 5.2427807822823524e-03</internalNodes>
+            0 -1 130 1.4805922284722328e-02</internalNodes>
           <leafValues>
-            -1.3430181145668030e-01 2.9001021385192871e-01</leafValues></_>
+            -7.5328923761844635e-02 4.7694331407546997e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 157 1.5935476869344711e-02</internalNodes>
+            0 -1 131 -2.4280505254864693e-02</internalNodes>
           <leafValues>
-            -1.4057309925556183e-01 2.7006727457046509e-01</leafValues></_>
+            2.8734308481216431e-01 -1.1368571966886520e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 158 -7.1361153386533260e-03</internalNodes>
+            0 -1 132 6.6204536706209183e-03</internalNodes>
           <leafValues>
-            -5.5408638715744019e-01 6.6762082278728485e-02</leafValues></_>
+            -1.6497525572776794e-01 3.0481129884719849e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 159 3.6774131003767252e-03</internalNodes>
+            0 -1 133 4.4454791350290179e-04</internalNodes>
           <leafValues>
-            -1.3762174546718597e-01 2.4661858379840851e-01</leafValues></_>
+            1.0932531952857971e-01 -3.3291161060333252e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 160 3.9852648042142391e-03</internalNodes>
+            0 -1 134 4.8379073268733919e-04</internalNodes>
           <leafValues>
-            6.7811615765094757e-02 -5.4252952337265015e-01</leafValues></_>
+            -1.9526386260986328e-01 1.5787354111671448e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 161 -1.2216819450259209e-02</internalNodes>
+            0 -1 135 6.5913400612771511e-04</internalNodes>
           <leafValues>
-            4.1878426074981689e-01 -8.5112713277339935e-02</leafValues></_>
+            9.7496770322322845e-02 -3.1264945864677429e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 162 -1.2097936123609543e-02</internalNodes>
+            0 -1 136 -1.2031484395265579e-02</internalNodes>
           <leafValues>
-            -5.8337038755416870e-01 6.2505975365638733e-02</leafValues></_>
+            2.6475840806961060e-01 -1.2199295312166214e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 163 -7.9953156411647797e-02</internalNodes>
+            0 -1 137 -6.1823241412639618e-03</internalNodes>
           <leafValues>
-            3.4561955928802490e-01 -1.1613903939723969e-01</leafValues></_>
+            2.6623842120170593e-01 -1.5317468345165253e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 164 -3.2165739685297012e-03</internalNodes>
+            0 -1 138 8.7106358259916306e-03</internalNodes>
           <leafValues>
-            2.4831649661064148e-01 -1.4932280778884888e-01</leafValues></_>
+            -9.7230583429336548e-02 3.8865849375724792e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 165 -2.9403101652860641e-03</internalNodes>
+            0 -1 139 8.3851795643568039e-03</internalNodes>
           <leafValues>
-            -5.4618954658508301e-01 6.4975172281265259e-02</leafValues></_>
+            5.3680259734392166e-02 -6.9081252813339233e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 166 6.2277088873088360e-03</internalNodes>
+            0 -1 140 3.6413660272955894e-03</internalNodes>
           <leafValues>
-            6.6281601786613464e-02 -4.4403836131095886e-01</leafValues></_></weakClassifiers></_>
+            6.2896370887756348e-02 -4.8511540889739990e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>43</maxWeakCount>
-      <stageThreshold>-1.2735181897878647e+00</stageThreshold>
+      <stageThreshold>-1.3005244135856628e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 167 2.1793320775032043e-02</internalNodes>
+            0 -1 141 -7.5211986899375916e-02</internalNodes>
           <leafValues>
-            -2.6231691241264343e-01 3.3829420804977417e-01</leafValues></_>
+            4.9149921536445618e-01 -2.3503325879573822e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 168 1.0377487167716026e-02</internalNodes>
+            0 -1 142 -2.0530745387077332e-02</internalNodes>
           <leafValues>
-            -1.9398304820060730e-01 3.8597479462623596e-01</leafValues></_>
+            6.0161638259887695e-01 -1.2981408834457397e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 136 -1.6210071742534637e-02</internalNodes>
+            0 -1 143 -6.5190903842449188e-03</internalNodes>
           <leafValues>
-            4.6712699532508850e-01 -1.2902335822582245e-01</leafValues></_>
+            1.8358685076236725e-01 -3.0262580513954163e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 169 1.2915838509798050e-02</internalNodes>
+            0 -1 10 1.5835221856832504e-02</internalNodes>
           <leafValues>
-            -1.2850844860076904e-01 4.6085742115974426e-01</leafValues></_>
+            -1.0400278121232986e-01 5.6016790866851807e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 170 1.2638790532946587e-02</internalNodes>
+            0 -1 144 -8.4059080109000206e-03</internalNodes>
           <leafValues>
-            -1.0362240672111511e-01 5.0365763902664185e-01</leafValues></_>
+            -3.7874552607536316e-01 1.3016022741794586e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 171 9.7345158457756042e-02</internalNodes>
+            0 -1 25 -2.4558490142226219e-02</internalNodes>
           <leafValues>
-            -1.5759921073913574e-01 3.4121945500373840e-01</leafValues></_>
+            5.3825110197067261e-01 -7.9555213451385498e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 172 -1.0126791894435883e-01</internalNodes>
+            0 -1 145 -1.2235478498041630e-02</internalNodes>
           <leafValues>
-            4.8657315969467163e-01 -8.8082306087017059e-02</leafValues></_>
+            -5.8703935146331787e-01 7.8273609280586243e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 173 4.2678685858845711e-03</internalNodes>
+            0 -1 146 6.5768421627581120e-03</internalNodes>
           <leafValues>
-            6.9006681442260742e-02 -5.2465051412582397e-01</leafValues></_>
+            -1.3598123192787170e-01 3.5096794366836548e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 174 -5.2288791630417109e-04</internalNodes>
+            0 -1 147 4.5657800510525703e-03</internalNodes>
           <leafValues>
-            2.2718442976474762e-01 -1.8616558611392975e-01</leafValues></_>
+            -1.0188578814268112e-01 3.3078372478485107e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 175 -1.0354651138186455e-02</internalNodes>
+            0 -1 148 -2.6065997779369354e-02</internalNodes>
           <leafValues>
-            -5.3575599193572998e-01 9.3552693724632263e-02</leafValues></_>
+            2.7248054742813110e-01 -1.2545871734619141e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 176 -1.3484083116054535e-02</internalNodes>
+            0 -1 149 -9.1536715626716614e-03</internalNodes>
           <leafValues>
-            3.1378403306007385e-01 -1.3892579078674316e-01</leafValues></_>
+            -4.9412640929222107e-01 7.7546961605548859e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 177 1.5615786425769329e-02</internalNodes>
+            0 -1 150 -6.9340862333774567e-02</internalNodes>
           <leafValues>
-            -1.3920843601226807e-01 3.5792091488838196e-01</leafValues></_>
+            -4.6840348839759827e-01 6.6484071314334869e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 178 3.0873421579599380e-02</internalNodes>
+            0 -1 151 7.5250407680869102e-03</internalNodes>
           <leafValues>
-            8.6032263934612274e-02 -5.0260376930236816e-01</leafValues></_>
+            -1.0115288943052292e-01 3.1613403558731079e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 179 -5.0422150641679764e-02</internalNodes>
+            0 -1 152 1.7215393483638763e-02</internalNodes>
           <leafValues>
-            3.4237617254257202e-01 -1.3749857246875763e-01</leafValues></_>
+            -7.0344857871532440e-02 5.2359187602996826e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 180 5.9494450688362122e-03</internalNodes>
+            0 -1 153 4.1304104961454868e-03</internalNodes>
           <leafValues>
-            -1.8799756467342377e-01 2.4931310117244720e-01</leafValues></_>
+            -1.4625640213489532e-01 2.2980256378650665e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 181 2.9546720907092094e-03</internalNodes>
+            0 -1 154 -7.9774856567382812e-03</internalNodes>
           <leafValues>
-            4.0151342749595642e-02 -6.5269130468368530e-01</leafValues></_>
+            -5.8977961540222168e-01 5.3692240267992020e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 50 -4.4897230691276491e-04</internalNodes>
+            0 -1 155 5.3946010302752256e-04</internalNodes>
           <leafValues>
-            2.1000687777996063e-01 -1.7609624564647675e-01</leafValues></_>
+            7.9561196267604828e-02 -4.0076810121536255e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 182 -8.5792709141969681e-03</internalNodes>
+            0 -1 155 -2.1143065532669425e-04</internalNodes>
           <leafValues>
-            3.2481473684310913e-01 -1.0510525107383728e-01</leafValues></_>
+            -2.8485760092735291e-01 1.3099464774131775e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 183 3.2715336419641972e-03</internalNodes>
+            0 -1 156 1.4654036611318588e-02</internalNodes>
           <leafValues>
-            -1.5547133982181549e-01 2.8150182962417603e-01</leafValues></_>
+            -1.2270891666412354e-01 2.6069283485412598e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 184 3.8761871401220560e-03</internalNodes>
+            0 -1 157 5.0943717360496521e-03</internalNodes>
           <leafValues>
-            7.2897635400295258e-02 -5.6029945611953735e-01</leafValues></_>
+            -1.0022146999835968e-01 3.1017225980758667e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 185 3.0031765345484018e-03</internalNodes>
+            0 -1 158 9.6248194575309753e-02</internalNodes>
           <leafValues>
-            6.9573350250720978e-02 -4.4529601931571960e-01</leafValues></_>
+            5.6995913386344910e-02 -5.7856214046478271e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 186 -1.2525591999292374e-02</internalNodes>
+            0 -1 159 -5.6048120313789696e-05</internalNodes>
           <leafValues>
-            2.0269238948822021e-01 -1.6418349742889404e-01</leafValues></_>
+            1.4699243009090424e-01 -2.3021906614303589e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 187 1.2652581790462136e-03</internalNodes>
+            0 -1 160 -2.3125302791595459e-01</internalNodes>
           <leafValues>
-            9.2574596405029297e-02 -3.8647931814193726e-01</leafValues></_>
+            3.5945689678192139e-01 -9.5615617930889130e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 188 2.3059751838445663e-02</internalNodes>
+            0 -1 161 1.4524898491799831e-02</internalNodes>
           <leafValues>
-            -1.0062085837125778e-01 3.5899117588996887e-01</leafValues></_>
+            -7.6919563114643097e-02 5.2008473873138428e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 189 -1.1838465929031372e-02</internalNodes>
+            0 -1 162 2.6414083549752831e-04</internalNodes>
           <leafValues>
-            -4.2650434374809265e-01 7.9719103872776031e-02</leafValues></_>
+            -1.9960981607437134e-01 1.6567976772785187e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 190 -5.0548827275633812e-03</internalNodes>
+            0 -1 163 -5.0625018775463104e-04</internalNodes>
           <leafValues>
-            2.2686432301998138e-01 -1.4992924034595490e-01</leafValues></_>
+            -3.8994762301445007e-01 8.1077471375465393e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 191 5.6635490618646145e-03</internalNodes>
+            0 -1 164 3.9370269514620304e-03</internalNodes>
           <leafValues>
-            7.2003081440925598e-02 -4.9134403467178345e-01</leafValues></_>
+            -1.4290603995323181e-01 2.1899028122425079e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 192 2.3184092715382576e-03</internalNodes>
+            0 -1 165 -1.7335396260023117e-02</internalNodes>
           <leafValues>
-            -1.3857199251651764e-01 2.3143675923347473e-01</leafValues></_>
+            4.1358903050422668e-01 -7.3931008577346802e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 193 1.3413665816187859e-02</internalNodes>
+            0 -1 166 -5.1585793495178223e-02</internalNodes>
           <leafValues>
-            -9.2900052666664124e-02 4.4905215501785278e-01</leafValues></_>
+            4.2125928401947021e-01 -7.4132658541202545e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 194 1.0072832228615880e-03</internalNodes>
+            0 -1 167 3.6159936338663101e-02</internalNodes>
           <leafValues>
-            7.9761296510696411e-02 -4.0719661116600037e-01</leafValues></_>
+            8.5075795650482178e-02 -4.0443575382232666e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 195 7.7091278508305550e-03</internalNodes>
+            0 -1 168 -8.3029922097921371e-03</internalNodes>
           <leafValues>
-            5.6182973086833954e-02 -5.2201700210571289e-01</leafValues></_>
+            2.6599469780921936e-01 -1.2042562663555145e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 196 3.0615823343396187e-03</internalNodes>
+            0 -1 169 3.3202886581420898e-02</internalNodes>
           <leafValues>
-            -1.1397845298051834e-01 3.1054219603538513e-01</leafValues></_>
+            4.7783453017473221e-02 -7.2498863935470581e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 197 -9.1473693028092384e-03</internalNodes>
+            0 -1 170 3.1380425207316875e-03</internalNodes>
           <leafValues>
-            2.1030092239379883e-01 -2.0234036445617676e-01</leafValues></_>
+            -1.3813999295234680e-01 2.3440343141555786e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 198 -3.2929997891187668e-02</internalNodes>
+            0 -1 171 3.4886583685874939e-02</internalNodes>
           <leafValues>
-            -4.9230670928955078e-01 6.8007089197635651e-02</leafValues></_>
+            6.1146814376115799e-02 -5.0408405065536499e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 199 8.7398970499634743e-03</internalNodes>
+            0 -1 172 1.9875153899192810e-02</internalNodes>
           <leafValues>
-            5.2597887814044952e-02 -5.8925586938858032e-01</leafValues></_>
+            -8.3147160708904266e-02 4.5812511444091797e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 200 5.2525033243000507e-03</internalNodes>
+            0 -1 173 -8.6875129491090775e-03</internalNodes>
           <leafValues>
-            4.5419599860906601e-02 -6.0963374376296997e-01</leafValues></_>
+            -5.8083176612854004e-01 5.1576115190982819e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 201 7.7704094350337982e-02</internalNodes>
+            0 -1 174 -6.3797752372920513e-03</internalNodes>
           <leafValues>
-            6.6860690712928772e-02 -4.2598876357078552e-01</leafValues></_>
+            2.5234788656234741e-01 -1.1771237105131149e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 202 3.0246749520301819e-03</internalNodes>
+            0 -1 175 -5.4665615607518703e-05</internalNodes>
           <leafValues>
-            -1.3601082563400269e-01 2.5568279623985291e-01</leafValues></_>
+            1.5820562839508057e-01 -1.8123809993267059e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 40 -8.9763738214969635e-03</internalNodes>
+            0 -1 176 -2.1585484966635704e-02</internalNodes>
           <leafValues>
-            2.4219422042369843e-01 -1.2847827374935150e-01</leafValues></_>
+            -5.6672000885009766e-01 5.7417899370193481e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 203 -5.6708175688982010e-03</internalNodes>
+            0 -1 177 -5.9714121744036674e-03</internalNodes>
           <leafValues>
-            -5.8553045988082886e-01 5.2683103829622269e-02</leafValues></_>
+            -5.8994108438491821e-01 4.2608220130205154e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 204 3.1028073863126338e-04</internalNodes>
+            0 -1 178 -2.3932296782732010e-02</internalNodes>
           <leafValues>
-            -1.9331125915050507e-01 1.5619286894798279e-01</leafValues></_>
+            3.9822998642921448e-01 -7.5595580041408539e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 205 -1.1944218538701534e-02</internalNodes>
+            0 -1 116 1.4295829460024834e-02</internalNodes>
           <leafValues>
-            -6.7455291748046875e-01 4.4556841254234314e-02</leafValues></_>
+            -6.9461293518543243e-02 4.1306743025779724e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 206 3.5793991992250085e-04</internalNodes>
+            0 -1 179 5.9739714488387108e-03</internalNodes>
           <leafValues>
-            -2.0585834980010986e-01 1.4006620645523071e-01</leafValues></_></weakClassifiers></_>
+            -8.9105986058712006e-02 3.1082829833030701e-01</leafValues></_></weakClassifiers></_>
+    <_>
+      <maxWeakCount>46</maxWeakCount>
+      <stageThreshold>-1.3046535812318325e+00</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>
+            0 -1 180 -8.0504044890403748e-02</internalNodes>
+          <leafValues>
+            3.5447639226913452e-01 -2.1576513350009918e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 181 -1.3621257618069649e-02</internalNodes>
+          <leafValues>
+            4.4711616635322571e-01 -1.5067774057388306e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 182 -7.9407123848795891e-03</internalNodes>
+          <leafValues>
+            2.6331749558448792e-01 -1.8598385155200958e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 183 -1.5337370336055756e-02</internalNodes>
+          <leafValues>
+            4.3091985583305359e-01 -1.4066252112388611e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 184 3.1292341649532318e-02</internalNodes>
+          <leafValues>
+            -1.3723172247409821e-01 3.2068657875061035e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 185 -6.2101241201162338e-03</internalNodes>
+          <leafValues>
+            -5.1606351137161255e-01 1.0803347080945969e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 186 8.4485754370689392e-02</internalNodes>
+          <leafValues>
+            -1.1971057951450348e-01 4.4549551606178284e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 187 -6.0706916265189648e-03</internalNodes>
+          <leafValues>
+            -4.1009986400604248e-01 1.1674673855304718e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 188 -1.9770856946706772e-02</internalNodes>
+          <leafValues>
+            2.7282461524009705e-01 -1.5769708156585693e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 189 4.9322661943733692e-03</internalNodes>
+          <leafValues>
+            7.5702659785747528e-02 -4.4946742057800293e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 190 -1.1849596630781889e-03</internalNodes>
+          <leafValues>
+            1.5166214108467102e-01 -2.6121366024017334e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 191 -1.1447861790657043e-02</internalNodes>
+          <leafValues>
+            2.7403455972671509e-01 -1.5592320263385773e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 192 -7.5714290142059326e-02</internalNodes>
+          <leafValues>
+            4.5696020126342773e-01 -8.5406117141246796e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 193 -6.8132195156067610e-04</internalNodes>
+          <leafValues>
+            2.2161738574504852e-01 -1.7342862486839294e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 194 -6.7138271406292915e-03</internalNodes>
+          <leafValues>
+            -5.2186024188995361e-01 5.5581249296665192e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 195 -1.0133090615272522e-01</internalNodes>
+          <leafValues>
+            3.2126826047897339e-01 -1.1872529238462448e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 196 -5.0824694335460663e-02</internalNodes>
+          <leafValues>
+            3.6843350529670715e-01 -1.0163175314664841e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 197 -1.2962372973561287e-02</internalNodes>
+          <leafValues>
+            3.1241881847381592e-01 -1.1653576046228409e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 198 -5.3348008077591658e-04</internalNodes>
+          <leafValues>
+            1.5263375639915466e-01 -2.1901099383831024e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 199 -4.3925717473030090e-02</internalNodes>
+          <leafValues>
+            -5.1863706111907959e-01 6.7050583660602570e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 200 1.5254050493240356e-02</internalNodes>
+          <leafValues>
+            -1.3086538016796112e-01 2.8253898024559021e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 201 -1.2827934697270393e-03</internalNodes>
+          <leafValues>
+            -4.4339615106582642e-01 7.8794077038764954e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 202 -6.2550440430641174e-02</internalNodes>
+          <leafValues>
+            4.4959187507629395e-01 -7.2751246392726898e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 203 -3.1176401535049081e-04</internalNodes>
+          <leafValues>
+            2.2447517514228821e-01 -1.4699804782867432e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 204 9.6042994409799576e-03</internalNodes>
+          <leafValues>
+            5.3034357726573944e-02 -6.4945477247238159e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 205 7.5208568014204502e-03</internalNodes>
+          <leafValues>
+            -8.7423115968704224e-02 3.4185007214546204e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 206 1.9084534869762138e-05</internalNodes>
+          <leafValues>
+            -2.1379420161247253e-01 1.6097140312194824e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 207 -2.0186228211969137e-03</internalNodes>
+          <leafValues>
+            -4.3227630853652954e-01 6.5671831369400024e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 208 -9.7756916657090187e-03</internalNodes>
+          <leafValues>
+            2.2996878623962402e-01 -1.2243345379829407e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 209 5.8886315673589706e-03</internalNodes>
+          <leafValues>
+            -1.1124219000339508e-01 3.0724745988845825e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 210 1.0121231898665428e-03</internalNodes>
+          <leafValues>
+            8.3222121000289917e-02 -3.4579801559448242e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 211 3.0467109754681587e-03</internalNodes>
+          <leafValues>
+            -1.2097091972827911e-01 2.3665961623191833e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 212 -2.6622586301527917e-04</internalNodes>
+          <leafValues>
+            1.6563613712787628e-01 -1.7011213302612305e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 213 5.8566955849528313e-03</internalNodes>
+          <leafValues>
+            3.8280345499515533e-02 -7.1028888225555420e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 214 4.6282419934868813e-03</internalNodes>
+          <leafValues>
+            -1.2520971894264221e-01 2.3084503412246704e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 215 7.4449023231863976e-03</internalNodes>
+          <leafValues>
+            -9.9845007061958313e-02 3.3594202995300293e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 216 -1.6218631571973674e-05</internalNodes>
+          <leafValues>
+            1.3772805035114288e-01 -2.0243468880653381e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 217 1.5793717466294765e-03</internalNodes>
+          <leafValues>
+            5.5968213826417923e-02 -4.8969486355781555e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 218 -8.1746704876422882e-02</internalNodes>
+          <leafValues>
+            -5.6749844551086426e-01 4.2703539133071899e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 219 -4.3529499322175980e-02</internalNodes>
+          <leafValues>
+            -4.8410239815711975e-01 5.3823623806238174e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 220 -2.9342062771320343e-03</internalNodes>
+          <leafValues>
+            -5.1562184095382690e-01 5.2062783390283585e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 221 3.1518763862550259e-03</internalNodes>
+          <leafValues>
+            -1.1349572986364365e-01 2.6748174428939819e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 222 1.5015413984656334e-02</internalNodes>
+          <leafValues>
+            -1.6458450257778168e-01 1.6854928433895111e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 223 -1.2434675358235836e-02</internalNodes>
+          <leafValues>
+            -6.1379313468933105e-01 3.9143282920122147e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 224 3.0678238719701767e-02</internalNodes>
+          <leafValues>
+            4.0139444172382355e-02 -5.4118031263351440e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 225 2.2492799162864685e-01</internalNodes>
+          <leafValues>
+            3.7480648607015610e-02 -5.7986986637115479e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>49</maxWeakCount>
-      <stageThreshold>-1.3118215929716825e+00</stageThreshold>
+      <stageThreshold>-1.2482762672007084e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 207 1.5664069354534149e-01</internalNodes>
+            0 -1 226 5.4061491042375565e-02</internalNodes>
           <leafValues>
-            -2.1921271085739136e-01 4.9309504032135010e-01</leafValues></_>
+            -2.2589020431041718e-01 4.6702453494071960e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 208 -1.9231174141168594e-02</internalNodes>
+            0 -1 227 -1.9489128142595291e-02</internalNodes>
           <leafValues>
-            3.0034896731376648e-01 -2.2576940059661865e-01</leafValues></_>
+            4.6756553649902344e-01 -1.5483193099498749e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 209 -3.3336291089653969e-03</internalNodes>
+            0 -1 146 1.3504700735211372e-02</internalNodes>
           <leafValues>
-            2.8622826933860779e-01 -2.1432517468929291e-01</leafValues></_>
+            -1.2896473705768585e-01 4.1046768426895142e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 210 -1.2069290503859520e-02</internalNodes>
+            0 -1 228 -1.4177326112985611e-02</internalNodes>
           <leafValues>
-            3.4532606601715088e-01 -1.5746565163135529e-01</leafValues></_>
+            4.2115637660026550e-01 -6.4819425344467163e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 211 -4.2304014787077904e-03</internalNodes>
+            0 -1 229 1.0243875533342361e-01</internalNodes>
           <leafValues>
-            -3.8749194145202637e-01 8.6530134081840515e-02</leafValues></_>
+            -1.6114169359207153e-01 3.5716500878334045e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 212 -1.6272341832518578e-02</internalNodes>
+            0 -1 230 -4.3558692559599876e-03</internalNodes>
           <leafValues>
-            4.9506729841232300e-01 -5.4540231823921204e-02</leafValues></_>
+            -3.9805731177330017e-01 1.1924200505018234e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 213 -2.2465262562036514e-02</internalNodes>
+            0 -1 231 -3.2599851489067078e-02</internalNodes>
           <leafValues>
-            3.9792269468307495e-01 -8.7509959936141968e-02</leafValues></_>
+            2.3430648446083069e-01 -1.5708006918430328e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 214 -2.8758686967194080e-03</internalNodes>
+            0 -1 232 -5.8010290376842022e-04</internalNodes>
           <leafValues>
-            -4.6642389893531799e-01 8.3224855363368988e-02</leafValues></_>
+            1.4136834442615509e-01 -2.5413179397583008e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 213 1.7245030030608177e-02</internalNodes>
+            0 -1 233 6.3602410955354571e-04</internalNodes>
           <leafValues>
-            -6.1961468309164047e-02 5.0340098142623901e-01</leafValues></_>
+            7.7923797070980072e-02 -4.4393256306648254e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 215 -7.3910586070269346e-04</internalNodes>
+            0 -1 234 -2.2779408842325211e-02</internalNodes>
           <leafValues>
-            1.9080001115798950e-01 -1.7898385226726532e-01</leafValues></_>
+            2.7360901236534119e-01 -1.1485452950000763e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 216 -2.3647792637348175e-02</internalNodes>
+            0 -1 235 9.4150338554754853e-04</internalNodes>
           <leafValues>
-            5.1047205924987793e-01 -6.9389149546623230e-02</leafValues></_>
+            7.2150714695453644e-02 -4.7767955064773560e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 217 2.4350867606699467e-03</internalNodes>
+            0 -1 236 -5.7693868875503540e-03</internalNodes>
           <leafValues>
-            7.6695345342159271e-02 -5.3593999147415161e-01</leafValues></_>
+            2.0683082938194275e-01 -1.5288679301738739e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 218 -1.2237378396093845e-02</internalNodes>
+            0 -1 237 -1.1054236441850662e-02</internalNodes>
           <leafValues>
-            2.1974152326583862e-01 -1.5492554008960724e-01</leafValues></_>
+            3.5465577244758606e-01 -8.6551375687122345e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 219 8.0908536911010742e-03</internalNodes>
+            0 -1 238 9.3265939503908157e-03</internalNodes>
           <leafValues>
-            -9.9628485739231110e-02 3.2000380754470825e-01</leafValues></_>
+            -1.0600898414850235e-01 2.8357774019241333e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 220 -1.0477783158421516e-02</internalNodes>
+            0 -1 239 -9.4346812693402171e-04</internalNodes>
           <leafValues>
-            -4.9817320704460144e-01 7.0963621139526367e-02</leafValues></_>
+            1.9495388865470886e-01 -1.6212831437587738e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 221 7.8502641990780830e-03</internalNodes>
+            0 -1 240 4.9033337272703648e-03</internalNodes>
           <leafValues>
-            -1.0712946951389313e-01 3.2802781462669373e-01</leafValues></_>
+            6.6211216151714325e-02 -4.7898843884468079e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 222 -1.0566173121333122e-02</internalNodes>
+            0 -1 241 -1.1218360625207424e-02</internalNodes>
           <leafValues>
-            3.6793813109397888e-01 -8.7679393589496613e-02</leafValues></_>
+            2.9298189282417297e-01 -1.0316007584333420e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 223 6.7847985774278641e-03</internalNodes>
+            0 -1 242 5.7075629010796547e-03</internalNodes>
           <leafValues>
-            -1.7438718676567078e-01 1.9711980223655701e-01</leafValues></_>
+            -1.4138609170913696e-01 2.5132825970649719e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 224 5.5815321393311024e-03</internalNodes>
+            0 -1 66 -5.1747643947601318e-01</internalNodes>
           <leafValues>
-            -1.0934969782829285e-01 3.1624811887741089e-01</leafValues></_>
+            4.2256066203117371e-01 -7.9013407230377197e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 42 9.9283363670110703e-03</internalNodes>
+            0 -1 243 2.9648833442479372e-03</internalNodes>
           <leafValues>
-            5.6051537394523621e-02 -6.8406909704208374e-01</leafValues></_>
+            -1.3028417527675629e-01 2.5828999280929565e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 225 3.0187659431248903e-03</internalNodes>
+            0 -1 244 -4.5361104421317577e-03</internalNodes>
           <leafValues>
-            -1.1652525514364243e-01 2.8873822093009949e-01</leafValues></_>
+            -5.8570885658264160e-01 5.3493954241275787e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 226 -1.1203305795788765e-02</internalNodes>
+            0 -1 245 -4.3862045276910067e-04</internalNodes>
           <leafValues>
-            3.4771502017974854e-01 -1.1787465214729309e-01</leafValues></_>
+            1.6779366135597229e-01 -1.8603086471557617e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 227 -9.4261988997459412e-03</internalNodes>
+            0 -1 246 1.0238981340080500e-03</internalNodes>
           <leafValues>
-            2.5419223308563232e-01 -1.2672284245491028e-01</leafValues></_>
+            7.5274415314197540e-02 -3.6152246594429016e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 228 3.1511983834207058e-03</internalNodes>
+            0 -1 247 1.8569742678664625e-05</internalNodes>
           <leafValues>
-            -1.2857767939567566e-01 2.3512719571590424e-01</leafValues></_>
+            -2.0711773633956909e-01 1.2662690877914429e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 229 3.5724721383303404e-03</internalNodes>
+            0 -1 248 2.3087719455361366e-03</internalNodes>
           <leafValues>
-            6.0206770896911621e-02 -5.2483999729156494e-01</leafValues></_>
+            -1.1948182433843613e-01 2.3604559898376465e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 230 -2.0747143775224686e-02</internalNodes>
+            0 -1 31 -3.0927192419767380e-02</internalNodes>
           <leafValues>
-            -5.4760980606079102e-01 5.0006173551082611e-02</leafValues></_>
+            4.5248526334762573e-01 -5.5821914225816727e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 231 -4.2364123510196805e-04</internalNodes>
+            0 -1 249 -1.2869907543063164e-02</internalNodes>
           <leafValues>
-            -3.3656871318817139e-01 8.6669310927391052e-02</leafValues></_>
+            -5.5010712146759033e-01 5.0235096365213394e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 232 -1.2965256348252296e-02</internalNodes>
+            0 -1 42 2.0465515553951263e-02</internalNodes>
           <leafValues>
-            2.5547719001770020e-01 -1.1931423842906952e-01</leafValues></_>
+            -7.0133931934833527e-02 4.7388285398483276e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 233 1.0753142647445202e-02</internalNodes>
+            0 -1 250 1.8865594267845154e-01</internalNodes>
           <leafValues>
-            5.9060100466012955e-02 -5.8366245031356812e-01</leafValues></_>
+            3.6718003451824188e-02 -8.7105417251586914e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 234 4.0486278012394905e-03</internalNodes>
+            0 -1 251 -3.2810337841510773e-02</internalNodes>
           <leafValues>
-            -1.2548881769180298e-01 2.5138992071151733e-01</leafValues></_>
+            6.5145289897918701e-01 -5.1169563084840775e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 235 -7.9220589250326157e-03</internalNodes>
+            0 -1 252 9.6561498939990997e-03</internalNodes>
           <leafValues>
-            -5.4964041709899902e-01 6.0622263699769974e-02</leafValues></_>
+            5.1710184663534164e-02 -6.1247557401657104e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 236 -6.1398629099130630e-02</internalNodes>
+            0 -1 253 1.3285436434671283e-03</internalNodes>
           <leafValues>
-            -3.4986814856529236e-01 7.3513276875019073e-02</leafValues></_>
+            -1.3848169147968292e-01 1.8556888401508331e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 237 -1.1136753018945456e-03</internalNodes>
+            0 -1 116 2.2441234439611435e-02</internalNodes>
           <leafValues>
-            1.3342989981174469e-01 -2.0282170176506042e-01</leafValues></_>
+            -5.1793482154607773e-02 5.1236766576766968e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 238 5.0219390541315079e-03</internalNodes>
+            0 -1 254 1.9433110952377319e-01</internalNodes>
           <leafValues>
-            8.6816392838954926e-02 -3.2467576861381531e-01</leafValues></_>
+            -8.8836126029491425e-02 3.0888116359710693e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 239 -2.2587953135371208e-02</internalNodes>
+            0 -1 255 -4.2606756091117859e-02</internalNodes>
           <leafValues>
-            4.9147626757621765e-01 -5.6814961135387421e-02</leafValues></_>
+            -5.2384132146835327e-01 5.7104859501123428e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 240 3.4578638151288033e-03</internalNodes>
+            0 -1 256 6.1167927924543619e-05</internalNodes>
           <leafValues>
-            -1.1845006048679352e-01 2.3564115166664124e-01</leafValues></_>
+            -1.8478672206401825e-01 1.3691034913063049e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 241 -7.9093163367360830e-04</internalNodes>
+            0 -1 257 -9.5969401299953461e-03</internalNodes>
           <leafValues>
-            -4.3489342927932739e-01 6.0112614184617996e-02</leafValues></_>
+            2.3156522214412689e-01 -1.3466399908065796e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 242 -3.0008124187588692e-02</internalNodes>
+            0 -1 258 -4.4183980207890272e-05</internalNodes>
           <leafValues>
-            -8.8521134853363037e-01 2.4852314963936806e-02</leafValues></_>
+            1.2540026009082794e-01 -2.0024979114532471e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 243 1.7115497961640358e-02</internalNodes>
+            0 -1 259 2.1715136244893074e-03</internalNodes>
           <leafValues>
-            -7.0477053523063660e-02 3.9371070265769958e-01</leafValues></_>
+            -1.2714083492755890e-01 1.9375759363174438e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 244 1.0216314345598221e-02</internalNodes>
+            0 -1 244 1.6478614415973425e-03</internalNodes>
           <leafValues>
-            5.0574272871017456e-02 -5.4184311628341675e-01</leafValues></_>
+            7.7422946691513062e-02 -3.1625664234161377e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 245 -3.7562632933259010e-03</internalNodes>
+            0 -1 260 -1.7424865291104652e-05</internalNodes>
           <leafValues>
-            2.2406493127346039e-01 -1.1383815109729767e-01</leafValues></_>
+            1.2987050414085388e-01 -1.7812561988830566e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 246 2.6703346520662308e-02</internalNodes>
+            0 -1 119 -1.0244173929095268e-02</internalNodes>
           <leafValues>
-            -8.0718964338302612e-02 3.2487988471984863e-01</leafValues></_>
+            3.6727789044380188e-01 -6.5059185028076172e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 247 5.2957203239202499e-02</internalNodes>
+            0 -1 261 3.1341258436441422e-03</internalNodes>
           <leafValues>
-            -1.2603218853473663e-01 2.1095918118953705e-01</leafValues></_>
+            5.8268278837203979e-02 -4.0443107485771179e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 248 -1.8780643586069345e-03</internalNodes>
+            0 -1 262 -1.5039935708045959e-02</internalNodes>
           <leafValues>
-            2.6265603303909302e-01 -1.1505328863859177e-01</leafValues></_>
+            1.7432656884193420e-01 -1.4676840603351593e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 249 -3.1381859444081783e-03</internalNodes>
+            0 -1 263 6.1467052437365055e-03</internalNodes>
           <leafValues>
-            -4.2098760604858398e-01 7.0477612316608429e-02</leafValues></_>
+            -8.8893540203571320e-02 2.8893849253654480e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 250 4.2156485142186284e-04</internalNodes>
+            0 -1 264 -1.6644478819216602e-05</internalNodes>
           <leafValues>
-            7.1971029043197632e-02 -3.4016859531402588e-01</leafValues></_>
+            1.2999862432479858e-01 -1.9866473972797394e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 251 1.0127542540431023e-02</internalNodes>
+            0 -1 265 -1.4530184864997864e-01</internalNodes>
           <leafValues>
-            -1.1367031186819077e-01 2.4020828306674957e-01</leafValues></_>
+            -5.6692051887512207e-01 4.3521806597709656e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 252 8.8144689798355103e-03</internalNodes>
+            0 -1 266 -4.4359089806675911e-03</internalNodes>
           <leafValues>
-            -9.0425968170166016e-02 3.1922161579132080e-01</leafValues></_>
+            2.5684463977813721e-01 -1.0745551437139511e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 253 6.9148307666182518e-03</internalNodes>
+            0 -1 36 -2.0183864980936050e-02</internalNodes>
           <leafValues>
-            4.0739040821790695e-02 -6.6841959953308105e-01</leafValues></_></weakClassifiers></_>
+            3.7058591842651367e-01 -6.4909160137176514e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>55</maxWeakCount>
-      <stageThreshold>-1.2726482301950455e+00</stageThreshold>
+      <stageThreshold>-1.2171078845858574e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 254 -8.6839005351066589e-02</internalNodes>
+            0 -1 267 -6.8618565797805786e-02</internalNodes>
           <leafValues>
-            4.2435157299041748e-01 -2.2549770772457123e-01</leafValues></_>
+            3.6066138744354248e-01 -2.0541495084762573e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 255 -1.9319584593176842e-02</internalNodes>
+            0 -1 120 -2.8141010552644730e-02</internalNodes>
           <leafValues>
-            3.6582291126251221e-01 -1.5815323591232300e-01</leafValues></_>
+            4.5171624422073364e-01 -1.2778730690479279e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 134 -1.2908870354294777e-02</internalNodes>
+            0 -1 268 9.8943915218114853e-03</internalNodes>
           <leafValues>
-            3.4633797407150269e-01 -1.3409894704818726e-01</leafValues></_>
+            3.4495394676923752e-02 -5.5461364984512329e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 256 -1.0613957419991493e-02</internalNodes>
+            0 -1 269 -9.0861972421407700e-03</internalNodes>
           <leafValues>
-            -5.9421640634536743e-01 3.9337709546089172e-02</leafValues></_>
+            2.8810992836952209e-01 -9.4658344984054565e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 257 -8.6528509855270386e-03</internalNodes>
+            0 -1 270 6.1327321454882622e-03</internalNodes>
           <leafValues>
-            -3.1648087501525879e-01 1.1960285156965256e-01</leafValues></_>
+            -1.6637457907199860e-01 2.1670307219028473e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 258 1.3469758629798889e-01</internalNodes>
+            0 -1 271 -2.0954406261444092e-01</internalNodes>
           <leafValues>
-            6.0897704213857651e-02 -4.8632684350013733e-01</leafValues></_>
+            3.9975574612617493e-01 -9.0326972305774689e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 259 1.1194592341780663e-02</internalNodes>
+            0 -1 272 -6.2674330547451973e-04</internalNodes>
           <leafValues>
-            6.7283160984516144e-02 -4.7495746612548828e-01</leafValues></_>
+            1.8349651992321014e-01 -1.9377328455448151e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 260 1.5135149005800486e-03</internalNodes>
+            0 -1 273 2.9381673783063889e-02</internalNodes>
           <leafValues>
-            8.0603070557117462e-02 -3.9913016557693481e-01</leafValues></_>
+            -6.3178896903991699e-02 6.4992552995681763e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 261 3.9622480981051922e-03</internalNodes>
+            0 -1 274 -6.6563202999532223e-03</internalNodes>
           <leafValues>
-            -8.5363782942295074e-02 3.2849624752998352e-01</leafValues></_>
+            -4.9051064252853394e-01 7.4782185256481171e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 262 -3.2582791754975915e-04</internalNodes>
+            0 -1 275 -2.2091720253229141e-02</internalNodes>
           <leafValues>
-            1.3822416961193085e-01 -2.3361247777938843e-01</leafValues></_>
+            5.2533781528472900e-01 -4.5514065772294998e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 263 -3.9636611938476562e-02</internalNodes>
+            0 -1 276 7.2543846908956766e-04</internalNodes>
           <leafValues>
-            2.9708346724510193e-01 -1.1423056572675705e-01</leafValues></_>
+            8.6557671427726746e-02 -3.5511803627014160e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 264 -9.1873090714216232e-03</internalNodes>
+            0 -1 277 -1.0187624953687191e-02</internalNodes>
           <leafValues>
-            -6.8064802885055542e-01 5.0133917480707169e-02</leafValues></_>
+            2.3293246328830719e-01 -1.2331263720989227e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 265 -6.6651948145590723e-05</internalNodes>
+            0 -1 278 -4.2183790355920792e-03</internalNodes>
           <leafValues>
-            1.5195561945438385e-01 -2.0244026184082031e-01</leafValues></_>
+            -4.4142401218414307e-01 6.4758069813251495e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 266 6.3822567462921143e-03</internalNodes>
+            0 -1 279 -1.0767234489321709e-02</internalNodes>
           <leafValues>
-            -1.0299491137266159e-01 3.4602123498916626e-01</leafValues></_>
+            -4.9086692929267883e-01 5.1782134920358658e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 267 -1.7123671714216471e-03</internalNodes>
+            0 -1 280 -1.4613352715969086e-01</internalNodes>
           <leafValues>
-            1.9909901916980743e-01 -1.6701120138168335e-01</leafValues></_>
+            -7.0781278610229492e-01 3.6355096846818924e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 268 2.2003585472702980e-02</internalNodes>
+            0 -1 281 -2.2841547429561615e-01</internalNodes>
           <leafValues>
-            5.8979716151952744e-02 -4.5443063974380493e-01</leafValues></_>
+            -5.4596590995788574e-01 5.1378846168518066e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 269 -2.0839640870690346e-02</internalNodes>
+            0 -1 282 -5.7711978442966938e-03</internalNodes>
           <leafValues>
-            5.1244944334030151e-01 -6.2441829591989517e-02</leafValues></_>
+            -4.6714389324188232e-01 5.3779717534780502e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 165 2.4616683367639780e-03</internalNodes>
+            0 -1 283 6.6137947142124176e-03</internalNodes>
           <leafValues>
-            6.9526106119155884e-02 -4.6714201569557190e-01</leafValues></_>
+            5.7756178081035614e-02 -4.7941625118255615e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 270 -4.2281970381736755e-03</internalNodes>
+            0 -1 284 3.0913418158888817e-03</internalNodes>
           <leafValues>
-            2.1271660923957825e-01 -1.2455122917890549e-01</leafValues></_>
+            -1.0719160735607147e-01 2.5578781962394714e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 271 1.1207829229533672e-02</internalNodes>
+            0 -1 285 -5.2755279466509819e-03</internalNodes>
           <leafValues>
-            -8.1869699060916901e-02 3.2299700379371643e-01</leafValues></_>
+            1.9781084358692169e-01 -1.5390950441360474e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 272 4.3344171717762947e-03</internalNodes>
+            0 -1 286 -3.6448601167649031e-04</internalNodes>
           <leafValues>
-            -1.1374419927597046e-01 2.3462678492069244e-01</leafValues></_>
+            1.4018408954143524e-01 -2.0122395455837250e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 273 -7.6704905368387699e-03</internalNodes>
+            0 -1 287 7.5664450414478779e-03</internalNodes>
           <leafValues>
-            2.1589100360870361e-01 -1.3446816802024841e-01</leafValues></_>
+            6.2130108475685120e-02 -3.7596270442008972e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 274 7.4224911630153656e-02</internalNodes>
+            0 -1 288 1.2584349140524864e-02</internalNodes>
           <leafValues>
-            -1.1094619333744049e-01 3.0922964215278625e-01</leafValues></_>
+            -7.7769704163074493e-02 3.5824215412139893e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 275 -3.4526567906141281e-03</internalNodes>
+            0 -1 289 -3.8765177596360445e-03</internalNodes>
           <leafValues>
-            -3.7140998244285583e-01 8.2841612398624420e-02</leafValues></_>
+            2.3700146377086639e-01 -1.0432766377925873e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 276 -3.1422441825270653e-03</internalNodes>
+            0 -1 290 4.3135983869433403e-03</internalNodes>
           <leafValues>
-            2.2363680601119995e-01 -1.2692435085773468e-01</leafValues></_>
+            -7.9808495938777924e-02 2.8809583187103271e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 277 -1.3157369103282690e-03</internalNodes>
+            0 -1 291 -7.3305003752466291e-05</internalNodes>
           <leafValues>
-            2.3743516206741333e-01 -1.1808475106954575e-01</leafValues></_>
+            1.3810752332210541e-01 -1.7970211803913116e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 278 1.4380218926817179e-03</internalNodes>
+            0 -1 292 2.5714913499541581e-04</internalNodes>
           <leafValues>
-            6.0276083648204803e-02 -4.9611777067184448e-01</leafValues></_>
+            1.0302723944187164e-01 -2.3677170276641846e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 279 -2.0488474518060684e-02</internalNodes>
+            0 -1 36 1.2987566180527210e-02</internalNodes>
           <leafValues>
-            -6.4797621965408325e-01 4.5616649091243744e-02</leafValues></_>
+            -6.8027414381504059e-02 3.4172111749649048e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 280 2.5691846385598183e-03</internalNodes>
+            0 -1 293 8.4275342524051666e-03</internalNodes>
           <leafValues>
-            -1.3348528742790222e-01 1.9258099794387817e-01</leafValues></_>
+            -1.0307965427637100e-01 2.4703504145145416e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 281 -9.7271092236042023e-03</internalNodes>
+            0 -1 294 -5.6759901344776154e-03</internalNodes>
           <leafValues>
-            2.9807713627815247e-01 -1.2454138696193695e-01</leafValues></_>
+            -4.5300394296646118e-01 5.8577176183462143e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 282 -1.5800002962350845e-02</internalNodes>
+            0 -1 295 1.7022853717207909e-03</internalNodes>
           <leafValues>
-            2.6054590940475464e-01 -1.1078450828790665e-01</leafValues></_>
+            6.5852381289005280e-02 -3.4102573990821838e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 283 1.7612126612220891e-05</internalNodes>
+            0 -1 296 -1.1097062379121780e-03</internalNodes>
           <leafValues>
-            -2.1257576346397400e-01 1.3279730081558228e-01</leafValues></_>
+            -2.4670051038265228e-01 9.6072942018508911e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 284 -4.7811919450759888e-01</internalNodes>
+            0 -1 297 2.2231158800423145e-03</internalNodes>
           <leafValues>
-            3.2635322213172913e-01 -9.0053401887416840e-02</leafValues></_>
+            -9.6707440912723541e-02 2.4683149158954620e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 285 -1.4772973954677582e-03</internalNodes>
+            0 -1 298 3.9132516831159592e-03</internalNodes>
           <leafValues>
-            1.7652881145477295e-01 -1.9088551402091980e-01</leafValues></_>
+            -1.3623219728469849e-01 1.7685876786708832e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 286 8.0682709813117981e-04</internalNodes>
+            0 -1 299 1.2322174385190010e-02</internalNodes>
           <leafValues>
-            6.1620976775884628e-02 -4.3417039513587952e-01</leafValues></_>
+            -1.0064123570919037e-01 2.5431954860687256e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 287 4.3189796269871294e-04</internalNodes>
+            0 -1 300 1.2692813761532307e-02</internalNodes>
           <leafValues>
-            -1.8362405896186829e-01 1.3941037654876709e-01</leafValues></_>
+            3.9334323257207870e-02 -6.1730223894119263e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 288 -7.2399812052026391e-04</internalNodes>
+            0 -1 301 1.1505650728940964e-01</internalNodes>
           <leafValues>
-            -4.1991794109344482e-01 6.8476408720016479e-02</leafValues></_>
+            3.8912385702133179e-02 -5.1057016849517822e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 289 8.5736084729433060e-03</internalNodes>
+            0 -1 302 -1.0236612521111965e-02</internalNodes>
           <leafValues>
-            -8.2474336028099060e-02 3.0736336112022400e-01</leafValues></_>
+            1.9032709300518036e-01 -1.2072120606899261e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 290 5.1384267862886190e-04</internalNodes>
+            0 -1 303 6.7896861582994461e-03</internalNodes>
           <leafValues>
-            7.2573453187942505e-02 -3.2725587487220764e-01</leafValues></_>
+            -1.0541345179080963e-01 2.7374121546745300e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 291 -2.7475485694594681e-04</internalNodes>
+            0 -1 58 2.3773231077939272e-03</internalNodes>
           <leafValues>
-            1.6993163526058197e-01 -1.4239086210727692e-01</leafValues></_>
+            5.7282157242298126e-02 -4.4587090611457825e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 292 -1.7923051491379738e-03</internalNodes>
+            0 -1 304 4.2811343446373940e-03</internalNodes>
           <leafValues>
-            2.5847798585891724e-01 -9.5141679048538208e-02</leafValues></_>
+            -1.1420421302318573e-01 2.1324838697910309e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 293 6.7732231691479683e-03</internalNodes>
+            0 -1 305 -9.9035073071718216e-03</internalNodes>
           <leafValues>
-            3.8478758186101913e-02 -5.9770977497100830e-01</leafValues></_>
+            3.0110281705856323e-01 -1.1961916834115982e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 294 -4.1023767553269863e-03</internalNodes>
+            0 -1 306 -5.2770655602216721e-02</internalNodes>
           <leafValues>
-            2.4770794808864594e-01 -1.0036823898553848e-01</leafValues></_>
+            -6.2404417991638184e-01 4.2609862983226776e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 295 -5.3701534867286682e-02</internalNodes>
+            0 -1 307 2.6657041162252426e-03</internalNodes>
           <leafValues>
-            -6.4469796419143677e-01 4.0852278470993042e-02</leafValues></_>
+            -1.1639173328876495e-01 2.1260690689086914e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 296 6.2639608979225159e-02</internalNodes>
+            0 -1 308 -6.2621003016829491e-03</internalNodes>
           <leafValues>
-            4.6847626566886902e-02 -4.5112001895904541e-01</leafValues></_>
+            1.6553023457527161e-01 -1.5002025663852692e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 297 -6.1788856983184814e-03</internalNodes>
+            0 -1 309 2.9978284612298012e-02</internalNodes>
           <leafValues>
-            2.0897153019905090e-01 -1.1263953894376755e-01</leafValues></_>
+            -6.6941805183887482e-02 4.2750045657157898e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 298 6.6064842976629734e-03</internalNodes>
+            0 -1 310 -8.8555701076984406e-03</internalNodes>
           <leafValues>
-            -1.0092797130346298e-01 2.4117371439933777e-01</leafValues></_>
+            -4.6640822291374207e-01 5.7350397109985352e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 299 1.3705620076507330e-03</internalNodes>
+            0 -1 311 -3.0965942889451981e-02</internalNodes>
           <leafValues>
-            7.2234697639942169e-02 -3.3903282880783081e-01</leafValues></_>
+            2.3293192684650421e-01 -9.9381141364574432e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 300 -2.5734540075063705e-02</internalNodes>
+            0 -1 312 2.0154392346739769e-02</internalNodes>
           <leafValues>
-            -6.8160432577133179e-01 2.7155540883541107e-02</leafValues></_>
+            -8.8926851749420166e-02 2.4764212965965271e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 301 6.0329842381179333e-03</internalNodes>
+            0 -1 313 2.6025422266684473e-04</internalNodes>
           <leafValues>
-            -9.2841148376464844e-02 2.3918265104293823e-01</leafValues></_>
+            -1.7730101943016052e-01 1.3766244053840637e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 302 -5.4624855692964047e-05</internalNodes>
+            0 -1 314 4.3666269630193710e-03</internalNodes>
           <leafValues>
-            1.3952280580997467e-01 -1.7635041475296021e-01</leafValues></_>
+            3.1115718185901642e-02 -6.9099140167236328e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 303 1.8648259341716766e-02</internalNodes>
+            0 -1 315 -5.3360743913799524e-04</internalNodes>
           <leafValues>
-            -1.3832795619964600e-01 2.2226533293724060e-01</leafValues></_>
+            -3.0913382768630981e-01 6.1862826347351074e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 304 -7.4118864722549915e-04</internalNodes>
+            0 -1 316 1.2005634605884552e-02</internalNodes>
           <leafValues>
-            1.6004647314548492e-01 -1.4276984333992004e-01</leafValues></_>
+            -6.0387637466192245e-02 3.3350205421447754e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 305 -3.1908556818962097e-01</internalNodes>
+            0 -1 317 -6.8042250350117683e-03</internalNodes>
           <leafValues>
-            -6.9433569908142090e-01 3.5432651638984680e-02</leafValues></_>
+            1.8253211677074432e-01 -1.1123711615800858e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 306 7.9778775572776794e-02</internalNodes>
+            0 -1 318 -1.4189190696924925e-03</internalNodes>
           <leafValues>
-            -5.5920794606208801e-02 4.8313313722610474e-01</leafValues></_></weakClassifiers></_>
-    <_>
-      <maxWeakCount>64</maxWeakCount>
-      <stageThreshold>-1.2362731788307428e+00</stageThreshold>
-      <weakClassifiers>
-        <_>
-          <internalNodes>
-            0 -1 307 -4.6200592070817947e-02</internalNodes>
-          <leafValues>
-            2.6614728569984436e-01 -2.6336732506752014e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 308 -2.1220775321125984e-02</internalNodes>
-          <leafValues>
-            4.7313907742500305e-01 -1.0936294496059418e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 309 -1.1485714465379715e-02</internalNodes>
-          <leafValues>
-            2.9960927367210388e-01 -1.4099107682704926e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 310 -7.0694135501980782e-05</internalNodes>
-          <leafValues>
-            1.2271770089864731e-01 -2.5076058506965637e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 311 3.3624838106334209e-03</internalNodes>
-          <leafValues>
-            -1.1369422078132629e-01 2.8687506914138794e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 312 4.2595274862833321e-05</internalNodes>
-          <leafValues>
-            -1.9175194203853607e-01 1.7875216901302338e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 313 -7.2728954255580902e-03</internalNodes>
-          <leafValues>
-            -5.1034438610076904e-01 5.9443779289722443e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 220 9.0778218582272530e-03</internalNodes>
-          <leafValues>
-            6.5770864486694336e-02 -5.2606809139251709e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 101 -1.2604080140590668e-02</internalNodes>
-          <leafValues>
-            2.9706913232803345e-01 -1.0188822448253632e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 314 1.3728964142501354e-02</internalNodes>
-          <leafValues>
-            -1.0327325016260147e-01 3.7140449881553650e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 315 4.2247027158737183e-02</internalNodes>
-          <leafValues>
-            9.1012448072433472e-02 -4.0007415413856506e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 316 -1.5515567734837532e-02</internalNodes>
-          <leafValues>
-            -3.8617902994155884e-01 9.0998634696006775e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 317 -1.7612126612220891e-05</internalNodes>
-          <leafValues>
-            1.1023764312267303e-01 -2.2977334260940552e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 318 6.6587356850504875e-03</internalNodes>
-          <leafValues>
-            5.2163138985633850e-02 -5.3659516572952271e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 319 6.1405571177601814e-03</internalNodes>
-          <leafValues>
-            -1.0088388621807098e-01 2.7680832147598267e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 320 3.7022861652076244e-03</internalNodes>
-          <leafValues>
-            -1.1114232987165451e-01 2.8191646933555603e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 321 -6.3598141074180603e-02</internalNodes>
-          <leafValues>
-            -4.4808760285377502e-01 7.1522198617458344e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 322 -1.0165481828153133e-02</internalNodes>
-          <leafValues>
-            -4.6983030438423157e-01 5.2181474864482880e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 323 -3.1033553183078766e-02</internalNodes>
-          <leafValues>
-            -4.9359390139579773e-01 4.7938238829374313e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 324 3.4374627284705639e-03</internalNodes>
-          <leafValues>
-            -1.2609039247035980e-01 2.1509256958961487e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 325 -3.7944174837321043e-03</internalNodes>
-          <leafValues>
-            3.6783567070960999e-01 -9.3585975468158722e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 326 3.2918080687522888e-03</internalNodes>
-          <leafValues>
-            4.2814444750547409e-02 -6.9228416681289673e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 327 3.0011348426342010e-02</internalNodes>
-          <leafValues>
-            -7.2348982095718384e-02 3.7583228945732117e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 150 1.5088062733411789e-02</internalNodes>
-          <leafValues>
-            -6.8137668073177338e-02 4.1941708326339722e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 261 7.5884405523538589e-03</internalNodes>
-          <leafValues>
-            -6.9370426237583160e-02 3.4371832013130188e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 328 1.3665862381458282e-02</internalNodes>
-          <leafValues>
-            -8.4720075130462646e-02 3.5353401303291321e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 329 -8.3886645734310150e-04</internalNodes>
-          <leafValues>
-            1.4064604043960571e-01 -1.8187473714351654e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 330 3.3722096122801304e-03</internalNodes>
-          <leafValues>
-            6.0025438666343689e-02 -4.4704553484916687e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 331 -2.1218604160821997e-05</internalNodes>
-          <leafValues>
-            1.2027972936630249e-01 -1.9440959393978119e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 332 1.8672840669751167e-03</internalNodes>
-          <leafValues>
-            5.9691879898309708e-02 -3.7125068902969360e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 333 -1.5986246289685369e-03</internalNodes>
-          <leafValues>
-            -3.2500442862510681e-01 7.3279716074466705e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 334 -3.9163101464509964e-03</internalNodes>
-          <leafValues>
-            2.0628133416175842e-01 -1.1361677944660187e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 335 8.5983313620090485e-03</internalNodes>
-          <leafValues>
-            -8.9576810598373413e-02 2.7185270190238953e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 336 -8.5724424570798874e-03</internalNodes>
-          <leafValues>
-            2.0306546986103058e-01 -1.1024069786071777e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 337 -4.6968493610620499e-02</internalNodes>
-          <leafValues>
-            -5.6609904766082764e-01 3.7262544035911560e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 338 2.8460975736379623e-03</internalNodes>
-          <leafValues>
-            6.5611407160758972e-02 -3.1897485256195068e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 339 -7.4303383007645607e-04</internalNodes>
-          <leafValues>
-            1.3717547059059143e-01 -1.6249182820320129e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 340 -1.5709197148680687e-02</internalNodes>
-          <leafValues>
-            2.3846797645092010e-01 -1.0676018893718719e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 341 8.5649527609348297e-03</internalNodes>
-          <leafValues>
-            6.0243524610996246e-02 -3.5621958971023560e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 342 -3.6593884229660034e-02</internalNodes>
-          <leafValues>
-            -5.3663039207458496e-01 3.8601651787757874e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 343 1.3574292883276939e-02</internalNodes>
-          <leafValues>
-            -7.2991140186786652e-02 3.0617988109588623e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 344 1.6597309708595276e-01</internalNodes>
-          <leafValues>
-            -9.2119932174682617e-02 2.4461203813552856e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 345 -3.0596302822232246e-03</internalNodes>
-          <leafValues>
-            1.7354874312877655e-01 -1.2506735324859619e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 346 -2.9839347116649151e-03</internalNodes>
-          <leafValues>
-            2.0219907164573669e-01 -1.1526559293270111e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 347 4.9090161919593811e-03</internalNodes>
-          <leafValues>
-            8.4396474063396454e-02 -2.7576935291290283e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 348 4.8652682453393936e-03</internalNodes>
-          <leafValues>
-            -8.4828570485115051e-02 2.6405906677246094e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 349 -7.9244738444685936e-03</internalNodes>
-          <leafValues>
-            1.5478460490703583e-01 -1.3542817533016205e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 350 -2.1986408159136772e-02</internalNodes>
-          <leafValues>
-            -4.6450647711753845e-01 4.7190561890602112e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 351 -5.7501979172229767e-02</internalNodes>
-          <leafValues>
-            3.7613976001739502e-01 -5.8246634900569916e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 352 -3.7404909729957581e-02</internalNodes>
-          <leafValues>
-            -2.4709439277648926e-01 9.2281036078929901e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 353 4.7602197155356407e-03</internalNodes>
-          <leafValues>
-            4.2962249368429184e-02 -4.0301162004470825e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 354 -2.5561074726283550e-03</internalNodes>
-          <leafValues>
-            2.1538530290126801e-01 -1.0898849368095398e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 355 -2.0189548376947641e-04</internalNodes>
-          <leafValues>
-            1.1140790581703186e-01 -1.8711623549461365e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 356 2.6145773008465767e-03</internalNodes>
-          <leafValues>
-            -8.7410561740398407e-02 2.4329923093318939e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 357 -9.4193018972873688e-02</internalNodes>
-          <leafValues>
-            -6.7429208755493164e-01 3.0511127784848213e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 358 3.2090749591588974e-03</internalNodes>
-          <leafValues>
-            -9.1314710676670074e-02 2.3516629636287689e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 359 -3.0828481540083885e-03</internalNodes>
-          <leafValues>
-            2.0325769484043121e-01 -1.0580440610647202e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 75 7.1557397022843361e-03</internalNodes>
-          <leafValues>
-            3.7258431315422058e-02 -5.4190224409103394e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 360 8.9516416192054749e-03</internalNodes>
-          <leafValues>
-            3.4668125212192535e-02 -5.1094686985015869e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 361 -8.0322455614805222e-03</internalNodes>
-          <leafValues>
-            3.1276559829711914e-01 -6.6748164594173431e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 362 1.6697363462299109e-03</internalNodes>
-          <leafValues>
-            4.7159049659967422e-02 -4.4990664720535278e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 363 3.4048520028591156e-03</internalNodes>
-          <leafValues>
-            4.7624558210372925e-02 -4.0698489546775818e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 364 3.4791888901963830e-04</internalNodes>
-          <leafValues>
-            -1.4580599963665009e-01 1.2613765895366669e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 365 -2.1972735703457147e-04</internalNodes>
-          <leafValues>
-            -2.0343917608261108e-01 9.2949919402599335e-02</leafValues></_></weakClassifiers></_>
+            1.3448244333267212e-01 -1.7711858451366425e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>71</maxWeakCount>
-      <stageThreshold>-1.2182679222896695e+00</stageThreshold>
+      <stageThreshold>-1.2597698122262955e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 366 -1.1924086511135101e-01</internalNodes>
+            0 -1 319 -9.3131691217422485e-02</internalNodes>
           <leafValues>
-            4.3203681707382202e-01 -1.8416829407215118e-01</leafValues></_>
+            4.9857550859451294e-01 -1.4011208713054657e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 213 -2.7808420360088348e-02</internalNodes>
+            0 -1 320 -3.8422465324401855e-02</internalNodes>
           <leafValues>
-            4.4886758923530579e-01 -9.5471903681755066e-02</leafValues></_>
+            3.4982943534851074e-01 -1.4070644974708557e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 367 -5.4785353131592274e-03</internalNodes>
+            0 -1 321 2.7466618921607733e-03</internalNodes>
           <leafValues>
-            -3.2551679015159607e-01 8.1756033003330231e-02</leafValues></_>
+            -2.0220603048801422e-01 2.1035033464431763e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 216 -1.6247151419520378e-02</internalNodes>
+            0 -1 322 -3.2358628232032061e-04</internalNodes>
           <leafValues>
-            3.7239614129066467e-01 -8.1734545528888702e-02</leafValues></_>
+            1.4703193306922913e-01 -2.2112676501274109e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 368 9.7723547369241714e-03</internalNodes>
+            0 -1 323 2.0998522639274597e-02</internalNodes>
           <leafValues>
-            -1.0853993892669678e-01 3.2565447688102722e-01</leafValues></_>
+            -1.2705798447132111e-01 2.4324011802673340e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 369 -6.0701742768287659e-03</internalNodes>
+            0 -1 324 3.8055081386119127e-03</internalNodes>
           <leafValues>
-            3.1076651811599731e-01 -5.5994048714637756e-02</leafValues></_>
+            8.1556133925914764e-02 -4.1929301619529724e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 370 4.3869134970009327e-03</internalNodes>
+            0 -1 25 -2.8708625584840775e-02</internalNodes>
           <leafValues>
-            -1.2859718501567841e-01 2.7435919642448425e-01</leafValues></_>
+            3.9255180954933167e-01 -5.4805133491754532e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 371 -3.9873862988315523e-04</internalNodes>
+            0 -1 325 2.7268469333648682e-02</internalNodes>
           <leafValues>
-            -3.1455829739570618e-01 8.3164848387241364e-02</leafValues></_>
+            -9.8918125033378601e-02 3.0917954444885254e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 372 -5.0568687584018335e-05</internalNodes>
+            0 -1 326 -9.9585773423314095e-03</internalNodes>
           <leafValues>
-            1.3260443508625031e-01 -1.9747954607009888e-01</leafValues></_>
+            2.0370410382747650e-01 -1.4494727551937103e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 373 -6.9167008623480797e-03</internalNodes>
+            0 -1 327 -6.3954345881938934e-02</internalNodes>
           <leafValues>
-            1.9077135622501373e-01 -1.6267490386962891e-01</leafValues></_>
+            -6.5564829111099243e-01 3.9444811642169952e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 374 1.1389312893152237e-01</internalNodes>
+            0 -1 328 5.1142014563083649e-03</internalNodes>
           <leafValues>
-            -8.2478180527687073e-02 3.7466731667518616e-01</leafValues></_>
+            -1.0451089590787888e-01 2.3134106397628784e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 375 5.8391354978084564e-03</internalNodes>
+            0 -1 329 -1.9955206662416458e-02</internalNodes>
           <leafValues>
-            -8.5944257676601410e-02 3.1329745054244995e-01</leafValues></_>
+            2.4148945510387421e-01 -1.1464919894933701e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 376 4.5822747051715851e-03</internalNodes>
+            0 -1 330 4.7470703721046448e-03</internalNodes>
           <leafValues>
-            5.8315727859735489e-02 -4.1019272804260254e-01</leafValues></_>
+            5.9646595269441605e-02 -4.6240076422691345e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 377 1.4167067408561707e-01</internalNodes>
+            0 -1 331 -2.9049133881926537e-02</internalNodes>
           <leafValues>
-            3.9487946778535843e-02 -4.7916153073310852e-01</leafValues></_>
+            -4.2850580811500549e-01 5.6092690676450729e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 378 1.0919330641627312e-02</internalNodes>
+            0 -1 332 1.8963963157148100e-05</internalNodes>
           <leafValues>
-            5.1736291497945786e-02 -4.6086335182189941e-01</leafValues></_>
+            -1.9465662539005280e-01 1.2821440398693085e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 379 -3.5991338081657887e-03</internalNodes>
+            0 -1 333 2.3114217445254326e-02</internalNodes>
           <leafValues>
-            3.4672832489013672e-01 -7.2759523987770081e-02</leafValues></_>
+            -5.5881869047880173e-02 5.2233064174652100e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 380 1.0044462978839874e-02</internalNodes>
+            0 -1 334 -1.1303974315524101e-02</internalNodes>
           <leafValues>
-            4.7190155833959579e-02 -5.4191327095031738e-01</leafValues></_>
+            2.2637359797954559e-01 -1.0581688582897186e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 381 5.1924851723015308e-03</internalNodes>
+            0 -1 335 -9.2380046844482422e-03</internalNodes>
           <leafValues>
-            -1.0767585784196854e-01 2.0959316194057465e-01</leafValues></_>
+            -5.7298123836517334e-01 3.6887027323246002e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 382 -1.8758419901132584e-03</internalNodes>
+            0 -1 336 6.9174496456980705e-03</internalNodes>
           <leafValues>
-            2.8161433339118958e-01 -8.0737031996250153e-02</leafValues></_>
+            -9.2091530561447144e-02 2.5511640310287476e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 371 1.8932000966742635e-04</internalNodes>
+            0 -1 337 -2.3356007877737284e-03</internalNodes>
           <leafValues>
-            9.7561620175838470e-02 -2.4087980389595032e-01</leafValues></_>
+            -3.8538485765457153e-01 6.6606223583221436e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 383 -5.9801619499921799e-03</internalNodes>
+            0 -1 338 -3.3828811137937009e-04</internalNodes>
           <leafValues>
-            1.5939664840698242e-01 -1.4476107060909271e-01</leafValues></_>
+            1.2837190926074982e-01 -1.7932167649269104e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 384 -8.8987331837415695e-03</internalNodes>
+            0 -1 281 2.3149108886718750e-01</internalNodes>
           <leafValues>
-            -6.9203108549118042e-01 3.2348532229661942e-02</leafValues></_>
+            4.4863630086183548e-02 -5.0383102893829346e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 385 2.4287514388561249e-03</internalNodes>
+            0 -1 339 -2.4259693920612335e-02</internalNodes>
           <leafValues>
-            -9.9832966923713684e-02 2.2595466673374176e-01</leafValues></_>
+            -3.9196372032165527e-01 5.0546642392873764e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 386 -3.2289518276229501e-04</internalNodes>
+            0 -1 340 -5.0805206410586834e-03</internalNodes>
           <leafValues>
-            1.1915571242570877e-01 -1.9418931007385254e-01</leafValues></_>
+            2.2509491443634033e-01 -1.0486785322427750e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 387 -6.3924126327037811e-02</internalNodes>
+            0 -1 341 1.7562999855726957e-03</internalNodes>
           <leafValues>
-            1.7052085697650909e-01 -1.4236897230148315e-01</leafValues></_>
+            6.4226604998111725e-02 -3.4852600097656250e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 388 1.8969990778714418e-03</internalNodes>
+            0 -1 342 2.2807805798947811e-03</internalNodes>
           <leafValues>
-            -1.3026620447635651e-01 2.3259016871452332e-01</leafValues></_>
+            -9.5279254019260406e-02 2.1750292181968689e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 389 -2.7637872844934464e-02</internalNodes>
+            0 -1 343 7.3593407869338989e-03</internalNodes>
           <leafValues>
-            -3.6525389552116394e-01 6.4867235720157623e-02</leafValues></_>
+            5.0469227135181427e-02 -4.7027385234832764e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 239 -1.4482389204204082e-02</internalNodes>
+            0 -1 344 3.9987422525882721e-02</internalNodes>
           <leafValues>
-            3.0965501070022583e-01 -7.0596724748611450e-02</leafValues></_>
+            3.1837306916713715e-02 -5.3153824806213379e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 390 8.9360773563385010e-04</internalNodes>
+            0 -1 345 -3.6329835653305054e-02</internalNodes>
           <leafValues>
-            -1.5404798090457916e-01 1.7476384341716766e-01</leafValues></_>
+            -5.7104033231735229e-01 3.3996261656284332e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 391 -7.1967504918575287e-03</internalNodes>
+            0 -1 346 -2.0489597227424383e-03</internalNodes>
           <leafValues>
-            -3.4769415855407715e-01 6.1585828661918640e-02</leafValues></_>
+            2.3831374943256378e-01 -1.0946312546730042e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 392 -5.6943860836327076e-03</internalNodes>
+            0 -1 347 -2.5927931070327759e-01</internalNodes>
           <leafValues>
-            2.2034342586994171e-01 -9.7694858908653259e-02</leafValues></_>
+            4.0810772776603699e-01 -5.3045827895402908e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 393 4.8244447680190206e-04</internalNodes>
+            0 -1 348 7.8267324715852737e-03</internalNodes>
           <leafValues>
-            -1.0014121979475021e-01 2.2125162184238434e-01</leafValues></_>
+            -8.5596971213817596e-02 2.4647618830204010e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 394 -9.6421409398317337e-03</internalNodes>
+            0 -1 349 2.8319128323346376e-03</internalNodes>
           <leafValues>
-            2.0635759830474854e-01 -1.0588386654853821e-01</leafValues></_>
+            -6.4338564872741699e-02 3.5665738582611084e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 395 -6.4365919679403305e-03</internalNodes>
+            0 -1 213 2.8553674928843975e-03</internalNodes>
           <leafValues>
-            -5.2435100078582764e-01 4.3890904635190964e-02</leafValues></_>
+            5.5109180510044098e-02 -3.8449603319168091e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 396 -7.6312823221087456e-03</internalNodes>
+            0 -1 350 -8.9075779542326927e-03</internalNodes>
           <leafValues>
-            -3.7650963664054871e-01 5.1544755697250366e-02</leafValues></_>
+            -5.2760499715805054e-01 3.5530280321836472e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 252 -1.8238276243209839e-02</internalNodes>
+            0 -1 351 6.6870432347059250e-03</internalNodes>
           <leafValues>
-            3.1430742144584656e-01 -6.6186062991619110e-02</leafValues></_>
+            -6.7997492849826813e-02 2.9481121897697449e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 397 -5.8269742876291275e-03</internalNodes>
+            0 -1 352 -4.9602678045630455e-03</internalNodes>
           <leafValues>
-            2.4747085571289062e-01 -9.0616427361965179e-02</leafValues></_>
+            1.6117511689662933e-01 -1.4344182610511780e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 398 -3.4799275454133749e-03</internalNodes>
+            0 -1 353 2.1346770226955414e-03</internalNodes>
           <leafValues>
-            1.7176838219165802e-01 -1.2954302132129669e-01</leafValues></_>
+            -7.9881593585014343e-02 2.6721403002738953e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 399 4.8074667574837804e-04</internalNodes>
+            0 -1 354 -2.9612877406179905e-03</internalNodes>
           <leafValues>
-            6.8231374025344849e-02 -3.0607777833938599e-01</leafValues></_>
+            2.7710843086242676e-01 -7.4096523225307465e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 400 -1.3104707468301058e-03</internalNodes>
+            0 -1 355 -7.3486636392772198e-03</internalNodes>
           <leafValues>
-            -4.5827767252922058e-01 4.1032455861568451e-02</leafValues></_>
+            -3.5905876755714417e-01 6.2796287238597870e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 401 1.1252514086663723e-03</internalNodes>
+            0 -1 356 -9.3038119375705719e-03</internalNodes>
           <leafValues>
-            -1.2733179330825806e-01 1.7282804846763611e-01</leafValues></_>
+            2.3850172758102417e-01 -9.5386177301406860e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 402 5.9433137066662312e-03</internalNodes>
+            0 -1 357 -1.6177805140614510e-02</internalNodes>
           <leafValues>
-            -9.5447637140750885e-02 2.5276380777359009e-01</leafValues></_>
+            1.7111966013908386e-01 -1.2967407703399658e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 403 9.4869975000619888e-03</internalNodes>
+            0 -1 358 7.4310362339019775e-02</internalNodes>
           <leafValues>
-            -1.2830348312854767e-01 1.9767488539218903e-01</leafValues></_>
+            -6.6618904471397400e-02 3.9516997337341309e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 404 -1.2401524872984737e-04</internalNodes>
+            0 -1 359 1.7499355599284172e-03</internalNodes>
           <leafValues>
-            -1.7037954926490784e-01 1.1713728308677673e-01</leafValues></_>
+            5.2408829331398010e-02 -3.9205911755561829e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 405 4.1085770353674889e-03</internalNodes>
+            0 -1 360 -8.4378316998481750e-02</internalNodes>
           <leafValues>
-            4.4383045285940170e-02 -4.3236461281776428e-01</leafValues></_>
+            -6.7896908521652222e-01 2.3881779983639717e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 406 -2.7865762822329998e-03</internalNodes>
+            0 -1 361 -4.4465577229857445e-03</internalNodes>
           <leafValues>
-            -4.9393472075462341e-01 3.6087799817323685e-02</leafValues></_>
+            1.3108243048191071e-01 -1.3557535409927368e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 407 -2.8449655510485172e-03</internalNodes>
+            0 -1 362 -3.4476135624572635e-04</internalNodes>
           <leafValues>
-            1.8369005620479584e-01 -1.0157648473978043e-01</leafValues></_>
+            9.3480512499809265e-02 -2.0721139013767242e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 408 2.6597497053444386e-03</internalNodes>
+            0 -1 363 -5.6850682012736797e-03</internalNodes>
           <leafValues>
-            -1.3952374458312988e-01 2.0703084766864777e-01</leafValues></_>
+            2.2784738242626190e-01 -8.2068510353565216e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 409 -5.6292951107025146e-02</internalNodes>
+            0 -1 364 2.7967995265498757e-04</internalNodes>
           <leafValues>
-            -6.0930854082107544e-01 3.0556438490748405e-02</leafValues></_>
+            8.4100425243377686e-02 -2.3807145655155182e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 410 -1.0071234777569771e-02</internalNodes>
+            0 -1 365 -3.3039995469152927e-03</internalNodes>
           <leafValues>
-            -4.2173045873641968e-01 3.7889629602432251e-02</leafValues></_>
+            2.5322252511978149e-01 -7.4416980147361755e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 411 -4.5513297664001584e-04</internalNodes>
+            0 -1 366 -4.3062056647613645e-04</internalNodes>
           <leafValues>
-            1.1732056736946106e-01 -1.4928311109542847e-01</leafValues></_>
+            1.5734753012657166e-01 -1.1086595058441162e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 412 -1.4334453269839287e-02</internalNodes>
+            0 -1 367 7.1967500261962414e-03</internalNodes>
           <leafValues>
-            -4.4432935118675232e-01 5.1205221563577652e-02</leafValues></_>
+            -1.2799264490604401e-01 1.4633738994598389e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 413 1.3478695414960384e-02</internalNodes>
+            0 -1 368 1.5625157952308655e-01</internalNodes>
           <leafValues>
-            -7.0342905819416046e-02 2.8167584538459778e-01</leafValues></_>
+            -7.5237303972244263e-02 2.4838268756866455e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 414 -4.1750300675630569e-02</internalNodes>
+            0 -1 369 -2.6953232008963823e-04</internalNodes>
           <leafValues>
-            -6.0677444934844971e-01 3.7103701382875443e-02</leafValues></_>
+            -1.9809812307357788e-01 9.8675042390823364e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 415 -1.1943789571523666e-01</internalNodes>
+            0 -1 370 1.2098488397896290e-02</internalNodes>
           <leafValues>
-            -4.9805441498756409e-01 3.1286232173442841e-02</leafValues></_>
+            -7.5022108852863312e-02 2.7436023950576782e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 316 -1.6077753156423569e-02</internalNodes>
+            0 -1 303 -9.9383257329463959e-03</internalNodes>
           <leafValues>
-            -3.5220834612846375e-01 5.9646461158990860e-02</leafValues></_>
+            2.0054741203784943e-01 -1.0205172747373581e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 416 -1.3906703679822385e-04</internalNodes>
+            0 -1 371 5.4288478568196297e-03</internalNodes>
           <leafValues>
-            1.1499920487403870e-01 -1.4996419847011566e-01</leafValues></_>
+            4.5788146555423737e-02 -4.2545896768569946e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 417 1.5705507993698120e-01</internalNodes>
+            0 -1 372 -1.0701632127165794e-03</internalNodes>
           <leafValues>
-            2.3384151980280876e-02 -7.7177828550338745e-01</leafValues></_>
+            -3.1682687997817993e-01 5.4520539939403534e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 418 -2.2725928574800491e-02</internalNodes>
+            0 -1 373 1.9028664100915194e-03</internalNodes>
           <leafValues>
-            -8.6038112640380859e-01 1.4356865547597408e-02</leafValues></_>
+            5.9758044779300690e-02 -3.2299771904945374e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 419 2.6562055572867393e-03</internalNodes>
+            0 -1 374 4.3400526046752930e-03</internalNodes>
           <leafValues>
-            4.3975796550512314e-02 -3.4253504872322083e-01</leafValues></_>
+            -1.0267919301986694e-01 1.7163610458374023e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 420 -9.7704352810978889e-04</internalNodes>
+            0 -1 375 5.2987072616815567e-02</internalNodes>
           <leafValues>
-            1.5298415720462799e-01 -1.1260842531919479e-01</leafValues></_>
+            3.6602847278118134e-02 -5.7017612457275391e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 421 -1.0920177213847637e-02</internalNodes>
+            0 -1 376 5.2303569391369820e-03</internalNodes>
           <leafValues>
-            -4.4786816835403442e-01 4.0022097527980804e-02</leafValues></_>
+            -1.0481774061918259e-01 1.8151712417602539e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 422 -1.9320201317896135e-05</internalNodes>
+            0 -1 377 1.7960644981940277e-05</internalNodes>
           <leafValues>
-            1.1352602392435074e-01 -1.5715369582176208e-01</leafValues></_>
+            -1.7815463244915009e-01 1.0811997205018997e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 423 2.2166136186569929e-03</internalNodes>
+            0 -1 233 -3.6359351361170411e-04</internalNodes>
           <leafValues>
-            -1.0212555527687073e-01 1.6790905594825745e-01</leafValues></_>
+            -2.6711580157279968e-01 6.2891103327274323e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 424 -7.7792736701667309e-03</internalNodes>
+            0 -1 378 4.2196968570351601e-03</internalNodes>
           <leafValues>
-            1.6737413406372070e-01 -1.1345876008272171e-01</leafValues></_>
+            -8.0134034156799316e-02 2.1113604307174683e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 425 -2.4603896308690310e-03</internalNodes>
+            0 -1 379 3.1100509688258171e-02</internalNodes>
           <leafValues>
-            1.9691690802574158e-01 -8.3373516798019409e-02</leafValues></_>
+            3.4779861569404602e-02 -5.1419949531555176e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 426 7.1380506269633770e-03</internalNodes>
+            0 -1 380 -9.1938525438308716e-03</internalNodes>
           <leafValues>
-            -9.7767271101474762e-02 1.9171717762947083e-01</leafValues></_>
+            2.4955424666404724e-01 -8.3447366952896118e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 18 7.4243515729904175e-02</internalNodes>
+            0 -1 381 -5.9350151568651199e-02</internalNodes>
           <leafValues>
-            -5.5049046874046326e-02 3.1301641464233398e-01</leafValues></_>
+            -5.7425022125244141e-01 2.8476810082793236e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 427 1.4943709596991539e-02</internalNodes>
+            0 -1 382 1.2751207686960697e-03</internalNodes>
           <leafValues>
-            -5.8265913277864456e-02 2.9597723484039307e-01</leafValues></_>
+            -6.8324148654937744e-02 2.7197995781898499e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 428 -1.5220949426293373e-02</internalNodes>
+            0 -1 383 2.3052520118653774e-03</internalNodes>
           <leafValues>
-            2.2983746230602264e-01 -1.3127557933330536e-01</leafValues></_>
+            -1.0994645208120346e-01 1.9963952898979187e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 429 3.4465207718312740e-03</internalNodes>
+            0 -1 384 8.2764606922864914e-03</internalNodes>
           <leafValues>
-            4.3414946645498276e-02 -3.8324353098869324e-01</leafValues></_></weakClassifiers></_>
+            8.8454872369766235e-02 -2.0596516132354736e-01</leafValues></_></weakClassifiers></_>
     <_>
-      <maxWeakCount>81</maxWeakCount>
-      <stageThreshold>-1.2670911122113466e+00</stageThreshold>
+      <maxWeakCount>78</maxWeakCount>
+      <stageThreshold>-1.2459424883127213e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 284 -5.9592115879058838e-01</internalNodes>
+            0 -1 385 -6.2875556945800781e-01</internalNodes>
           <leafValues>
-            4.6733668446540833e-01 -1.3480432331562042e-01</leafValues></_>
+            5.4982078075408936e-01 -1.1612414568662643e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 430 3.4406888298690319e-03</internalNodes>
+            0 -1 47 -1.8583144992589951e-02</internalNodes>
           <leafValues>
-            -1.2847059965133667e-01 3.4821864962577820e-01</leafValues></_>
+            3.1382337212562561e-01 -1.6339552402496338e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 431 -3.9117210544645786e-03</internalNodes>
+            0 -1 386 -1.8552911933511496e-03</internalNodes>
           <leafValues>
-            1.5030586719512939e-01 -2.5940909981727600e-01</leafValues></_>
+            1.9223622977733612e-01 -2.2260138392448425e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 432 -4.7566415742039680e-03</internalNodes>
+            0 -1 387 1.8401915207505226e-02</internalNodes>
           <leafValues>
-            2.0439690351486206e-01 -1.5822079777717590e-01</leafValues></_>
+            -8.2795321941375732e-02 3.7332773208618164e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 433 8.2410126924514771e-03</internalNodes>
+            0 -1 388 1.9620288163423538e-02</internalNodes>
           <leafValues>
-            -8.1779591739177704e-02 3.0341133475303650e-01</leafValues></_>
+            -4.6689104288816452e-02 4.1918352246284485e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 434 -9.6562672406435013e-03</internalNodes>
+            0 -1 389 6.0898048104718328e-05</internalNodes>
           <leafValues>
-            2.9115736484527588e-01 -8.6961202323436737e-02</leafValues></_>
+            -2.1810424327850342e-01 1.1949560791254044e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 435 -7.3901541531085968e-02</internalNodes>
+            0 -1 390 -1.4748865738511086e-02</internalNodes>
           <leafValues>
-            -6.9739449024200439e-01 7.0672877132892609e-02</leafValues></_>
+            3.0231508612632751e-01 -8.3342209458351135e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 436 -2.4899288546293974e-03</internalNodes>
+            0 -1 391 -4.2675901204347610e-02</internalNodes>
           <leafValues>
-            -4.4587036967277527e-01 1.8499400466680527e-02</leafValues></_>
+            -6.4574563503265381e-01 5.5821619927883148e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 437 3.6929128691554070e-04</internalNodes>
+            0 -1 392 5.0103757530450821e-03</internalNodes>
           <leafValues>
-            9.6422411501407623e-02 -2.6593875885009766e-01</leafValues></_>
+            -1.5959233045578003e-01 1.4052860438823700e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 438 5.1595866680145264e-03</internalNodes>
+            0 -1 371 -5.6105181574821472e-03</internalNodes>
           <leafValues>
-            -1.2955945730209351e-01 1.7518083751201630e-01</leafValues></_>
+            -4.1125085949897766e-01 6.6962637007236481e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 439 1.7316853627562523e-03</internalNodes>
+            0 -1 393 -2.1757862996309996e-03</internalNodes>
           <leafValues>
-            4.3420638889074326e-02 -4.4917964935302734e-01</leafValues></_>
+            2.4622189998626709e-01 -9.1833524405956268e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 440 9.0093351900577545e-03</internalNodes>
+            0 -1 394 -7.6751448214054108e-03</internalNodes>
           <leafValues>
-            -1.0786585509777069e-01 2.0758199691772461e-01</leafValues></_>
+            2.4056227505207062e-01 -9.8484866321086884e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 271 6.1147403903305531e-03</internalNodes>
+            0 -1 395 7.4738571420311928e-03</internalNodes>
           <leafValues>
-            -9.6004970371723175e-02 2.6070964336395264e-01</leafValues></_>
+            -9.3709222972393036e-02 2.5776994228363037e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 441 1.2057737912982702e-03</internalNodes>
+            0 -1 396 9.1137029230594635e-03</internalNodes>
           <leafValues>
-            6.3502237200737000e-02 -3.8026133179664612e-01</leafValues></_>
+            4.2134810239076614e-02 -5.0228208303451538e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 442 2.9041832312941551e-03</internalNodes>
+            0 -1 397 3.7094587460160255e-03</internalNodes>
           <leafValues>
-            -1.0012666881084442e-01 2.1804304420948029e-01</leafValues></_>
+            -1.0040065646171570e-01 2.1693167090415955e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 443 -5.5791195482015610e-03</internalNodes>
+            0 -1 398 6.4387139864265919e-03</internalNodes>
           <leafValues>
-            1.5354685485363007e-01 -1.3549508154392242e-01</leafValues></_>
+            -8.6255647242069244e-02 2.2968980669975281e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 444 -6.9245686754584312e-03</internalNodes>
+            0 -1 399 3.1289395410567522e-03</internalNodes>
           <leafValues>
-            -2.3006698489189148e-01 9.3881405889987946e-02</leafValues></_>
+            -1.2239784002304077e-01 1.9614174962043762e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 445 1.6374376136809587e-03</internalNodes>
+            0 -1 400 -3.1201469898223877e-01</internalNodes>
           <leafValues>
-            3.7404712289571762e-02 -4.8836272954940796e-01</leafValues></_>
+            4.9102070927619934e-01 -4.2703069746494293e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 446 3.1926319934427738e-03</internalNodes>
+            0 -1 401 4.6188697218894958e-02</internalNodes>
           <leafValues>
-            -9.6305184066295624e-02 2.3678493499755859e-01</leafValues></_>
+            -1.3179589807987213e-01 1.8149474263191223e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 447 4.4186376035213470e-03</internalNodes>
+            0 -1 125 3.5423290682956576e-05</internalNodes>
           <leafValues>
-            -9.5854803919792175e-02 2.3158265650272369e-01</leafValues></_>
+            -2.3595909774303436e-01 1.1809464544057846e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 448 7.1288933977484703e-03</internalNodes>
+            0 -1 402 -4.6037515858188272e-04</internalNodes>
           <leafValues>
-            4.3175373226404190e-02 -4.9059042334556580e-01</leafValues></_>
+            -2.9751887917518616e-01 8.8275037705898285e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 449 -5.4460680112242699e-03</internalNodes>
+            0 -1 402 3.7605574470944703e-04</internalNodes>
           <leafValues>
-            1.6691873967647552e-01 -1.3301685452461243e-01</leafValues></_>
+            8.2764238119125366e-02 -3.0260610580444336e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 450 -1.7099257092922926e-03</internalNodes>
+            0 -1 403 1.1512326076626778e-02</internalNodes>
           <leafValues>
-            1.1231287568807602e-01 -2.1028482913970947e-01</leafValues></_>
+            3.6773465573787689e-02 -4.9917554855346680e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 451 -7.3967495700344443e-04</internalNodes>
+            0 -1 404 -9.2889852821826935e-03</internalNodes>
           <leafValues>
-            1.5372763574123383e-01 -1.5210247039794922e-01</leafValues></_>
+            -2.3417355120182037e-01 8.1993147730827332e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 452 4.6009458601474762e-03</internalNodes>
+            0 -1 405 -4.3802283704280853e-02</internalNodes>
           <leafValues>
-            -7.8704461455345154e-02 2.6015025377273560e-01</leafValues></_>
+            -6.3533478975296021e-01 3.0050536617636681e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 453 1.1172809172421694e-03</internalNodes>
+            0 -1 406 1.0760920122265816e-03</internalNodes>
           <leafValues>
-            6.0532644391059875e-02 -3.4233146905899048e-01</leafValues></_>
+            -1.1373566091060638e-01 1.7300841212272644e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 454 -5.5625513195991516e-03</internalNodes>
+            0 -1 407 1.5492790937423706e-01</internalNodes>
           <leafValues>
-            1.9332799315452576e-01 -1.0464267432689667e-01</leafValues></_>
+            3.9744492620229721e-02 -5.6005966663360596e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 455 -5.9543870389461517e-02</internalNodes>
+            0 -1 408 -2.8691190527752042e-04</internalNodes>
           <leafValues>
-            -5.6219762563705444e-01 3.8888260722160339e-02</leafValues></_>
+            1.1680560559034348e-01 -1.7726831138134003e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 456 -1.2996723875403404e-02</internalNodes>
+            0 -1 409 2.9185920953750610e-02</internalNodes>
           <leafValues>
-            2.5431093573570251e-01 -8.4480561316013336e-02</leafValues></_>
+            6.0586452484130859e-02 -3.3249169588088989e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 457 -1.8992233090102673e-03</internalNodes>
+            0 -1 410 5.9660137630999088e-03</internalNodes>
           <leafValues>
-            -2.8778710961341858e-01 7.2008587419986725e-02</leafValues></_>
+            -7.7307917177677155e-02 2.4842631816864014e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 458 1.3818217441439629e-02</internalNodes>
+            0 -1 411 -3.5124238580465317e-02</internalNodes>
           <leafValues>
-            -9.6689008176326752e-02 2.0206095278263092e-01</leafValues></_>
+            -4.7933524847030640e-01 4.4070325791835785e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 459 -3.3895941451191902e-03</internalNodes>
+            0 -1 412 6.7068370990455151e-03</internalNodes>
           <leafValues>
-            -4.2737722396850586e-01 4.7597330063581467e-02</leafValues></_>
+            -7.6400920748710632e-02 2.8114509582519531e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 460 4.1082473471760750e-03</internalNodes>
+            0 -1 413 -1.4844089746475220e-03</internalNodes>
           <leafValues>
-            3.2176736742258072e-02 -5.2323555946350098e-01</leafValues></_>
+            1.8480563163757324e-01 -1.2284079939126968e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 461 -6.9419853389263153e-04</internalNodes>
+            0 -1 414 -1.8786400556564331e-01</internalNodes>
           <leafValues>
-            2.2282834351062775e-01 -9.1383084654808044e-02</leafValues></_>
+            2.5994959473609924e-01 -7.8792296350002289e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 462 -3.8483128882944584e-03</internalNodes>
+            0 -1 415 -6.1961429310031235e-05</internalNodes>
           <leafValues>
-            1.9085329771041870e-01 -1.1389815062284470e-01</leafValues></_>
+            1.1756960302591324e-01 -1.6896897554397583e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 463 5.1516145467758179e-03</internalNodes>
+            0 -1 31 1.5806883573532104e-02</internalNodes>
           <leafValues>
-            -8.9428827166557312e-02 2.4244758486747742e-01</leafValues></_>
+            -6.7544192075729370e-02 3.2779917120933533e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 464 -3.1709573231637478e-03</internalNodes>
+            0 -1 416 -3.2025843858718872e-02</internalNodes>
           <leafValues>
-            1.8432448804378510e-01 -1.0627864301204681e-01</leafValues></_>
+            5.4110395908355713e-01 -3.1401433050632477e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 465 -4.2087681591510773e-02</internalNodes>
+            0 -1 417 -5.8126067742705345e-03</internalNodes>
           <leafValues>
-            -5.6650882959365845e-01 3.5261821001768112e-02</leafValues></_>
+            -5.5302238464355469e-01 3.8443230092525482e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 466 3.9599617011845112e-03</internalNodes>
+            0 -1 418 1.7229546792805195e-03</internalNodes>
           <leafValues>
-            -1.1879553645849228e-01 1.7489355802536011e-01</leafValues></_>
+            -1.0938487946987152e-01 1.8032100796699524e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 467 -7.4021434411406517e-03</internalNodes>
+            0 -1 419 7.9979579895734787e-03</internalNodes>
           <leafValues>
-            -4.2063552141189575e-01 4.2534589767456055e-02</leafValues></_>
+            -8.6331300437450409e-02 2.5865969061851501e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 468 -4.0981341153383255e-03</internalNodes>
+            0 -1 420 -2.0931917242705822e-03</internalNodes>
           <leafValues>
-            1.7542575299739838e-01 -1.0045618563890457e-01</leafValues></_>
+            -3.7663236260414124e-01 5.8450039476156235e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 469 1.7163488082587719e-03</internalNodes>
+            0 -1 421 1.2920232489705086e-02</internalNodes>
           <leafValues>
-            -9.9550664424896240e-02 2.0934544503688812e-01</leafValues></_>
+            -8.4145821630954742e-02 2.6267817616462708e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 470 -2.5577496737241745e-02</internalNodes>
+            0 -1 422 1.2450209818780422e-02</internalNodes>
           <leafValues>
-            2.7582097053527832e-01 -6.9799005985260010e-02</leafValues></_>
+            -7.9393446445465088e-02 2.4889101088047028e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 471 -1.4561088755726814e-02</internalNodes>
+            0 -1 423 -2.1305679183569737e-05</internalNodes>
           <leafValues>
-            3.2706713676452637e-01 -5.8076869696378708e-02</leafValues></_>
+            1.3463191688060760e-01 -1.8047210574150085e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 472 1.0554574429988861e-01</internalNodes>
+            0 -1 424 7.3227286338806152e-04</internalNodes>
           <leafValues>
-            2.4373754858970642e-02 -7.0623582601547241e-01</leafValues></_>
+            6.2183525413274765e-02 -3.2425302267074585e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 473 1.0336702689528465e-02</internalNodes>
+            0 -1 425 -5.5374600924551487e-03</internalNodes>
           <leafValues>
-            2.1183740347623825e-02 -6.7651885747909546e-01</leafValues></_>
+            -3.7830391526222229e-01 4.7012463212013245e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 474 -2.3484867997467518e-03</internalNodes>
+            0 -1 426 -1.2980262981727719e-03</internalNodes>
           <leafValues>
-            1.8236343562602997e-01 -9.0919755399227142e-02</leafValues></_>
+            1.9499935209751129e-01 -9.7206786274909973e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 475 -2.2488408721983433e-03</internalNodes>
+            0 -1 427 -2.4449866265058517e-02</internalNodes>
           <leafValues>
-            2.4125187098979950e-01 -9.3171633780002594e-02</leafValues></_>
+            -8.5131675004959106e-01 2.5499450042843819e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 476 -3.6741101741790771e-01</internalNodes>
+            0 -1 428 -7.5875963084399700e-03</internalNodes>
           <leafValues>
-            5.2159911394119263e-01 -3.3690437674522400e-02</leafValues></_>
+            2.9207918047904968e-01 -6.6046059131622314e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 477 1.1781431734561920e-02</internalNodes>
+            0 -1 429 -3.5829464904963970e-03</internalNodes>
           <leafValues>
-            3.9011124521493912e-02 -5.0512295961380005e-01</leafValues></_>
+            -3.7146764993667603e-01 4.8553977161645889e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 478 6.7557251895777881e-05</internalNodes>
+            0 -1 430 1.0086724907159805e-01</internalNodes>
           <leafValues>
-            -1.6366426646709442e-01 1.0067381709814072e-01</leafValues></_>
+            4.0721554309129715e-02 -4.1374537348747253e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 479 8.8666491210460663e-03</internalNodes>
+            0 -1 431 2.6480834931135178e-03</internalNodes>
           <leafValues>
-            -7.0314079523086548e-02 2.4340490996837616e-01</leafValues></_>
+            6.2863990664482117e-02 -2.5553700327873230e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 480 5.4827602580189705e-03</internalNodes>
+            0 -1 432 -1.1312790215015411e-02</internalNodes>
           <leafValues>
-            -8.0460906028747559e-02 2.2118601202964783e-01</leafValues></_>
+            2.9286405444145203e-01 -5.7731296867132187e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 481 -8.6676533101126552e-05</internalNodes>
+            0 -1 165 7.6096700504422188e-03</internalNodes>
           <leafValues>
-            1.2849520146846771e-01 -1.5611001849174500e-01</leafValues></_>
+            -8.2399383187294006e-02 2.3180665075778961e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 482 6.1807474121451378e-03</internalNodes>
+            0 -1 433 -5.7124588638544083e-03</internalNodes>
           <leafValues>
-            -5.5467169731855392e-02 3.4271341562271118e-01</leafValues></_>
+            -4.6188777685165405e-01 3.8626842200756073e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 483 1.3823938369750977e-01</internalNodes>
+            0 -1 430 -1.0428036749362946e-01</internalNodes>
           <leafValues>
-            -5.1858790218830109e-02 2.8290724754333496e-01</leafValues></_>
+            -4.3402099609375000e-01 4.0066447108983994e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 484 -9.3806564807891846e-02</internalNodes>
+            0 -1 434 1.3415857683867216e-03</internalNodes>
           <leafValues>
-            -7.1771287918090820e-01 3.0812300741672516e-02</leafValues></_>
+            -9.7806565463542938e-02 1.8120345473289490e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 485 8.1313923001289368e-03</internalNodes>
+            0 -1 435 -4.1531426832079887e-03</internalNodes>
           <leafValues>
-            -1.0823809355497360e-01 1.5150311589241028e-01</leafValues></_>
+            2.1424919366836548e-01 -7.6748609542846680e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 486 -2.0387720724102110e-05</internalNodes>
+            0 -1 436 -1.9852785044349730e-05</internalNodes>
           <leafValues>
-            1.0707717388868332e-01 -1.5534499287605286e-01</leafValues></_>
+            1.2608711421489716e-01 -1.5032066404819489e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 487 -1.0353778488934040e-02</internalNodes>
+            0 -1 437 -1.7612126612220891e-05</internalNodes>
           <leafValues>
-            1.8805946409702301e-01 -9.7627580165863037e-02</leafValues></_>
+            1.0061131417751312e-01 -1.7075657844543457e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 488 1.7188515048474073e-03</internalNodes>
+            0 -1 438 -2.7147112414240837e-03</internalNodes>
           <leafValues>
-            5.7441238313913345e-02 -2.9822382330894470e-01</leafValues></_>
+            1.3157379627227783e-01 -1.2847822904586792e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 489 1.7477349610999227e-03</internalNodes>
+            0 -1 439 -2.0343763753771782e-03</internalNodes>
           <leafValues>
-            -9.7285918891429901e-02 1.8037793040275574e-01</leafValues></_>
+            -5.7217234373092651e-01 2.8890712186694145e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 490 -2.5902267079800367e-03</internalNodes>
+            0 -1 440 -2.8793649747967720e-02</internalNodes>
           <leafValues>
-            -4.6425604820251465e-01 3.7098951637744904e-02</leafValues></_>
+            -8.2521015405654907e-01 1.6332726925611496e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 491 7.3259919881820679e-03</internalNodes>
+            0 -1 441 4.1820153594017029e-02</internalNodes>
           <leafValues>
-            -7.2331041097640991e-02 2.7186065912246704e-01</leafValues></_>
+            -3.5124331712722778e-02 5.2304780483245850e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 492 -1.8176033627241850e-03</internalNodes>
+            0 -1 442 -4.2967092245817184e-02</internalNodes>
           <leafValues>
-            -2.0640724897384644e-01 8.6915664374828339e-02</leafValues></_>
+            -6.1989319324493408e-01 2.9550166800618172e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 493 6.2469677068293095e-03</internalNodes>
+            0 -1 443 -1.2849034741520882e-02</internalNodes>
           <leafValues>
-            4.1189618408679962e-02 -3.7588617205619812e-01</leafValues></_>
+            -7.6102495193481445e-01 1.7148949205875397e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 494 -5.9554623439908028e-03</internalNodes>
+            0 -1 444 4.4896756298840046e-03</internalNodes>
           <leafValues>
-            1.6848556697368622e-01 -1.0695867985486984e-01</leafValues></_>
+            -8.2373432815074921e-02 2.0566530525684357e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 495 1.1597329378128052e-01</internalNodes>
+            0 -1 445 -4.6319462126120925e-04</internalNodes>
           <leafValues>
-            2.3629188537597656e-02 -7.5515758991241455e-01</leafValues></_>
+            -2.1933616697788239e-01 8.0415368080139160e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 496 1.9705737940967083e-03</internalNodes>
+            0 -1 446 1.4988565817475319e-03</internalNodes>
           <leafValues>
-            -1.1181556433439255e-01 1.5460956096649170e-01</leafValues></_>
+            -9.0077862143516541e-02 1.9152273237705231e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 497 8.1387229263782501e-02</internalNodes>
+            0 -1 447 2.0891822714474984e-05</internalNodes>
           <leafValues>
-            2.8370920568704605e-02 -6.0132712125778198e-01</leafValues></_>
+            -1.7301672697067261e-01 1.1353933066129684e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 498 -6.3531532883644104e-02</internalNodes>
+            0 -1 448 -2.3253271356225014e-03</internalNodes>
           <leafValues>
-            -4.8044511675834656e-01 3.2430052757263184e-02</leafValues></_>
+            1.9102290272712708e-01 -1.0898925364017487e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 499 -7.4368923902511597e-02</internalNodes>
+            0 -1 449 1.0546422004699707e-01</internalNodes>
           <leafValues>
-            -3.8514250516891479e-01 4.0136083960533142e-02</leafValues></_>
+            3.7635896354913712e-02 -4.7423294186592102e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 500 -3.8570538163185120e-04</internalNodes>
+            0 -1 450 -7.1344107389450073e-02</internalNodes>
           <leafValues>
-            1.5944769978523254e-01 -1.3504458963871002e-01</leafValues></_>
+            -2.7942135930061340e-01 6.6929720342159271e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 501 6.5828976221382618e-03</internalNodes>
+            0 -1 451 -1.0180374607443810e-02</internalNodes>
           <leafValues>
-            -6.8254388868808746e-02 2.6124829053878784e-01</leafValues></_>
+            2.1697172522544861e-01 -8.4083147346973419e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 502 8.7144047021865845e-02</internalNodes>
+            0 -1 452 1.2124806642532349e-02</internalNodes>
           <leafValues>
-            5.6732583791017532e-02 -3.1203654408454895e-01</leafValues></_>
+            -8.8263742625713348e-02 2.0281109213829041e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 503 -3.6849379539489746e-02</internalNodes>
+            0 -1 453 2.7737198397517204e-03</internalNodes>
           <leafValues>
-            -5.3233557939529419e-01 2.7127545326948166e-02</leafValues></_>
+            -1.0642223805189133e-01 1.7255048453807831e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 504 -2.4254804011434317e-03</internalNodes>
+            0 -1 454 1.0100232437252998e-02</internalNodes>
           <leafValues>
-            2.3707284033298492e-01 -7.2362340986728668e-02</leafValues></_>
+            2.8366740792989731e-02 -5.8340293169021606e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 305 -1.9521740078926086e-01</internalNodes>
+            0 -1 455 4.2464728467166424e-03</internalNodes>
           <leafValues>
-            -3.4278103709220886e-01 4.8443343490362167e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 505 1.6901962459087372e-02</internalNodes>
-          <leafValues>
-            1.6119265928864479e-02 -8.9461356401443481e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 506 1.0280191898345947e-02</internalNodes>
-          <leafValues>
-            -6.9520555436611176e-02 2.4541401863098145e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 507 -4.6871490776538849e-02</internalNodes>
-          <leafValues>
-            1.8023146688938141e-01 -9.2139802873134613e-02</leafValues></_></weakClassifiers></_>
+            3.3916961401700974e-02 -4.5590373873710632e-01</leafValues></_></weakClassifiers></_>
     <_>
-      <maxWeakCount>89</maxWeakCount>
-      <stageThreshold>-1.1968822628259659e+00</stageThreshold>
+      <maxWeakCount>78</maxWeakCount>
+      <stageThreshold>-1.0944542828947306e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 508 -4.7922983765602112e-02</internalNodes>
+            0 -1 456 -1.7139637470245361e-01</internalNodes>
           <leafValues>
-            4.2316016554832458e-01 -1.2711313366889954e-01</leafValues></_>
+            4.7147846221923828e-01 -1.2893982231616974e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 509 -1.0876610875129700e-02</internalNodes>
+            0 -1 457 -9.2652263119816780e-03</internalNodes>
           <leafValues>
-            2.6740640401840210e-01 -1.6043014824390411e-01</leafValues></_>
+            4.5168334245681763e-01 -9.3323580920696259e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 510 -8.1528844311833382e-03</internalNodes>
+            0 -1 458 7.6771834865212440e-03</internalNodes>
           <leafValues>
-            -3.5030156373977661e-01 9.5149837434291840e-02</leafValues></_>
+            -1.7191393673419952e-01 1.6104707121849060e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 511 1.5597071498632431e-02</internalNodes>
+            0 -1 459 4.6174800954759121e-03</internalNodes>
           <leafValues>
-            -1.5071977674961090e-01 2.2430211305618286e-01</leafValues></_>
+            7.2579301893711090e-02 -3.7464192509651184e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 512 2.2932289168238640e-02</internalNodes>
+            0 -1 460 -1.7654611729085445e-03</internalNodes>
           <leafValues>
-            -6.4238481223583221e-02 3.8346940279006958e-01</leafValues></_>
+            2.7182027697563171e-01 -7.4223637580871582e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 513 9.9875368177890778e-03</internalNodes>
+            0 -1 461 -7.7646095305681229e-03</internalNodes>
           <leafValues>
-            1.7356608062982559e-02 -5.6440556049346924e-01</leafValues></_>
+            1.8071782588958740e-01 -1.4824143052101135e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 514 -2.3648228496313095e-02</internalNodes>
+            0 -1 462 9.4913310022093356e-05</internalNodes>
           <leafValues>
-            1.3833667337894440e-01 -1.6027013957500458e-01</leafValues></_>
+            -1.8276304006576538e-01 1.2879535555839539e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 515 7.6073809759691358e-04</internalNodes>
+            0 -1 463 -1.7129953950643539e-02</internalNodes>
           <leafValues>
-            -1.4873769879341125e-01 1.6068452596664429e-01</leafValues></_>
+            3.0937391519546509e-01 -6.9445013999938965e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 448 -6.2973406165838242e-03</internalNodes>
+            0 -1 385 -5.7820665836334229e-01</internalNodes>
           <leafValues>
-            -4.7344610095024109e-01 5.6521192193031311e-02</leafValues></_>
+            3.2037347555160522e-01 -6.3356533646583557e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 516 -2.2682703565806150e-03</internalNodes>
+            0 -1 464 -1.4330454170703888e-02</internalNodes>
           <leafValues>
-            -2.7586635947227478e-01 7.2527475655078888e-02</leafValues></_>
+            1.6934069991111755e-01 -1.5805427730083466e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 517 1.4556515961885452e-02</internalNodes>
+            0 -1 465 -1.0515240952372551e-02</internalNodes>
           <leafValues>
-            -7.0183113217353821e-02 2.9445156455039978e-01</leafValues></_>
+            -5.7365804910659790e-01 3.2344289124011993e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 518 8.3313465118408203e-02</internalNodes>
+            0 -1 466 4.3720440007746220e-03</internalNodes>
           <leafValues>
-            4.6734385192394257e-02 -5.3987616300582886e-01</leafValues></_>
+            -9.2298164963722229e-02 2.3103652894496918e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 519 -2.5416228920221329e-02</internalNodes>
+            0 -1 467 6.7522209137678146e-03</internalNodes>
           <leafValues>
-            3.0069229006767273e-01 -7.1228422224521637e-02</leafValues></_>
+            -9.7912833094596863e-02 2.9456055164337158e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 520 -9.1290995478630066e-03</internalNodes>
+            0 -1 468 -5.6915439199656248e-04</internalNodes>
           <leafValues>
-            -5.4386961460113525e-01 4.3536521494388580e-02</leafValues></_>
+            -3.3342018723487854e-01 7.0476137101650238e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 521 9.9334605038166046e-03</internalNodes>
+            0 -1 469 5.6144723203033209e-04</internalNodes>
           <leafValues>
-            5.1192875951528549e-02 -3.4638398885726929e-01</leafValues></_>
+            7.7338546514511108e-02 -2.8844329714775085e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 522 -5.6197871454060078e-03</internalNodes>
+            0 -1 470 -2.9717830475419760e-03</internalNodes>
           <leafValues>
-            1.1928911507129669e-01 -1.4265879988670349e-01</leafValues></_>
+            2.8645160794258118e-01 -6.6764876246452332e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 523 -1.3164838310331106e-03</internalNodes>
+            0 -1 471 -8.6915143765509129e-04</internalNodes>
           <leafValues>
-            1.5593802928924561e-01 -1.3042385876178741e-01</leafValues></_>
+            9.3931935727596283e-02 -2.1856370568275452e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 524 1.6300506889820099e-02</internalNodes>
+            0 -1 472 2.9776703566312790e-02</internalNodes>
           <leafValues>
-            6.7543134093284607e-02 -2.8315931558609009e-01</leafValues></_>
+            7.8400887548923492e-02 -2.8556349873542786e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 525 3.1905947253108025e-03</internalNodes>
+            0 -1 473 2.0542270503938198e-03</internalNodes>
           <leafValues>
-            -8.5751540958881378e-02 2.1308955550193787e-01</leafValues></_>
+            -1.0419050604104996e-01 2.0667886734008789e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 526 -3.7065357901155949e-04</internalNodes>
+            0 -1 419 3.4946352243423462e-03</internalNodes>
           <leafValues>
-            -2.8650572896003723e-01 6.7157678306102753e-02</leafValues></_>
+            -1.1067060381174088e-01 1.9031408429145813e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 527 -2.8070661937817931e-04</internalNodes>
+            0 -1 281 1.0376605391502380e-01</internalNodes>
           <leafValues>
-            -2.5294485688209534e-01 7.6519645750522614e-02</leafValues></_>
+            7.8118138015270233e-02 -2.5823414325714111e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 528 5.3664911538362503e-03</internalNodes>
+            0 -1 474 -5.6456308811903000e-04</internalNodes>
           <leafValues>
-            -9.8263926804065704e-02 1.9641004502773285e-01</leafValues></_>
+            1.5411885082721710e-01 -1.2325871735811234e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 529 -5.4597370326519012e-03</internalNodes>
+            0 -1 171 1.6567135229706764e-02</internalNodes>
           <leafValues>
-            2.2231356799602509e-01 -1.0927501320838928e-01</leafValues></_>
+            7.1093715727329254e-02 -2.6529192924499512e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 530 -7.7753956429660320e-04</internalNodes>
+            0 -1 475 1.9665952771902084e-02</internalNodes>
           <leafValues>
-            1.0309104621410370e-01 -2.0047084987163544e-01</leafValues></_>
+            -1.3701809942722321e-01 1.3867399096488953e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 531 4.6019707806408405e-03</internalNodes>
+            0 -1 107 5.3638905286788940e-02</internalNodes>
           <leafValues>
-            -1.6275849938392639e-01 1.2307941168546677e-01</leafValues></_>
+            -4.4278271496295929e-02 6.1108827590942383e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 532 1.6587240388616920e-03</internalNodes>
+            0 -1 476 -1.9252716447226703e-04</internalNodes>
           <leafValues>
-            6.4275480806827545e-02 -2.7435040473937988e-01</leafValues></_>
+            1.4352355897426605e-01 -1.3621366024017334e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 533 4.3039284646511078e-03</internalNodes>
+            0 -1 477 6.6788159310817719e-03</internalNodes>
           <leafValues>
-            -7.4636243283748627e-02 2.6288902759552002e-01</leafValues></_>
+            2.7041640132665634e-02 -7.6196801662445068e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 534 -2.1525548771023750e-02</internalNodes>
+            0 -1 478 1.4689000323414803e-02</internalNodes>
           <leafValues>
-            -7.2169291973114014e-01 2.6110442355275154e-02</leafValues></_>
+            -6.6828519105911255e-02 2.9383668303489685e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 535 3.6762466188520193e-03</internalNodes>
+            0 -1 479 2.9475828632712364e-03</internalNodes>
           <leafValues>
-            -8.1555463373661041e-02 2.2609238326549530e-01</leafValues></_>
+            5.7483244687318802e-02 -3.9455145597457886e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 536 -2.5926469243131578e-04</internalNodes>
+            0 -1 480 -3.2394030131399632e-03</internalNodes>
           <leafValues>
-            1.4931619167327881e-01 -1.6541229188442230e-01</leafValues></_>
+            1.9673675298690796e-01 -8.6599051952362061e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 537 -1.2834684457629919e-04</internalNodes>
+            0 -1 481 -8.1825582310557365e-04</internalNodes>
           <leafValues>
-            -1.8993793427944183e-01 9.9457070231437683e-02</leafValues></_>
+            -2.9175463318824768e-01 6.4156763255596161e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 538 -7.3548927903175354e-02</internalNodes>
+            0 -1 482 -8.0239996314048767e-02</internalNodes>
           <leafValues>
-            -5.1256316900253296e-01 3.4234821796417236e-02</leafValues></_>
+            -6.0857439041137695e-01 2.7093674987554550e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 539 7.1142055094242096e-03</internalNodes>
+            0 -1 483 7.8638242557644844e-03</internalNodes>
           <leafValues>
-            -8.8242128491401672e-02 2.3584717512130737e-01</leafValues></_>
+            2.5212343782186508e-02 -5.5808681249618530e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 540 -1.2967470102012157e-02</internalNodes>
+            0 -1 484 -4.1863899677991867e-03</internalNodes>
           <leafValues>
-            2.1850040555000305e-01 -7.5959056615829468e-02</leafValues></_>
+            1.8076023459434509e-01 -9.6704356372356415e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 541 1.9222479313611984e-02</internalNodes>
+            0 -1 485 -5.1047345623373985e-03</internalNodes>
           <leafValues>
-            -1.0491007566452026e-01 2.1512441337108612e-01</leafValues></_>
+            2.5901606678962708e-01 -6.6834203898906708e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 542 3.2824520021677017e-03</internalNodes>
+            0 -1 486 -2.1232279017567635e-02</internalNodes>
           <leafValues>
-            3.8250356912612915e-02 -5.7834041118621826e-01</leafValues></_>
+            -6.8338459730148315e-01 2.6412414386868477e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 543 -5.3054440766572952e-02</internalNodes>
+            0 -1 487 6.1135124415159225e-03</internalNodes>
           <leafValues>
-            -4.5643380284309387e-01 3.4023843705654144e-02</leafValues></_>
+            -7.0435926318168640e-02 2.5640559196472168e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 148 5.5997506715357304e-03</internalNodes>
+            0 -1 488 -5.7813376188278198e-03</internalNodes>
           <leafValues>
-            4.3395768851041794e-02 -3.5121294856071472e-01</leafValues></_>
+            1.7305015027523041e-01 -1.0021851956844330e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 544 -2.9805267229676247e-02</internalNodes>
+            0 -1 489 1.3951576547697186e-03</internalNodes>
           <leafValues>
-            1.5151782333850861e-01 -1.2124320864677429e-01</leafValues></_>
+            4.8245579004287720e-02 -3.1462651491165161e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 545 -2.5662377011030912e-03</internalNodes>
+            0 -1 490 6.1935782432556152e-03</internalNodes>
           <leafValues>
-            1.8450322747230530e-01 -1.0931450873613358e-01</leafValues></_>
+            3.9862625300884247e-02 -3.7989440560340881e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 546 -2.3972974158823490e-03</internalNodes>
+            0 -1 491 -1.9807568751275539e-03</internalNodes>
           <leafValues>
-            1.7158339917659760e-01 -8.9657530188560486e-02</leafValues></_>
+            1.7432360351085663e-01 -1.0077335685491562e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 547 3.1308359466493130e-03</internalNodes>
+            0 -1 492 3.4734159708023071e-03</internalNodes>
           <leafValues>
-            -7.7737435698509216e-02 2.0012436807155609e-01</leafValues></_>
+            -7.7588982880115509e-02 2.0978246629238129e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 548 1.6812785761430860e-03</internalNodes>
+            0 -1 493 -6.3311606645584106e-03</internalNodes>
           <leafValues>
-            -1.0003841668367386e-01 1.6214108467102051e-01</leafValues></_>
+            1.8418978154659271e-01 -9.6032515168190002e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 549 -5.8129169046878815e-02</internalNodes>
+            0 -1 494 -6.9718505255877972e-04</internalNodes>
           <leafValues>
-            -2.5072920322418213e-01 8.5472121834754944e-02</leafValues></_>
+            1.4427942037582397e-01 -1.1762186884880066e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 550 -2.2855638526380062e-03</internalNodes>
+            0 -1 495 -7.5703710317611694e-02</internalNodes>
           <leafValues>
-            1.6718748211860657e-01 -1.1229280382394791e-01</leafValues></_>
+            -3.0381405353546143e-01 6.4848557114601135e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 551 -7.3785733547993004e-05</internalNodes>
+            0 -1 496 -4.3321112170815468e-03</internalNodes>
           <leafValues>
-            1.1525534838438034e-01 -1.4266644418239594e-01</leafValues></_>
+            -4.1943147778511047e-01 3.5256281495094299e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 552 -7.7720207627862692e-04</internalNodes>
+            0 -1 497 3.6112722009420395e-03</internalNodes>
           <leafValues>
-            -3.1615993380546570e-01 4.9255702644586563e-02</leafValues></_>
+            -9.7373709082603455e-02 1.6626308858394623e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 553 6.0402811504900455e-03</internalNodes>
+            0 -1 498 9.0822540223598480e-03</internalNodes>
           <leafValues>
-            2.7479479089379311e-02 -5.3853994607925415e-01</leafValues></_>
+            4.3886702507734299e-02 -3.9114850759506226e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 554 3.1334448140114546e-03</internalNodes>
+            0 -1 499 1.0359432548284531e-02</internalNodes>
           <leafValues>
-            -9.4044975936412811e-02 1.7796367406845093e-01</leafValues></_>
+            -8.8653780519962311e-02 1.9266276061534882e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 555 -1.3662721030414104e-03</internalNodes>
+            0 -1 500 4.4509368017315865e-03</internalNodes>
           <leafValues>
-            -4.1305300593376160e-01 4.3145101517438889e-02</leafValues></_>
+            3.6740515381097794e-02 -4.7311007976531982e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 556 1.5477803535759449e-03</internalNodes>
+            0 -1 501 4.1188811883330345e-03</internalNodes>
           <leafValues>
-            3.8986220955848694e-02 -3.8191640377044678e-01</leafValues></_>
+            -1.1790256947278976e-01 1.3624969124794006e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 557 -4.5690517872571945e-03</internalNodes>
+            0 -1 502 -1.9147675629938021e-05</internalNodes>
           <leafValues>
-            1.1214124411344528e-01 -1.3236330449581146e-01</leafValues></_>
+            1.0685015469789505e-01 -1.6188427805900574e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 558 -5.9466511011123657e-03</internalNodes>
+            0 -1 503 1.2401270214468241e-03</internalNodes>
           <leafValues>
-            -5.2583718299865723e-01 3.0712831765413284e-02</leafValues></_>
+            -9.8724402487277985e-02 1.6507184505462646e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 559 3.9308476261794567e-03</internalNodes>
+            0 -1 504 2.1991452202200890e-02</internalNodes>
           <leafValues>
-            -1.3743861019611359e-01 1.0958056896924973e-01</leafValues></_>
+            6.0815654695034027e-02 -2.8085216879844666e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 560 8.8898278772830963e-03</internalNodes>
+            0 -1 505 -3.6906485911458731e-04</internalNodes>
           <leafValues>
-            -6.2956258654594421e-02 2.4968069791793823e-01</leafValues></_>
+            1.3760058581829071e-01 -1.1671061068773270e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 561 -3.6421215627342463e-03</internalNodes>
+            0 -1 506 3.1780274584889412e-03</internalNodes>
           <leafValues>
-            1.5970791876316071e-01 -1.0568594932556152e-01</leafValues></_>
+            -9.4412468373775482e-02 1.7741857469081879e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 562 9.9476817995309830e-03</internalNodes>
+            0 -1 507 -1.9543431699275970e-02</internalNodes>
           <leafValues>
-            3.1526576727628708e-02 -5.2375775575637817e-01</leafValues></_>
+            -7.1679109334945679e-01 2.6866672560572624e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 563 -7.9989675432443619e-03</internalNodes>
+            0 -1 508 2.4385634809732437e-02</internalNodes>
           <leafValues>
-            3.5177937150001526e-01 -4.7554794698953629e-02</leafValues></_>
+            1.7992248758673668e-02 -6.6512179374694824e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 564 -5.1582006562966853e-05</internalNodes>
+            0 -1 509 -7.7228476293385029e-03</internalNodes>
           <leafValues>
-            1.1001223325729370e-01 -1.6155172884464264e-01</leafValues></_>
+            -4.0303197503089905e-01 3.4133285284042358e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 565 -3.1433381140232086e-02</internalNodes>
+            0 -1 510 4.7919666394591331e-03</internalNodes>
           <leafValues>
-            -8.7491220235824585e-01 1.5286117792129517e-02</leafValues></_>
+            -6.6467069089412689e-02 2.3832763731479645e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 566 -3.4612095914781094e-03</internalNodes>
+            0 -1 511 -3.2748568337410688e-03</internalNodes>
           <leafValues>
-            2.4458062648773193e-01 -7.4016630649566650e-02</leafValues></_>
+            2.0895582437515259e-01 -1.1032388359308243e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 567 -4.1377894580364227e-02</internalNodes>
+            0 -1 512 -7.7777758240699768e-02</internalNodes>
           <leafValues>
-            -3.9323350787162781e-01 4.1527919471263885e-02</leafValues></_>
+            -4.9432343244552612e-01 3.1668428331613541e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 568 -1.8434787634760141e-03</internalNodes>
+            0 -1 513 3.9645880460739136e-03</internalNodes>
           <leafValues>
-            1.8009185791015625e-01 -8.2134909927845001e-02</leafValues></_>
+            2.8061335906386375e-02 -5.1759773492813110e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 569 9.6752695739269257e-02</internalNodes>
+            0 -1 514 -2.2032234119251370e-04</internalNodes>
           <leafValues>
-            2.6226298883557320e-02 -6.2465608119964600e-01</leafValues></_>
+            8.5491150617599487e-02 -1.7341779172420502e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 570 3.8531986065208912e-03</internalNodes>
+            0 -1 515 -2.1326174028217793e-03</internalNodes>
           <leafValues>
-            -9.7009547054767609e-02 1.5723939239978790e-01</leafValues></_>
+            2.0726810395717621e-01 -7.5693473219871521e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 571 -6.8713456392288208e-02</internalNodes>
+            0 -1 516 -2.7600806206464767e-02</internalNodes>
           <leafValues>
-            -4.0879344940185547e-01 3.6779690533876419e-02</leafValues></_>
+            -8.3700472116470337e-01 1.9881619140505791e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 572 -9.8491728305816650e-02</internalNodes>
+            0 -1 517 1.2097782455384731e-03</internalNodes>
           <leafValues>
-            2.5345271825790405e-01 -5.8829706162214279e-02</leafValues></_>
+            -8.6386367678642273e-02 1.6659830510616302e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 573 -1.3124613463878632e-01</internalNodes>
+            0 -1 518 7.2791436687111855e-03</internalNodes>
           <leafValues>
-            -7.0977461338043213e-01 2.4894192814826965e-02</leafValues></_>
+            -7.2571799159049988e-02 2.0885178446769714e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 574 1.9170942323398776e-05</internalNodes>
+            0 -1 519 -1.2190716713666916e-01</internalNodes>
           <leafValues>
-            -1.5870344638824463e-01 9.9886916577816010e-02</leafValues></_>
+            -6.3585036993026733e-01 2.8510650619864464e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 575 -2.3481063544750214e-04</internalNodes>
+            0 -1 520 7.6764146797358990e-05</internalNodes>
           <leafValues>
-            1.3924238085746765e-01 -1.1326166242361069e-01</leafValues></_>
+            -1.5311774611473083e-01 1.0017762333154678e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 576 -8.2198351621627808e-02</internalNodes>
+            0 -1 155 2.6118219830095768e-04</internalNodes>
           <leafValues>
-            -5.1609021425247192e-01 2.7905931696295738e-02</leafValues></_>
+            6.8298332393169403e-02 -2.1734116971492767e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 577 -1.2293476611375809e-03</internalNodes>
+            0 -1 155 -1.9792185048572719e-04</internalNodes>
           <leafValues>
-            1.4463753998279572e-01 -9.8474152386188507e-02</leafValues></_>
+            -1.9214807450771332e-01 7.4762351810932159e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 578 -4.1863112710416317e-04</internalNodes>
+            0 -1 521 -4.3817888945341110e-03</internalNodes>
           <leafValues>
-            1.1964939534664154e-01 -1.2543192505836487e-01</leafValues></_>
+            2.1410077810287476e-01 -6.9772236049175262e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 579 1.1664538644254208e-02</internalNodes>
+            0 -1 522 -2.2294900845736265e-03</internalNodes>
           <leafValues>
-            2.5298530235886574e-02 -5.4786914587020874e-01</leafValues></_>
+            1.4874103665351868e-01 -9.8209127783775330e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 580 -7.9471282660961151e-03</internalNodes>
+            0 -1 523 2.2789263725280762e-01</internalNodes>
           <leafValues>
-            3.1390991806983948e-01 -4.7826305031776428e-02</leafValues></_>
+            -2.4745974689722061e-02 6.4138936996459961e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 581 -2.5047887116670609e-02</internalNodes>
+            0 -1 524 8.1762373447418213e-03</internalNodes>
           <leafValues>
-            -8.1725251674652100e-01 1.7551004886627197e-02</leafValues></_>
+            2.4171324446797371e-02 -7.3092091083526611e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 582 -1.7297321557998657e-01</internalNodes>
+            0 -1 525 3.1370218843221664e-02</internalNodes>
           <leafValues>
-            -7.0397019386291504e-01 1.4889704063534737e-02</leafValues></_>
+            3.7416968494653702e-02 -3.4215590357780457e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 583 -2.6245165616273880e-02</internalNodes>
+            0 -1 526 -2.9968395829200745e-02</internalNodes>
           <leafValues>
-            1.5491250157356262e-01 -8.4351882338523865e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 584 -2.5080242194235325e-03</internalNodes>
-          <leafValues>
-            1.5493650734424591e-01 -1.0811317712068558e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 585 8.2725621759891510e-03</internalNodes>
-          <leafValues>
-            -6.7173048853874207e-02 2.2865280508995056e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 586 -1.2996252626180649e-02</internalNodes>
-          <leafValues>
-            1.6030037403106689e-01 -1.0060486942529678e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 587 5.1074177026748657e-03</internalNodes>
-          <leafValues>
-            -6.4491666853427887e-02 2.1455864608287811e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 588 2.2865831851959229e-03</internalNodes>
-          <leafValues>
-            8.7029106914997101e-02 -1.8014438450336456e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 589 1.1190216988325119e-02</internalNodes>
-          <leafValues>
-            -6.9557048380374908e-02 2.8409594297409058e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 590 -3.2006073743104935e-02</internalNodes>
-          <leafValues>
-            -6.0793805122375488e-01 3.1429700553417206e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 234 5.5618416517972946e-03</internalNodes>
-          <leafValues>
-            -7.2889514267444611e-02 1.9813334941864014e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 20 -4.3197569902986288e-04</internalNodes>
-          <leafValues>
-            -2.5169855356216431e-01 6.0853078961372375e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 20 2.4878914700821042e-04</internalNodes>
-          <leafValues>
-            6.6733673214912415e-02 -2.2307205200195312e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 591 2.4605043232440948e-02</internalNodes>
-          <leafValues>
-            4.3155729770660400e-02 -3.1799268722534180e-01</leafValues></_></weakClassifiers></_>
+            -3.6362972855567932e-01 3.7752911448478699e-02</leafValues></_></weakClassifiers></_>
     <_>
-      <maxWeakCount>99</maxWeakCount>
-      <stageThreshold>-1.1449271440505981e+00</stageThreshold>
+      <maxWeakCount>94</maxWeakCount>
+      <stageThreshold>-1.1767506487667561e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 46 6.4712297171354294e-03</internalNodes>
+            0 -1 527 1.0366404056549072e-01</internalNodes>
           <leafValues>
-            -2.3859465122222900e-01 2.1739129722118378e-01</leafValues></_>
+            -1.7149220407009125e-01 3.5375192761421204e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 592 5.9272036887705326e-03</internalNodes>
+            0 -1 528 -1.0665472596883774e-02</internalNodes>
           <leafValues>
-            -1.1781952530145645e-01 3.6422407627105713e-01</leafValues></_>
+            3.7465548515319824e-01 -1.1633921414613724e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 593 -2.0722508430480957e-02</internalNodes>
+            0 -1 529 -1.7003547400236130e-03</internalNodes>
           <leafValues>
-            2.3915655910968781e-01 -1.2745170295238495e-01</leafValues></_>
+            1.8584197759628296e-01 -1.5926237404346466e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 594 1.3236258178949356e-02</internalNodes>
+            0 -1 530 -5.0442982465028763e-03</internalNodes>
           <leafValues>
-            -1.3369466364383698e-01 2.3148137331008911e-01</leafValues></_>
+            3.3793962001800537e-01 -5.6399866938591003e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 595 -1.3668039441108704e-01</internalNodes>
+            0 -1 531 -6.3548889011144638e-03</internalNodes>
           <leafValues>
-            2.2703725099563599e-01 -1.1234564334154129e-01</leafValues></_>
+            -2.7446669340133667e-01 6.3402302563190460e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 596 -8.7057624477893114e-04</internalNodes>
+            0 -1 532 1.8926080083474517e-03</internalNodes>
           <leafValues>
-            2.3599410057067871e-01 -8.8532544672489166e-02</leafValues></_>
+            7.1383707225322723e-02 -3.2866048812866211e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 597 9.7513303160667419e-02</internalNodes>
+            0 -1 533 -1.2019287794828415e-02</internalNodes>
           <leafValues>
-            8.4243044257164001e-02 -3.7257301807403564e-01</leafValues></_>
+            3.0165594816207886e-01 -5.8888483792543411e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 598 1.1872231960296631e-02</internalNodes>
+            0 -1 534 -1.9384965300559998e-01</internalNodes>
           <leafValues>
-            -1.0143805295228958e-01 2.6899647712707520e-01</leafValues></_>
+            3.7352403998374939e-01 -6.8968877196311951e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 599 -6.5793702378869057e-03</internalNodes>
+            0 -1 535 -8.1086475402116776e-03</internalNodes>
           <leafValues>
-            -4.5317310094833374e-01 9.4881124794483185e-02</leafValues></_>
+            2.9120063781738281e-01 -7.9251743853092194e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 600 9.2231333255767822e-03</internalNodes>
+            0 -1 536 1.6181476414203644e-02</internalNodes>
           <leafValues>
-            -1.0169629752635956e-01 2.6526761054992676e-01</leafValues></_>
+            -8.4487959742546082e-02 2.4156603217124939e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 601 2.0482968538999557e-03</internalNodes>
+            0 -1 537 5.8830631896853447e-03</internalNodes>
           <leafValues>
-            9.1314405202865601e-02 -2.8740769624710083e-01</leafValues></_>
+            -1.1227095872163773e-01 2.0353248715400696e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 602 1.6809296794235706e-03</internalNodes>
+            0 -1 538 -4.2617381550371647e-03</internalNodes>
           <leafValues>
-            -1.3491810858249664e-01 1.6482049226760864e-01</leafValues></_>
+            -3.9392715692520142e-01 4.5102395117282867e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 603 -8.9459214359521866e-03</internalNodes>
+            0 -1 539 5.0908220000565052e-03</internalNodes>
           <leafValues>
-            1.9258858263492584e-01 -9.5432095229625702e-02</leafValues></_>
+            -1.0139060765504837e-01 2.0703232288360596e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 604 1.2010699138045311e-03</internalNodes>
+            0 -1 70 -3.8006811519153416e-04</internalNodes>
           <leafValues>
-            -1.2978105247020721e-01 1.5541999042034149e-01</leafValues></_>
+            -2.7583208680152893e-01 7.8894317150115967e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 605 -3.1197951175272465e-03</internalNodes>
+            0 -1 540 -2.0069310266990215e-05</internalNodes>
           <leafValues>
-            1.7153412103652954e-01 -1.0200410336256027e-01</leafValues></_>
+            1.1153096705675125e-01 -1.7010727524757385e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 92 -5.1094745285809040e-03</internalNodes>
+            0 -1 67 5.2358414977788925e-03</internalNodes>
           <leafValues>
-            -2.1426516771316528e-01 7.2247676551342010e-02</leafValues></_>
+            -6.5244339406490326e-02 2.6591175794601440e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 553 4.7869095578789711e-03</internalNodes>
+            0 -1 70 4.6202359953895211e-04</internalNodes>
           <leafValues>
-            3.5494256764650345e-02 -4.9432742595672607e-01</leafValues></_>
+            7.0105269551277161e-02 -2.8019776940345764e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 606 6.8334918469190598e-03</internalNodes>
+            0 -1 541 2.7777177747339010e-03</internalNodes>
           <leafValues>
-            7.3770828545093536e-02 -2.1547648310661316e-01</leafValues></_>
+            -1.0109882056713104e-01 1.9366665184497833e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 116 -1.7233482139999978e-05</internalNodes>
+            0 -1 542 -2.8873141855001450e-04</internalNodes>
           <leafValues>
-            1.1060149967670441e-01 -1.8786810338497162e-01</leafValues></_>
+            1.6145804524421692e-01 -1.3427990674972534e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 607 2.1280920132994652e-02</internalNodes>
+            0 -1 385 -5.1217210292816162e-01</internalNodes>
           <leafValues>
-            4.2402271181344986e-02 -4.3418064713478088e-01</leafValues></_>
+            2.5761106610298157e-01 -9.6673920750617981e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 608 -1.3024777872487903e-03</internalNodes>
+            0 -1 543 1.5960400560288690e-05</internalNodes>
           <leafValues>
-            1.6499699652194977e-01 -1.0539735853672028e-01</leafValues></_>
+            -1.8212859332561493e-01 1.1095997691154480e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 609 -4.0897965431213379e-02</internalNodes>
+            0 -1 544 9.3850996345281601e-03</internalNodes>
           <leafValues>
-            -3.8122031092643738e-01 5.6069314479827881e-02</leafValues></_>
+            4.7939158976078033e-02 -3.9473912119865417e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 610 -3.1356216641142964e-04</internalNodes>
+            0 -1 545 -1.4199836179614067e-02</internalNodes>
           <leafValues>
-            -2.0812183618545532e-01 6.9413967430591583e-02</leafValues></_>
+            -4.0467360615730286e-01 4.3849375098943710e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 611 -1.3898106990382075e-03</internalNodes>
+            0 -1 546 -1.9458688795566559e-02</internalNodes>
           <leafValues>
-            2.0726943016052246e-01 -8.2322821021080017e-02</leafValues></_>
+            1.6100159287452698e-01 -1.1044826358556747e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 612 -3.1098958570510149e-03</internalNodes>
+            0 -1 547 1.1288816109299660e-02</internalNodes>
           <leafValues>
-            2.3299840092658997e-01 -7.5012341141700745e-02</leafValues></_>
+            -6.9158680737018585e-02 2.5355783104896545e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 613 1.0060268640518188e-01</internalNodes>
+            0 -1 518 -1.2022197246551514e-02</internalNodes>
           <leafValues>
-            5.8035671710968018e-02 -3.2379493117332458e-01</leafValues></_>
+            3.0631595849990845e-01 -5.2587877959012985e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 614 4.9136718735098839e-03</internalNodes>
+            0 -1 548 -4.9988180398941040e-03</internalNodes>
           <leafValues>
-            2.5942120701074600e-02 -5.4128092527389526e-01</leafValues></_>
+            -4.3940395116806030e-01 3.9214991033077240e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 615 -2.0446183159947395e-02</internalNodes>
+            0 -1 549 -5.0033843144774437e-03</internalNodes>
           <leafValues>
-            -7.5484704971313477e-01 2.0391808822751045e-02</leafValues></_>
+            1.7857998609542847e-01 -1.0839734226465225e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 616 1.7898045480251312e-02</internalNodes>
+            0 -1 550 -2.0181447325740010e-05</internalNodes>
           <leafValues>
-            4.7860082238912582e-02 -3.2023185491561890e-01</leafValues></_>
+            1.1685173958539963e-01 -1.5558280050754547e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 617 -1.1898371158167720e-03</internalNodes>
+            0 -1 551 2.7374543249607086e-02</internalNodes>
           <leafValues>
-            -4.1132816672325134e-01 3.6988537758588791e-02</leafValues></_>
+            -6.8547852337360382e-02 2.6472234725952148e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 618 3.1422844040207565e-04</internalNodes>
+            0 -1 548 2.9446925036609173e-03</internalNodes>
           <leafValues>
-            -1.6046427190303802e-01 1.0193419456481934e-01</leafValues></_>
+            5.7219114154577255e-02 -3.5209706425666809e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 619 -1.4548967592418194e-02</internalNodes>
+            0 -1 10 -2.8420921415090561e-02</internalNodes>
           <leafValues>
-            1.6823728382587433e-01 -1.0369278490543365e-01</leafValues></_>
+            3.2924705743789673e-01 -5.3708583116531372e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 620 6.3641052693128586e-03</internalNodes>
+            0 -1 552 2.6397116016596556e-03</internalNodes>
           <leafValues>
-            -9.7770057618618011e-02 1.9897909462451935e-01</leafValues></_>
+            -9.8740831017494202e-02 1.6684463620185852e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 621 -6.9415075704455376e-03</internalNodes>
+            0 -1 553 3.1869214028120041e-02</internalNodes>
           <leafValues>
-            2.0467241108417511e-01 -1.0968141257762909e-01</leafValues></_>
+            2.6620915159583092e-02 -6.0721236467361450e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 622 -1.2531640822999179e-04</internalNodes>
+            0 -1 554 -1.2503512203693390e-02</internalNodes>
           <leafValues>
-            -1.4843469858169556e-01 1.1897414922714233e-01</leafValues></_>
+            2.1235454082489014e-01 -8.8590428233146667e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 623 4.0758932009339333e-03</internalNodes>
+            0 -1 555 -7.5739264488220215e-02</internalNodes>
           <leafValues>
-            -6.9753684103488922e-02 2.5434017181396484e-01</leafValues></_>
+            -6.9897425174713135e-01 2.5765301659703255e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 624 -3.0883830040693283e-02</internalNodes>
+            0 -1 556 -4.4290977530181408e-03</internalNodes>
           <leafValues>
-            -5.9232556819915771e-01 2.9634207487106323e-02</leafValues></_>
+            2.6289924979209900e-01 -6.5111957490444183e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 625 5.6998117361217737e-04</internalNodes>
+            0 -1 557 1.3726397883147001e-03</internalNodes>
           <leafValues>
-            -1.4082534611225128e-01 1.1583907902240753e-01</leafValues></_>
+            5.0533898174762726e-02 -3.4110397100448608e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 626 -1.9078738987445831e-03</internalNodes>
+            0 -1 558 8.2159750163555145e-03</internalNodes>
           <leafValues>
-            -2.5698101520538330e-01 5.9082448482513428e-02</leafValues></_>
+            -7.4015997350215912e-02 2.2250995039939880e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 627 -1.7612126612220891e-05</internalNodes>
+            0 -1 559 -1.2931770179420710e-03</internalNodes>
           <leafValues>
-            9.9244013428688049e-02 -1.4922772347927094e-01</leafValues></_>
+            1.3410225510597229e-01 -1.4913855493068695e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 628 -1.4810149557888508e-02</internalNodes>
+            0 -1 560 -3.6824890412390232e-04</internalNodes>
           <leafValues>
-            -3.6396363377571106e-01 5.2592284977436066e-02</leafValues></_>
+            1.0045652091503143e-01 -1.8326914310455322e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 629 2.7910387143492699e-03</internalNodes>
+            0 -1 526 1.8831808120012283e-02</internalNodes>
           <leafValues>
-            -1.0894748568534851e-01 1.3752424716949463e-01</leafValues></_>
+            4.9549248069524765e-02 -3.2609471678733826e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 250 -2.2257090313360095e-04</internalNodes>
+            0 -1 561 5.9824623167514801e-03</internalNodes>
           <leafValues>
-            -1.8458279967308044e-01 7.7402517199516296e-02</leafValues></_>
+            -8.9960157871246338e-02 2.1094159781932831e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 533 -2.3504199925810099e-03</internalNodes>
+            0 -1 562 3.1595112523064017e-04</internalNodes>
           <leafValues>
-            1.7785945534706116e-01 -8.1019647419452667e-02</leafValues></_>
+            -1.2463837862014771e-01 1.3244408369064331e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 630 7.9159148037433624e-02</internalNodes>
+            0 -1 563 -3.6341175436973572e-03</internalNodes>
           <leafValues>
-            3.6410152912139893e-02 -4.1739121079444885e-01</leafValues></_>
+            1.9430285692214966e-01 -8.6875967681407928e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 631 3.1281197443604469e-03</internalNodes>
+            0 -1 564 2.8488097712397575e-02</internalNodes>
           <leafValues>
-            5.0794918090105057e-02 -2.6900321245193481e-01</leafValues></_>
+            3.0516779050230980e-02 -5.2596169710159302e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 632 -4.1502416133880615e-01</internalNodes>
+            0 -1 565 1.8204390071332455e-03</internalNodes>
           <leafValues>
-            -8.3116579055786133e-01 1.5585016459226608e-02</leafValues></_>
+            4.8483721911907196e-02 -3.1766328215599060e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 633 2.1869428455829620e-03</internalNodes>
+            0 -1 566 -2.1689238492399454e-03</internalNodes>
           <leafValues>
-            -7.8475199639797211e-02 1.8391130864620209e-01</leafValues></_>
+            2.0125542581081390e-01 -8.6330257356166840e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 634 -9.3236286193132401e-03</internalNodes>
+            0 -1 567 -1.3863847125321627e-03</internalNodes>
           <leafValues>
-            2.3241026699542999e-01 -7.1962766349315643e-02</leafValues></_>
+            1.8992808461189270e-01 -8.6333997547626495e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 635 -5.8968372642993927e-02</internalNodes>
+            0 -1 568 -3.0706584220752120e-04</internalNodes>
           <leafValues>
-            -5.8241522312164307e-01 2.5552695617079735e-02</leafValues></_>
+            1.2519246339797974e-01 -1.4104674756526947e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 353 -9.0829851105809212e-03</internalNodes>
+            0 -1 569 7.7700102701783180e-03</internalNodes>
           <leafValues>
-            -5.3405386209487915e-01 2.2542756050825119e-02</leafValues></_>
+            -7.1553274989128113e-02 2.4458810687065125e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 636 -8.0352872610092163e-03</internalNodes>
+            0 -1 570 -3.5420492291450500e-02</internalNodes>
           <leafValues>
-            3.2391440868377686e-01 -5.7294487953186035e-02</leafValues></_>
+            -5.0578576326370239e-01 3.8339331746101379e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 637 -5.3339907899498940e-03</internalNodes>
+            0 -1 571 1.4526280574500561e-03</internalNodes>
           <leafValues>
-            1.5994940698146820e-01 -1.0264366865158081e-01</leafValues></_>
+            3.9590768516063690e-02 -3.6516436934471130e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 638 -2.9180938145145774e-04</internalNodes>
+            0 -1 572 -1.5657752752304077e-01</internalNodes>
           <leafValues>
-            1.2332494556903839e-01 -1.3438370823860168e-01</leafValues></_>
+            -4.0900662541389465e-01 3.5134218633174896e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 639 -3.0445467680692673e-02</internalNodes>
+            0 -1 573 9.0881809592247009e-02</internalNodes>
           <leafValues>
-            2.9248285293579102e-01 -5.0277806818485260e-02</leafValues></_>
+            2.0729839801788330e-02 -6.3455688953399658e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 215 -2.6363562210462987e-04</internalNodes>
+            0 -1 574 4.6434169635176659e-03</internalNodes>
           <leafValues>
-            1.0748205333948135e-01 -1.4099405705928802e-01</leafValues></_>
+            3.3895004540681839e-02 -3.8565638661384583e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 640 2.5883386842906475e-03</internalNodes>
+            0 -1 575 -2.6631779968738556e-02</internalNodes>
           <leafValues>
-            4.3894927948713303e-02 -3.4222778677940369e-01</leafValues></_>
+            -9.5552104711532593e-01 1.4141457155346870e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 641 1.5815621009096503e-03</internalNodes>
+            0 -1 576 6.3429428264498711e-03</internalNodes>
           <leafValues>
-            -9.7957246005535126e-02 1.4702150225639343e-01</leafValues></_>
+            1.9532518461346626e-02 -5.5374979972839355e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 642 4.5295886695384979e-02</internalNodes>
+            0 -1 577 -1.0117765516042709e-02</internalNodes>
           <leafValues>
-            -1.2153458595275879e-01 1.2127755582332611e-01</leafValues></_>
+            3.8194763660430908e-01 -3.7236742675304413e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 643 -1.5405981242656708e-01</internalNodes>
+            0 -1 578 -1.7535793781280518e-01</internalNodes>
           <leafValues>
-            -7.3163431882858276e-01 1.8868973478674889e-02</leafValues></_>
+            4.9360591173171997e-01 -2.9149839654564857e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 644 2.1115392446517944e-03</internalNodes>
+            0 -1 579 -8.2821939140558243e-03</internalNodes>
           <leafValues>
-            -8.8631451129913330e-02 1.7010518908500671e-01</leafValues></_>
+            1.7513737082481384e-01 -9.0252615511417389e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 645 -2.3076668381690979e-02</internalNodes>
+            0 -1 580 -9.4738020561635494e-04</internalNodes>
           <leafValues>
-            -7.7504837512969971e-01 1.9792418926954269e-02</leafValues></_>
+            -1.8888744711875916e-01 7.7627010643482208e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 646 3.7155321333557367e-03</internalNodes>
+            0 -1 581 1.4867497608065605e-02</internalNodes>
           <leafValues>
-            2.0131314173340797e-02 -6.0581499338150024e-01</leafValues></_>
+            -5.2025422453880310e-02 3.0720341205596924e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 647 2.8130062855780125e-03</internalNodes>
+            0 -1 582 1.0277301073074341e-02</internalNodes>
           <leafValues>
-            -8.9591629803180695e-02 1.6661351919174194e-01</leafValues></_>
+            1.8084352836012840e-02 -7.5652647018432617e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 648 1.3395242393016815e-01</internalNodes>
+            0 -1 583 -4.1583985090255737e-02</internalNodes>
           <leafValues>
-            -3.6051973700523376e-02 4.2750310897827148e-01</leafValues></_>
+            -7.8156894445419312e-01 1.2891886755824089e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 649 4.4097574427723885e-03</internalNodes>
+            0 -1 584 2.1842117421329021e-03</internalNodes>
           <leafValues>
-            -7.2747647762298584e-02 1.9182707369327545e-01</leafValues></_>
+            -4.5066274702548981e-02 3.1953239440917969e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 650 -4.1510686278343201e-03</internalNodes>
+            0 -1 585 8.9013850083574653e-04</internalNodes>
           <leafValues>
-            -3.1852433085441589e-01 4.6847324818372726e-02</leafValues></_>
+            -1.1303387582302094e-01 1.4145576953887939e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 651 7.9932401422411203e-04</internalNodes>
+            0 -1 586 -1.4652449171990156e-03</internalNodes>
           <leafValues>
-            5.8118723332881927e-02 -2.5908306241035461e-01</leafValues></_>
+            8.4355965256690979e-02 -2.0538033545017242e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 652 -2.3807190358638763e-02</internalNodes>
+            0 -1 587 8.4056463092565536e-03</internalNodes>
           <leafValues>
-            -7.2987723350524902e-01 1.7958018928766251e-02</leafValues></_>
+            -9.4595149159431458e-02 1.9190905988216400e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 161 1.5224768780171871e-02</internalNodes>
+            0 -1 588 -4.0569226257503033e-03</internalNodes>
           <leafValues>
-            -5.2644189447164536e-02 2.6248744130134583e-01</leafValues></_>
+            2.3164014518260956e-01 -7.0362530648708344e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 653 -2.5035919621586800e-02</internalNodes>
+            0 -1 589 5.2232360467314720e-03</internalNodes>
           <leafValues>
-            -3.7229201197624207e-01 3.8405865430831909e-02</leafValues></_>
+            1.0287939012050629e-01 -1.6255104541778564e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 654 -4.7599393874406815e-02</internalNodes>
+            0 -1 590 3.9467639289796352e-03</internalNodes>
           <leafValues>
-            -3.4885346889495850e-01 3.6348745226860046e-02</leafValues></_>
+            -7.4227221310138702e-02 2.5070831179618835e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 655 -3.3410498872399330e-04</internalNodes>
+            0 -1 591 -2.3828645050525665e-01</internalNodes>
           <leafValues>
-            1.1395082622766495e-01 -1.1849607527256012e-01</leafValues></_>
+            3.1531131267547607e-01 -4.8771183937788010e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 656 -1.1241290718317032e-02</internalNodes>
+            0 -1 63 1.0771568864583969e-02</internalNodes>
           <leafValues>
-            1.7623677849769592e-01 -1.0765830427408218e-01</leafValues></_>
+            -6.6073827445507050e-02 2.4240289628505707e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 657 -2.2378690482582897e-04</internalNodes>
+            0 -1 433 5.2582384087145329e-03</internalNodes>
           <leafValues>
-            9.7787834703922272e-02 -1.7915073037147522e-01</leafValues></_>
+            3.2033924013376236e-02 -4.6872875094413757e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 658 -1.9181014504283667e-03</internalNodes>
+            0 -1 592 -3.9296559989452362e-02</internalNodes>
           <leafValues>
-            1.7902144789695740e-01 -7.7959887683391571e-02</leafValues></_>
+            -3.8053002953529358e-01 3.6895070225000381e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 659 8.9224206749349833e-04</internalNodes>
+            0 -1 593 1.7319393809884787e-03</internalNodes>
           <leafValues>
-            -7.3632590472698212e-02 1.9994693994522095e-01</leafValues></_>
+            2.6523703709244728e-02 -4.7736996412277222e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 660 1.1865932494401932e-02</internalNodes>
+            0 -1 594 -1.6637612134218216e-02</internalNodes>
           <leafValues>
-            9.1398768126964569e-02 -1.7662850022315979e-01</leafValues></_>
+            -6.4501333236694336e-01 1.9868323579430580e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 661 -2.7095705270767212e-02</internalNodes>
+            0 -1 595 -9.4930514693260193e-02</internalNodes>
           <leafValues>
-            -3.6706030368804932e-01 4.5634273439645767e-02</leafValues></_>
+            -3.7943825125694275e-01 3.2336801290512085e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 662 1.0763160884380341e-02</internalNodes>
+            0 -1 596 -2.3384805535897613e-04</internalNodes>
           <leafValues>
-            -6.5601654350757599e-02 2.1373856067657471e-01</leafValues></_>
+            1.0656950622797012e-01 -1.2132518738508224e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 663 -3.6555808037519455e-04</internalNodes>
+            0 -1 597 3.2176129519939423e-02</internalNodes>
           <leafValues>
-            -1.4942367374897003e-01 9.3801319599151611e-02</leafValues></_>
+            6.5148502588272095e-02 -2.1604704856872559e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 492 1.1657904833555222e-02</internalNodes>
+            0 -1 598 2.9500522650778294e-03</internalNodes>
           <leafValues>
-            2.6525149121880531e-02 -5.3211814165115356e-01</leafValues></_>
+            -6.8856984376907349e-02 2.3418129980564117e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 664 6.5716560930013657e-03</internalNodes>
+            0 -1 599 1.4906935393810272e-03</internalNodes>
           <leafValues>
-            -7.0364899933338165e-02 2.0553746819496155e-01</leafValues></_>
+            4.0728624910116196e-02 -3.7353175878524780e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 665 2.2443680791184306e-04</internalNodes>
+            0 -1 600 1.9532474689185619e-03</internalNodes>
           <leafValues>
-            6.8033888936042786e-02 -2.0781730115413666e-01</leafValues></_>
+            -8.2825049757957458e-02 1.7195622622966766e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 219 -1.0310454294085503e-02</internalNodes>
+            0 -1 601 8.2170637324452400e-03</internalNodes>
           <leafValues>
-            2.0137706398963928e-01 -6.7133419215679169e-02</leafValues></_>
+            3.9733044803142548e-02 -3.1073704361915588e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 666 -1.0875829309225082e-01</internalNodes>
+            0 -1 602 8.5962787270545959e-03</internalNodes>
           <leafValues>
-            -5.0289118289947510e-01 2.5559552013874054e-02</leafValues></_>
+            -1.1462447047233582e-01 1.3659507036209106e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 667 2.0010200387332588e-04</internalNodes>
+            0 -1 603 -6.9084228016436100e-04</internalNodes>
           <leafValues>
-            -1.2667120993137360e-01 9.8205924034118652e-02</leafValues></_>
+            1.2802320718765259e-01 -1.1552149802446365e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 668 -1.3241398334503174e-01</internalNodes>
+            0 -1 20 -5.0051696598529816e-04</internalNodes>
           <leafValues>
-            1.9513821601867676e-01 -7.8571476042270660e-02</leafValues></_>
+            -2.6111820340156555e-01 4.7597605735063553e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 669 -6.9652341306209564e-02</internalNodes>
+            0 -1 604 -1.0308925062417984e-02</internalNodes>
           <leafValues>
-            -5.5570399761199951e-01 2.8154265135526657e-02</leafValues></_>
+            2.9948964715003967e-01 -4.2190432548522949e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 670 1.0332869365811348e-02</internalNodes>
+            0 -1 605 6.6542206332087517e-03</internalNodes>
           <leafValues>
-            -6.0119282454252243e-02 2.3506726324558258e-01</leafValues></_>
+            2.3771211504936218e-02 -5.7857686281204224e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 671 2.1760687232017517e-03</internalNodes>
+            0 -1 606 -7.4707031250000000e-02</internalNodes>
           <leafValues>
-            -5.9845931828022003e-02 2.2260388731956482e-01</leafValues></_>
+            -5.5522477626800537e-01 2.0804351195693016e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 672 -5.9629652649164200e-02</internalNodes>
+            0 -1 607 8.9746136218309402e-03</internalNodes>
           <leafValues>
-            -4.4780188798904419e-01 3.0705263838171959e-02</leafValues></_>
+            1.8533403053879738e-02 -6.0492432117462158e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 673 -2.0605370402336121e-02</internalNodes>
+            0 -1 608 -4.5474171638488770e-02</internalNodes>
           <leafValues>
-            -6.6466051340103149e-01 1.8030276522040367e-02</leafValues></_>
+            7.6917797327041626e-01 -1.7837610095739365e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 674 4.1659675538539886e-02</internalNodes>
+            0 -1 599 -5.6477659381926060e-04</internalNodes>
           <leafValues>
-            3.3106993883848190e-02 -3.5783407092094421e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 675 3.6838524974882603e-03</internalNodes>
-          <leafValues>
-            -5.1175069063901901e-02 2.6971226930618286e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 676 -3.6827725125476718e-04</internalNodes>
-          <leafValues>
-            1.2382087856531143e-01 -1.0557108372449875e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 677 -3.5819109529256821e-02</internalNodes>
-          <leafValues>
-            -5.9158700704574585e-01 2.3447290062904358e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 602 -1.1364331468939781e-02</internalNodes>
-          <leafValues>
-            2.3522765934467316e-01 -6.3515245914459229e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 210 3.3483714796602726e-03</internalNodes>
-          <leafValues>
-            -7.8536823391914368e-02 1.7577730119228363e-01</leafValues></_></weakClassifiers></_>
+            -2.2263631224632263e-01 6.2458444386720657e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.1484146062284708e+00</stageThreshold>
+      <stageThreshold>-1.1199704036116600e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 678 -4.7145158052444458e-02</internalNodes>
+            0 -1 609 -3.0647221952676773e-02</internalNodes>
           <leafValues>
-            2.1224185824394226e-01 -2.1426777541637421e-01</leafValues></_>
+            2.5987654924392700e-01 -1.7689076066017151e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 679 9.2825423926115036e-03</internalNodes>
+            0 -1 610 -2.1120280027389526e-02</internalNodes>
           <leafValues>
-            -1.0559809952974319e-01 3.2683619856834412e-01</leafValues></_>
+            1.9844061136245728e-01 -1.8421475589275360e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 680 -1.1067807674407959e-02</internalNodes>
+            0 -1 611 -8.8572921231389046e-03</internalNodes>
           <leafValues>
-            -3.2184186577796936e-01 9.4719864428043365e-02</leafValues></_>
+            3.2323977351188660e-01 -9.9257029592990875e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 681 6.0824747197329998e-04</internalNodes>
+            0 -1 612 1.2372210621833801e-02</internalNodes>
           <leafValues>
-            -1.2585893273353577e-01 2.2270366549491882e-01</leafValues></_>
+            -1.2400738149881363e-01 2.4806413054466248e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 682 -4.6270784735679626e-01</internalNodes>
+            0 -1 613 -8.4060737863183022e-03</internalNodes>
           <leafValues>
-            5.5330216884613037e-01 -7.2543956339359283e-02</leafValues></_>
+            -2.9015496373176575e-01 8.0232091248035431e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 683 -3.6361895035952330e-04</internalNodes>
+            0 -1 171 -3.2795548439025879e-02</internalNodes>
           <leafValues>
-            1.2360750883817673e-01 -1.6974030435085297e-01</leafValues></_>
+            -4.0312981605529785e-01 5.9668976813554764e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 684 -2.8498111292719841e-02</internalNodes>
+            0 -1 614 1.0351654142141342e-02</internalNodes>
           <leafValues>
-            3.2672512531280518e-01 -4.8852637410163879e-02</leafValues></_>
+            -5.4474849253892899e-02 3.4060013294219971e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 685 -3.5095349885523319e-03</internalNodes>
+            0 -1 615 -2.8646350838243961e-03</internalNodes>
           <leafValues>
-            -4.0279188752174377e-01 3.7734273821115494e-02</leafValues></_>
+            2.0828834176063538e-01 -9.9128164350986481e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 686 -8.5476972162723541e-03</internalNodes>
+            0 -1 616 -8.6255669593811035e-03</internalNodes>
           <leafValues>
-            2.9489323496818542e-01 -8.1370301544666290e-02</leafValues></_>
+            3.7292945384979248e-01 -3.2936714589595795e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 687 -4.1464593261480331e-02</internalNodes>
+            0 -1 617 -9.4106029719114304e-03</internalNodes>
           <leafValues>
-            -5.7257074117660522e-01 2.3511694744229317e-02</leafValues></_>
+            3.8981679081916809e-01 -5.7847689837217331e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 688 -1.0775505006313324e-01</internalNodes>
+            0 -1 31 -1.7889371141791344e-02</internalNodes>
           <leafValues>
-            2.1672350168228149e-01 -9.7646161913871765e-02</leafValues></_>
+            2.2571203112602234e-01 -9.4713047146797180e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 689 -1.1835066601634026e-02</internalNodes>
+            0 -1 618 1.2022512964904308e-03</internalNodes>
           <leafValues>
-            2.7992022037506104e-01 -6.3150502741336823e-02</leafValues></_>
+            5.9963282197713852e-02 -3.3390268683433533e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 690 -3.0943234451115131e-03</internalNodes>
+            0 -1 619 -5.8357133530080318e-03</internalNodes>
           <leafValues>
-            2.0854000747203827e-01 -8.6222931742668152e-02</leafValues></_>
+            1.5881188213825226e-01 -1.1017376929521561e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 691 -2.0060819224454463e-05</internalNodes>
+            0 -1 313 5.7278468739241362e-04</internalNodes>
           <leafValues>
-            1.1758299171924591e-01 -1.5493944287300110e-01</leafValues></_>
+            -1.0696787387132645e-01 1.6014494001865387e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 692 4.9656145274639130e-03</internalNodes>
+            0 -1 620 -2.2135697305202484e-02</internalNodes>
           <leafValues>
-            5.9861347079277039e-02 -2.6117324829101562e-01</leafValues></_>
+            2.4321670830249786e-01 -7.6332613825798035e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 693 -7.6664406806230545e-03</internalNodes>
+            0 -1 621 -5.4398410022258759e-02</internalNodes>
           <leafValues>
-            2.4424332380294800e-01 -7.1032747626304626e-02</leafValues></_>
+            -5.9905314445495605e-01 2.5489209219813347e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 694 -4.4227428734302521e-03</internalNodes>
+            0 -1 145 7.5310943648219109e-03</internalNodes>
           <leafValues>
-            2.3262764513492584e-01 -8.1336975097656250e-02</leafValues></_>
+            5.1259789615869522e-02 -3.2634106278419495e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 695 -2.0574100315570831e-02</internalNodes>
+            0 -1 622 3.1651104800403118e-03</internalNodes>
           <leafValues>
-            -5.5537599325180054e-01 4.2343620210886002e-02</leafValues></_>
+            -9.1465078294277191e-02 1.7695750296115875e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 696 3.6096214316785336e-03</internalNodes>
+            0 -1 623 -1.7930418252944946e-03</internalNodes>
           <leafValues>
-            4.2822435498237610e-02 -3.6290973424911499e-01</leafValues></_>
+            -3.2927513122558594e-01 4.1910536587238312e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 697 2.5738883763551712e-02</internalNodes>
+            0 -1 624 1.1650943756103516e-01</internalNodes>
           <leafValues>
-            1.8614714965224266e-02 -8.4685260057449341e-01</leafValues></_>
+            2.1754898130893707e-02 -7.6102674007415771e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 698 4.4509973376989365e-03</internalNodes>
+            0 -1 625 -5.0819925963878632e-02</internalNodes>
           <leafValues>
-            3.1920205801725388e-02 -4.9014729261398315e-01</leafValues></_>
+            -5.0608968734741211e-01 2.7927974238991737e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 699 9.1187404468655586e-03</internalNodes>
+            0 -1 626 -9.3715339899063110e-03</internalNodes>
           <leafValues>
-            -8.8906876742839813e-02 1.9825580716133118e-01</leafValues></_>
+            -2.0794798433780670e-01 7.5020022690296173e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 59 -8.1523917615413666e-03</internalNodes>
+            0 -1 627 3.5991542041301727e-02</internalNodes>
           <leafValues>
-            -3.9998498558998108e-01 4.3554488569498062e-02</leafValues></_>
+            3.3997908234596252e-02 -4.5356091856956482e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 700 3.2828673720359802e-03</internalNodes>
+            0 -1 628 -1.4367638155817986e-02</internalNodes>
           <leafValues>
-            -9.4115614891052246e-02 1.6333752870559692e-01</leafValues></_>
+            -2.2215583920478821e-01 7.5214013457298279e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 284 -6.9151824712753296e-01</internalNodes>
+            0 -1 629 -5.8637363836169243e-03</internalNodes>
           <leafValues>
-            2.9610154032707214e-01 -5.0824314355850220e-02</leafValues></_>
+            1.5377725660800934e-01 -1.0206642001867294e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 701 4.5200940803624690e-04</internalNodes>
+            0 -1 630 6.3380211591720581e-02</internalNodes>
           <leafValues>
-            -1.4214190840721130e-01 1.2136572599411011e-01</leafValues></_>
+            1.9657704979181290e-02 -6.6618770360946655e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 702 1.8322867155075073e-01</internalNodes>
+            0 -1 631 3.1621619127690792e-03</internalNodes>
           <leafValues>
-            2.0252753049135208e-02 -7.7149015665054321e-01</leafValues></_>
+            -8.6932778358459473e-02 1.5943634510040283e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 703 -3.1293354928493500e-02</internalNodes>
+            0 -1 632 1.9960557110607624e-03</internalNodes>
           <leafValues>
-            1.9389472901821136e-01 -7.8592799603939056e-02</leafValues></_>
+            -1.0708691924810410e-01 1.5363648533821106e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 704 -9.3284249305725098e-03</internalNodes>
+            0 -1 633 -2.0339868962764740e-02</internalNodes>
           <leafValues>
-            1.8694044649600983e-01 -8.1021681427955627e-02</leafValues></_>
+            2.1023249626159668e-01 -8.5075601935386658e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 705 -6.2413834035396576e-02</internalNodes>
+            0 -1 634 2.6707649230957031e-03</internalNodes>
           <leafValues>
-            -4.3122321367263794e-01 3.8105297833681107e-02</leafValues></_>
+            3.5864919424057007e-02 -5.0132691860198975e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 706 -1.1866545537486672e-03</internalNodes>
+            0 -1 635 -5.5674798786640167e-02</internalNodes>
           <leafValues>
-            -3.0122146010398865e-01 4.7314573079347610e-02</leafValues></_>
+            -5.0892031192779541e-01 2.7062503620982170e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 707 -1.0055482387542725e-01</internalNodes>
+            0 -1 636 3.3345115371048450e-03</internalNodes>
           <leafValues>
-            -3.8068795204162598e-01 3.3335819840431213e-02</leafValues></_>
+            2.9339857399463654e-02 -4.1977059841156006e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 708 -1.7612126612220891e-05</internalNodes>
+            0 -1 637 -7.4084429070353508e-03</internalNodes>
           <leafValues>
-            8.6470030248165131e-02 -1.5642111003398895e-01</leafValues></_>
+            2.9250931739807129e-01 -4.9270428717136383e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 709 -1.5061753988265991e-01</internalNodes>
+            0 -1 215 7.6124919578433037e-03</internalNodes>
           <leafValues>
-            -5.0167948007583618e-01 2.7182316407561302e-02</leafValues></_>
+            -6.9139070808887482e-02 2.2362987697124481e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 710 3.1433189287781715e-03</internalNodes>
+            0 -1 638 1.0922971367835999e-01</internalNodes>
           <leafValues>
-            -7.9775728285312653e-02 1.9853161275386810e-01</leafValues></_>
+            5.2003309130668640e-02 -2.9179432988166809e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 711 3.0333532486110926e-03</internalNodes>
+            0 -1 639 -1.7646332707954571e-05</internalNodes>
           <leafValues>
-            -7.4365288019180298e-02 1.7450788617134094e-01</leafValues></_>
+            1.1043028533458710e-01 -1.4410129189491272e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 712 -2.9314000159502029e-02</internalNodes>
+            0 -1 640 4.7076689079403877e-03</internalNodes>
           <leafValues>
-            -2.6120927929878235e-01 5.5819649249315262e-02</leafValues></_>
+            -8.3611048758029938e-02 2.1572539210319519e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 713 1.7980415374040604e-02</internalNodes>
+            0 -1 641 -7.8189204214140773e-04</internalNodes>
           <leafValues>
-            -5.0868686288595200e-02 3.1910127401351929e-01</leafValues></_>
+            1.0806097090244293e-01 -1.4868782460689545e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 714 9.5572922145947814e-04</internalNodes>
+            0 -1 642 -7.9432325437664986e-03</internalNodes>
           <leafValues>
-            7.0930458605289459e-02 -2.0662030577659607e-01</leafValues></_>
+            1.8639904260635376e-01 -8.1194624304771423e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 715 3.6832676269114017e-03</internalNodes>
+            0 -1 643 1.0752296075224876e-03</internalNodes>
           <leafValues>
-            -5.7471744716167450e-02 2.6019671559333801e-01</leafValues></_>
+            4.9184937030076981e-02 -2.6210972666740417e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 445 1.2939486186951399e-03</internalNodes>
+            0 -1 644 5.4934145882725716e-03</internalNodes>
           <leafValues>
-            3.5909697413444519e-02 -3.7740954756736755e-01</leafValues></_>
+            -6.8368919193744659e-02 1.9530378282070160e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 716 3.8348278030753136e-03</internalNodes>
+            0 -1 645 2.5870578829199076e-03</internalNodes>
           <leafValues>
-            2.2450497373938560e-02 -5.6551069021224976e-01</leafValues></_>
+            2.9498394578695297e-02 -5.1541256904602051e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 717 -2.4474583566188812e-02</internalNodes>
+            0 -1 646 2.6501726824790239e-03</internalNodes>
           <leafValues>
-            3.7949079275131226e-01 -3.6071889102458954e-02</leafValues></_>
+            -5.8741550892591476e-02 2.8968730568885803e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 718 1.3106474652886391e-02</internalNodes>
+            0 -1 647 3.1184926629066467e-02</internalNodes>
           <leafValues>
-            2.2663488984107971e-02 -6.0686802864074707e-01</leafValues></_>
+            4.4528599828481674e-02 -4.2295798659324646e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 719 -1.0254446417093277e-02</internalNodes>
+            0 -1 648 -1.6349905636161566e-03</internalNodes>
           <leafValues>
-            3.2595291733741760e-01 -4.0632210671901703e-02</leafValues></_>
+            1.5231443941593170e-01 -9.6535243093967438e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 720 -1.8692226149141788e-03</internalNodes>
+            0 -1 649 -2.2818185389041901e-03</internalNodes>
           <leafValues>
-            1.4388714730739594e-01 -1.0252688080072403e-01</leafValues></_>
+            1.5904608368873596e-01 -8.6762689054012299e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 721 -1.0054182261228561e-02</internalNodes>
+            0 -1 650 1.3092733570374548e-04</internalNodes>
           <leafValues>
-            -4.6766936779022217e-01 2.7383610606193542e-02</leafValues></_>
+            -1.4777660369873047e-01 9.8128482699394226e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 722 7.9594738781452179e-04</internalNodes>
+            0 -1 651 8.7395776063203812e-03</internalNodes>
           <leafValues>
-            4.9418814480304718e-02 -2.6309818029403687e-01</leafValues></_>
+            8.0166079103946686e-02 -1.6175454854965210e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 723 5.2717546932399273e-03</internalNodes>
+            0 -1 652 -3.1172647140920162e-04</internalNodes>
           <leafValues>
-            -7.1353197097778320e-02 1.8508039414882660e-01</leafValues></_>
+            9.4512730836868286e-02 -1.5300488471984863e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 724 -3.6156079731881618e-03</internalNodes>
+            0 -1 653 -4.4192196801304817e-03</internalNodes>
           <leafValues>
-            2.3377741873264313e-01 -6.0345605015754700e-02</leafValues></_>
+            2.3807263374328613e-01 -6.3807815313339233e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 725 -2.7081830194219947e-04</internalNodes>
+            0 -1 654 5.7299532927572727e-03</internalNodes>
           <leafValues>
-            1.2703099846839905e-01 -1.1187180131673813e-01</leafValues></_>
+            -1.1111948639154434e-01 1.3042555749416351e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 726 -1.6662985086441040e-02</internalNodes>
+            0 -1 655 -1.6870055696927011e-04</internalNodes>
           <leafValues>
-            1.4524245262145996e-01 -9.9259704351425171e-02</leafValues></_>
+            1.1096363514661789e-01 -1.3305900990962982e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 727 -6.2965820543467999e-03</internalNodes>
+            0 -1 656 -1.2373504042625427e-01</internalNodes>
           <leafValues>
-            1.9065684080123901e-01 -8.1526719033718109e-02</leafValues></_>
+            2.4633634090423584e-01 -5.5940140038728714e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 728 1.7382116056978703e-03</internalNodes>
+            0 -1 657 3.0999799491837621e-04</internalNodes>
           <leafValues>
-            4.9140013754367828e-02 -2.7493625879287720e-01</leafValues></_>
+            -1.2267634272575378e-01 1.3217389583587646e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 729 -1.7943635582923889e-01</internalNodes>
+            0 -1 658 -1.5702807903289795e-01</internalNodes>
           <leafValues>
-            5.5768316984176636e-01 -2.7257280424237251e-02</leafValues></_>
+            -3.9243909716606140e-01 3.9839420467615128e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 174 -2.8111698338761926e-04</internalNodes>
+            0 -1 659 2.4117878638207912e-03</internalNodes>
           <leafValues>
-            1.1389982700347900e-01 -1.1936811357736588e-01</leafValues></_>
+            3.3788319677114487e-02 -4.0650761127471924e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 276 -2.5938316248357296e-03</internalNodes>
+            0 -1 660 4.6847318299114704e-03</internalNodes>
           <leafValues>
-            1.2854924798011780e-01 -1.0284856706857681e-01</leafValues></_>
+            -5.9956543147563934e-02 2.2332945466041565e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 730 2.3748690262436867e-02</internalNodes>
+            0 -1 661 -4.2117778211832047e-03</internalNodes>
           <leafValues>
-            4.0304593741893768e-02 -3.2851567864418030e-01</leafValues></_>
+            2.2737847268581390e-01 -7.1326851844787598e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 47 -1.2819355353713036e-02</internalNodes>
+            0 -1 662 2.0868959836661816e-03</internalNodes>
           <leafValues>
-            1.2954461574554443e-01 -1.0213411599397659e-01</leafValues></_>
+            4.7883462160825729e-02 -2.6356980204582214e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 731 -2.4010230845306069e-04</internalNodes>
+            0 -1 663 1.7232983373105526e-03</internalNodes>
           <leafValues>
-            1.0168685019016266e-01 -1.2872332334518433e-01</leafValues></_>
+            -9.2618443071842194e-02 1.5384545922279358e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 732 -8.0459952354431152e-02</internalNodes>
+            0 -1 664 -7.0615758886560798e-05</internalNodes>
           <leafValues>
-            -2.0707263052463531e-01 6.5473489463329315e-02</leafValues></_>
+            1.0538630932569504e-01 -1.3236899673938751e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 733 -9.9605252034962177e-04</internalNodes>
+            0 -1 665 -1.7450621817260981e-03</internalNodes>
           <leafValues>
-            1.4378513395786285e-01 -9.9095746874809265e-02</leafValues></_>
+            1.1039882898330688e-01 -1.3690437376499176e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 734 1.6313020023517311e-04</internalNodes>
+            0 -1 666 -1.7157822847366333e-02</internalNodes>
           <leafValues>
-            8.5485264658927917e-02 -1.5218350291252136e-01</leafValues></_>
+            -2.3263274133205414e-01 6.3359506428241730e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 735 2.5114826858043671e-02</internalNodes>
+            0 -1 667 -1.7759719863533974e-02</internalNodes>
           <leafValues>
-            1.4784978702664375e-02 -8.2630437612533569e-01</leafValues></_>
+            1.4026899635791779e-01 -8.9459627866744995e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 736 -4.0341685526072979e-03</internalNodes>
+            0 -1 668 -7.3528685607016087e-04</internalNodes>
           <leafValues>
-            1.9264033436775208e-01 -6.8433977663516998e-02</leafValues></_>
+            1.7467239499092102e-01 -8.2890026271343231e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 737 3.0097242444753647e-02</internalNodes>
+            0 -1 669 -3.8711640983819962e-02</internalNodes>
           <leafValues>
-            -3.6669574677944183e-02 3.7046027183532715e-01</leafValues></_>
+            -7.2440761327743530e-01 1.9178094342350960e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 738 -2.2311517386697233e-04</internalNodes>
+            0 -1 670 4.6338380343513563e-05</internalNodes>
           <leafValues>
-            1.1118342727422714e-01 -1.3485066592693329e-01</leafValues></_>
+            -1.4269031584262848e-01 8.7357059121131897e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 739 9.1925999149680138e-03</internalNodes>
+            0 -1 460 1.5907036140561104e-03</internalNodes>
           <leafValues>
-            2.6574520394206047e-02 -4.6013998985290527e-01</leafValues></_>
+            -7.5253315269947052e-02 1.6155780851840973e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 740 -1.0410513728857040e-02</internalNodes>
+            0 -1 671 3.4808702766895294e-03</internalNodes>
           <leafValues>
-            2.6876690983772278e-01 -4.7571830451488495e-02</leafValues></_>
+            -1.1212915182113647e-01 1.1215505003929138e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 741 1.8765099812299013e-03</internalNodes>
+            0 -1 672 7.7885137870907784e-03</internalNodes>
           <leafValues>
-            2.6477331295609474e-02 -5.0275295972824097e-01</leafValues></_>
+            -7.2803393006324768e-02 1.8483693897724152e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 742 -2.4964427575469017e-02</internalNodes>
+            0 -1 673 -1.4109672047197819e-02</internalNodes>
           <leafValues>
-            -8.1882739067077637e-01 1.2192086316645145e-02</leafValues></_>
+            1.5949514508247375e-01 -9.6382759511470795e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 743 -2.2480547428131104e-02</internalNodes>
+            0 -1 674 -1.1887426080647856e-04</internalNodes>
           <leafValues>
-            4.5507392287254333e-01 -2.9922468587756157e-02</leafValues></_>
+            1.1868540197610855e-01 -1.2880660593509674e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 744 -4.4941841624677181e-03</internalNodes>
+            0 -1 675 8.5434569045901299e-03</internalNodes>
           <leafValues>
-            1.2626537680625916e-01 -1.0171209275722504e-01</leafValues></_>
+            -7.7844023704528809e-02 1.8519207835197449e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 178 -3.5023935139179230e-02</internalNodes>
+            0 -1 676 -7.0398807292804122e-04</internalNodes>
           <leafValues>
-            -3.9009469747543335e-01 3.3733610063791275e-02</leafValues></_>
+            -2.5947749614715576e-01 5.1607165485620499e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 745 -2.6601850986480713e-03</internalNodes>
+            0 -1 677 5.7276184670627117e-03</internalNodes>
           <leafValues>
-            2.0500957965850830e-01 -6.8360574543476105e-02</leafValues></_>
+            -4.5349895954132080e-02 2.8958147764205933e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 746 -3.1739127007313073e-04</internalNodes>
+            0 -1 676 1.0561407543718815e-03</internalNodes>
           <leafValues>
-            1.2257467210292816e-01 -1.0739234089851379e-01</leafValues></_>
+            4.7978717833757401e-02 -2.6611346006393433e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 747 -3.8772700354456902e-03</internalNodes>
+            0 -1 678 -7.1459278464317322e-02</internalNodes>
           <leafValues>
-            1.9323547184467316e-01 -7.7697336673736572e-02</leafValues></_>
+            -6.4062982797622681e-01 1.7209032550454140e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 610 7.8641431173309684e-04</internalNodes>
+            0 -1 679 -9.7768157720565796e-03</internalNodes>
           <leafValues>
-            5.7878967374563217e-02 -2.2681356966495514e-01</leafValues></_>
+            2.0286618173122406e-01 -7.2338595986366272e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 748 -2.2943228483200073e-02</internalNodes>
+            0 -1 679 1.9586972892284393e-02</internalNodes>
           <leafValues>
-            -8.4692203998565674e-01 1.3505429029464722e-02</leafValues></_>
+            -7.4799403548240662e-02 2.6830658316612244e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 749 4.1732099652290344e-01</internalNodes>
+            0 -1 680 8.0442607402801514e-02</internalNodes>
           <leafValues>
-            1.0715558193624020e-02 -8.3593511581420898e-01</leafValues></_>
+            4.4146396219730377e-02 -3.2925015687942505e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 750 6.4446330070495605e-03</internalNodes>
+            0 -1 681 -2.7986783534288406e-02</internalNodes>
           <leafValues>
-            2.3104261606931686e-02 -4.5548579096794128e-01</leafValues></_>
+            -6.9386774301528931e-01 1.7152592539787292e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 751 1.5709667932242155e-03</internalNodes>
+            0 -1 682 1.7473897896707058e-03</internalNodes>
           <leafValues>
-            -9.0023934841156006e-02 1.3168865442276001e-01</leafValues></_>
+            2.5531779974699020e-02 -4.2885693907737732e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 752 1.7454558983445168e-03</internalNodes>
+            0 -1 280 1.4210194349288940e-01</internalNodes>
           <leafValues>
-            -1.0862422734498978e-01 1.4415366947650909e-01</leafValues></_>
+            1.8886087462306023e-02 -5.5763548612594604e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 753 -1.1107038706541061e-02</internalNodes>
+            0 -1 171 -1.2886642478406429e-02</internalNodes>
           <leafValues>
-            -2.8195169568061829e-01 4.9024432897567749e-02</leafValues></_>
+            -1.8306735157966614e-01 6.5151505172252655e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 754 6.9544436410069466e-03</internalNodes>
+            0 -1 165 -1.9934434443712234e-02</internalNodes>
           <leafValues>
-            2.2407701238989830e-02 -5.6034159660339355e-01</leafValues></_>
+            2.6068589091300964e-01 -4.7898150980472565e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 755 -7.7089555561542511e-03</internalNodes>
+            0 -1 138 8.8691003620624542e-03</internalNodes>
           <leafValues>
-            -5.6601017713546753e-01 1.7689222469925880e-02</leafValues></_>
+            -6.4334250986576080e-02 2.0509725809097290e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 756 -3.4785304218530655e-02</internalNodes>
+            0 -1 683 -2.1147665393073112e-04</internalNodes>
           <leafValues>
-            -2.2033673524856567e-01 5.7829443365335464e-02</leafValues></_>
+            1.2538477778434753e-01 -1.0987556725740433e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 757 3.5541388206183910e-03</internalNodes>
+            0 -1 684 -4.5051522552967072e-02</internalNodes>
           <leafValues>
-            -7.5759321451187134e-02 1.6459591686725616e-01</leafValues></_>
+            -2.3355385661125183e-01 7.2103299200534821e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 758 6.4857639372348785e-03</internalNodes>
+            0 -1 685 -1.0792808979749680e-01</internalNodes>
           <leafValues>
-            -7.3490232229232788e-02 1.6665123403072357e-01</leafValues></_>
+            -5.4786169528961182e-01 2.1163785830140114e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 759 -3.8066070526838303e-02</internalNodes>
+            0 -1 686 -4.0194869041442871e-02</internalNodes>
           <leafValues>
-            -6.8895870447158813e-01 2.0091110840439796e-02</leafValues></_>
+            3.9382222294807434e-01 -4.0499664843082428e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 760 1.6593869775533676e-02</internalNodes>
+            0 -1 687 5.7203080505132675e-03</internalNodes>
           <leafValues>
-            2.6542285457253456e-02 -4.0173658728599548e-01</leafValues></_>
+            2.6321345940232277e-02 -5.9489649534225464e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 761 -3.9265239611268044e-03</internalNodes>
+            0 -1 178 -1.7165048047900200e-02</internalNodes>
           <leafValues>
-            1.2952522933483124e-01 -9.1371856629848480e-02</leafValues></_>
+            1.8173439800739288e-01 -6.8289980292320251e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 762 1.0605328716337681e-02</internalNodes>
+            0 -1 178 7.9615339636802673e-03</internalNodes>
           <leafValues>
-            -6.5516158938407898e-02 1.8234480917453766e-01</leafValues></_>
+            -7.8295268118381500e-02 2.0298281311988831e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 763 -1.3530776777770370e-04</internalNodes>
+            0 -1 688 3.4282514825463295e-03</internalNodes>
           <leafValues>
-            -1.4536930620670319e-01 8.1219039857387543e-02</leafValues></_>
+            4.0501624345779419e-02 -3.1810200214385986e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 764 -3.9990770164877176e-04</internalNodes>
+            0 -1 689 6.7985076457262039e-03</internalNodes>
           <leafValues>
-            1.0175222903490067e-01 -1.0833892971277237e-01</leafValues></_>
+            -7.2544917464256287e-02 1.8667155504226685e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 765 -2.4686096236109734e-02</internalNodes>
+            0 -1 77 1.6857832670211792e-02</internalNodes>
           <leafValues>
-            -1.6745294630527496e-01 7.9563073813915253e-02</leafValues></_>
+            -1.3038645684719086e-01 1.4835737645626068e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 766 -3.9553690701723099e-02</internalNodes>
+            0 -1 690 3.1745000742375851e-03</internalNodes>
           <leafValues>
-            -2.7977910637855530e-01 3.9379872381687164e-02</leafValues></_>
+            3.6706499755382538e-02 -3.5195568203926086e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 767 -5.6532502174377441e-02</internalNodes>
+            0 -1 691 -1.4269825071096420e-02</internalNodes>
           <leafValues>
-            -5.5029886960983276e-01 1.8879303708672523e-02</leafValues></_>
+            1.3602499663829803e-01 -9.2753089964389801e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 768 -2.4893479421734810e-03</internalNodes>
+            0 -1 692 -1.0438481345772743e-02</internalNodes>
           <leafValues>
-            1.5394113957881927e-01 -7.4215970933437347e-02</leafValues></_>
+            -4.7533160448074341e-01 2.7412535622715950e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 769 8.3758104592561722e-03</internalNodes>
+            0 -1 693 2.7555372565984726e-02</internalNodes>
           <leafValues>
-            -7.2740741074085236e-02 2.1683603525161743e-01</leafValues></_></weakClassifiers></_>
+            -4.0264084935188293e-02 3.2445117831230164e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.1410189215093851e+00</stageThreshold>
+      <stageThreshold>-1.2317169578745961e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 141 -1.7894543707370758e-02</internalNodes>
+            0 -1 694 -2.2625616192817688e-01</internalNodes>
           <leafValues>
-            2.9439070820808411e-01 -1.4053554832935333e-01</leafValues></_>
+            3.2870370149612427e-01 -1.2157534062862396e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 770 -1.9979730248451233e-01</internalNodes>
+            0 -1 390 -2.2192651405930519e-02</internalNodes>
           <leafValues>
-            3.3849763870239258e-01 -9.0247713029384613e-02</leafValues></_>
+            3.7935346364974976e-01 -8.3267904818058014e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 771 5.1822056993842125e-03</internalNodes>
+            0 -1 695 2.4644430959597230e-04</internalNodes>
           <leafValues>
-            -1.2527184188365936e-01 2.6777672767639160e-01</leafValues></_>
+            -1.8921609222888947e-01 1.4496989548206329e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 772 4.1477955877780914e-02</internalNodes>
+            0 -1 696 -1.8210329581052065e-03</internalNodes>
           <leafValues>
-            -1.3241076469421387e-01 1.7893290519714355e-01</leafValues></_>
+            1.5027388930320740e-01 -1.5120112895965576e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 773 6.1228824779391289e-03</internalNodes>
+            0 -1 697 -6.0842558741569519e-03</internalNodes>
           <leafValues>
-            -7.7838867902755737e-02 2.8916001319885254e-01</leafValues></_>
+            3.0891525745391846e-01 -7.3388941586017609e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 774 -2.1365890279412270e-02</internalNodes>
+            0 -1 698 -4.0012848377227783e-01</internalNodes>
           <leafValues>
-            2.6118606328964233e-01 -8.3599947392940521e-02</leafValues></_>
+            4.7780478000640869e-01 -2.9639637097716331e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 775 1.5872747171670198e-03</internalNodes>
+            0 -1 699 -2.4112094193696976e-02</internalNodes>
           <leafValues>
-            6.4972199499607086e-02 -3.3879593014717102e-01</leafValues></_>
+            -8.1875324249267578e-01 2.5366378948092461e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 776 5.6537920609116554e-03</internalNodes>
+            0 -1 700 -1.4792982488870621e-02</internalNodes>
           <leafValues>
-            -7.5024724006652832e-02 2.2494864463806152e-01</leafValues></_>
+            -2.6041501760482788e-01 5.9636209160089493e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 777 8.9685171842575073e-03</internalNodes>
+            0 -1 701 2.6432231068611145e-02</internalNodes>
           <leafValues>
-            -6.6904470324516296e-02 2.7831545472145081e-01</leafValues></_>
+            6.2770374119281769e-02 -3.1502497196197510e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 778 -4.6850873332004994e-05</internalNodes>
+            0 -1 702 5.9920414350926876e-03</internalNodes>
           <leafValues>
-            1.1185761541128159e-01 -1.5647590160369873e-01</leafValues></_>
+            7.3102593421936035e-02 -2.4380025267601013e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 779 3.5730809904634953e-03</internalNodes>
+            0 -1 703 1.0675873607397079e-02</internalNodes>
           <leafValues>
-            -1.6239824891090393e-01 1.4962710440158844e-01</leafValues></_>
+            -7.1811877191066742e-02 2.5893810391426086e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 780 -5.0963506510015577e-05</internalNodes>
+            0 -1 704 2.6109460741281509e-03</internalNodes>
           <leafValues>
-            1.6614800691604614e-01 -1.3655067980289459e-01</leafValues></_>
+            7.1657150983810425e-02 -2.5599938631057739e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 781 1.9859501626342535e-03</internalNodes>
+            0 -1 705 -7.0620332844555378e-03</internalNodes>
           <leafValues>
-            -8.1167623400688171e-02 2.2182315587997437e-01</leafValues></_>
+            2.2777898609638214e-01 -8.2479260861873627e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 782 -2.3138549178838730e-02</internalNodes>
+            0 -1 706 -1.9616438294178806e-05</internalNodes>
           <leafValues>
-            1.5056903660297394e-01 -1.2298707664012909e-01</leafValues></_>
+            9.6487253904342651e-02 -1.6383458673954010e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 783 -5.8896047994494438e-04</internalNodes>
+            0 -1 707 -4.8090454190969467e-02</internalNodes>
           <leafValues>
-            1.2577724456787109e-01 -1.1848472803831100e-01</leafValues></_>
+            -3.3080735802650452e-01 4.6064019203186035e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 784 2.3029945790767670e-02</internalNodes>
+            0 -1 708 3.2498665153980255e-02</internalNodes>
           <leafValues>
-            5.7776317000389099e-02 -4.3269380927085876e-01</leafValues></_>
+            -7.6038189232349396e-02 2.1610857546329498e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 785 -2.5217596441507339e-02</internalNodes>
+            0 -1 709 5.1824110560119152e-03</internalNodes>
           <leafValues>
-            -7.4747687578201294e-01 5.2284011617302895e-03</leafValues></_>
+            -9.4683527946472168e-02 1.7266173660755157e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 775 -4.0351456846110523e-04</internalNodes>
+            0 -1 710 4.9669353757053614e-04</internalNodes>
           <leafValues>
-            -1.7486447095870972e-01 7.6610542833805084e-02</leafValues></_>
+            5.6731082499027252e-02 -2.8158202767372131e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 786 1.2304266914725304e-02</internalNodes>
+            0 -1 711 -6.8309651687741280e-03</internalNodes>
           <leafValues>
-            -7.5098752975463867e-02 2.1015135943889618e-01</leafValues></_>
+            1.2530677020549774e-01 -1.1864172667264938e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 787 3.9503164589405060e-03</internalNodes>
+            0 -1 712 4.6701109968125820e-03</internalNodes>
           <leafValues>
-            -8.0954432487487793e-02 1.6326586902141571e-01</leafValues></_>
+            -7.1503192186355591e-02 2.4528430402278900e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 788 -1.0361717641353607e-01</internalNodes>
+            0 -1 713 -2.4677896872162819e-03</internalNodes>
           <leafValues>
-            1.6112673282623291e-01 -8.8826380670070648e-02</leafValues></_>
+            -3.6955964565277100e-01 4.0495038032531738e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 789 1.0957219637930393e-02</internalNodes>
+            0 -1 710 -2.1249949350021780e-04</internalNodes>
           <leafValues>
-            -7.3250316083431244e-02 2.3794579505920410e-01</leafValues></_>
+            -1.8081521987915039e-01 7.0387154817581177e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 280 3.1572198495268822e-03</internalNodes>
+            0 -1 714 2.3572747595608234e-03</internalNodes>
           <leafValues>
-            -9.7756810486316681e-02 1.4771799743175507e-01</leafValues></_>
+            -7.3911681771278381e-02 1.8777196109294891e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 790 4.3439918954391032e-05</internalNodes>
+            0 -1 715 -2.3870375007390976e-03</internalNodes>
           <leafValues>
-            -1.4722639322280884e-01 1.0450185835361481e-01</leafValues></_>
+            1.4613762497901917e-01 -9.4694614410400391e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 205 -7.7005568891763687e-03</internalNodes>
+            0 -1 716 -3.8864292204380035e-02</internalNodes>
           <leafValues>
-            -3.6577773094177246e-01 4.9095518887042999e-02</leafValues></_>
+            -2.8514310717582703e-01 5.1779244095087051e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 791 8.1283636391162872e-03</internalNodes>
+            0 -1 717 1.8892707303166389e-02</internalNodes>
           <leafValues>
-            3.8738008588552475e-02 -3.4941169619560242e-01</leafValues></_>
+            4.3578378856182098e-02 -3.8085874915122986e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 792 4.1121520102024078e-02</internalNodes>
+            0 -1 718 6.9156521931290627e-03</internalNodes>
           <leafValues>
-            1.4942782931029797e-02 -7.2305440902709961e-01</leafValues></_>
+            -8.1230595707893372e-02 1.8740715086460114e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 793 1.0485842823982239e-02</internalNodes>
+            0 -1 719 -1.7294767530984245e-05</internalNodes>
           <leafValues>
-            -6.7633755505084991e-02 2.0674486458301544e-01</leafValues></_>
+            1.1545767635107040e-01 -1.1440505832433701e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 794 -1.3056454062461853e-01</internalNodes>
+            0 -1 720 2.5677168741822243e-03</internalNodes>
           <leafValues>
-            2.4803230166435242e-01 -6.5714977681636810e-02</leafValues></_>
+            3.3548340201377869e-02 -4.1742932796478271e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 795 8.5742201190441847e-04</internalNodes>
+            0 -1 721 4.4577773660421371e-02</internalNodes>
           <leafValues>
-            -7.0497162640094757e-02 2.3418794572353363e-01</leafValues></_>
+            -3.1640212982892990e-02 4.9513918161392212e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 796 -2.1727515850216150e-03</internalNodes>
+            0 -1 722 -4.8089111223816872e-03</internalNodes>
           <leafValues>
-            -4.4381976127624512e-01 3.4313153475522995e-02</leafValues></_>
+            1.4681366086006165e-01 -1.0290057957172394e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 797 1.8033619970083237e-02</internalNodes>
+            0 -1 723 -9.9507132545113564e-03</internalNodes>
           <leafValues>
-            4.9334380775690079e-02 -2.6261124014854431e-01</leafValues></_>
+            1.7596101760864258e-01 -9.3988709151744843e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 121 -2.4575326824560761e-04</internalNodes>
+            0 -1 724 5.9426389634609222e-03</internalNodes>
           <leafValues>
-            9.7348339855670929e-02 -1.5125018358230591e-01</leafValues></_>
+            -7.6594114303588867e-02 1.8755465745925903e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 798 8.0672036856412888e-03</internalNodes>
+            0 -1 725 2.5692218914628029e-03</internalNodes>
           <leafValues>
-            -6.0549952089786530e-02 2.6771953701972961e-01</leafValues></_>
+            6.0229256749153137e-02 -2.2453188896179199e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 799 -3.4593333839438856e-04</internalNodes>
+            0 -1 726 -1.0073770536109805e-03</internalNodes>
           <leafValues>
-            1.3213132321834564e-01 -1.3330942392349243e-01</leafValues></_>
+            1.0789643228054047e-01 -1.2698081135749817e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 194 1.1718036839738488e-03</internalNodes>
+            0 -1 727 2.8427042998373508e-03</internalNodes>
           <leafValues>
-            4.4161427766084671e-02 -3.3405956625938416e-01</leafValues></_>
+            -9.5494814217090607e-02 1.5270411968231201e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 800 1.1648971587419510e-02</internalNodes>
+            0 -1 728 2.9501942917704582e-03</internalNodes>
           <leafValues>
-            2.6254257187247276e-02 -4.9945130944252014e-01</leafValues></_>
+            -1.0494332015514374e-01 1.6457529366016388e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 801 -7.1843285113573074e-03</internalNodes>
+            0 -1 729 -3.7415910512208939e-02</internalNodes>
           <leafValues>
-            1.8670389056205750e-01 -7.6464548707008362e-02</leafValues></_>
+            -2.9203441739082336e-01 5.5031325668096542e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 802 -3.1816862523555756e-02</internalNodes>
+            0 -1 159 -1.8998734958586283e-05</internalNodes>
           <leafValues>
-            -7.4703621864318848e-01 1.6793224960565567e-02</leafValues></_>
+            8.8103115558624268e-02 -1.5576037764549255e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 803 -6.5401392057538033e-03</internalNodes>
+            0 -1 730 2.3907786235213280e-03</internalNodes>
           <leafValues>
-            -4.1564807295799255e-01 3.1428053975105286e-02</leafValues></_>
+            -6.7911893129348755e-02 2.0046637952327728e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 804 -2.9979276005178690e-03</internalNodes>
+            0 -1 731 4.4671851210296154e-03</internalNodes>
           <leafValues>
-            -2.8465971350669861e-01 4.5150753110647202e-02</leafValues></_>
+            -1.2580117583274841e-01 1.2167344242334366e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 805 1.9398420117795467e-03</internalNodes>
+            0 -1 732 -3.0230518430471420e-02</internalNodes>
           <leafValues>
-            -6.8666100502014160e-02 1.9564494490623474e-01</leafValues></_>
+            -6.1139523983001709e-01 2.0741647109389305e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 806 1.1532260105013847e-02</internalNodes>
+            0 -1 733 -3.1000845134258270e-02</internalNodes>
           <leafValues>
-            5.3691420704126358e-02 -2.4230532348155975e-01</leafValues></_>
+            -2.0527511835098267e-01 6.7668661475181580e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 279 -1.5524305403232574e-02</internalNodes>
+            0 -1 734 -4.2713113361969590e-04</internalNodes>
           <leafValues>
-            -3.7220948934555054e-01 3.3569756895303726e-02</leafValues></_>
+            1.0515929758548737e-01 -1.3712304830551147e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 807 1.6762956976890564e-02</internalNodes>
+            0 -1 735 6.2513845041394234e-03</internalNodes>
           <leafValues>
-            -4.0099430829286575e-02 3.4879937767982483e-01</leafValues></_>
+            -5.9717122465372086e-02 2.3890355229377747e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 808 -2.4779483675956726e-02</internalNodes>
+            0 -1 736 2.0696621388196945e-02</internalNodes>
           <leafValues>
-            -7.0292079448699951e-01 1.9753003492951393e-02</leafValues></_>
+            -4.9914740025997162e-02 2.6977509260177612e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 809 8.7789800018072128e-03</internalNodes>
+            0 -1 737 6.2047429382801056e-03</internalNodes>
           <leafValues>
-            1.2907793745398521e-02 -6.7910158634185791e-01</leafValues></_>
+            3.0827479436993599e-02 -4.2339941859245300e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 810 -1.2794319540262222e-02</internalNodes>
+            0 -1 738 -1.9972397014498711e-02</internalNodes>
           <leafValues>
-            -3.3418092131614685e-01 3.3563621342182159e-02</leafValues></_>
+            3.5515627264976501e-01 -4.0078435093164444e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 811 3.8056559860706329e-02</internalNodes>
+            0 -1 739 -9.4900671392679214e-03</internalNodes>
           <leafValues>
-            -3.4268606454133987e-02 3.6942178010940552e-01</leafValues></_>
+            -6.5788441896438599e-01 2.2172952070832253e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 812 -2.4128062650561333e-03</internalNodes>
+            0 -1 740 4.5674517750740051e-03</internalNodes>
           <leafValues>
-            1.2536704540252686e-01 -1.1665527522563934e-01</leafValues></_>
+            -1.1039498448371887e-01 1.1880809068679810e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 813 -7.3219105601310730e-02</internalNodes>
+            0 -1 741 -6.3768215477466583e-02</internalNodes>
           <leafValues>
-            -4.6810394525527954e-01 2.4454498663544655e-02</leafValues></_>
+            -3.3944073319435120e-01 3.9350889623165131e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 222 -9.7211226820945740e-03</internalNodes>
+            0 -1 742 -2.3821085051167756e-04</internalNodes>
           <leafValues>
-            1.8134562671184540e-01 -6.5488621592521667e-02</leafValues></_>
+            1.0431196540594101e-01 -1.2398099899291992e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 814 -6.0581387951970100e-03</internalNodes>
+            0 -1 743 1.1296898126602173e-02</internalNodes>
           <leafValues>
-            1.4805872738361359e-01 -9.8419293761253357e-02</leafValues></_>
+            -5.1385503262281418e-02 2.5677871704101562e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 815 4.6437178389169276e-04</internalNodes>
+            0 -1 744 -5.1491009071469307e-03</internalNodes>
           <leafValues>
-            6.7370429635047913e-02 -1.9270589947700500e-01</leafValues></_>
+            1.9836504757404327e-01 -6.1206042766571045e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 816 -4.6834880486130714e-03</internalNodes>
+            0 -1 745 1.8865127116441727e-02</internalNodes>
           <leafValues>
-            1.8482775986194611e-01 -6.6677391529083252e-02</leafValues></_>
+            1.9559510052204132e-02 -6.4337652921676636e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 817 1.9149088766425848e-03</internalNodes>
+            0 -1 746 1.7122326418757439e-02</internalNodes>
           <leafValues>
-            -8.5587792098522186e-02 1.5116746723651886e-01</leafValues></_>
+            -3.9160907268524170e-02 3.1856274604797363e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 818 -3.2540392130613327e-03</internalNodes>
+            0 -1 747 5.6215566582977772e-03</internalNodes>
           <leafValues>
-            -5.2309072017669678e-01 2.2396886721253395e-02</leafValues></_>
+            3.8170401006937027e-02 -3.3230346441268921e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 288 4.1640896233730018e-04</internalNodes>
+            0 -1 574 -8.5825137794017792e-03</internalNodes>
           <leafValues>
-            5.0043314695358276e-02 -2.2260951995849609e-01</leafValues></_>
+            -5.0099670886993408e-01 2.1665697917342186e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 819 1.2584464624524117e-02</internalNodes>
+            0 -1 748 -7.4491638224571943e-04</internalNodes>
           <leafValues>
-            -4.6890508383512497e-02 2.4838769435882568e-01</leafValues></_>
+            1.0708911716938019e-01 -1.1017596721649170e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 820 -8.3545902743935585e-03</internalNodes>
+            0 -1 749 -2.2286479361355305e-03</internalNodes>
           <leafValues>
-            1.4922326803207397e-01 -9.3454644083976746e-02</leafValues></_>
+            1.4760817587375641e-01 -8.8498666882514954e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 821 -9.5781106501817703e-03</internalNodes>
+            0 -1 750 -4.5800112187862396e-02</internalNodes>
           <leafValues>
-            -8.0933207273483276e-01 1.1536364443600178e-02</leafValues></_>
+            -6.7670375108718872e-01 1.8238434568047523e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 822 -1.1381691694259644e-01</internalNodes>
+            0 -1 751 -7.1757072582840919e-03</internalNodes>
           <leafValues>
-            -4.2308369278907776e-01 2.3017155006527901e-02</leafValues></_>
+            1.6509735584259033e-01 -7.6057255268096924e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 823 4.3225837871432304e-03</internalNodes>
+            0 -1 175 -5.6860953918658197e-05</internalNodes>
           <leafValues>
-            7.1166202425956726e-02 -1.5331153571605682e-01</leafValues></_>
+            9.8373718559741974e-02 -1.2615096569061279e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 824 -1.1566989123821259e-03</internalNodes>
+            0 -1 752 3.2983787357807159e-02</internalNodes>
           <leafValues>
-            1.5830828249454498e-01 -8.3369262516498566e-02</leafValues></_>
+            1.4269116334617138e-02 -8.6555063724517822e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 825 9.3381591141223907e-03</internalNodes>
+            0 -1 753 -5.5137770250439644e-03</internalNodes>
           <leafValues>
-            1.8732875585556030e-02 -5.4941636323928833e-01</leafValues></_>
+            -3.0116897821426392e-01 3.6130197346210480e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 683 -5.0221709534525871e-04</internalNodes>
+            0 -1 754 -2.6765267830342054e-03</internalNodes>
           <leafValues>
-            9.5715567469596863e-02 -1.1174529790878296e-01</leafValues></_>
+            2.1953703463077545e-01 -5.6288078427314758e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 826 -2.3079467937350273e-02</internalNodes>
+            0 -1 647 1.5825077891349792e-02</internalNodes>
           <leafValues>
-            2.0099289715290070e-01 -5.9256441891193390e-02</leafValues></_>
+            5.1452219486236572e-02 -2.5566875934600830e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 827 1.5633973479270935e-01</internalNodes>
+            0 -1 755 2.8632697649300098e-04</internalNodes>
           <leafValues>
-            2.8205806389451027e-02 -4.0395519137382507e-01</leafValues></_>
+            -1.0482114553451538e-01 1.1621131747961044e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 828 5.2923830226063728e-03</internalNodes>
+            0 -1 756 1.1751239001750946e-01</internalNodes>
           <leafValues>
-            5.0740044564008713e-02 -2.2050547599792480e-01</leafValues></_>
+            2.9551442712545395e-02 -4.0281200408935547e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 829 2.7425011992454529e-01</internalNodes>
+            0 -1 757 -3.5185057204216719e-03</internalNodes>
           <leafValues>
-            -6.1089199036359787e-02 2.1649844944477081e-01</leafValues></_>
+            2.1692995727062225e-01 -5.5442817509174347e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 830 -5.1806818693876266e-02</internalNodes>
+            0 -1 758 -2.1473383530974388e-02</internalNodes>
           <leafValues>
-            -4.6400195360183716e-01 2.5930864736437798e-02</leafValues></_>
+            -7.3239994049072266e-01 1.9738255068659782e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 831 -3.3939234912395477e-02</internalNodes>
+            0 -1 759 -3.1051291152834892e-03</internalNodes>
           <leafValues>
-            4.1939949989318848e-01 -3.0130505561828613e-02</leafValues></_>
+            -3.9050826430320740e-01 2.8201442211866379e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 832 -8.7221413850784302e-02</internalNodes>
+            0 -1 760 -3.8294496480375528e-03</internalNodes>
           <leafValues>
-            4.7194755077362061e-01 -2.2292766720056534e-02</leafValues></_>
+            -3.4956321120262146e-01 3.1412634998559952e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 833 -2.7886799070984125e-03</internalNodes>
+            0 -1 761 -5.5695706978440285e-03</internalNodes>
           <leafValues>
-            -2.7590700984001160e-01 4.7730565071105957e-02</leafValues></_>
+            1.4491435885429382e-01 -8.1615023314952850e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 834 6.4355358481407166e-03</internalNodes>
+            0 -1 762 5.2243492973502725e-05</internalNodes>
           <leafValues>
-            -5.4895281791687012e-02 2.4229995906352997e-01</leafValues></_>
+            -1.2949630618095398e-01 9.8384365439414978e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 835 1.2907197698950768e-02</internalNodes>
+            0 -1 763 -5.3063854575157166e-03</internalNodes>
           <leafValues>
-            2.6252895593643188e-02 -4.3963506817817688e-01</leafValues></_>
+            2.3239633440971375e-01 -5.5153544992208481e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 836 1.0512656532227993e-02</internalNodes>
+            0 -1 764 -4.6429278881987557e-05</internalNodes>
           <leafValues>
-            -5.0732642412185669e-02 2.4416798353195190e-01</leafValues></_>
+            9.9042929708957672e-02 -1.2786240875720978e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 837 -7.5185429304838181e-03</internalNodes>
+            0 -1 765 2.2685103118419647e-02</internalNodes>
           <leafValues>
-            1.7834997177124023e-01 -8.3857312798500061e-02</leafValues></_>
+            -9.6101075410842896e-02 1.4298026263713837e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 482 -1.0445837862789631e-02</internalNodes>
+            0 -1 766 2.0553935319185257e-03</internalNodes>
           <leafValues>
-            2.7375417947769165e-01 -5.1011778414249420e-02</leafValues></_>
+            -1.0080099850893021e-01 1.4027130603790283e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 838 1.0662404820322990e-02</internalNodes>
+            0 -1 767 -4.7936518676578999e-03</internalNodes>
           <leafValues>
-            2.2076854482293129e-02 -5.5527997016906738e-01</leafValues></_>
+            2.0582892000675201e-01 -5.5945068597793579e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 839 3.5807064268738031e-03</internalNodes>
+            0 -1 768 -6.2294945120811462e-02</internalNodes>
           <leafValues>
-            -7.7369555830955505e-02 1.5059725940227509e-01</leafValues></_>
+            -4.8162546753883362e-01 2.5183733552694321e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 840 1.9309245981276035e-03</internalNodes>
+            0 -1 769 -4.3072272092103958e-03</internalNodes>
           <leafValues>
-            4.2603455483913422e-02 -3.1543290615081787e-01</leafValues></_>
+            1.5793040394783020e-01 -8.1129081547260284e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 841 -1.2826254591345787e-02</internalNodes>
+            0 -1 770 -2.5771021842956543e-02</internalNodes>
           <leafValues>
-            -2.2204956412315369e-01 5.0181489437818527e-02</leafValues></_>
+            -5.6125837564468384e-01 2.5269007310271263e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 842 -4.8997099511325359e-03</internalNodes>
+            0 -1 771 5.0412560813128948e-04</internalNodes>
           <leafValues>
-            -3.4180909395217896e-01 3.2425306737422943e-02</leafValues></_>
+            5.9199091047048569e-02 -2.0139661431312561e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 843 -4.2376592755317688e-02</internalNodes>
+            0 -1 772 2.3601232096552849e-03</internalNodes>
           <leafValues>
-            -2.7722319960594177e-01 4.0677554905414581e-02</leafValues></_>
+            -7.8147672116756439e-02 1.4966902136802673e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 844 -3.5660322755575180e-03</internalNodes>
+            0 -1 773 -3.7526985397562385e-04</internalNodes>
           <leafValues>
-            -2.7685508131980896e-01 3.7325605750083923e-02</leafValues></_>
+            1.0480643808841705e-01 -1.1712130904197693e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 845 -1.6674444079399109e-02</internalNodes>
+            0 -1 767 5.1048756577074528e-03</internalNodes>
           <leafValues>
-            -8.8470619916915894e-01 1.2521793134510517e-02</leafValues></_>
+            -5.9321265667676926e-02 1.9674153625965118e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 846 1.6208518063649535e-03</internalNodes>
+            0 -1 70 -1.4288170496001840e-04</internalNodes>
           <leafValues>
-            -7.7211610972881317e-02 1.4337599277496338e-01</leafValues></_>
+            -1.6401952505111694e-01 7.1509219706058502e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 847 -1.9888456445187330e-03</internalNodes>
+            0 -1 774 -1.3772654533386230e-01</internalNodes>
           <leafValues>
-            1.3012343645095825e-01 -8.5685648024082184e-02</leafValues></_>
+            -7.5351387262344360e-01 1.4825774356722832e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 411 -3.7298345705494285e-04</internalNodes>
+            0 -1 775 6.7389188334345818e-03</internalNodes>
           <leafValues>
-            8.7307550013065338e-02 -1.2960296869277954e-01</leafValues></_>
+            2.3055309429764748e-02 -4.4228503108024597e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 848 1.5249419957399368e-02</internalNodes>
+            0 -1 50 1.2352032586932182e-02</internalNodes>
           <leafValues>
-            8.8082574307918549e-02 -1.4865764975547791e-01</leafValues></_>
+            -4.9159076064825058e-02 2.5473433732986450e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 849 -3.9537148550152779e-03</internalNodes>
+            0 -1 776 -8.7255127727985382e-03</internalNodes>
           <leafValues>
-            2.9960221052169800e-01 -4.5378699898719788e-02</leafValues></_>
+            -4.1867038607597351e-01 2.6745298877358437e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 850 -9.0901914518326521e-05</internalNodes>
+            0 -1 777 -9.2182904481887817e-03</internalNodes>
           <leafValues>
-            8.2639761269092560e-02 -1.4820401370525360e-01</leafValues></_>
+            1.6488148272037506e-01 -7.8645795583724976e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 851 1.1994410306215286e-02</internalNodes>
+            0 -1 778 1.0723860003054142e-02</internalNodes>
           <leafValues>
-            1.7228605225682259e-02 -5.9831237792968750e-01</leafValues></_>
+            -5.0679933279752731e-02 2.1212033927440643e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 852 5.0348509103059769e-03</internalNodes>
+            0 -1 779 -2.5182506069540977e-03</internalNodes>
           <leafValues>
-            2.1856391802430153e-02 -4.5522311329841614e-01</leafValues></_>
+            1.1394789814949036e-01 -1.0435996949672699e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 853 -1.5276730991899967e-03</internalNodes>
+            0 -1 218 -9.3729645013809204e-02</internalNodes>
           <leafValues>
-            1.2505987286567688e-01 -8.8269129395484924e-02</leafValues></_>
+            -5.1698386669158936e-01 2.1772757172584534e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 854 -7.9972647130489349e-02</internalNodes>
+            0 -1 780 -1.1077061295509338e-02</internalNodes>
           <leafValues>
-            -5.9948313236236572e-01 1.8506344407796860e-02</leafValues></_>
+            -6.1966228485107422e-01 1.3871254399418831e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 855 -6.2406975775957108e-03</internalNodes>
+            0 -1 781 1.4101947890594602e-03</internalNodes>
           <leafValues>
-            1.5455655753612518e-01 -6.8704828619956970e-02</leafValues></_>
+            -6.9691553711891174e-02 1.6159819066524506e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 856 1.8675755709409714e-02</internalNodes>
+            0 -1 782 -4.6542714699171484e-04</internalNodes>
           <leafValues>
-            -1.1202841252088547e-01 1.1786851286888123e-01</leafValues></_>
+            -1.8191048502922058e-01 6.7041255533695221e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 857 2.7433918789029121e-02</internalNodes>
+            0 -1 783 -1.7612126612220891e-05</internalNodes>
           <leafValues>
-            3.2687183469533920e-02 -3.2915955781936646e-01</leafValues></_></weakClassifiers></_>
+            9.2278696596622467e-02 -1.4400956034660339e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.1498760411050171e+00</stageThreshold>
+      <stageThreshold>-1.1591875161975622e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 858 -3.5073220729827881e-02</internalNodes>
+            0 -1 107 -4.6508878469467163e-02</internalNodes>
           <leafValues>
-            5.0517404079437256e-01 -7.7410981059074402e-02</leafValues></_>
+            3.3708921074867249e-01 -1.2231686711311340e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 859 -1.0083392262458801e-02</internalNodes>
+            0 -1 784 9.2466492205858231e-03</internalNodes>
           <leafValues>
-            3.9061975479125977e-01 -8.1052199006080627e-02</leafValues></_>
+            -6.8735167384147644e-02 4.2349433898925781e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 860 -9.6493950113654137e-03</internalNodes>
+            0 -1 785 3.1953514553606510e-03</internalNodes>
           <leafValues>
-            1.9618351757526398e-01 -1.2463302910327911e-01</leafValues></_>
+            -1.2014812976121902e-01 1.7571066319942474e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 861 -1.2160129845142365e-01</internalNodes>
+            0 -1 786 -2.3581016808748245e-02</internalNodes>
           <leafValues>
-            -6.6092133522033691e-01 1.3232159428298473e-02</leafValues></_>
+            2.6600471138954163e-01 -1.1558663845062256e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 862 -5.5434908717870712e-03</internalNodes>
+            0 -1 787 -8.6926771327853203e-03</internalNodes>
           <leafValues>
-            -3.2841277122497559e-01 5.9371653944253922e-02</leafValues></_>
+            1.4189720153808594e-01 -1.3417108356952667e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 863 2.8688530437648296e-03</internalNodes>
+            0 -1 788 6.1186463572084904e-03</internalNodes>
           <leafValues>
-            -9.1510504484176636e-02 1.9305171072483063e-01</leafValues></_>
+            4.8317316919565201e-02 -4.0491017699241638e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 864 -6.5998709201812744e-01</internalNodes>
+            0 -1 789 -3.6263903602957726e-03</internalNodes>
           <leafValues>
-            5.8098280429840088e-01 3.7364813033491373e-03</leafValues></_>
+            3.0374369025230408e-01 -5.0403315573930740e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 594 1.3890515081584454e-02</internalNodes>
+            0 -1 790 7.7094710431993008e-03</internalNodes>
           <leafValues>
-            -9.0766608715057373e-02 2.2357800602912903e-01</leafValues></_>
+            -9.1477818787097931e-02 2.0945374667644501e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 865 -7.2782086208462715e-03</internalNodes>
+            0 -1 791 -5.4569635540246964e-03</internalNodes>
           <leafValues>
-            1.2268689274787903e-01 -1.4555400609970093e-01</leafValues></_>
+            -3.9766377210617065e-01 4.6051029115915298e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 866 -2.5088619440793991e-03</internalNodes>
+            0 -1 792 -8.5484981536865234e-03</internalNodes>
           <leafValues>
-            -3.1709122657775879e-01 4.7891180962324142e-02</leafValues></_>
+            1.7981369793415070e-01 -8.6362697184085846e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 867 -4.9486076459288597e-03</internalNodes>
+            0 -1 793 3.7950344383716583e-02</internalNodes>
           <leafValues>
-            2.2850377857685089e-01 -6.5755821764469147e-02</leafValues></_>
+            -3.3384200185537338e-02 5.4542702436447144e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 175 5.0703100860118866e-03</internalNodes>
+            0 -1 794 5.8720406377688050e-04</internalNodes>
           <leafValues>
-            4.4208198785781860e-02 -2.9424574971199036e-01</leafValues></_>
+            7.5172632932662964e-02 -2.0903927087783813e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 868 -5.1106070168316364e-03</internalNodes>
+            0 -1 795 5.6710490025579929e-03</internalNodes>
           <leafValues>
-            -2.2317193448543549e-01 7.2519712150096893e-02</leafValues></_>
+            -3.8941577076911926e-02 3.4981358051300049e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 869 8.3891414105892181e-03</internalNodes>
+            0 -1 416 5.4545225575566292e-03</internalNodes>
           <leafValues>
-            2.8521584346890450e-02 -6.1645710468292236e-01</leafValues></_>
+            -7.4948385357856750e-02 2.0321564376354218e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 870 -1.4006714336574078e-03</internalNodes>
+            0 -1 796 -3.4147374331951141e-02</internalNodes>
           <leafValues>
-            1.4890119433403015e-01 -9.4631336629390717e-02</leafValues></_>
+            -3.1738591194152832e-01 4.9900852143764496e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 871 -8.5796916391700506e-04</internalNodes>
+            0 -1 797 -1.7612126612220891e-05</internalNodes>
           <leafValues>
-            1.7129307985305786e-01 -8.0865934491157532e-02</leafValues></_>
+            1.0581555962562561e-01 -1.5351958572864532e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 872 -5.5079287849366665e-03</internalNodes>
+            0 -1 798 1.7703674966469407e-03</internalNodes>
           <leafValues>
-            9.9690891802310944e-02 -1.4310120046138763e-01</leafValues></_>
+            -7.6589353382587433e-02 2.1187327802181244e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 873 3.3004507422447205e-03</internalNodes>
+            0 -1 799 3.8469981518574059e-04</internalNodes>
           <leafValues>
-            4.1151948273181915e-02 -3.3279827237129211e-01</leafValues></_>
+            7.0597216486930847e-02 -2.1980008482933044e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 874 -7.1290053892880678e-04</internalNodes>
+            0 -1 800 -5.4672546684741974e-04</internalNodes>
           <leafValues>
-            8.5122182965278625e-02 -1.5253756940364838e-01</leafValues></_>
+            1.0794992744922638e-01 -1.3814842700958252e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 875 1.4795841649174690e-02</internalNodes>
+            0 -1 801 -5.9168577194213867e-02</internalNodes>
           <leafValues>
-            -4.8817254602909088e-02 2.9610463976860046e-01</leafValues></_>
+            -3.7703251838684082e-01 3.8017559796571732e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 876 -2.2627052385360003e-03</internalNodes>
+            0 -1 802 -2.3752055130898952e-03</internalNodes>
           <leafValues>
-            1.3376739621162415e-01 -1.2660437822341919e-01</leafValues></_>
+            1.4691609144210815e-01 -1.0092952847480774e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 877 8.3561881911009550e-04</internalNodes>
+            0 -1 803 1.5372816051240079e-05</internalNodes>
           <leafValues>
-            -9.9900737404823303e-02 1.5336781740188599e-01</leafValues></_>
+            -1.3163536787033081e-01 1.1037240922451019e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 878 -2.3757901042699814e-02</internalNodes>
+            0 -1 804 2.3966684937477112e-02</internalNodes>
           <leafValues>
-            2.1950426697731018e-01 -6.3896246254444122e-02</leafValues></_>
+            6.8540684878826141e-02 -2.2232814133167267e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 879 2.9328994452953339e-02</internalNodes>
+            0 -1 805 1.5726145356893539e-02</internalNodes>
           <leafValues>
-            -6.8660430610179901e-02 2.0239923894405365e-01</leafValues></_>
+            -7.4213698506355286e-02 2.2343471646308899e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 714 -1.4393606688827276e-03</internalNodes>
+            0 -1 806 2.4020592682063580e-03</internalNodes>
           <leafValues>
-            -3.3737951517105103e-01 4.4024884700775146e-02</leafValues></_>
+            -7.8478835523128510e-02 1.7424866557121277e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 880 -7.1443274617195129e-02</internalNodes>
+            0 -1 807 -5.8930665545631200e-05</internalNodes>
           <leafValues>
-            -4.8061895370483398e-01 2.3774022236466408e-02</leafValues></_>
+            9.8883777856826782e-02 -1.4938884973526001e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 881 4.7125685960054398e-03</internalNodes>
+            0 -1 808 -7.6347487047314644e-03</internalNodes>
           <leafValues>
-            -7.1268528699874878e-02 1.8039250373840332e-01</leafValues></_>
+            1.2409271299839020e-01 -1.2836618721485138e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 882 -9.9287331104278564e-03</internalNodes>
+            0 -1 809 -1.2197081744670868e-01</internalNodes>
           <leafValues>
-            2.5975498557090759e-01 -6.1407230794429779e-02</leafValues></_>
+            -5.3475272655487061e-01 2.8748096898198128e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 883 -2.1513360552489758e-03</internalNodes>
+            0 -1 810 4.9544670619070530e-03</internalNodes>
           <leafValues>
-            -2.3856134712696075e-01 4.9761950969696045e-02</leafValues></_>
+            4.1117221117019653e-02 -3.2139903306961060e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 884 -1.9801504909992218e-02</internalNodes>
+            0 -1 811 1.6630033496767282e-03</internalNodes>
           <leafValues>
-            -6.4689183235168457e-01 1.9705675542354584e-02</leafValues></_>
+            -1.0770870745182037e-01 1.2174439430236816e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 885 -4.2079444974660873e-02</internalNodes>
+            0 -1 812 1.0901350760832429e-03</internalNodes>
           <leafValues>
-            -4.1934508085250854e-01 2.3861490190029144e-02</leafValues></_>
+            5.3555112332105637e-02 -2.8914999961853027e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 769 2.2113997489213943e-02</internalNodes>
+            0 -1 813 2.2870753891766071e-03</internalNodes>
           <leafValues>
-            -3.0634056776762009e-02 4.0683996677398682e-01</leafValues></_>
+            -1.0706526786088943e-01 1.3378947973251343e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 886 -3.0795024940744042e-04</internalNodes>
+            0 -1 814 -4.2185142636299133e-02</internalNodes>
           <leafValues>
-            1.0168680548667908e-01 -1.1883548647165298e-01</leafValues></_>
+            1.4783480763435364e-01 -1.0083717852830887e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 887 -1.7157739400863647e-01</internalNodes>
+            0 -1 815 2.0155070524197072e-04</internalNodes>
           <leafValues>
-            2.6189613342285156e-01 -4.7749042510986328e-02</leafValues></_>
+            -1.2628503143787384e-01 1.4466945827007294e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 888 -3.1340360874310136e-04</internalNodes>
+            0 -1 505 -3.0693170265294611e-04</internalNodes>
           <leafValues>
-            1.2260278314352036e-01 -1.1465101689100266e-01</leafValues></_>
+            1.2099152803421021e-01 -1.1105522513389587e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 889 4.4325720518827438e-03</internalNodes>
+            0 -1 816 -8.8385734707117081e-03</internalNodes>
           <leafValues>
-            -6.0364466160535812e-02 1.9135110080242157e-01</leafValues></_>
+            -1.5420062839984894e-01 9.1925777494907379e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 890 -8.8726068497635424e-05</internalNodes>
+            0 -1 817 1.1144188046455383e-01</internalNodes>
           <leafValues>
-            8.6908876895904541e-02 -1.5549659729003906e-01</leafValues></_>
+            2.5319188833236694e-02 -5.4687124490737915e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 891 1.1859311780426651e-04</internalNodes>
+            0 -1 818 -1.5389971435070038e-02</internalNodes>
           <leafValues>
-            7.4033379554748535e-02 -1.4265982806682587e-01</leafValues></_>
+            -1.9707351922988892e-01 6.2655068933963776e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 892 -1.5406413003802299e-02</internalNodes>
+            0 -1 819 -1.2887972593307495e-01</internalNodes>
           <leafValues>
-            1.2417458742856979e-01 -8.8853441178798676e-02</leafValues></_>
+            -5.8593893051147461e-01 1.8284188583493233e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 893 3.3210238907486200e-03</internalNodes>
+            0 -1 820 -4.6265438199043274e-02</internalNodes>
           <leafValues>
-            -6.9224387407302856e-02 1.7074564099311829e-01</leafValues></_>
+            -5.9756058454513550e-01 1.7254345118999481e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 381 7.2261523455381393e-03</internalNodes>
+            0 -1 821 9.4905756413936615e-03</internalNodes>
           <leafValues>
-            -6.8605974316596985e-02 1.7184433341026306e-01</leafValues></_>
+            5.0833426415920258e-02 -2.2913685441017151e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 894 5.8471495285630226e-03</internalNodes>
+            0 -1 822 -7.9118739813566208e-03</internalNodes>
           <leafValues>
-            6.6881559789180756e-02 -1.7208138108253479e-01</leafValues></_>
+            2.7563121914863586e-01 -4.6419337391853333e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 895 -4.0423107566311955e-04</internalNodes>
+            0 -1 823 -2.1031465381383896e-02</internalNodes>
           <leafValues>
-            -1.8804842233657837e-01 6.3742406666278839e-02</leafValues></_>
+            -7.1787327527999878e-01 2.0407436415553093e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 896 3.1984059605747461e-03</internalNodes>
+            0 -1 824 2.9196232557296753e-02</internalNodes>
           <leafValues>
-            -8.1946939229965210e-02 1.5777893364429474e-01</leafValues></_>
+            9.6149835735559464e-03 -8.8094705343246460e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 897 1.2539041927084327e-03</internalNodes>
+            0 -1 825 -7.0832725614309311e-03</internalNodes>
           <leafValues>
-            4.1939184069633484e-02 -2.7313080430030823e-01</leafValues></_>
+            3.4797376394271851e-01 -3.7565618753433228e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 898 5.5218683555722237e-03</internalNodes>
+            0 -1 826 4.4694910757243633e-03</internalNodes>
           <leafValues>
-            -5.2886329591274261e-02 2.2618147730827332e-01</leafValues></_>
+            -6.8187102675437927e-02 1.7168599367141724e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 899 -2.9033340979367495e-03</internalNodes>
+            0 -1 827 -1.9065424799919128e-02</internalNodes>
           <leafValues>
-            1.2003479897975922e-01 -9.2923074960708618e-02</leafValues></_>
+            1.4854109287261963e-01 -8.2887984812259674e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 900 1.6335125546902418e-03</internalNodes>
+            0 -1 828 5.2538013551384211e-04</internalNodes>
           <leafValues>
-            -7.6538622379302979e-02 1.4777767658233643e-01</leafValues></_>
+            -1.0846854001283646e-01 1.1506814509630203e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 901 -1.7716835718601942e-03</internalNodes>
+            0 -1 829 -1.4580617425963283e-04</internalNodes>
           <leafValues>
-            1.0614208132028580e-01 -1.1249890178442001e-01</leafValues></_>
+            -1.6262261569499969e-01 7.3315434157848358e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 36 -6.7998431622982025e-03</internalNodes>
+            0 -1 830 -3.6435304209589958e-03</internalNodes>
           <leafValues>
-            -3.6605998873710632e-01 3.1919039785861969e-02</leafValues></_>
+            1.2548796832561493e-01 -1.0362501442432404e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 902 1.8070046789944172e-03</internalNodes>
+            0 -1 831 -5.4303472861647606e-03</internalNodes>
           <leafValues>
-            -9.4100922346115112e-02 1.2009833008050919e-01</leafValues></_>
+            -3.8798666000366211e-01 2.9962558299303055e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 903 6.8444516509771347e-03</internalNodes>
+            0 -1 832 -9.5204412937164307e-03</internalNodes>
           <leafValues>
-            -7.2169601917266846e-02 2.0174260437488556e-01</leafValues></_>
+            -2.7816152572631836e-01 4.1935358196496964e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 904 -1.6731344163417816e-02</internalNodes>
+            0 -1 833 -1.6730031347833574e-04</internalNodes>
           <leafValues>
-            -2.4280793964862823e-01 6.4311511814594269e-02</leafValues></_>
+            7.4529513716697693e-02 -1.5147012472152710e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 905 1.6952415928244591e-02</internalNodes>
+            0 -1 664 -6.8656692747026682e-05</internalNodes>
           <leafValues>
-            7.1709856390953064e-02 -2.2159793972969055e-01</leafValues></_>
+            9.2036165297031403e-02 -1.2870192527770996e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 399 -4.7225231537595391e-04</internalNodes>
+            0 -1 834 1.1944778263568878e-02</internalNodes>
           <leafValues>
-            -2.4415490031242371e-01 5.3359750658273697e-02</leafValues></_>
+            -5.6759614497423172e-02 2.2084760665893555e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 906 1.7612126612220891e-05</internalNodes>
+            0 -1 835 -5.1819225773215294e-03</internalNodes>
           <leafValues>
-            -1.4812053740024567e-01 9.3442052602767944e-02</leafValues></_>
+            1.7984735965728760e-01 -7.2875946760177612e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 907 1.3913934119045734e-02</internalNodes>
+            0 -1 836 6.2619435787200928e-01</internalNodes>
           <leafValues>
-            1.4767777174711227e-02 -7.3114210367202759e-01</leafValues></_>
+            -1.9528094679117203e-02 5.9512799978256226e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 908 -1.0230557993054390e-02</internalNodes>
+            0 -1 837 1.9994166214019060e-03</internalNodes>
           <leafValues>
-            1.2177914381027222e-01 -8.9244313538074493e-02</leafValues></_>
+            -7.5425788760185242e-02 1.5768110752105713e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 271 8.5182907059788704e-03</internalNodes>
+            0 -1 838 4.5142346061766148e-03</internalNodes>
           <leafValues>
-            -6.6778279840946198e-02 2.2032904624938965e-01</leafValues></_>
+            3.2471518963575363e-02 -3.6116275191307068e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 909 -9.9655769765377045e-02</internalNodes>
+            0 -1 839 2.2242767736315727e-03</internalNodes>
           <leafValues>
-            -5.1135361194610596e-01 2.4775546044111252e-02</leafValues></_>
+            3.0394909903407097e-02 -3.4150978922843933e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 910 -6.1625637114048004e-02</internalNodes>
+            0 -1 840 -7.3210649192333221e-02</internalNodes>
           <leafValues>
-            -3.8058161735534668e-01 2.7992628514766693e-02</leafValues></_>
+            -3.2732450962066650e-01 3.2631795853376389e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 911 7.2310809046030045e-03</internalNodes>
+            0 -1 841 2.7199028991162777e-03</internalNodes>
           <leafValues>
-            2.4585746228694916e-02 -4.4919338822364807e-01</leafValues></_>
+            -9.0648882091045380e-02 1.4610596001148224e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 912 1.1401162482798100e-03</internalNodes>
+            0 -1 842 -3.0929551576264203e-04</internalNodes>
           <leafValues>
-            -9.4709679484367371e-02 1.1531953513622284e-01</leafValues></_>
+            1.0835979133844376e-01 -1.2542127072811127e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 913 1.2886435724794865e-03</internalNodes>
+            0 -1 843 5.6181480176746845e-03</internalNodes>
           <leafValues>
-            -6.3865989446640015e-02 2.0286093652248383e-01</leafValues></_>
+            -5.5407386273145676e-02 2.2821740806102753e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 914 -2.1457681432366371e-03</internalNodes>
+            0 -1 844 -8.0720838159322739e-03</internalNodes>
           <leafValues>
-            1.8680134415626526e-01 -6.5064102411270142e-02</leafValues></_>
+            1.1061540246009827e-01 -1.0659891366958618e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 915 1.0800631716847420e-03</internalNodes>
+            0 -1 845 1.8948658180306666e-05</internalNodes>
           <leafValues>
-            4.5378446578979492e-02 -2.5254806876182556e-01</leafValues></_>
+            -1.3656313717365265e-01 9.6646480262279510e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 916 7.3486873880028725e-03</internalNodes>
+            0 -1 846 6.7703553941100836e-04</internalNodes>
           <leafValues>
-            -5.4603368043899536e-02 2.0779481530189514e-01</leafValues></_>
+            6.2910981476306915e-02 -2.1401955187320709e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 917 -2.1484224125742912e-02</internalNodes>
+            0 -1 847 4.2589079588651657e-02</internalNodes>
           <leafValues>
-            -5.9323203563690186e-01 2.2318774834275246e-02</leafValues></_>
+            2.3672077804803848e-02 -4.5452469587326050e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 918 -2.9218632262200117e-03</internalNodes>
+            0 -1 848 -3.6063003353774548e-03</internalNodes>
           <leafValues>
-            1.6604492068290710e-01 -7.8392975032329559e-02</leafValues></_>
+            2.0916563272476196e-01 -5.9692837297916412e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 919 -8.4399059414863586e-03</internalNodes>
+            0 -1 849 1.5788763761520386e-02</internalNodes>
           <leafValues>
-            -5.7481700181961060e-01 1.9403301179409027e-02</leafValues></_>
+            2.3162668570876122e-02 -5.5864465236663818e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 920 -3.8634799420833588e-04</internalNodes>
+            0 -1 850 -4.2791687883436680e-03</internalNodes>
           <leafValues>
-            -1.6829234361648560e-01 6.1815183609724045e-02</leafValues></_>
+            2.2010004520416260e-01 -5.7081088423728943e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 921 -1.7302101477980614e-02</internalNodes>
+            0 -1 851 -1.7448525875806808e-02</internalNodes>
           <leafValues>
-            -4.4729062914848328e-01 2.2773358970880508e-02</leafValues></_>
+            -6.2390989065170288e-01 2.0200204104185104e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 922 8.4481611847877502e-03</internalNodes>
+            0 -1 852 2.1673007868230343e-03</internalNodes>
           <leafValues>
-            -4.4109851121902466e-02 2.4653290212154388e-01</leafValues></_>
+            4.0749024599790573e-02 -2.7985525131225586e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 923 -1.4085046947002411e-01</internalNodes>
+            0 -1 853 6.7643690854310989e-03</internalNodes>
           <leafValues>
-            4.0470135211944580e-01 -2.7385825291275978e-02</leafValues></_>
+            -3.8971990346908569e-02 3.0235528945922852e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 924 2.4514356255531311e-01</internalNodes>
+            0 -1 854 -1.8756343051791191e-02</internalNodes>
           <leafValues>
-            -2.3611707612872124e-02 4.6108248829841614e-01</leafValues></_>
+            -6.0604536533355713e-01 2.2018644958734512e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 925 -1.3646722072735429e-03</internalNodes>
+            0 -1 855 4.0071983821690083e-03</internalNodes>
           <leafValues>
-            1.3267064094543457e-01 -9.5536604523658752e-02</leafValues></_>
+            4.1115306317806244e-02 -2.5424084067344666e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 926 -4.1407346725463867e-02</internalNodes>
+            0 -1 856 -1.5125654172152281e-03</internalNodes>
           <leafValues>
-            -5.6298089027404785e-01 1.5667002648115158e-02</leafValues></_>
+            1.6728125512599945e-01 -6.4136877655982971e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 927 -6.9865390658378601e-02</internalNodes>
+            0 -1 857 -9.3035876750946045e-02</internalNodes>
           <leafValues>
-            -5.2017855644226074e-01 1.8350442871451378e-02</leafValues></_>
+            -7.1293711662292480e-01 1.7956506460905075e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 928 3.4397647250443697e-03</internalNodes>
+            0 -1 858 -3.9226815104484558e-02</internalNodes>
           <leafValues>
-            -6.7303709685802460e-02 1.8100439012050629e-01</leafValues></_>
+            -6.7640203237533569e-01 1.2023240327835083e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 929 -1.3501879759132862e-02</internalNodes>
+            0 -1 859 -1.0997408628463745e-01</internalNodes>
           <leafValues>
-            1.4523500204086304e-01 -7.0273645222187042e-02</leafValues></_>
+            -4.3003141880035400e-01 2.2723324596881866e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 930 -2.0543186110444367e-05</internalNodes>
+            0 -1 860 -1.3300423324108124e-01</internalNodes>
           <leafValues>
-            9.3429774045944214e-02 -1.3709941506385803e-01</leafValues></_>
+            -4.2791140079498291e-01 2.5878416374325752e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 931 -3.6547579802572727e-03</internalNodes>
+            0 -1 861 -9.4887800514698029e-02</internalNodes>
           <leafValues>
-            1.6381110250949860e-01 -6.8011641502380371e-02</leafValues></_>
+            -4.9373629689216614e-01 2.1377691999077797e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 932 -5.1471637561917305e-03</internalNodes>
+            0 -1 736 8.5401432588696480e-03</internalNodes>
           <leafValues>
-            1.3526163995265961e-01 -7.7200859785079956e-02</leafValues></_>
+            -7.2831548750400543e-02 1.6626276075839996e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 933 2.2331267246045172e-05</internalNodes>
+            0 -1 862 9.4466777518391609e-03</internalNodes>
           <leafValues>
-            -1.0346408933401108e-01 1.0967670381069183e-01</leafValues></_>
+            -7.5592935085296631e-02 1.7126478254795074e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 934 -2.1520603448152542e-02</internalNodes>
+            0 -1 863 5.7635856792330742e-03</internalNodes>
           <leafValues>
-            -7.5117015838623047e-01 1.4847834594547749e-02</leafValues></_>
+            -6.3709445297718048e-02 2.0541420578956604e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 935 -5.6760590523481369e-02</internalNodes>
+            0 -1 864 5.7095633819699287e-03</internalNodes>
           <leafValues>
-            6.0370951890945435e-01 -1.9384751096367836e-02</leafValues></_>
+            3.2862603664398193e-02 -4.2772763967514038e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 936 1.8031504005193710e-02</internalNodes>
+            0 -1 865 -5.9663904830813408e-03</internalNodes>
           <leafValues>
-            -1.1292780190706253e-01 1.0099480301141739e-01</leafValues></_>
+            1.2204524874687195e-01 -9.3523360788822174e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 937 2.3322547785937786e-03</internalNodes>
+            0 -1 866 -2.4835503101348877e-01</internalNodes>
           <leafValues>
-            -7.1860775351524353e-02 1.6246709227561951e-01</leafValues></_>
+            -3.1307274103164673e-01 4.0955651551485062e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 938 -3.5516086965799332e-02</internalNodes>
+            0 -1 867 -7.1809021756052971e-04</internalNodes>
           <leafValues>
-            -4.2942622303962708e-01 2.6029873639345169e-02</leafValues></_>
+            -2.7400892972946167e-01 4.0982186794281006e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 939 4.1206297464668751e-03</internalNodes>
+            0 -1 868 5.3196423687040806e-03</internalNodes>
           <leafValues>
-            6.9519385695457458e-02 -1.4353208243846893e-01</leafValues></_>
+            -4.6274170279502869e-02 2.2865319252014160e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 940 3.8709600630681962e-05</internalNodes>
+            0 -1 869 7.9172186087816954e-04</internalNodes>
           <leafValues>
-            -1.3251514732837677e-01 8.4816552698612213e-02</leafValues></_>
+            -8.0406874418258667e-02 1.4905513823032379e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 941 2.3945155553519726e-03</internalNodes>
+            0 -1 453 -2.1352723240852356e-02</internalNodes>
           <leafValues>
-            -5.4739046841859818e-02 2.0730817317962646e-01</leafValues></_>
+            3.1028130650520325e-01 -3.5314656794071198e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 942 3.0914563685655594e-03</internalNodes>
+            0 -1 870 -2.2855312563478947e-03</internalNodes>
           <leafValues>
-            -9.6174240112304688e-02 1.0789275914430618e-01</leafValues></_>
+            1.0008909553289413e-01 -1.0631416738033295e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 7.5040920637547970e-04</internalNodes>
+            0 -1 871 -2.3804581724107265e-03</internalNodes>
           <leafValues>
-            3.8526330143213272e-02 -2.7718219161033630e-01</leafValues></_>
+            1.5732105076313019e-01 -7.2475023567676544e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 943 -2.2307273466140032e-03</internalNodes>
+            0 -1 872 1.0313113452866673e-03</internalNodes>
           <leafValues>
-            1.5962718427181244e-01 -6.4783670008182526e-02</leafValues></_>
+            3.7683255970478058e-02 -2.9328396916389465e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 435 -7.4579998850822449e-02</internalNodes>
+            0 -1 873 -1.8654899904504418e-03</internalNodes>
           <leafValues>
-            -5.7610535621643066e-01 1.9876452162861824e-02</leafValues></_>
+            2.2317695617675781e-01 -5.0162695348262787e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 944 4.0162118966691196e-04</internalNodes>
+            0 -1 557 -3.2873754389584064e-04</internalNodes>
           <leafValues>
-            4.3670572340488434e-02 -2.2249455749988556e-01</leafValues></_>
+            -1.7176689207553864e-01 6.5772019326686859e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 945 -1.0392449796199799e-02</internalNodes>
+            0 -1 874 -9.2292428016662598e-03</internalNodes>
           <leafValues>
-            -4.1837659478187561e-01 2.2527165710926056e-02</leafValues></_>
+            2.6446691155433655e-01 -4.2577710002660751e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 946 -7.1716934442520142e-02</internalNodes>
+            0 -1 875 -1.8181428313255310e-02</internalNodes>
           <leafValues>
-            -5.2222198247909546e-01 1.7386447638273239e-02</leafValues></_>
+            -4.0886166691780090e-01 2.6203494518995285e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 667 2.8118165209889412e-04</internalNodes>
+            0 -1 876 1.4742602594196796e-02</internalNodes>
           <leafValues>
-            -1.1163152009248734e-01 9.7226694226264954e-02</leafValues></_></weakClassifiers></_></stages>
+            -4.1778009384870529e-02 2.5883689522743225e-01</leafValues></_></weakClassifiers></_>
+    <_>
+      <maxWeakCount>100</maxWeakCount>
+      <stageThreshold>-1.1684961756691337e+00</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>
+            0 -1 877 -2.8803309425711632e-02</internalNodes>
+          <leafValues>
+            3.9583334326744080e-01 -9.4059407711029053e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 878 -3.4502047300338745e-01</internalNodes>
+          <leafValues>
+            4.9191784858703613e-01 -5.8524183928966522e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 879 4.4689483940601349e-02</internalNodes>
+          <leafValues>
+            -1.3425253331661224e-01 1.9433677196502686e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 880 6.8629668094217777e-03</internalNodes>
+          <leafValues>
+            -8.8224954903125763e-02 2.4379634857177734e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 9 7.5772656127810478e-03</internalNodes>
+          <leafValues>
+            -1.0193678736686707e-01 2.2262994945049286e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 881 -2.4710302241146564e-03</internalNodes>
+          <leafValues>
+            1.2409068644046783e-01 -1.4614875614643097e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 882 1.1330338194966316e-02</internalNodes>
+          <leafValues>
+            -3.9886102080345154e-02 3.6438861489295959e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 883 9.6476189792156219e-03</internalNodes>
+          <leafValues>
+            -6.4858973026275635e-02 2.7745339274406433e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 884 -1.9257590174674988e-03</internalNodes>
+          <leafValues>
+            1.7558497190475464e-01 -1.0142774134874344e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 201 1.5448813792318106e-03</internalNodes>
+          <leafValues>
+            7.3000706732273102e-02 -2.9093378782272339e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 885 -9.7404971718788147e-02</internalNodes>
+          <leafValues>
+            -7.8678834438323975e-01 8.5805784910917282e-03</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 886 -2.5069899857044220e-03</internalNodes>
+          <leafValues>
+            -3.2946410775184631e-01 4.5046020299196243e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 887 1.4269924722611904e-03</internalNodes>
+          <leafValues>
+            -7.3744513094425201e-02 1.9153937697410583e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 888 -2.8656406793743372e-03</internalNodes>
+          <leafValues>
+            2.1622318029403687e-01 -7.0060856640338898e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 889 -6.6090235486626625e-03</internalNodes>
+          <leafValues>
+            -2.7901554107666016e-01 6.7075327038764954e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 890 -4.0608858689665794e-03</internalNodes>
+          <leafValues>
+            -4.0936508774757385e-01 2.4196401238441467e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 891 2.3544202558696270e-03</internalNodes>
+          <leafValues>
+            -7.5064226984977722e-02 1.9721804559230804e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 892 -3.4818602725863457e-03</internalNodes>
+          <leafValues>
+            1.4835759997367859e-01 -1.0587274283170700e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 578 -1.4132645726203918e-01</internalNodes>
+          <leafValues>
+            3.8995870947837830e-01 -4.6706072986125946e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 432 1.0120116174221039e-02</internalNodes>
+          <leafValues>
+            -6.7032203078269958e-02 2.0216134190559387e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 893 -3.5265078768134117e-03</internalNodes>
+          <leafValues>
+            -3.9705389738082886e-01 3.6100815981626511e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 894 3.8018170744180679e-03</internalNodes>
+          <leafValues>
+            -6.5312728285789490e-02 2.0973327755928040e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 895 4.8716500401496887e-02</internalNodes>
+          <leafValues>
+            3.5264104604721069e-02 -4.3481048941612244e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 303 -1.0438760742545128e-02</internalNodes>
+          <leafValues>
+            1.4750716090202332e-01 -9.2427290976047516e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 896 -6.5905012190341949e-02</internalNodes>
+          <leafValues>
+            -5.4019343852996826e-01 2.3367870599031448e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 897 3.7539773620665073e-04</internalNodes>
+          <leafValues>
+            6.1396121978759766e-02 -2.0076203346252441e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 291 -2.2010094835422933e-04</internalNodes>
+          <leafValues>
+            1.1165994405746460e-01 -1.0970802605152130e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 898 -2.9309066012501717e-03</internalNodes>
+          <leafValues>
+            1.6557404398918152e-01 -8.5419431328773499e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 899 -2.8304627630859613e-04</internalNodes>
+          <leafValues>
+            -1.9245436787605286e-01 6.9897674024105072e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 900 -9.1158486902713776e-03</internalNodes>
+          <leafValues>
+            1.0436212271451950e-01 -1.1711245030164719e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 496 2.8594143223017454e-03</internalNodes>
+          <leafValues>
+            3.7595722824335098e-02 -3.3806362748146057e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 901 2.0650210790336132e-03</internalNodes>
+          <leafValues>
+            -8.4312275052070618e-02 1.4372445642948151e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 902 -2.8021819889545441e-02</internalNodes>
+          <leafValues>
+            2.8328835964202881e-01 -4.8956517130136490e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 903 1.4013104140758514e-02</internalNodes>
+          <leafValues>
+            2.4226022884249687e-02 -5.1514023542404175e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 904 1.9275031518191099e-03</internalNodes>
+          <leafValues>
+            -7.3911421000957489e-02 1.7705662548542023e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 905 1.9027151574846357e-04</internalNodes>
+          <leafValues>
+            -1.3367401063442230e-01 1.0588826984167099e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 906 -7.7393711544573307e-03</internalNodes>
+          <leafValues>
+            2.6691085100173950e-01 -5.8755274862051010e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 907 2.3024454712867737e-03</internalNodes>
+          <leafValues>
+            -9.9730938673019409e-02 1.3864527642726898e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 908 3.0727824196219444e-04</internalNodes>
+          <leafValues>
+            -1.3408842682838440e-01 1.0236906260251999e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 909 -1.1199398431926966e-03</internalNodes>
+          <leafValues>
+            1.2571439146995544e-01 -1.1893910169601440e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 910 -3.6168079823255539e-03</internalNodes>
+          <leafValues>
+            2.7350714802742004e-01 -4.9737464636564255e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 911 -1.7358942423015833e-03</internalNodes>
+          <leafValues>
+            -2.2098204493522644e-01 5.7453036308288574e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 912 1.3409922830760479e-03</internalNodes>
+          <leafValues>
+            3.7853773683309555e-02 -3.2814741134643555e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 913 1.0959770530462265e-02</internalNodes>
+          <leafValues>
+            8.3248123526573181e-02 -1.4418204128742218e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 914 -6.9756584707647562e-04</internalNodes>
+          <leafValues>
+            1.5109479427337646e-01 -9.9492847919464111e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 846 -2.6393204461783171e-04</internalNodes>
+          <leafValues>
+            -1.7163275182247162e-01 7.1610987186431885e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 915 3.3223386853933334e-03</internalNodes>
+          <leafValues>
+            -1.1941851675510406e-01 1.0525087267160416e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 916 3.1925424933433533e-02</internalNodes>
+          <leafValues>
+            3.4036118537187576e-02 -3.2560658454895020e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 378 4.3559283949434757e-03</internalNodes>
+          <leafValues>
+            -6.9857604801654816e-02 1.6660544276237488e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 917 -1.8627147073857486e-04</internalNodes>
+          <leafValues>
+            9.8282098770141602e-02 -1.4154385030269623e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 918 -3.7020207382738590e-03</internalNodes>
+          <leafValues>
+            2.1464595198631287e-01 -6.0202497988939285e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 919 -6.1550259124487638e-04</internalNodes>
+          <leafValues>
+            8.9031197130680084e-02 -1.5814910829067230e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 920 -1.8486950546503067e-02</internalNodes>
+          <leafValues>
+            1.2831917405128479e-01 -1.1191210895776749e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 921 4.9411305226385593e-03</internalNodes>
+          <leafValues>
+            -7.2800733149051666e-02 1.7749337852001190e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 297 3.5181215498596430e-03</internalNodes>
+          <leafValues>
+            -5.1419205963611603e-02 2.0245575904846191e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 742 -7.2885217377915978e-05</internalNodes>
+          <leafValues>
+            9.4230368733406067e-02 -1.4425528049468994e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 922 -5.5704060941934586e-03</internalNodes>
+          <leafValues>
+            9.8147429525852203e-02 -1.2237257510423660e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 923 4.5965365134179592e-03</internalNodes>
+          <leafValues>
+            3.1705547124147415e-02 -4.1864717006683350e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 924 1.7388217151165009e-02</internalNodes>
+          <leafValues>
+            1.3877375982701778e-02 -7.0271039009094238e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 925 1.8051221966743469e-01</internalNodes>
+          <leafValues>
+            3.3248603343963623e-02 -2.9377472400665283e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 926 -3.2941617071628571e-02</internalNodes>
+          <leafValues>
+            1.8622203171253204e-01 -5.6902453303337097e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 927 4.2258314788341522e-03</internalNodes>
+          <leafValues>
+            -8.4831185638904572e-02 1.5565884113311768e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 928 1.2493417598307133e-02</internalNodes>
+          <leafValues>
+            2.7655242010951042e-02 -4.2749583721160889e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 666 -1.8845960497856140e-02</internalNodes>
+          <leafValues>
+            -2.3163889348506927e-01 4.7454219311475754e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 929 -2.7327232062816620e-02</internalNodes>
+          <leafValues>
+            -8.2734107971191406e-01 9.9653499200940132e-03</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 930 -7.9266279935836792e-03</internalNodes>
+          <leafValues>
+            1.5121830999851227e-01 -6.9674067199230194e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 931 -6.2676132074557245e-05</internalNodes>
+          <leafValues>
+            8.8021762669086456e-02 -1.3577294349670410e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 932 9.1893691569566727e-04</internalNodes>
+          <leafValues>
+            -6.1715751886367798e-02 1.7984545230865479e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 933 -7.6898679253645241e-05</internalNodes>
+          <leafValues>
+            8.4409959614276886e-02 -1.6380715370178223e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 934 -1.2646012473851442e-03</internalNodes>
+          <leafValues>
+            1.6959574818611145e-01 -7.0182345807552338e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 935 3.2911798916757107e-03</internalNodes>
+          <leafValues>
+            8.5506618022918701e-02 -1.3804566860198975e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 936 2.3154104128479958e-03</internalNodes>
+          <leafValues>
+            -1.1924917995929718e-01 9.0658739209175110e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 937 3.4111565910279751e-03</internalNodes>
+          <leafValues>
+            -5.7263147085905075e-02 1.8911534547805786e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 938 -3.7914104759693146e-03</internalNodes>
+          <leafValues>
+            1.9607543945312500e-01 -5.9759877622127533e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 939 -2.3958028852939606e-01</internalNodes>
+          <leafValues>
+            -4.9793943762779236e-01 1.9957428798079491e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 940 3.4027481451630592e-03</internalNodes>
+          <leafValues>
+            2.2496402263641357e-02 -4.5871388912200928e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 941 3.6866769194602966e-01</internalNodes>
+          <leafValues>
+            -2.2434104233980179e-02 5.0700491666793823e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 942 2.0570738706737757e-04</internalNodes>
+          <leafValues>
+            8.1459857523441315e-02 -1.3024364411830902e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 943 3.4125309437513351e-02</internalNodes>
+          <leafValues>
+            -2.2871199995279312e-02 5.0845950841903687e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 944 3.9293331792578101e-04</internalNodes>
+          <leafValues>
+            -1.1512451618909836e-01 1.0697773844003677e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 945 1.3169673085212708e-01</internalNodes>
+          <leafValues>
+            3.3847831189632416e-02 -3.1966161727905273e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 946 8.5777603089809418e-03</internalNodes>
+          <leafValues>
+            -4.6897765249013901e-02 2.3206871747970581e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 947 4.7467905096709728e-03</internalNodes>
+          <leafValues>
+            2.9037352651357651e-02 -3.7679189443588257e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 948 -1.8207140266895294e-01</internalNodes>
+          <leafValues>
+            -6.8274199962615967e-01 1.3731659390032291e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 949 -7.1855083107948303e-02</internalNodes>
+          <leafValues>
+            -5.1489496231079102e-01 1.7725296318531036e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 496 -7.1139582432806492e-03</internalNodes>
+          <leafValues>
+            -5.8896213769912720e-01 1.5037450008094311e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 950 -1.6584491822868586e-03</internalNodes>
+          <leafValues>
+            -1.2100763618946075e-01 8.4922559559345245e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 951 -6.8386219441890717e-02</internalNodes>
+          <leafValues>
+            -3.9223930239677429e-01 2.7744431048631668e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 952 -2.3446888662874699e-03</internalNodes>
+          <leafValues>
+            1.9275279343128204e-01 -6.4903445541858673e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 953 -1.5998816117644310e-02</internalNodes>
+          <leafValues>
+            -5.0406861305236816e-01 2.1014932543039322e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 954 2.0728851668536663e-03</internalNodes>
+          <leafValues>
+            -6.9476470351219177e-02 1.5888060629367828e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 955 -6.6783735528588295e-03</internalNodes>
+          <leafValues>
+            3.2632067799568176e-01 -3.2555688172578812e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 956 2.6301944255828857e-01</internalNodes>
+          <leafValues>
+            -1.8331298604607582e-02 5.4356044530868530e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 957 -4.5766651630401611e-01</internalNodes>
+          <leafValues>
+            -8.2770860195159912e-01 1.5696456655859947e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 958 1.3327580690383911e-01</internalNodes>
+          <leafValues>
+            1.2608202174305916e-02 -6.1524653434753418e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 959 -3.8090503949206322e-05</internalNodes>
+          <leafValues>
+            8.1359349191188812e-02 -1.2921279668807983e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 960 -2.8670001775026321e-03</internalNodes>
+          <leafValues>
+            -2.4826970696449280e-01 4.3790634721517563e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 961 -1.0577063262462616e-01</internalNodes>
+          <leafValues>
+            7.2779232263565063e-01 -1.5359719283878803e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 962 -3.5626206547021866e-02</internalNodes>
+          <leafValues>
+            3.5737407207489014e-01 -2.8421681374311447e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 963 -1.2097854167222977e-02</internalNodes>
+          <leafValues>
+            -5.2319949865341187e-01 2.2048961371183395e-02</leafValues></_></weakClassifiers></_>
+    <_>
+      <maxWeakCount>100</maxWeakCount>
+      <stageThreshold>-1.2250508731231093e+00</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>
+            0 -1 964 -5.5085029453039169e-03</internalNodes>
+          <leafValues>
+            3.4308779239654541e-01 -1.1299435049295425e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 965 -5.9544863179326057e-03</internalNodes>
+          <leafValues>
+            1.9859415292739868e-01 -1.3305032253265381e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 966 -8.0420393496751785e-03</internalNodes>
+          <leafValues>
+            2.2809579968452454e-01 -9.1261744499206543e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 967 5.7061174884438515e-03</internalNodes>
+          <leafValues>
+            -1.0480936616659164e-01 2.5389781594276428e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 968 4.1003366932272911e-03</internalNodes>
+          <leafValues>
+            8.1362374126911163e-02 -2.3033010959625244e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 969 3.8521427195519209e-03</internalNodes>
+          <leafValues>
+            -6.3424691557884216e-02 2.2762311995029449e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 970 3.9452351629734039e-03</internalNodes>
+          <leafValues>
+            2.0305667072534561e-02 -4.3246516585350037e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 971 5.2708965085912496e-05</internalNodes>
+          <leafValues>
+            -1.4103092253208160e-01 1.2287532538175583e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 972 -8.9762089774012566e-03</internalNodes>
+          <leafValues>
+            1.4016823470592499e-01 -1.1797915399074554e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 821 -1.2538889423012733e-02</internalNodes>
+          <leafValues>
+            -2.4253872036933899e-01 8.2057967782020569e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 973 3.3709858544170856e-03</internalNodes>
+          <leafValues>
+            -8.7544567883014679e-02 2.0652078092098236e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 974 -2.9173502698540688e-03</internalNodes>
+          <leafValues>
+            -2.4456200003623962e-01 8.5197590291500092e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 975 -3.6950879730284214e-03</internalNodes>
+          <leafValues>
+            1.4665709435939789e-01 -1.1175186932086945e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 976 -3.5444581881165504e-03</internalNodes>
+          <leafValues>
+            1.4720052480697632e-01 -1.0098353028297424e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 977 -6.6137772798538208e-01</internalNodes>
+          <leafValues>
+            5.4105472564697266e-01 -2.5624463334679604e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 978 3.2719224691390991e-03</internalNodes>
+          <leafValues>
+            -7.7752821147441864e-02 1.8197722733020782e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 979 -8.5918218246661127e-05</internalNodes>
+          <leafValues>
+            9.6424326300621033e-02 -1.4055946469306946e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 980 -2.2446427494287491e-02</internalNodes>
+          <leafValues>
+            -5.5308365821838379e-01 2.7133552357554436e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 981 1.9280144479125738e-03</internalNodes>
+          <leafValues>
+            -7.3320269584655762e-02 1.9120199978351593e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 802 -1.1519500985741615e-03</internalNodes>
+          <leafValues>
+            1.2653037905693054e-01 -1.2338974326848984e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 982 -2.6077528018504381e-03</internalNodes>
+          <leafValues>
+            -2.8029733896255493e-01 4.7717358916997910e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 983 1.4507321175187826e-03</internalNodes>
+          <leafValues>
+            -7.9459331929683685e-02 1.6829647123813629e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 984 -4.1249342262744904e-02</internalNodes>
+          <leafValues>
+            -2.9477962851524353e-01 5.1880676299333572e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 783 -5.9214478824287653e-05</internalNodes>
+          <leafValues>
+            1.0029327124357224e-01 -1.6954188048839569e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 985 -5.3004994988441467e-02</internalNodes>
+          <leafValues>
+            -4.7104221582412720e-01 2.6988388970494270e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 986 -3.2910604029893875e-02</internalNodes>
+          <leafValues>
+            -4.7625797986984253e-01 2.5667797774076462e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 987 2.9513696208596230e-03</internalNodes>
+          <leafValues>
+            6.1809901148080826e-02 -1.9696450233459473e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 988 7.2762407362461090e-03</internalNodes>
+          <leafValues>
+            -3.5386811941862106e-02 3.6603701114654541e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 989 2.6763569563627243e-02</internalNodes>
+          <leafValues>
+            3.3838197588920593e-02 -3.5172188282012939e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 990 1.2831065803766251e-02</internalNodes>
+          <leafValues>
+            -9.7801275551319122e-02 1.2761914730072021e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 366 -4.8432889161631465e-04</internalNodes>
+          <leafValues>
+            1.3584101200103760e-01 -1.1192325502634048e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 991 -1.8998114392161369e-02</internalNodes>
+          <leafValues>
+            3.6749234795570374e-01 -3.2577082514762878e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 992 2.0588440820574760e-03</internalNodes>
+          <leafValues>
+            3.7120554596185684e-02 -3.1121820211410522e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 993 -1.8564004451036453e-02</internalNodes>
+          <leafValues>
+            -6.5487301349639893e-01 1.6404950991272926e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 994 -9.1515798121690750e-03</internalNodes>
+          <leafValues>
+            2.7692767977714539e-01 -4.5801430940628052e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 995 2.2335120593197644e-04</internalNodes>
+          <leafValues>
+            -1.2347282469272614e-01 1.1332467198371887e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 996 -1.0962234809994698e-02</internalNodes>
+          <leafValues>
+            1.5414787828922272e-01 -8.9872345328330994e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 997 -5.2809424698352814e-02</internalNodes>
+          <leafValues>
+            -6.1059767007827759e-01 1.5457625500857830e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 998 1.7109720036387444e-02</internalNodes>
+          <leafValues>
+            -6.6977843642234802e-02 1.8011519312858582e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 155 -8.3572318544611335e-04</internalNodes>
+          <leafValues>
+            -3.1313300132751465e-01 3.8355674594640732e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 999 2.9998288955539465e-03</internalNodes>
+          <leafValues>
+            -6.6110409796237946e-02 1.7247299849987030e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1000 -2.3610920179635286e-03</internalNodes>
+          <leafValues>
+            -2.3070292174816132e-01 5.7544995099306107e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1001 7.0718186907470226e-03</internalNodes>
+          <leafValues>
+            -5.6084919720888138e-02 1.9747245311737061e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 697 1.6923057846724987e-03</internalNodes>
+          <leafValues>
+            -7.0780470967292786e-02 1.5306693315505981e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1002 -9.9138007499277592e-04</internalNodes>
+          <leafValues>
+            1.7068870365619659e-01 -7.9518176615238190e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1003 -3.8616156578063965e-01</internalNodes>
+          <leafValues>
+            3.0535772442817688e-01 -4.0411699563264847e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1004 -2.1063885651528835e-03</internalNodes>
+          <leafValues>
+            7.1394093334674835e-02 -1.8036282062530518e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1005 8.3134043961763382e-04</internalNodes>
+          <leafValues>
+            -6.3427515327930450e-02 2.1178600192070007e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1006 -6.2254455406218767e-04</internalNodes>
+          <leafValues>
+            -1.5392075479030609e-01 9.1694377362728119e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1007 -2.6616511866450310e-02</internalNodes>
+          <leafValues>
+            -6.5297460556030273e-01 1.8944919109344482e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 976 -2.9435517266392708e-02</internalNodes>
+          <leafValues>
+            -6.3077586889266968e-01 1.4777171425521374e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1008 8.9297546073794365e-03</internalNodes>
+          <leafValues>
+            -5.0753422081470490e-02 2.2027157247066498e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1009 -1.9394760020077229e-03</internalNodes>
+          <leafValues>
+            1.8305872380733490e-01 -6.5542727708816528e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1010 -2.9701547697186470e-02</internalNodes>
+          <leafValues>
+            -4.2762932181358337e-01 3.2390102744102478e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1011 1.7526356969028711e-03</internalNodes>
+          <leafValues>
+            4.0572337806224823e-02 -2.4583415687084198e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1012 9.4189643859863281e-03</internalNodes>
+          <leafValues>
+            1.5498768538236618e-02 -6.6566604375839233e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1013 1.8657550215721130e-02</internalNodes>
+          <leafValues>
+            1.3335044495761395e-02 -6.5585625171661377e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1014 4.1312664747238159e-02</internalNodes>
+          <leafValues>
+            8.4693720564246178e-03 -8.8889580965042114e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1015 -7.5240302830934525e-03</internalNodes>
+          <leafValues>
+            1.8347984552383423e-01 -5.5898591876029968e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 125 1.8948658180306666e-05</internalNodes>
+          <leafValues>
+            -1.4695025980472565e-01 8.3641685545444489e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1016 -3.9485576562583447e-03</internalNodes>
+          <leafValues>
+            -2.7993372082710266e-01 3.7354532629251480e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1017 -2.1621763706207275e-01</internalNodes>
+          <leafValues>
+            6.0545063018798828e-01 -1.8682017922401428e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1018 -5.6774862110614777e-02</internalNodes>
+          <leafValues>
+            -5.9078729152679443e-01 2.2371416911482811e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1019 1.3812592951580882e-03</internalNodes>
+          <leafValues>
+            -8.2678206264972687e-02 1.3362202048301697e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1020 -9.4721233472228050e-04</internalNodes>
+          <leafValues>
+            1.3670533895492554e-01 -7.5392350554466248e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1021 -5.5576618760824203e-03</internalNodes>
+          <leafValues>
+            -3.2276570796966553e-01 3.0073013156652451e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1022 7.2625405155122280e-03</internalNodes>
+          <leafValues>
+            -5.9257343411445618e-02 1.8461985886096954e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1023 9.7491415217518806e-03</internalNodes>
+          <leafValues>
+            7.7161088585853577e-02 -1.5187196433544159e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1024 -9.5845595933496952e-04</internalNodes>
+          <leafValues>
+            1.4899496734142303e-01 -7.3937505483627319e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 70 2.2686223383061588e-04</internalNodes>
+          <leafValues>
+            6.2900550663471222e-02 -1.5980228781700134e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1025 -9.0803373605012894e-03</internalNodes>
+          <leafValues>
+            1.8560056388378143e-01 -5.2146203815937042e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1026 -8.1922588869929314e-03</internalNodes>
+          <leafValues>
+            1.9856195151805878e-01 -5.4567027837038040e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1027 2.3404153762385249e-04</internalNodes>
+          <leafValues>
+            -1.1550763994455338e-01 8.6302787065505981e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1028 -6.4692841842770576e-03</internalNodes>
+          <leafValues>
+            2.6812750101089478e-01 -3.8340982049703598e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1029 -6.6441495437175035e-04</internalNodes>
+          <leafValues>
+            -1.9833062589168549e-01 5.2602745592594147e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1030 -1.7080941470339894e-03</internalNodes>
+          <leafValues>
+            -2.3246918618679047e-01 4.1265960782766342e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1031 -7.6042957603931427e-02</internalNodes>
+          <leafValues>
+            4.3297940492630005e-01 -2.3824004456400871e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1032 -5.5219116620719433e-04</internalNodes>
+          <leafValues>
+            7.8690119087696075e-02 -1.4304997026920319e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 651 5.5941585451364517e-03</internalNodes>
+          <leafValues>
+            9.7568489611148834e-02 -1.2733033299446106e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1033 -3.5597453825175762e-04</internalNodes>
+          <leafValues>
+            7.6444551348686218e-02 -1.3970445096492767e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1034 7.6682069338858128e-03</internalNodes>
+          <leafValues>
+            9.1053806245326996e-02 -1.2579159438610077e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1035 3.4500886686146259e-03</internalNodes>
+          <leafValues>
+            -6.5557271242141724e-02 1.7214827239513397e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 432 5.8040162548422813e-03</internalNodes>
+          <leafValues>
+            -6.7840173840522766e-02 1.5083204209804535e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1036 -6.8118730559945107e-03</internalNodes>
+          <leafValues>
+            -3.5712552070617676e-01 3.2755658030509949e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1037 -7.0033028721809387e-02</internalNodes>
+          <leafValues>
+            7.5876790285110474e-01 -1.4596904627978802e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1038 3.3172167837619781e-02</internalNodes>
+          <leafValues>
+            1.7300449311733246e-02 -7.0730173587799072e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1039 -1.3978091999888420e-02</internalNodes>
+          <leafValues>
+            2.2871011495590210e-01 -4.4681187719106674e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1040 3.1154402531683445e-03</internalNodes>
+          <leafValues>
+            5.1631510257720947e-02 -2.0896117389202118e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1041 -4.8917863750830293e-05</internalNodes>
+          <leafValues>
+            8.2191683351993561e-02 -1.1432194709777832e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1042 -8.4908619523048401e-02</internalNodes>
+          <leafValues>
+            -6.7230874300003052e-01 1.4146405272185802e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1043 4.8863450065255165e-03</internalNodes>
+          <leafValues>
+            -5.5584456771612167e-02 1.9131705164909363e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 645 9.7769394051283598e-04</internalNodes>
+          <leafValues>
+            4.4823236763477325e-02 -2.3792912065982819e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1044 -5.5514883249998093e-02</internalNodes>
+          <leafValues>
+            -3.4499773383140564e-01 2.6811871677637100e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1045 -2.4537690915167332e-03</internalNodes>
+          <leafValues>
+            1.0976928472518921e-01 -9.7116857767105103e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1046 1.4238713309168816e-02</internalNodes>
+          <leafValues>
+            -3.1322635710239410e-02 3.1058293581008911e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1047 1.9179822877049446e-02</internalNodes>
+          <leafValues>
+            7.8525304794311523e-02 -1.2536083161830902e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1048 5.8632185682654381e-03</internalNodes>
+          <leafValues>
+            -5.6198958307504654e-02 1.7134737968444824e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1049 -1.8821388483047485e-02</internalNodes>
+          <leafValues>
+            -2.2573868930339813e-01 4.3071258813142776e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1050 -1.0431399568915367e-03</internalNodes>
+          <leafValues>
+            6.4040422439575195e-02 -1.6704601049423218e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 1051 5.9901469945907593e-01</internalNodes>
+          <leafValues>
+            1.0307125747203827e-02 -8.2825601100921631e-01</leafValues></_></weakClassifiers></_></stages>
   <features>
     <_>
       <rects>
@@ -5223,1013 +5902,51 @@
     <_>
       <rects>
         <_>
-          11 5 9 12 -1.</_>
+          11 5 9 10 -1.</_>
         <_>
-          14 5 3 12 3.</_></rects>
+          14 5 3 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 9 7 4 -1.</_>
+          8 10 4 8 -1.</_>
         <_>
-          3 10 7 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 10 4 -1.</_>
-        <_>
-          8 2 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 8 4 -1.</_>
-        <_>
-          5 2 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 7 6 7 -1.</_>
-        <_>
-          15 7 2 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 5 8 -1.</_>
-        <_>
-          8 14 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 7 4 -1.</_>
-        <_>
-          2 2 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 6 6 8 -1.</_>
-        <_>
-          3 6 2 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 6 18 -1.</_>
-        <_>
-          3 0 2 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 6 10 -1.</_>
-        <_>
-          1 2 3 5 2.</_>
-        <_>
-          4 7 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 6 -1.</_>
-        <_>
-          5 0 10 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 4 12 11 -1.</_>
-        <_>
-          7 4 6 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 16 20 3 -1.</_>
-        <_>
-          5 16 10 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 20 12 -1.</_>
-        <_>
-          5 6 10 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 5 6 12 -1.</_>
-        <_>
-          17 5 3 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 17 2 2 -1.</_>
-        <_>
-          0 17 1 1 2.</_>
-        <_>
-          1 18 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 6 6 9 -1.</_>
-        <_>
-          16 6 3 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 18 3 -1.</_>
-        <_>
-          7 1 6 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 18 17 2 -1.</_>
-        <_>
-          2 19 17 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 2 1 -1.</_>
-        <_>
-          1 0 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 6 5 6 -1.</_>
-        <_>
-          8 8 5 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 11 3 3 -1.</_>
-        <_>
-          0 12 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 0 10 5 -1.</_>
-        <_>
-          15 0 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 12 12 6 -1.</_>
-        <_>
-          8 12 6 3 2.</_>
-        <_>
-          14 15 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 4 10 -1.</_>
-        <_>
-          3 0 2 5 2.</_>
-        <_>
-          5 5 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 20 19 -1.</_>
-        <_>
-          5 1 10 19 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 6 10 -1.</_>
-        <_>
-          3 7 3 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 6 4 2 -1.</_>
-        <_>
-          13 6 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 8 9 -1.</_>
-        <_>
-          5 5 8 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 7 4 -1.</_>
-        <_>
-          7 1 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 18 13 2 -1.</_>
-        <_>
-          2 19 13 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 5 4 5 -1.</_>
-        <_>
-          8 5 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 18 19 -1.</_>
-        <_>
-          8 1 6 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 8 11 -1.</_>
-        <_>
-          4 5 4 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 4 4 -1.</_>
-        <_>
-          7 1 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 2 3 -1.</_>
-        <_>
-          4 1 2 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 13 3 4 -1.</_>
-        <_>
-          15 14 3 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 4 6 16 -1.</_>
-        <_>
-          15 4 3 16 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 9 16 11 -1.</_>
-        <_>
-          5 9 8 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 18 2 -1.</_>
-        <_>
-          1 1 18 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 11 1 4 -1.</_>
-        <_>
-          6 13 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 3 2 -1.</_>
-        <_>
-          16 1 1 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 16 4 2 -1.</_>
-        <_>
-          13 16 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 1 11 14 -1.</_>
-        <_>
-          4 8 11 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 1 6 6 -1.</_>
-        <_>
-          11 1 3 3 2.</_>
-        <_>
-          14 4 3 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 14 10 4 -1.</_>
-        <_>
-          9 14 5 2 2.</_>
-        <_>
-          14 16 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 4 5 -1.</_>
-        <_>
-          7 1 2 5 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 4 3 -1.</_>
-        <_>
-          13 1 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 16 14 4 -1.</_>
-        <_>
-          4 18 14 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 17 3 2 -1.</_>
-        <_>
-          8 18 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 6 8 -1.</_>
-        <_>
-          1 0 3 4 2.</_>
-        <_>
-          4 4 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 6 10 -1.</_>
-        <_>
-          5 5 6 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 1 6 12 -1.</_>
-        <_>
-          17 1 3 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 19 4 1 -1.</_>
-        <_>
-          7 19 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 10 1 6 -1.</_>
-        <_>
-          12 13 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 9 6 4 -1.</_>
-        <_>
-          4 9 6 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 20 1 -1.</_>
-        <_>
-          5 3 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 8 4 -1.</_>
-        <_>
-          2 2 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 3 2 -1.</_>
-        <_>
-          4 0 3 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 3 4 12 -1.</_>
-        <_>
-          4 3 2 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 9 12 11 -1.</_>
-        <_>
-          3 9 6 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 1 10 4 -1.</_>
-        <_>
-          10 1 5 2 2.</_>
-        <_>
-          15 3 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 1 4 8 -1.</_>
-        <_>
-          14 1 2 4 2.</_>
-        <_>
-          16 5 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 4 8 4 -1.</_>
-        <_>
-          5 6 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 4 1 -1.</_>
-        <_>
-          17 1 2 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 12 3 5 -1.</_>
-        <_>
-          17 13 1 5 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 5 11 6 -1.</_>
-        <_>
-          4 7 11 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 20 3 -1.</_>
-        <_>
-          5 2 10 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 12 12 6 -1.</_>
-        <_>
-          0 12 6 3 2.</_>
-        <_>
-          6 15 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 2 6 18 -1.</_>
-        <_>
-          15 2 2 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 14 6 6 -1.</_>
-        <_>
-          6 14 3 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 13 2 5 -1.</_>
-        <_>
-          17 13 1 5 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 10 6 -1.</_>
-        <_>
-          1 0 5 3 2.</_>
-        <_>
-          6 3 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 3 4 -1.</_>
-        <_>
-          8 1 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 0 3 2 -1.</_>
-        <_>
-          18 1 1 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 12 8 -1.</_>
-        <_>
-          5 2 12 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 9 7 8 -1.</_>
-        <_>
-          6 13 7 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 5 4 10 -1.</_>
-        <_>
-          15 5 2 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 8 13 -1.</_>
-        <_>
-          4 3 4 13 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 7 2 -1.</_>
-        <_>
-          12 0 7 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 14 2 4 -1.</_>
-        <_>
-          5 14 1 4 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 6 10 -1.</_>
-        <_>
-          14 0 3 5 2.</_>
-        <_>
-          17 5 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 12 3 3 -1.</_>
-        <_>
-          15 13 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 14 1 2 -1.</_>
-        <_>
-          7 14 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 4 12 8 -1.</_>
-        <_>
-          4 6 12 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 5 6 6 -1.</_>
-        <_>
-          8 7 6 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 20 10 -1.</_>
-        <_>
-          0 7 10 5 2.</_>
-        <_>
-          10 12 10 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 4 6 -1.</_>
-        <_>
-          5 12 4 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 4 4 -1.</_>
-        <_>
-          5 12 2 4 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 5 4 2 -1.</_>
-        <_>
-          5 5 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 2 2 -1.</_>
-        <_>
-          2 1 2 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 0 1 14 -1.</_>
-        <_>
-          19 7 1 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 7 7 6 -1.</_>
-        <_>
-          8 9 7 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 1 8 19 -1.</_>
-        <_>
-          16 1 4 19 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 6 8 4 -1.</_>
-        <_>
-          6 8 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 3 5 -1.</_>
-        <_>
-          6 1 1 5 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 5 3 -1.</_>
-        <_>
-          0 4 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 4 20 -1.</_>
-        <_>
-          14 0 2 20 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 10 4 -1.</_>
-        <_>
-          5 1 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 12 9 -1.</_>
-        <_>
-          11 10 6 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 4 3 -1.</_>
-        <_>
-          14 1 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 1 16 2 -1.</_>
-        <_>
-          8 5 8 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 17 18 2 -1.</_>
-        <_>
-          7 17 6 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 2 2 -1.</_>
-        <_>
-          0 15 1 1 2.</_>
-        <_>
-          1 16 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 2 6 -1.</_>
-        <_>
-          8 0 1 6 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 6 6 -1.</_>
-        <_>
-          3 3 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 4 4 16 -1.</_>
-        <_>
-          6 4 2 16 2.</_></rects>
+          8 14 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 16 14 4 -1.</_>
+          1 0 17 4 -1.</_>
         <_>
-          2 18 14 2 2.</_></rects>
+          1 2 17 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 0 3 1 -1.</_>
+          0 2 6 14 -1.</_>
         <_>
-          18 0 1 1 3.</_></rects>
+          2 2 2 14 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 0 2 1 -1.</_>
+          15 5 4 9 -1.</_>
         <_>
-          18 0 1 1 2.</_></rects>
+          17 5 2 9 2.</_></rects>
       <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 4 8 -1.</_>
-        <_>
-          13 0 2 4 2.</_>
-        <_>
-          15 4 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 3 3 -1.</_>
-        <_>
-          4 1 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 5 8 4 -1.</_>
-        <_>
-          6 7 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 6 4 6 -1.</_>
-        <_>
-          9 8 4 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 13 3 1 -1.</_>
-        <_>
-          6 14 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 1 2 -1.</_>
-        <_>
-          7 16 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 5 4 -1.</_>
-        <_>
-          3 12 5 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 6 9 -1.</_>
-        <_>
-          2 7 2 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 1 2 -1.</_>
-        <_>
-          0 2 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 6 4 -1.</_>
-        <_>
-          1 0 3 2 2.</_>
-        <_>
-          4 2 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 12 1 4 -1.</_>
-        <_>
-          13 14 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 11 4 4 -1.</_>
-        <_>
-          16 12 2 4 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 5 4 -1.</_>
-        <_>
-          15 0 5 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 12 4 3 -1.</_>
-        <_>
-          13 12 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 4 6 -1.</_>
-        <_>
-          15 0 2 3 2.</_>
-        <_>
-          17 3 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 0 3 1 -1.</_>
-        <_>
-          10 0 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 14 2 2 -1.</_>
-        <_>
-          18 14 1 1 2.</_>
-        <_>
-          19 15 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 18 -1.</_>
-        <_>
-          0 0 10 9 2.</_>
-        <_>
-          10 9 10 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 1 3 -1.</_>
-        <_>
-          2 1 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 14 1 3 -1.</_>
-        <_>
-          14 15 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 7 -1.</_>
-        <_>
-          5 0 10 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 1 16 -1.</_>
-        <_>
-          0 11 1 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 4 2 -1.</_>
-        <_>
-          6 12 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 11 3 6 -1.</_>
-        <_>
-          18 12 1 6 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 13 3 1 -1.</_>
-        <_>
-          7 14 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 3 4 -1.</_>
-        <_>
-          7 1 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 2 3 -1.</_>
-        <_>
-          5 1 2 1 3.</_></rects>
-      <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 8 10 -1.</_>
+          1 4 6 13 -1.</_>
         <_>
-          4 10 4 10 2.</_></rects>
+          4 4 3 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 8 20 12 -1.</_>
+          4 0 12 8 -1.</_>
         <_>
-          5 8 10 12 2.</_></rects>
+          4 2 12 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6241,6 +5958,241 @@
     <_>
       <rects>
         <_>
+          14 0 4 3 -1.</_>
+        <_>
+          13 1 4 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 5 3 -1.</_>
+        <_>
+          14 1 5 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 16 12 4 -1.</_>
+        <_>
+          5 18 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 5 -1.</_>
+        <_>
+          5 0 10 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 4 12 11 -1.</_>
+        <_>
+          8 4 4 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 16 18 4 -1.</_>
+        <_>
+          7 16 6 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 3 20 12 -1.</_>
+        <_>
+          5 3 10 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 6 13 -1.</_>
+        <_>
+          3 2 3 13 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 2 6 12 -1.</_>
+        <_>
+          5 2 3 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 4 6 11 -1.</_>
+        <_>
+          17 4 3 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 17 2 2 -1.</_>
+        <_>
+          19 17 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 18 2 1 -1.</_>
+        <_>
+          19 18 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 8 8 8 -1.</_>
+        <_>
+          15 8 4 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 11 4 -1.</_>
+        <_>
+          5 2 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 18 2 -1.</_>
+        <_>
+          7 0 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 1 1 16 -1.</_>
+        <_>
+          9 9 1 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 3 5 -1.</_>
+        <_>
+          8 1 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 16 4 -1.</_>
+        <_>
+          6 0 8 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 12 10 6 -1.</_>
+        <_>
+          9 12 5 3 2.</_>
+        <_>
+          14 15 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 5 4 10 -1.</_>
+        <_>
+          6 5 2 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 10 8 9 -1.</_>
+        <_>
+          4 10 4 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 5 2 8 -1.</_>
+        <_>
+          4 5 1 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 5 3 -1.</_>
+        <_>
+          13 1 5 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 7 7 6 -1.</_>
+        <_>
+          7 9 7 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 8 6 -1.</_>
+        <_>
+          0 0 4 3 2.</_>
+        <_>
+          4 3 4 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 2 8 16 -1.</_>
+        <_>
+          15 2 4 16 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 9 8 10 -1.</_>
+        <_>
+          16 9 4 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 3 4 -1.</_>
+        <_>
+          6 1 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 18 18 2 -1.</_>
+        <_>
+          0 19 18 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 16 6 3 -1.</_>
+        <_>
+          14 16 3 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 8 4 -1.</_>
+        <_>
+          6 8 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 4 6 -1.</_>
+        <_>
+          7 0 2 6 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 9 4 8 -1.</_>
+        <_>
+          9 13 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
           14 0 6 3 -1.</_>
         <_>
           13 1 6 1 3.</_></rects>
@@ -6248,248 +6200,23 @@
     <_>
       <rects>
         <_>
-          9 13 2 4 -1.</_>
+          12 1 8 4 -1.</_>
         <_>
-          9 15 2 2 2.</_></rects>
+          16 1 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 14 5 3 -1.</_>
+          1 0 18 18 -1.</_>
         <_>
-          2 15 5 1 3.</_></rects>
+          7 6 6 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 11 2 6 -1.</_>
+          18 12 2 4 -1.</_>
         <_>
-          17 11 1 6 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 4 4 -1.</_>
-        <_>
-          15 1 4 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 8 8 6 -1.</_>
-        <_>
-          6 10 8 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 14 16 -1.</_>
-        <_>
-          2 9 14 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 1 4 -1.</_>
-        <_>
-          4 0 1 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 10 4 4 -1.</_>
-        <_>
-          4 11 4 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 3 5 -1.</_>
-        <_>
-          9 1 1 5 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 0 3 6 -1.</_>
-        <_>
-          17 2 3 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 1 2 -1.</_>
-        <_>
-          6 12 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 3 3 -1.</_>
-        <_>
-          9 0 1 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 11 20 6 -1.</_>
-        <_>
-          0 11 10 3 2.</_>
-        <_>
-          10 14 10 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 20 12 -1.</_>
-        <_>
-          0 6 10 6 2.</_>
-        <_>
-          10 12 10 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 16 6 4 -1.</_>
-        <_>
-          2 16 3 2 2.</_>
-        <_>
-          5 18 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 12 6 -1.</_>
-        <_>
-          7 7 12 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 14 5 3 -1.</_>
-        <_>
-          12 15 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 6 4 -1.</_>
-        <_>
-          8 9 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 3 4 -1.</_>
-        <_>
-          8 0 1 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 3 3 -1.</_>
-        <_>
-          5 1 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 6 3 4 -1.</_>
-        <_>
-          17 8 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 15 6 -1.</_>
-        <_>
-          3 3 15 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 0 2 4 -1.</_>
-        <_>
-          9 0 1 4 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 12 2 3 -1.</_>
-        <_>
-          3 13 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 2 3 -1.</_>
-        <_>
-          16 0 1 3 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 2 10 2 -1.</_>
-        <_>
-          15 2 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 15 10 4 -1.</_>
-        <_>
-          9 15 5 2 2.</_>
-        <_>
-          14 17 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 3 5 -1.</_>
-        <_>
-          7 1 1 5 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 12 4 4 -1.</_>
-        <_>
-          17 13 2 4 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 12 16 -1.</_>
-        <_>
-          8 2 6 16 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 20 3 -1.</_>
-        <_>
-          5 15 10 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 13 2 3 -1.</_>
-        <_>
-          16 14 2 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 13 1 4 -1.</_>
-        <_>
-          14 15 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 12 3 4 -1.</_>
-        <_>
-          16 13 3 2 2.</_></rects>
+          17 13 2 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
@@ -6503,74 +6230,81 @@
     <_>
       <rects>
         <_>
-          12 0 8 6 -1.</_>
+          6 0 4 5 -1.</_>
         <_>
-          12 0 4 3 2.</_>
-        <_>
-          16 3 4 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 1 -1.</_>
-        <_>
-          10 0 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 4 7 -1.</_>
-        <_>
-          8 0 2 7 2.</_></rects>
+          7 1 2 5 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          1 16 13 4 -1.</_>
+          16 10 4 6 -1.</_>
         <_>
-          1 18 13 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 0 1 4 -1.</_>
-        <_>
-          19 2 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 6 8 -1.</_>
-        <_>
-          7 7 6 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 5 4 -1.</_>
-        <_>
-          6 8 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 13 1 3 -1.</_>
-        <_>
-          15 14 1 1 3.</_></rects>
+          17 11 2 6 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          2 2 2 2 -1.</_>
+          5 0 4 5 -1.</_>
         <_>
-          2 2 2 1 2.</_></rects>
+          6 1 2 5 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 12 4 -1.</_>
+          3 10 7 3 -1.</_>
         <_>
-          7 2 12 2 2.</_></rects>
+          2 11 7 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 7 12 -1.</_>
+        <_>
+          7 6 7 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 10 6 4 -1.</_>
+        <_>
+          5 10 6 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 10 4 -1.</_>
+        <_>
+          0 0 5 2 2.</_>
+        <_>
+          5 2 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 5 4 -1.</_>
+        <_>
+          10 2 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 13 4 2 -1.</_>
+        <_>
+          7 13 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 4 8 15 -1.</_>
+        <_>
+          16 4 4 15 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 3 6 5 -1.</_>
+        <_>
+          14 3 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6582,850 +6316,17 @@
     <_>
       <rects>
         <_>
-          5 0 10 6 -1.</_>
+          15 13 4 2 -1.</_>
         <_>
-          5 2 10 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 4 4 -1.</_>
-        <_>
-          3 1 4 2 2.</_></rects>
+          15 13 4 1 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          9 16 10 4 -1.</_>
+          16 10 4 3 -1.</_>
         <_>
-          9 16 5 2 2.</_>
-        <_>
-          14 18 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 12 2 3 -1.</_>
-        <_>
-          17 13 2 1 3.</_></rects>
+          17 11 2 3 2.</_></rects>
       <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 16 4 2 -1.</_>
-        <_>
-          6 16 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 4 4 -1.</_>
-        <_>
-          3 13 4 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 3 3 1 -1.</_>
-        <_>
-          9 3 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 3 3 -1.</_>
-        <_>
-          5 12 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 10 4 5 -1.</_>
-        <_>
-          3 10 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 9 6 11 -1.</_>
-        <_>
-          3 9 2 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 10 6 4 -1.</_>
-        <_>
-          6 12 2 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 12 4 2 -1.</_>
-        <_>
-          6 13 2 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 0 3 4 -1.</_>
-        <_>
-          12 0 1 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 18 10 -1.</_>
-        <_>
-          0 5 9 5 2.</_>
-        <_>
-          9 10 9 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 5 4 -1.</_>
-        <_>
-          8 10 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 3 1 -1.</_>
-        <_>
-          15 1 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 8 2 1 -1.</_>
-        <_>
-          13 8 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 13 1 4 -1.</_>
-        <_>
-          15 13 1 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 11 2 1 -1.</_>
-        <_>
-          14 11 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 2 8 18 -1.</_>
-        <_>
-          16 2 4 18 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 8 4 -1.</_>
-        <_>
-          6 0 4 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 13 4 3 -1.</_>
-        <_>
-          14 13 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 6 3 -1.</_>
-        <_>
-          3 12 6 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 7 1 10 -1.</_>
-        <_>
-          19 12 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 2 5 -1.</_>
-        <_>
-          7 0 1 5 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 5 3 -1.</_>
-        <_>
-          13 1 5 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 13 3 3 -1.</_>
-        <_>
-          2 14 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 8 1 6 -1.</_>
-        <_>
-          13 11 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 4 3 -1.</_>
-        <_>
-          15 1 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 0 3 2 -1.</_>
-        <_>
-          11 0 1 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 1 4 6 -1.</_>
-        <_>
-          7 2 2 6 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 3 3 -1.</_>
-        <_>
-          15 1 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 11 3 4 -1.</_>
-        <_>
-          16 12 3 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 12 2 4 -1.</_>
-        <_>
-          17 12 1 4 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 10 4 10 -1.</_>
-        <_>
-          14 10 2 5 2.</_>
-        <_>
-          16 15 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 12 12 4 -1.</_>
-        <_>
-          8 12 6 2 2.</_>
-        <_>
-          14 14 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 6 4 8 -1.</_>
-        <_>
-          3 6 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 5 3 4 -1.</_>
-        <_>
-          9 6 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 4 10 4 -1.</_>
-        <_>
-          5 6 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 4 4 13 -1.</_>
-        <_>
-          3 4 2 13 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 5 4 -1.</_>
-        <_>
-          7 9 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 1 3 -1.</_>
-        <_>
-          3 1 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 6 4 -1.</_>
-        <_>
-          0 7 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 2 2 -1.</_>
-        <_>
-          0 18 1 1 2.</_>
-        <_>
-          1 19 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 14 6 6 -1.</_>
-        <_>
-          14 14 2 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 13 4 2 -1.</_>
-        <_>
-          16 13 4 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 6 4 -1.</_>
-        <_>
-          7 11 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 14 3 3 -1.</_>
-        <_>
-          4 15 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 9 5 10 -1.</_>
-        <_>
-          6 14 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 14 3 4 -1.</_>
-        <_>
-          9 16 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 1 14 -1.</_>
-        <_>
-          0 7 1 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 5 2 -1.</_>
-        <_>
-          4 11 5 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 6 6 4 -1.</_>
-        <_>
-          6 7 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 19 2 1 -1.</_>
-        <_>
-          18 19 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 1 3 17 -1.</_>
-        <_>
-          6 1 1 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 3 7 -1.</_>
-        <_>
-          8 1 1 7 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 4 2 -1.</_>
-        <_>
-          4 12 2 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 18 6 2 -1.</_>
-        <_>
-          5 18 2 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 4 4 13 -1.</_>
-        <_>
-          3 4 2 13 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 8 13 -1.</_>
-        <_>
-          16 0 4 13 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 10 2 3 -1.</_>
-        <_>
-          16 10 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 8 4 2 -1.</_>
-        <_>
-          16 9 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 2 1 -1.</_>
-        <_>
-          2 0 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 8 4 -1.</_>
-        <_>
-          2 0 4 2 2.</_>
-        <_>
-          6 2 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 3 4 -1.</_>
-        <_>
-          6 1 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 2 1 3 -1.</_>
-        <_>
-          5 3 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 6 18 -1.</_>
-        <_>
-          3 1 3 18 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 4 4 -1.</_>
-        <_>
-          14 1 4 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 4 2 -1.</_>
-        <_>
-          2 0 4 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 1 1 18 -1.</_>
-        <_>
-          19 10 1 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 20 14 -1.</_>
-        <_>
-          0 1 10 7 2.</_>
-        <_>
-          10 8 10 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 11 2 7 -1.</_>
-        <_>
-          7 11 1 7 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 1 2 1 -1.</_>
-        <_>
-          17 1 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 12 3 4 -1.</_>
-        <_>
-          17 13 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 12 1 4 -1.</_>
-        <_>
-          7 14 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 14 4 -1.</_>
-        <_>
-          4 2 14 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 3 2 -1.</_>
-        <_>
-          17 1 1 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 16 1 2 -1.</_>
-        <_>
-          7 17 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 4 8 -1.</_>
-        <_>
-          4 12 2 4 2.</_>
-        <_>
-          6 16 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 15 10 2 -1.</_>
-        <_>
-          1 15 5 1 2.</_>
-        <_>
-          6 16 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 11 3 6 -1.</_>
-        <_>
-          14 13 3 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 5 2 -1.</_>
-        <_>
-          14 0 5 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 0 8 2 -1.</_>
-        <_>
-          11 1 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 8 4 -1.</_>
-        <_>
-          6 1 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 2 10 -1.</_>
-        <_>
-          3 0 1 5 2.</_>
-        <_>
-          4 5 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 9 6 11 -1.</_>
-        <_>
-          6 9 2 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 20 5 -1.</_>
-        <_>
-          5 15 10 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 14 2 3 -1.</_>
-        <_>
-          3 14 1 3 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 19 9 1 -1.</_>
-        <_>
-          9 19 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 19 4 1 -1.</_>
-        <_>
-          13 19 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 2 3 1 -1.</_>
-        <_>
-          10 2 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 4 2 -1.</_>
-        <_>
-          6 12 2 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 7 5 4 -1.</_>
-        <_>
-          7 8 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 11 4 -1.</_>
-        <_>
-          3 8 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 3 10 8 -1.</_>
-        <_>
-          5 5 10 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 12 2 1 -1.</_>
-        <_>
-          6 12 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 20 -1.</_>
-        <_>
-          5 0 10 20 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 2 2 3 -1.</_>
-        <_>
-          9 2 1 3 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 17 2 2 -1.</_>
-        <_>
-          18 17 1 1 2.</_>
-        <_>
-          19 18 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 8 2 1 -1.</_>
-        <_>
-          14 8 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 19 2 1 -1.</_>
-        <_>
-          19 19 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 1 3 4 -1.</_>
-        <_>
-          7 2 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 18 2 2 -1.</_>
-        <_>
-          18 18 1 1 2.</_>
-        <_>
-          19 19 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 8 2 1 -1.</_>
-        <_>
-          12 8 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 4 5 -1.</_>
-        <_>
-          10 8 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 10 4 3 -1.</_>
-        <_>
-          15 11 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 8 6 5 -1.</_>
-        <_>
-          8 8 2 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 7 6 -1.</_>
-        <_>
-          10 8 7 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 9 20 8 -1.</_>
-        <_>
-          0 9 10 4 2.</_>
-        <_>
-          10 13 10 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 8 4 12 -1.</_>
-        <_>
-          16 8 2 6 2.</_>
-        <_>
-          18 14 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 9 11 4 -1.</_>
-        <_>
-          6 10 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 1 2 -1.</_>
-        <_>
-          2 0 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 2 18 -1.</_>
-        <_>
-          13 0 1 18 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 17 6 3 -1.</_>
-        <_>
-          9 17 2 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 16 1 2 -1.</_>
-        <_>
-          10 17 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 14 15 6 -1.</_>
-        <_>
-          0 17 15 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 15 2 4 -1.</_>
-        <_>
-          12 17 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
@@ -7438,821 +6339,6 @@
     <_>
       <rects>
         <_>
-          13 0 6 4 -1.</_>
-        <_>
-          13 0 6 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 15 4 -1.</_>
-        <_>
-          7 0 5 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 12 2 5 -1.</_>
-        <_>
-          18 12 1 5 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 11 4 4 -1.</_>
-        <_>
-          4 12 4 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 15 1 2 -1.</_>
-        <_>
-          8 16 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 12 3 3 -1.</_>
-        <_>
-          4 13 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 17 2 1 -1.</_>
-        <_>
-          7 17 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 12 3 3 -1.</_>
-        <_>
-          16 13 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 5 3 -1.</_>
-        <_>
-          14 1 5 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 2 -1.</_>
-        <_>
-          10 0 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 18 1 -1.</_>
-        <_>
-          11 0 9 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 14 1 2 -1.</_>
-        <_>
-          12 15 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 13 3 2 -1.</_>
-        <_>
-          5 14 1 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 13 4 3 -1.</_>
-        <_>
-          3 14 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 10 2 5 -1.</_>
-        <_>
-          4 10 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 10 4 10 -1.</_>
-        <_>
-          9 15 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 8 4 4 -1.</_>
-        <_>
-          0 10 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 10 6 3 -1.</_>
-        <_>
-          6 12 2 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 7 6 4 -1.</_>
-        <_>
-          8 8 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 7 6 2 -1.</_>
-        <_>
-          7 8 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 5 1 3 -1.</_>
-        <_>
-          17 6 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 2 6 -1.</_>
-        <_>
-          7 0 1 6 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 12 4 8 -1.</_>
-        <_>
-          14 12 2 4 2.</_>
-        <_>
-          16 16 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 1 6 -1.</_>
-        <_>
-          8 13 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 1 3 -1.</_>
-        <_>
-          5 1 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 7 2 1 -1.</_>
-        <_>
-          13 7 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 12 2 3 -1.</_>
-        <_>
-          15 13 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 12 2 3 -1.</_>
-        <_>
-          16 13 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 7 2 -1.</_>
-        <_>
-          2 1 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 10 4 -1.</_>
-        <_>
-          5 1 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 12 4 -1.</_>
-        <_>
-          5 1 12 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 3 8 -1.</_>
-        <_>
-          0 7 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 14 3 2 -1.</_>
-        <_>
-          6 15 1 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 10 1 6 -1.</_>
-        <_>
-          14 13 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 8 6 12 -1.</_>
-        <_>
-          14 8 3 6 2.</_>
-        <_>
-          17 14 3 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 3 1 12 -1.</_>
-        <_>
-          19 9 1 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 8 6 -1.</_>
-        <_>
-          8 0 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 4 3 -1.</_>
-        <_>
-          6 1 2 3 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 14 18 -1.</_>
-        <_>
-          4 9 14 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 6 3 11 -1.</_>
-        <_>
-          18 7 1 11 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 16 12 2 -1.</_>
-        <_>
-          1 16 6 1 2.</_>
-        <_>
-          7 17 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 1 16 -1.</_>
-        <_>
-          0 9 1 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 4 3 -1.</_>
-        <_>
-          5 13 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 13 12 4 -1.</_>
-        <_>
-          0 13 6 2 2.</_>
-        <_>
-          6 15 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 10 4 8 -1.</_>
-        <_>
-          1 12 4 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 1 8 5 -1.</_>
-        <_>
-          16 1 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 4 10 -1.</_>
-        <_>
-          8 15 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 2 2 -1.</_>
-        <_>
-          16 0 1 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 1 5 2 -1.</_>
-        <_>
-          13 2 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 11 1 4 -1.</_>
-        <_>
-          13 13 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 12 5 3 -1.</_>
-        <_>
-          8 13 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 5 10 14 -1.</_>
-        <_>
-          6 5 5 7 2.</_>
-        <_>
-          11 12 5 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 12 3 3 -1.</_>
-        <_>
-          15 13 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 9 4 11 -1.</_>
-        <_>
-          12 9 2 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 13 2 4 -1.</_>
-        <_>
-          16 14 2 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 4 3 5 -1.</_>
-        <_>
-          13 5 1 5 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 3 3 1 -1.</_>
-        <_>
-          10 3 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 3 2 4 -1.</_>
-        <_>
-          18 4 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 2 2 -1.</_>
-        <_>
-          6 5 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 14 2 2 -1.</_>
-        <_>
-          0 14 1 1 2.</_>
-        <_>
-          1 15 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 6 19 -1.</_>
-        <_>
-          3 1 3 19 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 2 1 16 -1.</_>
-        <_>
-          19 10 1 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 3 3 -1.</_>
-        <_>
-          14 1 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 16 9 4 -1.</_>
-        <_>
-          5 17 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 4 4 -1.</_>
-        <_>
-          9 9 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 0 1 2 -1.</_>
-        <_>
-          19 1 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 14 1 2 -1.</_>
-        <_>
-          13 15 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 5 4 -1.</_>
-        <_>
-          4 2 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 14 16 6 -1.</_>
-        <_>
-          6 14 8 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 11 2 9 -1.</_>
-        <_>
-          15 11 1 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 2 2 -1.</_>
-        <_>
-          6 0 2 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 20 14 -1.</_>
-        <_>
-          0 6 10 7 2.</_>
-        <_>
-          10 13 10 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 12 5 2 -1.</_>
-        <_>
-          15 12 5 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 7 2 5 -1.</_>
-        <_>
-          9 7 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 15 3 3 -1.</_>
-        <_>
-          10 16 1 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 8 8 4 -1.</_>
-        <_>
-          6 9 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 7 1 4 -1.</_>
-        <_>
-          10 9 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 4 20 -1.</_>
-        <_>
-          15 0 2 20 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 11 2 2 -1.</_>
-        <_>
-          15 11 2 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 12 3 2 -1.</_>
-        <_>
-          16 13 1 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 12 2 4 -1.</_>
-        <_>
-          12 14 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 15 6 -1.</_>
-        <_>
-          8 0 5 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 3 6 1 -1.</_>
-        <_>
-          7 3 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 11 18 6 -1.</_>
-        <_>
-          2 11 9 3 2.</_>
-        <_>
-          11 14 9 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 15 4 2 -1.</_>
-        <_>
-          6 15 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 4 3 -1.</_>
-        <_>
-          5 13 2 3 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 19 9 1 -1.</_>
-        <_>
-          8 19 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 19 2 1 -1.</_>
-        <_>
-          7 19 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 7 4 -1.</_>
-        <_>
-          8 3 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 1 3 4 -1.</_>
-        <_>
-          12 1 1 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 4 3 -1.</_>
-        <_>
-          2 1 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 4 6 -1.</_>
-        <_>
-          2 1 2 3 2.</_>
-        <_>
-          4 4 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 0 5 2 -1.</_>
-        <_>
-          11 0 5 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 2 1 -1.</_>
-        <_>
-          1 19 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 1 2 -1.</_>
-        <_>
-          4 12 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 7 3 4 -1.</_>
-        <_>
-          9 8 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 9 7 4 -1.</_>
-        <_>
-          7 10 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 14 6 6 -1.</_>
-        <_>
-          1 17 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 14 1 3 -1.</_>
-        <_>
-          13 15 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 1 4 -1.</_>
-        <_>
-          3 1 1 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 16 2 1 -1.</_>
-        <_>
-          3 16 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 5 8 -1.</_>
-        <_>
-          7 7 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 6 7 4 -1.</_>
-        <_>
-          7 7 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 8 10 -1.</_>
-        <_>
-          5 5 4 5 2.</_>
-        <_>
-          9 10 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 1 4 2 -1.</_>
-        <_>
-          17 2 2 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 10 1 6 -1.</_>
-        <_>
-          5 13 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 11 1 8 -1.</_>
-        <_>
-          10 15 1 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 8 4 12 -1.</_>
-        <_>
-          3 8 2 6 2.</_>
-        <_>
-          5 14 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 9 6 4 -1.</_>
-        <_>
-          8 11 2 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 8 -1.</_>
-        <_>
-          0 0 10 4 2.</_>
-        <_>
-          10 4 10 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 2 1 -1.</_>
-        <_>
-          13 6 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 4 6 14 -1.</_>
-        <_>
-          7 4 3 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 3 13 -1.</_>
-        <_>
-          9 0 1 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
           4 14 3 1 -1.</_>
         <_>
           5 15 1 1 3.</_></rects>
@@ -8260,775 +6346,53 @@
     <_>
       <rects>
         <_>
-          7 0 4 5 -1.</_>
+          2 0 6 4 -1.</_>
         <_>
-          8 0 2 5 2.</_></rects>
+          2 0 3 2 2.</_>
+        <_>
+          5 2 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 0 4 2 -1.</_>
+          7 0 4 6 -1.</_>
         <_>
-          15 1 2 2 2.</_></rects>
+          8 1 2 6 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          8 16 1 2 -1.</_>
+          15 6 2 9 -1.</_>
         <_>
-          8 17 1 1 2.</_></rects>
+          16 6 1 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 8 7 3 -1.</_>
+          0 1 20 19 -1.</_>
         <_>
-          6 9 7 1 3.</_></rects>
+          5 1 10 19 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 0 5 4 -1.</_>
+          5 18 4 2 -1.</_>
         <_>
-          13 2 5 2 2.</_></rects>
+          7 18 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 6 4 2 -1.</_>
+          8 8 4 10 -1.</_>
         <_>
-          2 6 2 2 2.</_></rects>
+          8 13 4 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 6 12 -1.</_>
+          5 5 12 8 -1.</_>
         <_>
-          2 5 2 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 14 6 6 -1.</_>
-        <_>
-          13 14 2 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 14 8 6 -1.</_>
-        <_>
-          12 14 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 1 3 -1.</_>
-        <_>
-          6 1 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 6 2 -1.</_>
-        <_>
-          12 0 3 1 2.</_>
-        <_>
-          15 1 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 13 6 3 -1.</_>
-        <_>
-          13 13 3 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 9 6 3 -1.</_>
-        <_>
-          2 10 6 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 5 6 4 -1.</_>
-        <_>
-          8 6 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 5 6 -1.</_>
-        <_>
-          8 6 5 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 2 10 6 -1.</_>
-        <_>
-          8 4 10 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 6 1 -1.</_>
-        <_>
-          17 0 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 17 2 1 -1.</_>
-        <_>
-          19 17 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 18 16 2 -1.</_>
-        <_>
-          3 19 16 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 12 1 4 -1.</_>
-        <_>
-          1 13 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 4 6 -1.</_>
-        <_>
-          4 0 2 3 2.</_>
-        <_>
-          6 3 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 1 3 1 -1.</_>
-        <_>
-          10 1 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 11 6 3 -1.</_>
-        <_>
-          7 12 6 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 18 2 -1.</_>
-        <_>
-          2 1 18 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 1 18 -1.</_>
-        <_>
-          0 9 1 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 3 1 -1.</_>
-        <_>
-          9 1 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 15 2 2 -1.</_>
-        <_>
-          6 15 2 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 13 3 4 -1.</_>
-        <_>
-          18 14 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 13 3 3 -1.</_>
-        <_>
-          4 14 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 1 6 8 -1.</_>
-        <_>
-          6 1 2 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 13 5 4 -1.</_>
-        <_>
-          7 15 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 1 6 -1.</_>
-        <_>
-          7 11 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 12 3 4 -1.</_>
-        <_>
-          16 13 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 9 1 3 -1.</_>
-        <_>
-          17 10 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 5 8 8 -1.</_>
-        <_>
-          4 7 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 2 6 11 -1.</_>
-        <_>
-          14 4 2 11 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 2 7 4 -1.</_>
-        <_>
-          7 4 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 9 3 3 -1.</_>
-        <_>
-          15 10 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 6 6 -1.</_>
-        <_>
-          1 1 3 3 2.</_>
-        <_>
-          4 4 3 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 13 3 2 -1.</_>
-        <_>
-          4 14 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 14 1 3 -1.</_>
-        <_>
-          15 15 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 14 2 1 -1.</_>
-        <_>
-          15 14 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 19 9 1 -1.</_>
-        <_>
-          11 19 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 13 3 4 -1.</_>
-        <_>
-          17 14 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 19 9 1 -1.</_>
-        <_>
-          14 19 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 4 20 -1.</_>
-        <_>
-          14 0 2 20 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 2 10 -1.</_>
-        <_>
-          16 0 1 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 2 3 -1.</_>
-        <_>
-          6 1 2 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 4 8 -1.</_>
-        <_>
-          5 11 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 10 1 2 -1.</_>
-        <_>
-          5 10 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 5 4 -1.</_>
-        <_>
-          5 2 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 5 2 -1.</_>
-        <_>
-          13 0 5 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 4 12 4 -1.</_>
-        <_>
-          4 4 12 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 11 2 3 -1.</_>
-        <_>
-          15 12 2 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 1 4 13 -1.</_>
-        <_>
-          10 1 2 13 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 4 8 -1.</_>
-        <_>
-          8 5 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 10 20 -1.</_>
-        <_>
-          7 10 10 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 4 2 -1.</_>
-        <_>
-          4 0 4 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 7 2 1 -1.</_>
-        <_>
-          6 7 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 17 6 3 -1.</_>
-        <_>
-          15 17 2 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 10 4 8 -1.</_>
-        <_>
-          2 10 2 4 2.</_>
-        <_>
-          4 14 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 13 1 2 -1.</_>
-        <_>
-          6 14 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 8 2 12 -1.</_>
-        <_>
-          5 8 1 6 2.</_>
-        <_>
-          6 14 1 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 1 6 17 -1.</_>
-        <_>
-          15 1 3 17 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 8 6 12 -1.</_>
-        <_>
-          13 8 2 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 6 6 -1.</_>
-        <_>
-          6 9 6 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 6 2 1 -1.</_>
-        <_>
-          14 6 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 6 11 -1.</_>
-        <_>
-          7 0 2 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 9 2 3 -1.</_>
-        <_>
-          3 10 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 5 3 -1.</_>
-        <_>
-          8 11 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 12 2 2 -1.</_>
-        <_>
-          15 13 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 11 7 4 -1.</_>
-        <_>
-          6 12 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 13 3 3 -1.</_>
-        <_>
-          11 14 1 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 1 3 3 -1.</_>
-        <_>
-          2 2 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 3 20 -1.</_>
-        <_>
-          4 0 1 20 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 8 6 9 -1.</_>
-        <_>
-          6 8 3 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 17 12 2 -1.</_>
-        <_>
-          6 17 6 1 2.</_>
-        <_>
-          12 18 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 14 16 6 -1.</_>
-        <_>
-          3 14 8 3 2.</_>
-        <_>
-          11 17 8 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 6 7 -1.</_>
-        <_>
-          9 6 2 7 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 12 8 8 -1.</_>
-        <_>
-          9 16 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 11 1 4 -1.</_>
-        <_>
-          15 13 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 8 4 8 -1.</_>
-        <_>
-          15 8 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 10 -1.</_>
-        <_>
-          0 0 10 5 2.</_>
-        <_>
-          10 5 10 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 9 3 6 -1.</_>
-        <_>
-          14 11 3 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 7 2 8 -1.</_>
-        <_>
-          10 7 1 4 2.</_>
-        <_>
-          11 11 1 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 14 3 5 -1.</_>
-        <_>
-          9 14 1 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 5 3 5 -1.</_>
-        <_>
-          12 6 1 5 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 7 16 -1.</_>
-        <_>
-          0 5 7 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 20 1 -1.</_>
-        <_>
-          5 2 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 12 4 -1.</_>
-        <_>
-          0 15 6 2 2.</_>
-        <_>
-          6 17 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 1 14 -1.</_>
-        <_>
-          0 9 1 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 12 2 -1.</_>
-        <_>
-          6 18 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 10 4 6 -1.</_>
-        <_>
-          17 10 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 13 3 2 -1.</_>
-        <_>
-          17 13 3 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 10 4 -1.</_>
-        <_>
-          5 0 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 7 1 2 -1.</_>
-        <_>
-          5 7 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 0 1 6 -1.</_>
-        <_>
-          19 3 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 10 4 10 -1.</_>
-        <_>
-          2 10 2 5 2.</_>
-        <_>
-          4 15 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 8 8 -1.</_>
-        <_>
-          4 16 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 0 10 4 -1.</_>
-        <_>
-          10 0 5 2 2.</_>
-        <_>
-          15 2 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 1 2 2 -1.</_>
-        <_>
-          18 1 1 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 12 2 6 -1.</_>
-        <_>
-          7 12 1 6 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 13 12 2 -1.</_>
-        <_>
-          3 13 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 12 1 6 -1.</_>
-        <_>
-          5 15 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 10 4 6 -1.</_>
-        <_>
-          14 12 4 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 5 3 -1.</_>
-        <_>
-          8 10 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 0 2 1 -1.</_>
-        <_>
-          19 0 1 1 2.</_></rects>
+          5 7 12 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9042,624 +6406,118 @@
     <_>
       <rects>
         <_>
-          7 7 8 4 -1.</_>
+          6 6 7 6 -1.</_>
         <_>
-          7 8 8 2 2.</_></rects>
+          6 8 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 6 8 8 -1.</_>
+          2 0 15 2 -1.</_>
         <_>
-          8 8 8 4 2.</_></rects>
+          2 1 15 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 11 2 6 -1.</_>
+          16 0 3 1 -1.</_>
         <_>
-          11 14 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 3 10 1 -1.</_>
-        <_>
-          15 3 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 3 3 -1.</_>
-        <_>
-          3 12 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 19 6 1 -1.</_>
-        <_>
-          6 19 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 3 9 -1.</_>
-        <_>
-          14 0 1 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 8 4 5 -1.</_>
-        <_>
-          15 8 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 10 2 2 -1.</_>
-        <_>
-          15 10 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 1 2 2 -1.</_>
-        <_>
-          18 1 1 1 2.</_>
-        <_>
-          19 2 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 3 4 10 -1.</_>
-        <_>
-          16 8 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 1 3 3 -1.</_>
-        <_>
-          16 2 3 1 3.</_></rects>
+          17 1 1 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          3 4 11 4 -1.</_>
+          3 12 3 2 -1.</_>
         <_>
-          3 6 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 5 12 6 -1.</_>
-        <_>
-          1 7 12 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 7 1 3 -1.</_>
-        <_>
-          4 8 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 2 6 11 -1.</_>
-        <_>
-          13 4 2 11 3.</_></rects>
+          4 13 1 2 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 7 8 -1.</_>
+          10 16 3 2 -1.</_>
         <_>
-          1 4 7 4 2.</_></rects>
+          10 17 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 0 2 4 -1.</_>
+          0 2 20 3 -1.</_>
         <_>
-          8 0 1 4 2.</_></rects>
+          5 2 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 10 6 -1.</_>
+        <_>
+          1 0 5 3 2.</_>
+        <_>
+          6 3 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 4 4 -1.</_>
+        <_>
+          5 13 4 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          5 11 4 7 -1.</_>
+          1 2 6 16 -1.</_>
         <_>
-          6 11 2 7 2.</_></rects>
+          4 2 3 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 6 3 -1.</_>
+          16 12 4 4 -1.</_>
         <_>
-          6 11 6 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 3 4 -1.</_>
-        <_>
-          9 9 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 5 12 -1.</_>
-        <_>
-          8 14 5 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 12 6 4 -1.</_>
-        <_>
-          0 12 3 2 2.</_>
-        <_>
-          3 14 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 16 1 2 -1.</_>
-        <_>
-          12 17 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 10 2 2 -1.</_>
-        <_>
-          0 10 1 1 2.</_>
-        <_>
-          1 11 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 11 3 1 -1.</_>
-        <_>
-          6 12 1 1 3.</_></rects>
+          16 12 2 4 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          5 11 10 3 -1.</_>
+          6 4 12 12 -1.</_>
         <_>
-          5 12 10 1 3.</_></rects>
+          9 4 6 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 12 1 2 -1.</_>
+          5 0 14 6 -1.</_>
         <_>
-          14 13 1 1 2.</_></rects>
+          5 3 14 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 10 1 3 -1.</_>
+          10 0 3 2 -1.</_>
         <_>
-          3 11 1 1 3.</_></rects>
+          11 0 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 5 4 -1.</_>
+          5 12 4 4 -1.</_>
         <_>
-          3 2 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 1 3 -1.</_>
-        <_>
-          7 2 1 1 3.</_></rects>
+          4 13 4 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          9 12 10 4 -1.</_>
+          3 0 14 20 -1.</_>
         <_>
-          9 12 5 2 2.</_>
-        <_>
-          14 14 5 2 2.</_></rects>
+          3 5 14 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 17 6 3 -1.</_>
+          0 7 20 8 -1.</_>
         <_>
-          11 17 2 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          0 7 10 4 2.</_>
         <_>
-          9 18 8 2 -1.</_>
-        <_>
-          11 18 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 14 3 2 -1.</_>
-        <_>
-          15 14 3 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 10 2 10 -1.</_>
-        <_>
-          14 10 1 5 2.</_>
-        <_>
-          15 15 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 15 1 2 -1.</_>
-        <_>
-          12 16 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 0 3 19 -1.</_>
-        <_>
-          10 0 1 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 6 4 7 -1.</_>
-        <_>
-          9 6 2 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 7 10 8 -1.</_>
-        <_>
-          8 7 5 4 2.</_>
-        <_>
-          13 11 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 4 6 -1.</_>
-        <_>
-          7 7 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 8 11 -1.</_>
-        <_>
-          9 5 4 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 6 3 -1.</_>
-        <_>
-          9 4 2 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 10 20 8 -1.</_>
-        <_>
-          0 10 10 4 2.</_>
-        <_>
-          10 14 10 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 7 12 11 -1.</_>
-        <_>
-          5 7 6 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 6 20 -1.</_>
-        <_>
-          5 0 2 20 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 2 1 -1.</_>
-        <_>
-          7 7 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 17 2 2 -1.</_>
-        <_>
-          7 18 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 2 10 6 -1.</_>
-        <_>
-          4 4 10 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 4 3 9 -1.</_>
-        <_>
-          15 5 1 9 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 10 1 4 -1.</_>
-        <_>
-          10 12 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 3 3 -1.</_>
-        <_>
-          17 1 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 4 3 3 -1.</_>
-        <_>
-          12 5 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 3 18 -1.</_>
-        <_>
-          9 0 1 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 3 -1.</_>
-        <_>
-          10 0 10 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 16 1 -1.</_>
-        <_>
-          6 4 8 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 5 2 -1.</_>
-        <_>
-          12 0 5 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 1 4 3 -1.</_>
-        <_>
-          14 2 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 1 5 4 -1.</_>
-        <_>
-          14 2 5 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 12 8 4 -1.</_>
-        <_>
-          7 13 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 14 1 4 -1.</_>
-        <_>
-          14 14 1 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 16 6 4 -1.</_>
-        <_>
-          12 16 2 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 10 3 4 -1.</_>
-        <_>
-          15 10 3 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 15 7 4 -1.</_>
-        <_>
-          11 17 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 2 1 -1.</_>
-        <_>
-          6 0 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 14 8 6 -1.</_>
-        <_>
-          4 14 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 20 1 -1.</_>
-        <_>
-          5 19 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 9 15 11 -1.</_>
-        <_>
-          10 9 5 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 17 2 2 -1.</_>
-        <_>
-          9 18 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 18 14 -1.</_>
-        <_>
-          0 6 9 7 2.</_>
-        <_>
-          9 13 9 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 3 3 -1.</_>
-        <_>
-          7 1 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 3 5 -1.</_>
-        <_>
-          7 0 1 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 4 3 3 -1.</_>
-        <_>
-          8 5 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 13 3 3 -1.</_>
-        <_>
-          3 14 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 11 3 3 -1.</_>
-        <_>
-          4 12 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 8 6 4 -1.</_>
-        <_>
-          3 9 6 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 11 3 3 -1.</_>
-        <_>
-          5 12 3 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 0 6 2 -1.</_>
-        <_>
-          11 1 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 13 6 1 -1.</_>
-        <_>
-          7 13 3 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 16 3 4 -1.</_>
-        <_>
-          4 18 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 7 3 -1.</_>
-        <_>
-          7 5 7 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 2 10 6 -1.</_>
-        <_>
-          7 4 10 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 3 1 -1.</_>
-        <_>
-          9 4 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 3 8 -1.</_>
-        <_>
-          9 4 1 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 6 2 10 -1.</_>
-        <_>
-          8 6 1 5 2.</_>
-        <_>
-          9 11 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 12 -1.</_>
-        <_>
-          0 0 10 6 2.</_>
-        <_>
-          10 6 10 6 2.</_></rects>
+          10 11 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9671,708 +6529,860 @@
     <_>
       <rects>
         <_>
-          5 10 3 9 -1.</_>
+          4 16 12 4 -1.</_>
         <_>
-          6 10 1 9 3.</_></rects>
+          4 17 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 18 1 -1.</_>
+          14 5 6 8 -1.</_>
         <_>
-          9 0 9 1 2.</_></rects>
+          17 5 3 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 9 2 2 -1.</_>
+          5 9 4 1 -1.</_>
         <_>
-          1 9 1 1 2.</_>
-        <_>
-          2 10 1 1 2.</_></rects>
+          7 9 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 12 2 1 -1.</_>
+          4 1 11 14 -1.</_>
         <_>
-          12 12 1 1 2.</_></rects>
+          4 8 11 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 3 3 1 -1.</_>
+        <_>
+          8 3 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 6 6 -1.</_>
+        <_>
+          7 11 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 8 1 -1.</_>
+        <_>
+          4 4 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 2 5 -1.</_>
+        <_>
+          6 13 1 5 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          3 17 12 2 -1.</_>
+          5 0 10 8 -1.</_>
         <_>
-          7 17 4 2 3.</_></rects>
+          5 2 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 6 13 4 -1.</_>
+          5 1 1 3 -1.</_>
         <_>
-          4 7 13 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 10 6 -1.</_>
-        <_>
-          5 7 10 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 1 3 -1.</_>
-        <_>
-          7 16 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 16 4 4 -1.</_>
-        <_>
-          6 16 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 3 19 -1.</_>
-        <_>
-          5 0 1 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 10 4 1 -1.</_>
-        <_>
-          8 10 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 13 3 3 -1.</_>
-        <_>
-          13 14 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 13 1 2 -1.</_>
-        <_>
-          13 14 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 10 1 10 -1.</_>
-        <_>
-          12 15 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 7 4 -1.</_>
-        <_>
-          6 8 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 7 12 3 -1.</_>
-        <_>
-          8 7 4 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 1 1 4 -1.</_>
-        <_>
-          4 1 1 2 2.</_></rects>
+          4 2 1 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          3 5 15 12 -1.</_>
+          8 15 1 2 -1.</_>
         <_>
-          8 9 5 4 9.</_></rects>
+          8 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 13 2 6 -1.</_>
+          3 7 10 6 -1.</_>
         <_>
-          13 15 2 2 3.</_></rects>
+          3 9 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 11 3 3 -1.</_>
+          8 9 3 8 -1.</_>
         <_>
-          17 12 1 3 3.</_></rects>
+          8 9 3 4 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          13 7 4 12 -1.</_>
+          3 5 4 14 -1.</_>
         <_>
-          13 10 4 6 2.</_></rects>
+          5 5 2 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 0 4 4 -1.</_>
+          0 8 1 3 -1.</_>
         <_>
-          14 0 2 2 2.</_>
-        <_>
-          16 2 2 2 2.</_></rects>
+          0 9 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 1 6 6 -1.</_>
+          5 6 9 8 -1.</_>
         <_>
-          11 1 2 6 3.</_></rects>
+          5 8 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 4 2 2 -1.</_>
+          9 2 3 1 -1.</_>
         <_>
-          13 4 1 2 2.</_></rects>
+          10 2 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 7 9 6 -1.</_>
+          14 5 4 10 -1.</_>
         <_>
-          5 9 9 2 3.</_></rects>
+          15 5 2 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 11 3 3 -1.</_>
+          13 0 4 10 -1.</_>
         <_>
-          16 12 3 1 3.</_></rects>
+          13 0 2 5 2.</_>
+        <_>
+          15 5 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 9 6 3 -1.</_>
+          0 2 20 1 -1.</_>
         <_>
-          6 10 6 1 3.</_></rects>
+          5 2 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 1 12 5 -1.</_>
+          0 15 20 4 -1.</_>
         <_>
-          14 1 6 5 2.</_></rects>
+          5 15 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 1 12 7 -1.</_>
+          8 0 12 7 -1.</_>
         <_>
-          8 1 4 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 13 8 3 -1.</_>
-        <_>
-          7 14 8 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 12 3 7 -1.</_>
-        <_>
-          16 12 1 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 5 1 3 -1.</_>
-        <_>
-          15 6 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 11 6 4 -1.</_>
-        <_>
-          8 12 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 7 8 -1.</_>
-        <_>
-          12 0 7 4 2.</_></rects>
+          11 3 6 7 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          5 18 6 2 -1.</_>
+          7 0 4 5 -1.</_>
         <_>
-          7 18 2 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 10 5 3 -1.</_>
-        <_>
-          1 11 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 10 1 3 -1.</_>
-        <_>
-          4 11 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 1 3 17 -1.</_>
-        <_>
-          11 1 1 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 4 6 -1.</_>
-        <_>
-          0 8 4 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 8 8 4 -1.</_>
-        <_>
-          6 10 4 4 2.</_></rects>
+          7 0 2 5 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          11 16 4 1 -1.</_>
+          8 14 3 4 -1.</_>
         <_>
-          13 16 2 1 2.</_></rects>
+          8 16 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 4 15 1 -1.</_>
+          14 13 5 2 -1.</_>
         <_>
-          7 9 5 1 3.</_></rects>
+          14 13 5 1 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          6 9 1 8 -1.</_>
+          12 14 6 3 -1.</_>
         <_>
-          6 13 1 4 2.</_></rects>
+          15 14 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 7 4 7 -1.</_>
+          15 13 2 2 -1.</_>
         <_>
-          10 7 2 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 9 2 2 -1.</_>
-        <_>
-          10 9 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 11 2 6 -1.</_>
-        <_>
-          13 11 2 3 2.</_></rects>
+          15 13 1 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          14 9 4 6 -1.</_>
+          0 15 2 2 -1.</_>
         <_>
-          12 11 4 2 3.</_></rects>
+          0 15 1 1 2.</_>
+        <_>
+          1 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 3 4 -1.</_>
+        <_>
+          7 1 1 4 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          3 10 17 4 -1.</_>
+          6 0 1 3 -1.</_>
         <_>
-          3 11 17 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 13 3 3 -1.</_>
-        <_>
-          10 14 1 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 5 3 3 -1.</_>
-        <_>
-          12 6 1 3 3.</_></rects>
+          5 1 1 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 2 1 -1.</_>
+          6 0 2 3 -1.</_>
         <_>
-          3 0 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 1 9 6 -1.</_>
-        <_>
-          14 1 3 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 9 2 1 -1.</_>
-        <_>
-          6 9 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 6 15 13 -1.</_>
-        <_>
-          9 6 5 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 4 7 6 -1.</_>
-        <_>
-          11 6 7 2 3.</_></rects>
+          5 1 2 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          8 0 3 7 -1.</_>
+          12 14 4 6 -1.</_>
         <_>
-          9 1 1 7 3.</_></rects>
+          12 14 2 3 2.</_>
+        <_>
+          14 17 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 4 4 -1.</_>
+        <_>
+          14 1 4 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          8 7 2 6 -1.</_>
+          17 10 3 6 -1.</_>
         <_>
-          8 7 1 3 2.</_>
-        <_>
-          9 10 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 2 6 10 -1.</_>
-        <_>
-          15 4 2 10 3.</_></rects>
+          15 12 3 2 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          8 5 3 15 -1.</_>
+          16 12 3 4 -1.</_>
         <_>
-          9 5 1 15 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 10 4 6 -1.</_>
-        <_>
-          10 10 2 6 2.</_></rects>
+          15 13 3 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          4 18 4 2 -1.</_>
+          13 12 1 4 -1.</_>
         <_>
-          5 18 2 2 2.</_></rects>
+          13 14 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 15 1 4 -1.</_>
+          8 1 3 2 -1.</_>
         <_>
-          6 17 1 2 2.</_></rects>
+          9 1 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 9 4 11 -1.</_>
+          6 5 2 1 -1.</_>
         <_>
-          3 9 2 11 2.</_></rects>
+          7 5 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 10 5 -1.</_>
+          7 2 6 8 -1.</_>
         <_>
-          5 0 5 5 2.</_></rects>
+          7 4 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 8 2 12 -1.</_>
+          9 5 2 8 -1.</_>
         <_>
-          14 8 1 6 2.</_>
-        <_>
-          15 14 1 6 2.</_></rects>
+          9 9 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 1 20 -1.</_>
+          10 0 10 5 -1.</_>
         <_>
-          0 10 1 10 2.</_></rects>
+          15 0 5 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 13 2 2 -1.</_>
+          3 0 2 3 -1.</_>
         <_>
-          5 13 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 18 6 -1.</_>
-        <_>
-          7 2 6 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 8 1 6 -1.</_>
-        <_>
-          5 11 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 6 14 6 -1.</_>
-        <_>
-          1 8 14 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 14 3 3 -1.</_>
-        <_>
-          14 15 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 12 3 3 -1.</_>
-        <_>
-          18 13 1 3 3.</_></rects>
+          2 1 2 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 4 20 -1.</_>
+          1 0 4 6 -1.</_>
         <_>
-          4 0 2 20 2.</_></rects>
+          1 0 2 3 2.</_>
+        <_>
+          3 3 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 2 9 18 -1.</_>
+          2 4 4 16 -1.</_>
         <_>
-          4 2 3 18 3.</_></rects>
+          4 4 2 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 3 6 4 -1.</_>
+          2 10 4 4 -1.</_>
         <_>
-          5 5 6 2 2.</_></rects>
+          4 10 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 11 4 6 -1.</_>
+          18 16 2 2 -1.</_>
         <_>
-          14 11 2 3 2.</_>
+          18 16 1 1 2.</_>
         <_>
-          16 14 2 3 2.</_></rects>
+          19 17 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 14 2 1 -1.</_>
+          6 10 2 3 -1.</_>
         <_>
-          14 14 1 1 2.</_></rects>
+          7 10 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 0 1 16 -1.</_>
+          17 0 3 1 -1.</_>
         <_>
-          19 8 1 8 2.</_></rects>
+          18 0 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 10 4 10 -1.</_>
+          10 0 10 4 -1.</_>
         <_>
-          12 10 2 10 2.</_></rects>
+          10 0 5 2 2.</_>
+        <_>
+          15 2 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 19 6 1 -1.</_>
+          5 0 5 4 -1.</_>
         <_>
-          14 19 2 1 3.</_></rects>
+          5 2 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 9 3 10 -1.</_>
+          16 0 3 3 -1.</_>
         <_>
-          15 9 1 10 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 0 2 2 -1.</_>
-        <_>
-          17 0 1 2 2.</_></rects>
+          15 1 3 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          6 15 8 2 -1.</_>
+          17 2 3 4 -1.</_>
         <_>
-          8 15 4 2 2.</_></rects>
+          17 3 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 13 1 3 -1.</_>
+          15 0 3 1 -1.</_>
         <_>
-          16 14 1 1 3.</_></rects>
+          16 1 1 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          1 7 15 4 -1.</_>
+          0 1 6 15 -1.</_>
         <_>
-          1 8 15 2 2.</_></rects>
+          3 1 3 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 4 15 4 -1.</_>
+          15 0 4 3 -1.</_>
         <_>
-          4 5 15 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 7 2 2 -1.</_>
-        <_>
-          6 7 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 11 8 -1.</_>
-        <_>
-          6 2 11 4 2.</_></rects>
+          14 1 4 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          5 2 12 6 -1.</_>
+          9 5 6 10 -1.</_>
         <_>
-          5 4 12 2 3.</_></rects>
+          12 5 3 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 4 6 8 -1.</_>
+          0 4 1 14 -1.</_>
         <_>
-          6 6 6 4 2.</_></rects>
+          0 11 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 1 6 11 -1.</_>
+          4 0 3 4 -1.</_>
         <_>
-          13 3 2 11 3.</_></rects>
+          3 1 3 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          3 7 1 3 -1.</_>
+          7 0 3 4 -1.</_>
         <_>
-          3 8 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 20 10 -1.</_>
-        <_>
-          0 3 10 5 2.</_>
-        <_>
-          10 8 10 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 15 1 2 -1.</_>
-        <_>
-          11 16 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 13 8 -1.</_>
-        <_>
-          4 16 13 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 7 3 -1.</_>
-        <_>
-          6 13 7 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 4 4 -1.</_>
-        <_>
-          8 11 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 11 5 6 -1.</_>
-        <_>
-          6 14 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 9 2 4 -1.</_>
-        <_>
-          4 9 2 2 2.</_></rects>
+          8 1 1 4 3.</_></rects>
       <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 9 2 10 -1.</_>
+        <_>
+          15 9 1 5 2.</_>
+        <_>
+          16 14 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 6 10 -1.</_>
+        <_>
+          2 4 2 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 12 4 3 -1.</_>
+        <_>
+          4 13 2 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 20 8 -1.</_>
+        <_>
+          0 9 10 4 2.</_>
+        <_>
+          10 13 10 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 4 10 -1.</_>
+        <_>
+          2 10 2 5 2.</_>
+        <_>
+          4 15 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 11 2 6 -1.</_>
+        <_>
+          18 11 1 6 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 16 4 4 -1.</_>
+        <_>
+          11 18 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 5 3 4 -1.</_>
+        <_>
+          1 6 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 2 1 -1.</_>
+        <_>
+          1 0 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 6 6 -1.</_>
+        <_>
+          7 10 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 6 5 4 -1.</_>
+        <_>
+          8 7 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 20 8 -1.</_>
+        <_>
+          0 12 10 4 2.</_>
+        <_>
+          10 16 10 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 13 2 1 -1.</_>
+        <_>
+          13 13 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 16 20 -1.</_>
+        <_>
+          5 0 8 20 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 12 5 2 -1.</_>
+        <_>
+          4 12 5 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 6 2 2 -1.</_>
+        <_>
+          6 6 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 19 2 1 -1.</_>
+        <_>
+          18 19 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 9 4 -1.</_>
+        <_>
+          4 9 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 4 3 -1.</_>
+        <_>
+          15 1 4 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 10 4 6 -1.</_>
+        <_>
+          16 10 2 6 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 20 6 -1.</_>
+        <_>
+          0 9 10 3 2.</_>
+        <_>
+          10 12 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 6 6 8 -1.</_>
+        <_>
+          8 8 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 6 2 -1.</_>
+        <_>
+          6 12 2 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 4 2 -1.</_>
+        <_>
+          4 11 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 1 -1.</_>
+        <_>
+          10 0 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 4 2 -1.</_>
+        <_>
+          14 0 4 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 4 3 -1.</_>
+        <_>
+          0 5 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 15 6 5 -1.</_>
+        <_>
+          7 15 2 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 15 2 1 -1.</_>
+        <_>
+          14 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 12 3 4 -1.</_>
+        <_>
+          15 12 3 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 1 1 3 -1.</_>
+        <_>
+          7 2 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 3 6 -1.</_>
+        <_>
+          7 1 1 6 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 13 3 4 -1.</_>
+        <_>
+          17 14 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 16 5 -1.</_>
+        <_>
+          6 0 8 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 12 3 5 -1.</_>
+        <_>
+          17 13 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 12 4 -1.</_>
+        <_>
+          0 15 6 2 2.</_>
+        <_>
+          6 17 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 0 5 2 -1.</_>
+        <_>
+          13 0 5 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 14 16 6 -1.</_>
+        <_>
+          3 17 16 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 13 2 4 -1.</_>
+        <_>
+          5 13 1 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 20 5 -1.</_>
+        <_>
+          5 15 10 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 3 4 -1.</_>
+        <_>
+          7 13 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 6 4 -1.</_>
+        <_>
+          13 1 6 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 3 2 -1.</_>
+        <_>
+          2 0 3 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 11 2 6 -1.</_>
+        <_>
+          8 14 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 6 4 -1.</_>
+        <_>
+          3 2 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 2 6 12 -1.</_>
+        <_>
+          6 8 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 8 2 2 -1.</_>
+        <_>
+          13 8 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 2 3 -1.</_>
+        <_>
+          3 1 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 6 18 -1.</_>
+        <_>
+          3 2 3 18 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 4 7 -1.</_>
+        <_>
+          7 0 2 7 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 3 9 6 -1.</_>
+        <_>
+          6 5 9 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 13 1 4 -1.</_>
+        <_>
+          11 15 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 5 6 -1.</_>
+        <_>
+          6 15 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 7 6 -1.</_>
+        <_>
+          6 10 7 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 17 2 3 -1.</_>
+        <_>
+          19 17 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 8 6 5 -1.</_>
+        <_>
+          14 8 3 5 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 6 2 1 -1.</_>
+        <_>
+          16 6 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 1 3 2 -1.</_>
+        <_>
+          17 2 1 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 7 4 7 -1.</_>
+        <_>
+          3 7 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 15 2 1 -1.</_>
+        <_>
+          7 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
@@ -10383,120 +7393,30 @@
     <_>
       <rects>
         <_>
-          6 0 4 2 -1.</_>
+          2 0 18 2 -1.</_>
         <_>
-          6 0 2 1 2.</_>
-        <_>
-          8 1 2 1 2.</_></rects>
+          2 1 18 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 5 1 3 -1.</_>
+          5 0 9 4 -1.</_>
         <_>
-          5 6 1 1 3.</_></rects>
+          5 1 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 0 3 4 -1.</_>
+          17 9 1 3 -1.</_>
         <_>
-          5 1 1 4 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 11 3 3 -1.</_>
-        <_>
-          13 12 1 1 9.</_></rects>
+          17 10 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 2 10 -1.</_>
+          7 11 5 4 -1.</_>
         <_>
-          6 10 1 5 2.</_>
-        <_>
-          7 15 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 19 9 1 -1.</_>
-        <_>
-          4 19 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 2 5 2 -1.</_>
-        <_>
-          15 3 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 3 1 -1.</_>
-        <_>
-          1 19 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 13 3 3 -1.</_>
-        <_>
-          18 14 1 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 5 4 6 -1.</_>
-        <_>
-          10 5 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 9 2 1 -1.</_>
-        <_>
-          12 9 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 8 4 -1.</_>
-        <_>
-          7 2 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 6 4 -1.</_>
-        <_>
-          12 0 3 2 2.</_>
-        <_>
-          15 2 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 1 2 -1.</_>
-        <_>
-          5 0 1 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 5 16 -1.</_>
-        <_>
-          7 8 5 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 15 7 4 -1.</_>
-        <_>
-          13 17 7 2 2.</_></rects>
+          7 12 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -10508,37 +7428,868 @@
     <_>
       <rects>
         <_>
-          8 6 6 14 -1.</_>
+          16 14 1 3 -1.</_>
         <_>
-          8 13 6 7 2.</_></rects>
+          15 15 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 15 6 4 -1.</_>
+        <_>
+          12 15 3 2 2.</_>
+        <_>
+          15 17 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 7 2 2 -1.</_>
+          17 12 3 5 -1.</_>
         <_>
-          13 7 1 2 2.</_></rects>
+          18 13 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 6 2 1 -1.</_>
+        <_>
+          13 6 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 0 2 1 -1.</_>
+          9 1 3 1 -1.</_>
         <_>
-          16 0 1 1 2.</_></rects>
+          10 1 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 10 3 10 -1.</_>
+          0 0 20 6 -1.</_>
         <_>
-          10 10 1 10 3.</_></rects>
+          0 0 10 3 2.</_>
+        <_>
+          10 3 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 18 6 1 -1.</_>
+          9 12 3 8 -1.</_>
         <_>
-          6 18 2 1 3.</_></rects>
+          9 16 3 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 14 1 2 -1.</_>
+        <_>
+          15 14 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 15 2 2 -1.</_>
+        <_>
+          14 15 1 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 10 4 -1.</_>
+        <_>
+          14 0 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 3 4 -1.</_>
+        <_>
+          6 12 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 13 3 4 -1.</_>
+        <_>
+          17 13 3 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 14 -1.</_>
+        <_>
+          0 0 10 7 2.</_>
+        <_>
+          10 7 10 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 7 6 12 -1.</_>
+        <_>
+          17 7 3 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 3 6 -1.</_>
+        <_>
+          8 1 1 6 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 12 5 3 -1.</_>
+        <_>
+          4 13 5 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 14 20 6 -1.</_>
+        <_>
+          5 14 10 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 10 1 8 -1.</_>
+        <_>
+          19 14 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 10 5 -1.</_>
+        <_>
+          5 0 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 13 2 4 -1.</_>
+        <_>
+          7 15 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 0 2 1 -1.</_>
+        <_>
+          19 0 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 4 6 8 -1.</_>
+        <_>
+          16 4 2 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 15 2 2 -1.</_>
+        <_>
+          18 15 1 1 2.</_>
+        <_>
+          19 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 7 4 -1.</_>
+        <_>
+          3 7 7 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 13 4 3 -1.</_>
+        <_>
+          3 14 4 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 5 6 8 -1.</_>
+        <_>
+          16 5 2 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 8 2 3 -1.</_>
+        <_>
+          16 8 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 13 3 2 -1.</_>
+        <_>
+          3 14 1 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 5 9 4 -1.</_>
+        <_>
+          6 7 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 4 6 -1.</_>
+        <_>
+          7 8 4 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 4 4 -1.</_>
+        <_>
+          8 11 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 0 3 1 -1.</_>
+        <_>
+          18 1 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 15 2 2 -1.</_>
+        <_>
+          11 16 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 1 3 -1.</_>
+        <_>
+          2 11 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 7 2 1 -1.</_>
+        <_>
+          7 7 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 8 3 4 -1.</_>
+        <_>
+          9 9 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 7 3 4 -1.</_>
+        <_>
+          17 9 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 12 8 -1.</_>
+        <_>
+          6 2 12 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 7 2 -1.</_>
+        <_>
+          4 11 7 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 3 3 -1.</_>
+        <_>
+          6 12 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 5 2 3 -1.</_>
+        <_>
+          5 5 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 16 18 -1.</_>
+        <_>
+          1 10 16 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 10 6 3 -1.</_>
+        <_>
+          6 10 3 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 16 2 1 -1.</_>
+        <_>
+          7 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 11 12 -1.</_>
+        <_>
+          7 9 11 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 14 1 2 -1.</_>
+        <_>
+          11 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 5 4 -1.</_>
+        <_>
+          7 10 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 16 1 2 -1.</_>
+        <_>
+          12 17 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 1 3 3 -1.</_>
+        <_>
+          12 1 1 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 6 20 -1.</_>
+        <_>
+          14 0 2 20 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 10 4 4 -1.</_>
+        <_>
+          16 11 2 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 13 1 2 -1.</_>
+        <_>
+          11 14 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 10 18 10 -1.</_>
+        <_>
+          0 10 9 5 2.</_>
+        <_>
+          9 15 9 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 19 9 1 -1.</_>
+        <_>
+          9 19 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 6 14 -1.</_>
+        <_>
+          3 4 3 14 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 12 2 5 -1.</_>
+        <_>
+          5 12 1 5 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 12 4 4 -1.</_>
+        <_>
+          16 13 2 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 6 3 -1.</_>
+        <_>
+          7 17 3 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 8 19 -1.</_>
+        <_>
+          5 1 4 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 12 2 4 -1.</_>
+        <_>
+          5 14 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 5 2 -1.</_>
+        <_>
+          12 0 5 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 2 3 -1.</_>
+        <_>
+          4 1 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 6 2 -1.</_>
+        <_>
+          14 0 6 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 2 2 -1.</_>
+        <_>
+          2 0 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 17 2 -1.</_>
+        <_>
+          3 1 17 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 13 4 3 -1.</_>
+        <_>
+          14 14 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 4 2 -1.</_>
+        <_>
+          16 1 2 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 3 -1.</_>
+        <_>
+          10 0 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 18 -1.</_>
+        <_>
+          0 0 10 9 2.</_>
+        <_>
+          10 9 10 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 14 2 3 -1.</_>
+        <_>
+          17 15 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 13 3 3 -1.</_>
+        <_>
+          16 14 3 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 3 3 -1.</_>
+        <_>
+          5 13 3 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 14 8 4 -1.</_>
+        <_>
+          2 14 4 2 2.</_>
+        <_>
+          6 16 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 11 1 4 -1.</_>
+        <_>
+          12 13 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 14 2 4 -1.</_>
+        <_>
+          6 14 1 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 4 4 -1.</_>
+        <_>
+          3 12 4 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 4 2 9 -1.</_>
+        <_>
+          11 4 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 14 3 2 -1.</_>
+        <_>
+          16 15 1 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 14 2 1 -1.</_>
+        <_>
+          14 14 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 14 2 2 -1.</_>
+        <_>
+          18 14 1 1 2.</_>
+        <_>
+          19 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 1 4 6 -1.</_>
+        <_>
+          2 1 2 3 2.</_>
+        <_>
+          4 4 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 2 2 -1.</_>
+        <_>
+          5 0 2 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 2 3 -1.</_>
+        <_>
+          2 12 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 3 3 -1.</_>
+        <_>
+          2 12 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 13 3 2 -1.</_>
+        <_>
+          15 14 1 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 18 16 2 -1.</_>
+        <_>
+          2 19 16 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 6 9 -1.</_>
+        <_>
+          2 4 2 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 13 3 3 -1.</_>
+        <_>
+          13 14 1 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 20 10 -1.</_>
+        <_>
+          0 9 10 5 2.</_>
+        <_>
+          10 14 10 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 10 4 -1.</_>
+        <_>
+          8 0 5 2 2.</_>
+        <_>
+          13 2 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 1 8 4 -1.</_>
+        <_>
+          11 1 4 2 2.</_>
+        <_>
+          15 3 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 7 7 4 -1.</_>
+        <_>
+          7 8 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 5 7 8 -1.</_>
+        <_>
+          7 7 7 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 3 6 9 -1.</_>
+        <_>
+          13 5 2 9 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 5 3 -1.</_>
+        <_>
+          8 10 5 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 16 12 2 -1.</_>
+        <_>
+          4 16 4 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 4 6 -1.</_>
+        <_>
+          5 12 4 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 1 3 3 -1.</_>
+        <_>
+          3 2 3 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 2 6 11 -1.</_>
+        <_>
+          16 2 2 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 6 17 -1.</_>
+        <_>
+          16 0 2 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 7 2 1 -1.</_>
+        <_>
+          15 7 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 2 3 2 -1.</_>
+        <_>
+          8 2 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 18 2 2 -1.</_>
+        <_>
+          18 18 1 1 2.</_>
+        <_>
+          19 19 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 3 5 -1.</_>
+        <_>
+          9 1 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 19 2 -1.</_>
+        <_>
+          1 2 19 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 6 4 2 -1.</_>
+        <_>
+          13 6 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 20 2 -1.</_>
+        <_>
+          5 1 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 5 4 -1.</_>
+        <_>
+          4 11 5 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 14 3 2 -1.</_>
+        <_>
+          6 14 3 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 13 1 4 -1.</_>
+        <_>
+          13 15 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 10 5 10 -1.</_>
+        <_>
+          13 15 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 1 4 -1.</_>
+        <_>
+          3 1 1 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 10 4 -1.</_>
+        <_>
+          5 2 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 7 4 -1.</_>
+        <_>
+          10 2 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 1 5 6 -1.</_>
+        <_>
+          15 4 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 6 9 4 -1.</_>
+        <_>
+          5 7 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 5 14 6 -1.</_>
+        <_>
+          2 7 14 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 3 2 -1.</_>
+        <_>
+          7 14 1 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 6 3 -1.</_>
+        <_>
+          6 13 2 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 13 2 1 -1.</_>
+        <_>
+          6 13 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -10552,281 +8303,590 @@
     <_>
       <rects>
         <_>
-          5 11 1 4 -1.</_>
+          2 1 4 19 -1.</_>
         <_>
-          5 13 1 2 2.</_></rects>
+          3 1 2 19 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 10 3 3 -1.</_>
+          17 1 3 2 -1.</_>
         <_>
-          5 11 1 3 3.</_></rects>
+          18 2 1 2 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          17 3 3 12 -1.</_>
+          6 0 3 3 -1.</_>
         <_>
-          18 3 1 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 10 2 2 -1.</_>
-        <_>
-          18 10 1 1 2.</_>
-        <_>
-          19 11 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 7 3 12 -1.</_>
-        <_>
-          10 7 1 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 3 3 -1.</_>
-        <_>
-          4 1 1 3 3.</_></rects>
+          7 1 1 3 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          4 2 6 9 -1.</_>
+          17 11 3 2 -1.</_>
         <_>
-          6 2 2 9 3.</_></rects>
+          17 12 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 7 4 5 -1.</_>
+          6 11 1 4 -1.</_>
         <_>
-          9 7 2 5 2.</_></rects>
+          6 13 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 12 2 1 -1.</_>
+          15 6 5 6 -1.</_>
         <_>
-          14 12 1 1 2.</_></rects>
+          15 9 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 4 4 12 -1.</_>
+          8 8 4 4 -1.</_>
         <_>
-          11 4 2 12 2.</_></rects>
+          8 10 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 9 3 9 -1.</_>
+          8 2 3 2 -1.</_>
         <_>
-          6 9 1 9 3.</_></rects>
+          9 2 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 4 19 16 -1.</_>
+          7 8 4 4 -1.</_>
         <_>
-          0 8 19 8 2.</_></rects>
+          7 8 2 2 2.</_>
+        <_>
+          9 10 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 3 3 1 -1.</_>
+          4 13 3 3 -1.</_>
         <_>
-          15 4 1 1 3.</_></rects>
+          5 14 1 3 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          8 6 4 4 -1.</_>
+          17 8 3 6 -1.</_>
         <_>
-          8 7 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 5 4 -1.</_>
-        <_>
-          8 9 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 8 3 6 -1.</_>
-        <_>
-          2 11 3 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 16 3 3 -1.</_>
-        <_>
-          9 16 1 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 4 3 2 -1.</_>
-        <_>
-          17 5 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 10 8 -1.</_>
-        <_>
-          7 4 5 4 2.</_>
-        <_>
-          12 8 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 10 11 3 -1.</_>
-        <_>
-          3 11 11 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 1 4 3 -1.</_>
-        <_>
-          15 2 4 1 3.</_></rects>
+          15 10 3 2 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          13 0 3 19 -1.</_>
+          15 9 3 4 -1.</_>
         <_>
-          14 0 1 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 7 1 6 -1.</_>
-        <_>
-          15 9 1 2 3.</_></rects>
+          15 9 3 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          14 0 4 9 -1.</_>
+          14 13 2 4 -1.</_>
         <_>
-          15 0 2 9 2.</_></rects>
+          15 13 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 8 19 4 -1.</_>
+          1 11 18 8 -1.</_>
         <_>
-          0 9 19 2 2.</_></rects>
+          7 11 6 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 0 2 2 -1.</_>
+          7 10 9 4 -1.</_>
         <_>
-          14 0 1 1 2.</_>
-        <_>
-          15 1 1 1 2.</_></rects>
+          7 11 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 14 1 4 -1.</_>
+          7 12 5 2 -1.</_>
         <_>
-          6 16 1 2 2.</_></rects>
+          7 13 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 4 10 -1.</_>
+          15 0 3 2 -1.</_>
         <_>
-          6 15 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 2 6 11 -1.</_>
-        <_>
-          15 4 2 11 3.</_></rects>
+          16 1 1 2 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          16 3 3 8 -1.</_>
+          15 13 3 3 -1.</_>
         <_>
-          16 7 3 4 2.</_></rects>
+          16 14 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 16 9 3 -1.</_>
+        <_>
+          12 16 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 4 3 6 -1.</_>
+          8 8 4 1 -1.</_>
         <_>
-          14 5 1 6 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 5 3 5 -1.</_>
-        <_>
-          13 6 1 5 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 14 20 5 -1.</_>
-        <_>
-          5 14 10 5 2.</_></rects>
+          10 8 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 4 3 2 -1.</_>
+          9 6 2 5 -1.</_>
         <_>
-          12 5 1 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 5 18 -1.</_>
-        <_>
-          8 9 5 9 2.</_></rects>
+          10 6 1 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 0 3 3 -1.</_>
+          5 12 3 5 -1.</_>
         <_>
-          13 1 3 1 3.</_></rects>
+          6 13 1 5 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 3 5 -1.</_>
+          16 2 3 3 -1.</_>
         <_>
-          8 1 1 5 3.</_></rects>
+          15 3 3 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 1 4 -1.</_>
+          2 0 6 6 -1.</_>
         <_>
-          0 2 1 2 2.</_></rects>
+          2 3 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 3 7 4 -1.</_>
+          0 3 20 2 -1.</_>
         <_>
-          8 4 7 2 2.</_></rects>
+          5 3 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 11 1 3 -1.</_>
+        <_>
+          14 12 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 1 12 6 -1.</_>
+        <_>
+          6 3 12 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 6 8 -1.</_>
+        <_>
+          5 1 2 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 11 1 6 -1.</_>
+        <_>
+          7 14 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 6 6 6 -1.</_>
+        <_>
+          7 6 2 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 17 2 2 -1.</_>
+        <_>
+          18 17 1 1 2.</_>
+        <_>
+          19 18 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 5 4 10 -1.</_>
+        <_>
+          9 5 2 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 17 2 2 -1.</_>
+        <_>
+          8 18 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 16 12 4 -1.</_>
+        <_>
+          0 18 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 9 20 -1.</_>
+        <_>
+          6 10 9 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 2 3 1 -1.</_>
+        <_>
+          9 2 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 4 4 -1.</_>
+        <_>
+          15 1 4 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 12 2 3 -1.</_>
+        <_>
+          15 13 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 9 1 3 -1.</_>
+        <_>
+          2 10 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 9 2 3 -1.</_>
+        <_>
+          2 10 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 8 4 -1.</_>
+        <_>
+          6 9 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 6 4 -1.</_>
+        <_>
+          6 9 3 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 4 3 6 -1.</_>
+        <_>
+          9 6 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 2 1 -1.</_>
+        <_>
+          7 12 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 14 3 3 -1.</_>
+        <_>
+          17 15 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 15 7 4 -1.</_>
+        <_>
+          13 17 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 12 3 4 -1.</_>
+        <_>
+          18 13 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 7 10 10 -1.</_>
+        <_>
+          6 7 5 5 2.</_>
+        <_>
+          11 12 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 4 2 -1.</_>
+        <_>
+          6 14 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 11 5 4 -1.</_>
+        <_>
+          8 12 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 13 2 4 -1.</_>
+        <_>
+          12 13 2 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 20 -1.</_>
+        <_>
+          5 0 10 20 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 14 4 2 -1.</_>
+        <_>
+          14 14 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 3 7 -1.</_>
+        <_>
+          8 1 1 7 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 15 4 5 -1.</_>
+        <_>
+          14 15 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 14 2 1 -1.</_>
+        <_>
+          6 14 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 3 3 -1.</_>
+        <_>
+          14 1 3 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 6 5 -1.</_>
+        <_>
+          13 0 2 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 18 18 2 -1.</_>
+        <_>
+          1 19 18 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 19 6 1 -1.</_>
+        <_>
+          14 19 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 10 4 10 -1.</_>
+        <_>
+          14 10 2 5 2.</_>
+        <_>
+          16 15 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 8 2 12 -1.</_>
+        <_>
+          15 8 1 6 2.</_>
+        <_>
+          16 14 1 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 18 6 2 -1.</_>
+        <_>
+          0 19 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 5 4 -1.</_>
+        <_>
+          8 11 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 7 4 -1.</_>
+        <_>
+          7 9 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 6 4 -1.</_>
+        <_>
+          7 7 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 12 16 -1.</_>
+        <_>
+          5 8 12 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 10 6 -1.</_>
+        <_>
+          15 0 5 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 2 2 -1.</_>
+        <_>
+          0 0 1 1 2.</_>
+        <_>
+          1 1 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 13 5 2 -1.</_>
+        <_>
+          15 13 5 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 1 18 -1.</_>
+        <_>
+          0 10 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 4 20 -1.</_>
+        <_>
+          5 0 2 20 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 3 4 -1.</_>
+        <_>
+          8 13 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 1 8 11 -1.</_>
+        <_>
+          13 3 4 11 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 11 1 4 -1.</_>
+        <_>
+          13 13 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 5 10 8 -1.</_>
+        <_>
+          5 5 5 4 2.</_>
+        <_>
+          10 9 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 11 4 5 -1.</_>
+        <_>
+          16 12 2 5 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 7 4 8 -1.</_>
+        <_>
+          12 9 4 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 4 3 -1.</_>
+        <_>
+          5 14 4 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 18 8 1 -1.</_>
+        <_>
+          5 18 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 2 12 18 -1.</_>
+        <_>
+          11 2 4 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 6 2 1 -1.</_>
+        <_>
+          14 6 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -10838,217 +8898,77 @@
     <_>
       <rects>
         <_>
-          11 16 1 2 -1.</_>
+          10 0 3 4 -1.</_>
         <_>
-          11 17 1 1 2.</_></rects>
+          11 0 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 16 6 4 -1.</_>
+          7 7 3 4 -1.</_>
         <_>
-          10 18 6 2 2.</_></rects>
+          7 8 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 17 1 2 -1.</_>
+          6 9 7 4 -1.</_>
         <_>
-          12 18 1 1 2.</_></rects>
+          6 10 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 18 4 2 -1.</_>
+          4 11 2 2 -1.</_>
         <_>
-          12 18 2 2 2.</_></rects>
+          4 12 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 0 9 7 -1.</_>
+          1 0 4 8 -1.</_>
         <_>
-          12 0 3 7 3.</_></rects>
+          1 0 2 4 2.</_>
+        <_>
+          3 4 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 7 1 6 -1.</_>
+          1 12 6 8 -1.</_>
         <_>
-          15 10 1 3 2.</_></rects>
+          1 12 3 4 2.</_>
+        <_>
+          4 16 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 16 3 4 -1.</_>
+          6 15 1 2 -1.</_>
         <_>
-          13 18 3 2 2.</_></rects>
+          6 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 3 3 16 -1.</_>
+          1 7 1 2 -1.</_>
         <_>
-          7 3 1 16 3.</_></rects>
+          1 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 6 4 -1.</_>
+          17 0 2 2 -1.</_>
         <_>
-          3 0 3 2 2.</_>
-        <_>
-          6 2 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 5 8 4 -1.</_>
-        <_>
-          6 6 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 16 12 -1.</_>
-        <_>
-          4 6 8 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 6 5 -1.</_>
-        <_>
-          9 15 2 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 5 2 1 -1.</_>
-        <_>
-          14 5 1 1 2.</_></rects>
+          17 0 1 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          5 13 2 3 -1.</_>
+          7 3 4 7 -1.</_>
         <_>
-          5 13 1 3 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 10 4 -1.</_>
-        <_>
-          5 2 5 2 2.</_>
-        <_>
-          10 4 5 2 2.</_></rects>
+          8 3 2 7 2.</_></rects>
       <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 9 15 4 -1.</_>
-        <_>
-          5 10 15 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 3 12 17 -1.</_>
-        <_>
-          5 3 6 17 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 19 2 1 -1.</_>
-        <_>
-          6 19 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 11 2 2 -1.</_>
-        <_>
-          17 12 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 9 4 6 -1.</_>
-        <_>
-          14 11 4 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 11 2 9 -1.</_>
-        <_>
-          14 11 1 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 11 1 4 -1.</_>
-        <_>
-          16 11 1 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 12 3 2 -1.</_>
-        <_>
-          17 12 3 1 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 6 2 -1.</_>
-        <_>
-          7 1 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 3 19 -1.</_>
-        <_>
-          13 0 1 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 4 4 2 -1.</_>
-        <_>
-          0 5 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 3 4 -1.</_>
-        <_>
-          9 0 1 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 11 4 3 -1.</_>
-        <_>
-          14 11 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 6 3 -1.</_>
-        <_>
-          6 13 2 3 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 5 4 3 -1.</_>
-        <_>
-          8 6 4 1 3.</_></rects>
-      <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
@@ -11059,358 +8979,213 @@
     <_>
       <rects>
         <_>
-          7 3 1 3 -1.</_>
+          12 5 3 4 -1.</_>
         <_>
-          6 4 1 1 3.</_></rects>
+          13 6 1 4 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          2 2 5 2 -1.</_>
+          14 5 2 3 -1.</_>
         <_>
-          2 2 5 1 2.</_></rects>
+          14 6 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 10 20 10 -1.</_>
+        <_>
+          0 10 10 5 2.</_>
+        <_>
+          10 15 10 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 2 2 -1.</_>
+        <_>
+          16 0 1 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          1 13 8 7 -1.</_>
+          17 0 3 3 -1.</_>
         <_>
-          3 13 4 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 12 1 -1.</_>
-        <_>
-          4 18 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 9 4 -1.</_>
-        <_>
-          9 10 3 4 3.</_></rects>
+          16 1 3 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          11 17 8 3 -1.</_>
+          13 0 3 1 -1.</_>
         <_>
-          13 17 4 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 18 3 1 -1.</_>
-        <_>
-          18 18 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 3 3 6 -1.</_>
-        <_>
-          14 4 1 6 3.</_></rects>
+          14 1 1 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          9 6 3 4 -1.</_>
+          10 7 2 4 -1.</_>
         <_>
-          9 7 3 2 2.</_></rects>
+          10 8 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 8 2 1 -1.</_>
+          10 8 4 11 -1.</_>
         <_>
-          15 8 1 1 2.</_></rects>
+          11 8 2 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 11 4 8 -1.</_>
+          12 16 2 1 -1.</_>
         <_>
-          3 11 2 4 2.</_>
-        <_>
-          5 15 2 4 2.</_></rects>
+          13 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 10 7 3 -1.</_>
+          12 14 1 2 -1.</_>
         <_>
-          2 11 7 1 3.</_></rects>
+          12 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 7 9 -1.</_>
+        <_>
+          0 12 7 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 9 1 2 -1.</_>
+        <_>
+          19 10 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 3 18 -1.</_>
+        <_>
+          7 0 1 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 2 7 -1.</_>
+        <_>
+          9 0 1 7 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          10 15 2 4 -1.</_>
+          3 0 4 20 -1.</_>
         <_>
-          11 15 1 4 2.</_></rects>
+          4 0 2 20 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 4 6 16 -1.</_>
+          18 11 2 3 -1.</_>
         <_>
-          1 8 6 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 14 1 4 -1.</_>
-        <_>
-          11 14 1 2 2.</_></rects>
+          17 12 2 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          9 17 3 2 -1.</_>
+          7 5 5 4 -1.</_>
         <_>
-          9 18 3 1 2.</_></rects>
+          7 6 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 2 2 2 -1.</_>
+          7 3 4 1 -1.</_>
         <_>
-          14 2 1 2 2.</_></rects>
+          8 3 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 4 3 -1.</_>
+        <_>
+          3 11 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 12 2 1 -1.</_>
+        <_>
+          6 12 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 4 14 -1.</_>
+        <_>
+          7 0 2 14 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 20 8 -1.</_>
+        <_>
+          0 1 10 4 2.</_>
+        <_>
+          10 5 10 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 20 10 -1.</_>
+        <_>
+          0 2 10 5 2.</_>
+        <_>
+          10 7 10 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 6 11 -1.</_>
+        <_>
+          10 0 2 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 8 4 -1.</_>
+        <_>
+          2 0 4 2 2.</_>
+        <_>
+          6 2 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 3 4 -1.</_>
+        <_>
+          5 1 1 4 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          2 5 14 6 -1.</_>
+          14 0 3 2 -1.</_>
         <_>
-          2 7 14 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 4 18 16 -1.</_>
-        <_>
-          1 4 9 8 2.</_>
-        <_>
-          10 12 9 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 1 16 -1.</_>
-        <_>
-          0 8 1 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 20 -1.</_>
-        <_>
-          0 10 20 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 3 6 9 -1.</_>
-        <_>
-          13 5 2 9 3.</_></rects>
+          15 1 1 2 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          9 0 1 16 -1.</_>
+          1 15 3 1 -1.</_>
         <_>
-          9 8 1 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 16 2 -1.</_>
-        <_>
-          8 0 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 3 3 -1.</_>
-        <_>
-          8 0 1 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 11 3 3 -1.</_>
-        <_>
-          12 12 1 3 3.</_></rects>
+          2 16 1 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 3 3 -1.</_>
+          1 0 18 3 -1.</_>
         <_>
-          6 9 1 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 9 3 -1.</_>
-        <_>
-          4 1 9 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 11 3 -1.</_>
-        <_>
-          3 1 11 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 4 3 -1.</_>
-        <_>
-          16 1 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 11 14 3 -1.</_>
-        <_>
-          1 12 14 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 11 2 3 -1.</_>
-        <_>
-          2 12 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 10 1 10 -1.</_>
-        <_>
-          10 15 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 3 3 -1.</_>
-        <_>
-          6 0 1 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 1 11 6 -1.</_>
-        <_>
-          4 3 11 2 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 6 4 2 -1.</_>
-        <_>
-          16 7 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 11 2 6 -1.</_>
-        <_>
-          14 11 1 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 11 2 3 -1.</_>
-        <_>
-          5 12 2 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 19 8 1 -1.</_>
-        <_>
-          10 19 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 8 2 -1.</_>
-        <_>
-          7 10 4 2 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 13 2 5 -1.</_>
-        <_>
-          9 13 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 15 2 2 -1.</_>
-        <_>
-          9 16 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 9 2 4 -1.</_>
-        <_>
-          4 9 1 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 1 3 1 -1.</_>
-        <_>
-          18 2 1 1 3.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 2 8 1 -1.</_>
-        <_>
-          13 2 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 0 1 18 -1.</_>
-        <_>
-          18 0 1 9 2.</_></rects>
-      <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 2 6 4 -1.</_>
-        <_>
-          8 4 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 8 8 -1.</_>
-        <_>
-          1 0 4 4 2.</_>
-        <_>
-          5 4 4 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 8 4 -1.</_>
-        <_>
-          0 17 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 12 1 -1.</_>
-        <_>
-          8 0 4 1 3.</_></rects>
+          7 1 6 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -11424,110 +9199,145 @@
     <_>
       <rects>
         <_>
-          17 11 3 5 -1.</_>
+          7 15 12 4 -1.</_>
         <_>
-          18 12 1 5 3.</_></rects>
+          7 15 6 2 2.</_>
+        <_>
+          13 17 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 1 4 -1.</_>
+        <_>
+          4 0 1 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 6 16 -1.</_>
+          11 19 4 1 -1.</_>
         <_>
-          0 7 6 8 2.</_></rects>
+          13 19 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 10 2 6 -1.</_>
+          3 1 16 2 -1.</_>
         <_>
-          18 13 2 3 2.</_></rects>
+          3 2 16 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 11 3 3 -1.</_>
+          5 5 2 1 -1.</_>
         <_>
-          18 12 1 3 3.</_></rects>
+          6 5 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 2 8 4 -1.</_>
+        <_>
+          6 4 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 0 6 4 -1.</_>
+        <_>
+          13 0 6 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 18 9 -1.</_>
+          16 12 2 4 -1.</_>
         <_>
-          7 3 6 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 13 12 4 -1.</_>
-        <_>
-          1 13 6 2 2.</_>
-        <_>
-          7 15 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 13 3 3 -1.</_>
-        <_>
-          4 14 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 5 3 5 -1.</_>
-        <_>
-          14 6 1 5 3.</_></rects>
+          15 13 2 2 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          17 13 3 4 -1.</_>
+          12 15 6 1 -1.</_>
         <_>
-          16 14 3 2 2.</_></rects>
+          15 15 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 4 3 -1.</_>
+        <_>
+          6 17 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 19 2 1 -1.</_>
+        <_>
+          1 19 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 18 2 2 -1.</_>
+        <_>
+          1 18 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 7 3 6 -1.</_>
+        <_>
+          9 7 1 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 2 6 -1.</_>
+        <_>
+          8 15 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 11 6 3 -1.</_>
+        <_>
+          8 11 3 3 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          4 9 2 3 -1.</_>
+          11 7 1 3 -1.</_>
         <_>
-          5 9 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 4 3 7 -1.</_>
-        <_>
-          13 5 1 7 3.</_></rects>
+          10 8 1 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          13 16 2 2 -1.</_>
+          10 8 1 4 -1.</_>
         <_>
-          14 16 1 2 2.</_></rects>
+          10 10 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 0 6 10 -1.</_>
+          8 0 12 3 -1.</_>
         <_>
-          13 0 2 10 3.</_></rects>
+          14 0 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 2 2 -1.</_>
+          12 15 1 2 -1.</_>
         <_>
-          3 0 2 1 2.</_></rects>
+          12 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 13 1 3 -1.</_>
+        <_>
+          15 14 1 1 3.</_></rects>
       <tilted>1</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 9 1 8 -1.</_>
-        <_>
-          13 13 1 4 2.</_></rects>
-      <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
@@ -11538,10 +9348,913 @@
     <_>
       <rects>
         <_>
-          1 1 7 2 -1.</_>
+          15 14 1 3 -1.</_>
         <_>
-          1 2 7 1 2.</_></rects>
+          14 15 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 4 7 3 -1.</_>
+        <_>
+          8 5 7 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 5 3 1 -1.</_>
+        <_>
+          8 5 1 1 3.</_></rects>
       <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 13 6 -1.</_>
+        <_>
+          5 2 13 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 12 2 3 -1.</_>
+        <_>
+          16 13 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 19 9 1 -1.</_>
+        <_>
+          10 19 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 6 4 3 -1.</_>
+        <_>
+          8 7 4 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 3 20 -1.</_>
+        <_>
+          10 0 1 20 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 12 3 4 -1.</_>
+        <_>
+          16 13 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 10 3 4 -1.</_>
+        <_>
+          18 11 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 9 1 3 -1.</_>
+        <_>
+          4 10 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 6 2 -1.</_>
+        <_>
+          0 16 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 19 8 1 -1.</_>
+        <_>
+          6 19 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 11 3 3 -1.</_>
+        <_>
+          5 12 3 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 9 5 3 -1.</_>
+        <_>
+          3 10 5 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 1 6 -1.</_>
+        <_>
+          3 13 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 8 4 12 -1.</_>
+        <_>
+          9 14 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 14 3 1 -1.</_>
+        <_>
+          6 15 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 6 4 -1.</_>
+        <_>
+          8 9 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 3 3 -1.</_>
+        <_>
+          5 9 1 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 5 6 -1.</_>
+        <_>
+          7 12 5 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 2 3 -1.</_>
+        <_>
+          0 3 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 7 6 -1.</_>
+        <_>
+          0 15 7 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 5 2 1 -1.</_>
+        <_>
+          13 5 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 2 3 -1.</_>
+        <_>
+          7 13 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 10 6 4 -1.</_>
+        <_>
+          8 12 2 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 17 2 2 -1.</_>
+        <_>
+          10 18 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 15 6 4 -1.</_>
+        <_>
+          4 15 2 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 1 3 17 -1.</_>
+        <_>
+          9 1 1 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 2 20 -1.</_>
+        <_>
+          16 0 1 10 2.</_>
+        <_>
+          17 10 1 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 2 3 2 -1.</_>
+        <_>
+          17 3 1 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 0 2 3 -1.</_>
+        <_>
+          12 1 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 5 2 -1.</_>
+        <_>
+          10 1 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 20 6 -1.</_>
+        <_>
+          0 1 10 3 2.</_>
+        <_>
+          10 4 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 3 3 -1.</_>
+        <_>
+          11 0 1 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 12 1 4 -1.</_>
+        <_>
+          12 14 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 7 4 6 -1.</_>
+        <_>
+          10 7 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 1 3 18 -1.</_>
+        <_>
+          11 1 1 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 2 3 1 -1.</_>
+        <_>
+          6 3 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 3 3 -1.</_>
+        <_>
+          5 1 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 4 12 -1.</_>
+        <_>
+          1 7 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 2 1 -1.</_>
+        <_>
+          5 8 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 19 8 1 -1.</_>
+        <_>
+          3 19 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 1 4 10 -1.</_>
+        <_>
+          6 1 2 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 8 7 -1.</_>
+        <_>
+          11 0 4 7 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 8 1 2 -1.</_>
+        <_>
+          5 8 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 11 4 5 -1.</_>
+        <_>
+          6 11 2 5 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 6 3 -1.</_>
+        <_>
+          5 12 2 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 1 6 19 -1.</_>
+        <_>
+          17 1 3 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 5 3 10 -1.</_>
+        <_>
+          3 5 1 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 11 2 3 -1.</_>
+        <_>
+          16 11 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 3 2 -1.</_>
+        <_>
+          5 1 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 1 18 -1.</_>
+        <_>
+          0 11 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 1 2 -1.</_>
+        <_>
+          5 0 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 4 15 -1.</_>
+        <_>
+          1 0 2 15 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 12 6 -1.</_>
+        <_>
+          8 2 4 2 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 7 4 -1.</_>
+        <_>
+          7 6 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 5 10 6 -1.</_>
+        <_>
+          6 7 10 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 14 4 6 -1.</_>
+        <_>
+          2 14 2 3 2.</_>
+        <_>
+          4 17 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 12 3 4 -1.</_>
+        <_>
+          3 13 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 7 4 -1.</_>
+        <_>
+          7 10 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 16 1 2 -1.</_>
+        <_>
+          11 17 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 11 6 3 -1.</_>
+        <_>
+          7 12 6 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 9 1 4 -1.</_>
+        <_>
+          14 11 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 6 2 1 -1.</_>
+        <_>
+          6 6 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 12 5 2 -1.</_>
+        <_>
+          14 12 5 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 12 1 6 -1.</_>
+        <_>
+          15 12 1 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 6 6 14 -1.</_>
+        <_>
+          13 6 2 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 15 6 5 -1.</_>
+        <_>
+          12 15 2 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 1 3 -1.</_>
+        <_>
+          6 1 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 6 4 -1.</_>
+        <_>
+          1 0 3 2 2.</_>
+        <_>
+          4 2 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 4 2 1 -1.</_>
+        <_>
+          12 4 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 13 6 -1.</_>
+        <_>
+          5 2 13 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 7 3 -1.</_>
+        <_>
+          7 9 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 3 6 -1.</_>
+        <_>
+          5 10 1 2 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 6 10 6 -1.</_>
+        <_>
+          3 8 10 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 3 9 6 -1.</_>
+        <_>
+          9 5 9 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 5 2 10 -1.</_>
+        <_>
+          9 5 1 5 2.</_>
+        <_>
+          10 10 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 4 3 1 -1.</_>
+        <_>
+          11 4 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 11 4 -1.</_>
+        <_>
+          4 1 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 10 2 -1.</_>
+        <_>
+          8 1 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 13 1 4 -1.</_>
+        <_>
+          10 15 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 12 6 4 -1.</_>
+        <_>
+          3 12 2 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 15 2 3 -1.</_>
+        <_>
+          8 15 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 14 4 6 -1.</_>
+        <_>
+          12 14 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 14 8 4 -1.</_>
+        <_>
+          9 14 4 2 2.</_>
+        <_>
+          13 16 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 12 2 3 -1.</_>
+        <_>
+          3 13 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 4 8 -1.</_>
+        <_>
+          8 10 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 7 4 10 -1.</_>
+        <_>
+          10 7 2 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 11 2 2 -1.</_>
+        <_>
+          15 11 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 3 4 12 -1.</_>
+        <_>
+          15 3 2 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 4 20 -1.</_>
+        <_>
+          13 0 2 20 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 1 3 -1.</_>
+        <_>
+          4 11 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 5 16 -1.</_>
+        <_>
+          15 8 5 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 10 12 -1.</_>
+        <_>
+          5 4 5 6 2.</_>
+        <_>
+          10 10 5 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 0 2 2 -1.</_>
+        <_>
+          18 0 1 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 1 3 14 -1.</_>
+        <_>
+          8 1 1 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 1 1 3 -1.</_>
+        <_>
+          6 2 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 12 2 8 -1.</_>
+        <_>
+          3 12 1 4 2.</_>
+        <_>
+          4 16 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 5 16 -1.</_>
+        <_>
+          8 8 5 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 4 6 -1.</_>
+        <_>
+          12 0 2 3 2.</_>
+        <_>
+          14 3 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 13 2 4 -1.</_>
+        <_>
+          1 13 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 5 6 3 -1.</_>
+        <_>
+          6 6 6 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 4 1 -1.</_>
+        <_>
+          7 11 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 3 19 -1.</_>
+        <_>
+          15 0 1 19 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 13 3 2 -1.</_>
+        <_>
+          9 14 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 12 7 3 -1.</_>
+        <_>
+          7 13 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 4 8 -1.</_>
+        <_>
+          8 13 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 8 4 -1.</_>
+        <_>
+          11 0 4 2 2.</_>
+        <_>
+          15 2 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 10 2 -1.</_>
+        <_>
+          10 0 5 1 2.</_>
+        <_>
+          15 1 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 11 1 6 -1.</_>
+        <_>
+          14 11 1 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 10 8 2 -1.</_>
+        <_>
+          6 11 8 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 1 12 19 -1.</_>
+        <_>
+          6 1 4 19 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 4 6 9 -1.</_>
+        <_>
+          13 6 2 9 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 10 2 2 -1.</_>
+        <_>
+          17 10 1 1 2.</_>
+        <_>
+          18 11 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 14 2 4 -1.</_>
+        <_>
+          17 15 2 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 20 10 -1.</_>
+        <_>
+          0 5 10 5 2.</_>
+        <_>
+          10 10 10 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 15 1 2 -1.</_>
+        <_>
+          11 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 11 6 3 -1.</_>
+        <_>
+          9 11 3 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 4 3 -1.</_>
+        <_>
+          7 12 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 3 1 -1.</_>
+        <_>
+          10 3 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 17 6 2 -1.</_>
+        <_>
+          10 17 3 1 2.</_>
+        <_>
+          13 18 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 17 7 2 -1.</_>
+        <_>
+          1 18 7 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 16 11 4 -1.</_>
+        <_>
+          2 18 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 1 6 -1.</_>
+        <_>
+          4 14 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 6 3 4 -1.</_>
+        <_>
+          12 7 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
@@ -11552,31 +10265,38 @@
     <_>
       <rects>
         <_>
-          3 3 14 4 -1.</_>
+          12 1 6 11 -1.</_>
         <_>
-          3 5 14 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 4 18 6 -1.</_>
-        <_>
-          2 6 18 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 13 6 -1.</_>
-        <_>
-          4 2 13 2 3.</_></rects>
+          14 3 2 11 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          5 13 4 3 -1.</_>
+          2 13 4 1 -1.</_>
         <_>
-          4 14 4 1 3.</_></rects>
+          4 13 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 1 4 4 -1.</_>
+        <_>
+          11 2 4 2 2.</_></rects>
       <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 12 9 6 -1.</_>
+        <_>
+          13 12 3 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 8 4 -1.</_>
+        <_>
+          6 0 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
@@ -11589,430 +10309,1952 @@
     <_>
       <rects>
         <_>
-          3 14 4 3 -1.</_>
+          0 19 20 1 -1.</_>
         <_>
-          3 15 4 1 3.</_></rects>
+          5 19 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 11 3 8 -1.</_>
+          15 13 1 6 -1.</_>
         <_>
-          5 11 1 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 2 10 -1.</_>
-        <_>
-          8 15 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 16 2 2 -1.</_>
-        <_>
-          9 17 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 1 12 17 -1.</_>
-        <_>
-          9 1 6 17 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 12 1 4 -1.</_>
-        <_>
-          15 14 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 14 4 4 -1.</_>
-        <_>
-          5 16 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 13 1 4 -1.</_>
-        <_>
-          6 15 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 1 2 1 -1.</_>
-        <_>
-          18 1 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 3 9 3 -1.</_>
-        <_>
-          14 3 3 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 4 3 3 -1.</_>
-        <_>
-          16 5 3 1 3.</_></rects>
+          15 13 1 3 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          8 10 4 2 -1.</_>
+          11 5 3 3 -1.</_>
         <_>
-          8 10 2 2 2.</_></rects>
+          12 6 1 3 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 1 3 -1.</_>
+          3 8 2 7 -1.</_>
         <_>
-          6 11 1 1 3.</_></rects>
+          4 8 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 7 8 3 -1.</_>
+          12 4 3 5 -1.</_>
         <_>
-          6 8 8 1 3.</_></rects>
+          13 5 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 2 2 -1.</_>
+        <_>
+          14 0 2 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 10 1 3 -1.</_>
+        <_>
+          15 11 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 6 1 3 -1.</_>
+          11 4 4 15 -1.</_>
         <_>
-          16 7 1 1 3.</_></rects>
+          12 4 2 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 15 4 5 -1.</_>
+          5 4 12 6 -1.</_>
         <_>
-          6 15 2 5 2.</_></rects>
+          5 6 12 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 19 12 1 -1.</_>
+          11 2 6 8 -1.</_>
         <_>
-          5 19 4 1 3.</_></rects>
+          13 4 2 8 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 5 5 4 -1.</_>
+        <_>
+          8 6 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 5 3 8 -1.</_>
+          15 10 2 3 -1.</_>
         <_>
-          3 5 1 8 3.</_></rects>
+          15 11 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 4 10 -1.</_>
+          6 3 8 12 -1.</_>
         <_>
-          3 0 2 10 2.</_></rects>
+          8 3 4 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 9 6 4 -1.</_>
+          11 6 6 6 -1.</_>
         <_>
-          7 10 6 2 2.</_></rects>
+          13 8 2 6 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 0 1 20 -1.</_>
+        <_>
+          19 10 1 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 11 14 4 -1.</_>
+          13 11 5 4 -1.</_>
         <_>
-          0 12 14 2 2.</_></rects>
+          13 11 5 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 11 3 6 -1.</_>
+        <_>
+          15 13 3 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 2 4 4 -1.</_>
+        <_>
+          1 4 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 12 2 8 -1.</_>
+          0 0 4 18 -1.</_>
         <_>
-          10 16 2 4 2.</_></rects>
+          0 0 2 9 2.</_>
+        <_>
+          2 9 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 17 12 3 -1.</_>
+          6 9 7 3 -1.</_>
         <_>
-          11 18 4 1 9.</_></rects>
+          6 10 7 1 3.</_></rects>
       <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 7 5 4 -1.</_>
+        <_>
+          8 8 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 5 10 9 -1.</_>
+        <_>
+          5 8 10 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 6 1 3 -1.</_>
+        <_>
+          15 7 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 10 10 -1.</_>
+        <_>
+          6 6 5 5 2.</_>
+        <_>
+          11 11 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 13 2 3 -1.</_>
+        <_>
+          4 14 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 16 4 4 -1.</_>
+        <_>
+          14 16 2 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 14 10 -1.</_>
+        <_>
+          6 9 7 5 2.</_>
+        <_>
+          13 14 7 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 14 1 2 -1.</_>
+        <_>
+          5 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 13 4 3 -1.</_>
+        <_>
+          4 14 4 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 8 1 8 -1.</_>
+        <_>
+          12 12 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 5 3 -1.</_>
+        <_>
+          2 12 5 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 15 1 3 -1.</_>
+        <_>
+          2 16 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 11 11 3 -1.</_>
+        <_>
+          6 12 11 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 1 3 -1.</_>
+        <_>
+          5 12 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 12 5 2 -1.</_>
+        <_>
+          9 13 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 10 8 -1.</_>
+        <_>
+          3 9 5 4 2.</_>
+        <_>
+          8 13 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 2 3 10 -1.</_>
+        <_>
+          17 3 1 10 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 2 3 9 -1.</_>
+        <_>
+          14 3 1 9 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 2 1 -1.</_>
+        <_>
+          6 11 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 11 1 6 -1.</_>
+        <_>
+          13 11 1 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 12 1 6 -1.</_>
+        <_>
+          13 15 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 10 2 10 -1.</_>
+        <_>
+          14 10 1 5 2.</_>
+        <_>
+          15 15 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 14 6 6 -1.</_>
+        <_>
+          14 17 6 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 1 4 -1.</_>
+        <_>
+          4 12 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 2 12 15 -1.</_>
+        <_>
+          5 2 6 15 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 2 1 -1.</_>
+        <_>
+          7 8 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 8 6 12 -1.</_>
+        <_>
+          4 12 2 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 3 2 -1.</_>
+        <_>
+          9 0 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 8 2 -1.</_>
+        <_>
+          2 0 4 1 2.</_>
+        <_>
+          6 1 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 6 2 -1.</_>
+        <_>
+          3 0 3 1 2.</_>
+        <_>
+          6 1 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 1 3 -1.</_>
+        <_>
+          4 1 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 3 4 -1.</_>
+        <_>
+          9 11 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 16 1 2 -1.</_>
+        <_>
+          7 17 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 8 7 12 -1.</_>
+        <_>
+          5 11 7 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 10 4 6 -1.</_>
+        <_>
+          12 12 4 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 1 9 8 -1.</_>
+        <_>
+          11 1 3 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 18 2 2 -1.</_>
+        <_>
+          13 18 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 0 3 18 -1.</_>
+        <_>
+          14 0 1 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 7 2 1 -1.</_>
+        <_>
+          13 7 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 5 6 -1.</_>
+        <_>
+          7 10 5 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 11 18 4 -1.</_>
+        <_>
+          1 12 18 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 11 18 3 -1.</_>
+        <_>
+          6 12 6 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 9 1 4 -1.</_>
+        <_>
+          15 11 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 6 3 -1.</_>
+        <_>
+          8 14 2 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 4 3 1 -1.</_>
+        <_>
+          9 4 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 6 2 10 -1.</_>
+        <_>
+          9 6 1 5 2.</_>
+        <_>
+          10 11 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 5 15 2 -1.</_>
+        <_>
+          8 5 5 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 6 9 -1.</_>
+        <_>
+          9 0 2 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 5 12 4 -1.</_>
+        <_>
+          8 5 4 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 1 4 19 -1.</_>
+        <_>
+          9 1 2 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 8 2 2 -1.</_>
+        <_>
+          18 8 1 1 2.</_>
+        <_>
+          19 9 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 3 4 1 -1.</_>
+        <_>
+          14 3 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 8 3 12 -1.</_>
+        <_>
+          9 14 3 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 5 4 15 -1.</_>
+        <_>
+          6 10 4 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 2 1 18 -1.</_>
+        <_>
+          11 11 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 4 2 1 -1.</_>
+        <_>
+          16 4 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 1 3 -1.</_>
+        <_>
+          7 1 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 16 4 -1.</_>
+        <_>
+          3 1 16 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 5 2 3 -1.</_>
+        <_>
+          16 6 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 1 7 9 -1.</_>
+        <_>
+          7 4 7 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 3 3 -1.</_>
+        <_>
+          4 12 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 14 8 6 -1.</_>
+        <_>
+          4 14 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 12 17 -1.</_>
+        <_>
+          4 2 4 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 12 2 1 -1.</_>
+        <_>
+          5 12 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 16 6 4 -1.</_>
+        <_>
+          8 17 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 17 4 3 -1.</_>
+        <_>
+          13 17 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 18 6 -1.</_>
+        <_>
+          7 3 6 2 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 3 9 -1.</_>
+        <_>
+          4 10 1 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 1 20 -1.</_>
+        <_>
+          0 10 1 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 16 8 4 -1.</_>
+        <_>
+          12 18 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 1 16 -1.</_>
+        <_>
+          0 8 1 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 3 11 4 -1.</_>
+        <_>
+          2 4 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 14 2 3 -1.</_>
+        <_>
+          15 15 2 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 16 2 2 -1.</_>
+        <_>
+          14 16 1 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 8 2 1 -1.</_>
+        <_>
+          14 8 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 10 3 10 -1.</_>
+        <_>
+          10 15 3 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 20 6 -1.</_>
+        <_>
+          0 9 20 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 5 12 4 -1.</_>
+        <_>
+          7 6 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 2 2 -1.</_>
+        <_>
+          0 1 1 1 2.</_>
+        <_>
+          1 2 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 13 10 4 -1.</_>
+        <_>
+          2 13 5 2 2.</_>
+        <_>
+          7 15 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 15 3 2 -1.</_>
+        <_>
+          6 15 3 1 2.</_></rects>
+      <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
           6 14 2 1 -1.</_>
         <_>
-          7 14 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 18 3 2 -1.</_>
-        <_>
-          13 19 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 16 2 -1.</_>
-        <_>
-          1 1 16 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 12 3 -1.</_>
-        <_>
-          11 6 4 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 3 6 8 -1.</_>
-        <_>
-          10 5 2 8 3.</_></rects>
+          6 14 1 1 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          17 1 3 4 -1.</_>
+          4 19 6 1 -1.</_>
         <_>
-          17 2 3 2 2.</_></rects>
+          6 19 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 18 8 2 -1.</_>
+          2 19 9 1 -1.</_>
         <_>
-          1 18 4 1 2.</_>
-        <_>
-          5 19 4 1 2.</_></rects>
+          5 19 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 14 2 2 -1.</_>
+          4 8 8 4 -1.</_>
         <_>
-          4 14 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 4 5 -1.</_>
-        <_>
-          7 12 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 4 3 1 -1.</_>
-        <_>
-          10 4 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 2 4 8 -1.</_>
-        <_>
-          9 2 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 3 15 -1.</_>
-        <_>
-          8 4 1 15 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 1 4 10 -1.</_>
-        <_>
-          8 1 2 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 3 3 -1.</_>
-        <_>
-          14 0 1 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 3 3 1 -1.</_>
-        <_>
-          8 3 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 2 3 16 -1.</_>
-        <_>
-          7 2 1 16 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 7 4 5 -1.</_>
-        <_>
-          8 7 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 16 16 4 -1.</_>
-        <_>
-          8 16 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 1 8 19 -1.</_>
-        <_>
-          13 1 4 19 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 2 6 2 -1.</_>
-        <_>
-          11 2 3 1 2.</_>
-        <_>
-          14 3 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 2 3 18 -1.</_>
-        <_>
-          16 2 1 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 3 1 15 -1.</_>
-        <_>
-          14 8 1 5 3.</_></rects>
+          6 10 4 4 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          14 0 2 3 -1.</_>
+          3 11 6 3 -1.</_>
         <_>
-          13 1 2 1 3.</_></rects>
+          5 13 2 3 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          16 8 4 6 -1.</_>
+          2 12 4 8 -1.</_>
         <_>
-          17 9 2 6 2.</_></rects>
+          2 12 2 4 2.</_>
+        <_>
+          4 16 2 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 17 1 2 -1.</_>
+        <_>
+          7 18 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 3 2 -1.</_>
+        <_>
+          10 0 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 20 1 -1.</_>
+        <_>
+          5 1 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 6 10 -1.</_>
+        <_>
+          7 0 2 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 9 2 -1.</_>
+        <_>
+          3 2 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 10 8 4 -1.</_>
+        <_>
+          5 11 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 4 1 -1.</_>
+        <_>
+          16 0 2 1 2.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          13 15 1 2 -1.</_>
+          12 2 7 2 -1.</_>
         <_>
-          13 16 1 1 2.</_></rects>
+          12 3 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 9 4 10 -1.</_>
+          6 7 6 4 -1.</_>
         <_>
-          13 9 2 5 2.</_>
-        <_>
-          15 14 2 5 2.</_></rects>
+          6 8 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 2 6 8 -1.</_>
+          6 9 8 3 -1.</_>
         <_>
-          7 2 2 8 3.</_></rects>
+          6 10 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 3 2 1 -1.</_>
+          7 5 10 8 -1.</_>
         <_>
-          6 3 1 1 2.</_></rects>
+          7 5 5 4 2.</_>
+        <_>
+          12 9 5 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 4 3 12 -1.</_>
+          13 13 4 4 -1.</_>
         <_>
-          11 4 1 12 3.</_></rects>
+          14 13 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 0 2 12 -1.</_>
+          10 14 8 4 -1.</_>
         <_>
-          8 6 2 6 2.</_></rects>
+          10 14 4 2 2.</_>
+        <_>
+          14 16 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 10 3 -1.</_>
+          7 10 8 6 -1.</_>
         <_>
-          15 0 5 3 2.</_></rects>
+          7 10 4 3 2.</_>
+        <_>
+          11 13 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 13 6 3 -1.</_>
+          7 10 4 8 -1.</_>
         <_>
-          7 14 6 1 3.</_></rects>
+          7 14 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 4 4 6 -1.</_>
+          5 10 1 6 -1.</_>
         <_>
-          16 7 4 3 2.</_></rects>
+          5 13 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 13 2 4 -1.</_>
+          5 10 3 3 -1.</_>
         <_>
-          13 13 2 2 2.</_></rects>
+          4 11 3 1 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          6 13 2 1 -1.</_>
+          5 0 3 5 -1.</_>
         <_>
-          7 13 1 1 2.</_></rects>
+          6 1 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 3 3 4 -1.</_>
+        <_>
+          0 4 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 14 4 2 -1.</_>
+          8 5 4 10 -1.</_>
         <_>
-          11 14 2 2 2.</_></rects>
+          8 5 2 5 2.</_>
+        <_>
+          10 10 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 12 6 4 -1.</_>
+          9 16 3 4 -1.</_>
         <_>
-          12 12 3 2 2.</_>
+          10 16 1 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          15 14 3 2 2.</_></rects>
+          3 16 5 4 -1.</_>
+        <_>
+          3 18 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 8 6 12 -1.</_>
+        <_>
+          12 11 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 10 1 4 -1.</_>
+        <_>
+          14 12 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 17 6 3 -1.</_>
+        <_>
+          12 17 2 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 4 3 8 -1.</_>
+        <_>
+          14 5 1 8 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 9 3 11 -1.</_>
+        <_>
+          12 9 1 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 5 3 5 -1.</_>
+        <_>
+          14 6 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 8 1 4 -1.</_>
+        <_>
+          15 9 1 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 10 6 1 -1.</_>
+        <_>
+          16 10 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 5 4 8 -1.</_>
+        <_>
+          15 6 2 8 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 5 3 12 -1.</_>
+        <_>
+          12 8 3 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 7 3 9 -1.</_>
+        <_>
+          17 8 1 9 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 7 3 13 -1.</_>
+        <_>
+          10 7 1 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 13 3 3 -1.</_>
+        <_>
+          4 14 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 9 2 8 -1.</_>
+        <_>
+          10 9 1 4 2.</_>
+        <_>
+          11 13 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 17 4 1 -1.</_>
+        <_>
+          8 17 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 8 7 -1.</_>
+        <_>
+          11 5 4 7 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 10 3 7 -1.</_>
+        <_>
+          12 10 1 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 6 3 14 -1.</_>
+        <_>
+          12 6 1 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 15 1 2 -1.</_>
+        <_>
+          15 15 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 3 4 -1.</_>
+        <_>
+          10 0 1 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 6 10 -1.</_>
+        <_>
+          10 0 2 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 4 2 1 -1.</_>
+        <_>
+          7 4 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 3 4 10 -1.</_>
+        <_>
+          8 3 2 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 15 2 1 -1.</_>
+        <_>
+          13 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 13 20 6 -1.</_>
+        <_>
+          0 16 20 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 11 11 4 -1.</_>
+        <_>
+          6 12 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 8 2 -1.</_>
+        <_>
+          10 0 4 1 2.</_>
+        <_>
+          14 1 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 10 6 -1.</_>
+        <_>
+          7 5 10 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 6 4 -1.</_>
+        <_>
+          6 6 2 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 3 3 17 -1.</_>
+        <_>
+          6 3 1 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 14 1 3 -1.</_>
+        <_>
+          1 15 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 6 3 -1.</_>
+        <_>
+          8 11 6 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 9 2 4 -1.</_>
+        <_>
+          10 11 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 12 7 -1.</_>
+        <_>
+          7 0 6 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 15 4 2 -1.</_>
+        <_>
+          4 16 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 16 8 2 -1.</_>
+        <_>
+          0 16 4 1 2.</_>
+        <_>
+          4 17 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 6 3 -1.</_>
+        <_>
+          2 12 6 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 1 4 4 -1.</_>
+        <_>
+          14 2 4 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 9 1 -1.</_>
+        <_>
+          12 3 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 5 1 3 -1.</_>
+        <_>
+          5 6 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 14 4 3 -1.</_>
+        <_>
+          4 14 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 1 3 -1.</_>
+        <_>
+          6 14 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 1 2 -1.</_>
+        <_>
+          6 14 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 12 2 8 -1.</_>
+        <_>
+          14 12 1 4 2.</_>
+        <_>
+          15 16 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 5 4 -1.</_>
+        <_>
+          6 7 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 5 13 6 -1.</_>
+        <_>
+          3 7 13 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 14 12 4 -1.</_>
+        <_>
+          0 14 6 2 2.</_>
+        <_>
+          6 16 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 13 3 3 -1.</_>
+        <_>
+          15 14 3 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 19 4 1 -1.</_>
+        <_>
+          14 19 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 16 6 4 -1.</_>
+        <_>
+          14 16 2 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 15 3 2 -1.</_>
+        <_>
+          16 15 3 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 1 4 16 -1.</_>
+        <_>
+          16 1 2 16 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 2 2 6 -1.</_>
+        <_>
+          9 5 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 2 1 2 -1.</_>
+        <_>
+          2 2 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 4 2 -1.</_>
+        <_>
+          6 0 2 1 2.</_>
+        <_>
+          8 1 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 12 3 8 -1.</_>
+        <_>
+          7 16 3 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 14 2 1 -1.</_>
+        <_>
+          13 14 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 14 4 3 -1.</_>
+        <_>
+          13 14 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 18 2 1 -1.</_>
+        <_>
+          18 18 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 1 6 -1.</_>
+        <_>
+          7 12 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 8 6 12 -1.</_>
+        <_>
+          1 11 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 16 8 2 -1.</_>
+        <_>
+          3 16 4 1 2.</_>
+        <_>
+          7 17 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 17 2 1 -1.</_>
+        <_>
+          7 17 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 8 4 8 -1.</_>
+        <_>
+          14 10 4 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 6 6 -1.</_>
+        <_>
+          7 12 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 12 4 3 -1.</_>
+        <_>
+          4 13 4 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 15 1 2 -1.</_>
+        <_>
+          7 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 6 8 -1.</_>
+        <_>
+          5 0 2 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 6 20 -1.</_>
+        <_>
+          4 0 2 20 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 13 4 2 -1.</_>
+        <_>
+          5 14 2 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 6 4 -1.</_>
+        <_>
+          8 10 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 9 1 3 -1.</_>
+        <_>
+          15 10 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 7 8 4 -1.</_>
+        <_>
+          5 8 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 14 18 3 -1.</_>
+        <_>
+          6 15 6 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 5 2 1 -1.</_>
+        <_>
+          5 5 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 1 12 -1.</_>
+        <_>
+          8 14 1 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 20 3 -1.</_>
+        <_>
+          10 15 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 3 2 16 -1.</_>
+        <_>
+          18 11 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 5 8 6 -1.</_>
+        <_>
+          4 7 8 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 1 4 19 -1.</_>
+        <_>
+          14 1 2 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 0 1 18 -1.</_>
+        <_>
+          19 9 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 2 12 -1.</_>
+        <_>
+          6 6 1 6 2.</_>
+        <_>
+          7 12 1 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 10 3 9 -1.</_>
+        <_>
+          13 10 1 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 3 11 -1.</_>
+        <_>
+          9 9 1 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 18 4 2 -1.</_>
+        <_>
+          5 18 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 2 13 4 -1.</_>
+        <_>
+          4 3 13 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 2 11 6 -1.</_>
+        <_>
+          5 4 11 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 6 2 1 -1.</_>
+        <_>
+          14 6 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 2 1 -1.</_>
+        <_>
+          1 1 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 12 4 -1.</_>
+        <_>
+          1 1 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 3 3 -1.</_>
+        <_>
+          6 0 1 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 16 2 -1.</_>
+        <_>
+          3 1 8 1 2.</_>
+        <_>
+          11 2 8 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 1 4 -1.</_>
+        <_>
+          8 14 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 15 6 5 -1.</_>
+        <_>
+          6 15 2 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 4 9 -1.</_>
+        <_>
+          6 11 2 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 1 16 19 -1.</_>
+        <_>
+          12 1 8 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 3 3 -1.</_>
+        <_>
+          8 10 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 14 1 4 -1.</_>
+        <_>
+          15 15 1 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 5 1 3 -1.</_>
+        <_>
+          4 6 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 4 10 -1.</_>
+        <_>
+          8 14 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 6 4 -1.</_>
+        <_>
+          7 11 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 8 1 6 -1.</_>
+        <_>
+          5 11 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 12 5 4 -1.</_>
+        <_>
+          7 13 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 6 9 -1.</_>
+        <_>
+          13 0 2 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 2 1 -1.</_>
+        <_>
+          8 4 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 3 1 -1.</_>
+        <_>
+          8 4 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 10 8 -1.</_>
+        <_>
+          4 8 5 4 2.</_>
+        <_>
+          9 12 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 4 8 -1.</_>
+        <_>
+          10 3 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 3 3 -1.</_>
+        <_>
+          5 7 1 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 7 4 7 -1.</_>
+        <_>
+          8 7 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 5 3 13 -1.</_>
+        <_>
+          9 5 1 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 8 2 3 -1.</_>
+        <_>
+          15 9 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 6 2 10 -1.</_>
+        <_>
+          10 6 1 5 2.</_>
+        <_>
+          11 11 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 7 3 11 -1.</_>
+        <_>
+          8 7 1 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 12 3 3 -1.</_>
+        <_>
+          4 13 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 3 4 6 -1.</_>
+        <_>
+          9 3 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 2 6 10 -1.</_>
+        <_>
+          12 4 2 10 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 1 3 18 -1.</_>
+        <_>
+          5 1 1 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 5 3 12 -1.</_>
+        <_>
+          13 9 3 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 4 14 -1.</_>
+        <_>
+          16 7 4 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 2 -1.</_>
+        <_>
+          10 0 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 4 6 -1.</_>
+        <_>
+          3 0 2 3 2.</_>
+        <_>
+          5 3 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 2 4 8 -1.</_>
+        <_>
+          3 2 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 3 1 3 -1.</_>
+        <_>
+          5 4 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 6 3 -1.</_>
+        <_>
+          2 10 6 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 11 12 9 -1.</_>
+        <_>
+          4 14 4 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 18 2 1 -1.</_>
+        <_>
+          1 18 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 2 8 -1.</_>
+        <_>
+          2 10 1 4 2.</_>
+        <_>
+          3 14 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 4 2 -1.</_>
+        <_>
+          3 11 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 14 9 1 -1.</_>
+        <_>
+          3 14 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 4 8 -1.</_>
+        <_>
+          7 9 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 4 2 2 -1.</_>
+        <_>
+          11 4 1 1 2.</_>
+        <_>
+          12 5 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 4 1 -1.</_>
+        <_>
+          9 10 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 3 3 5 -1.</_>
+        <_>
+          13 4 1 5 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 7 8 4 -1.</_>
+        <_>
+          7 7 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 17 6 3 -1.</_>
+        <_>
+          13 17 2 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 12 1 -1.</_>
+        <_>
+          8 0 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 20 8 -1.</_>
+        <_>
+          5 12 10 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 5 20 -1.</_>
+        <_>
+          8 10 5 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 4 2 4 -1.</_>
+        <_>
+          10 5 2 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 14 12 1 -1.</_>
+        <_>
+          3 14 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -12024,24 +12266,1214 @@
     <_>
       <rects>
         <_>
-          0 17 2 1 -1.</_>
+          14 8 2 12 -1.</_>
         <_>
-          1 17 1 1 2.</_></rects>
+          14 8 1 6 2.</_>
+        <_>
+          15 14 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 0 3 2 -1.</_>
+          11 19 8 1 -1.</_>
         <_>
-          14 1 1 2 3.</_></rects>
+          13 19 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 2 6 10 -1.</_>
+        <_>
+          16 4 2 10 3.</_></rects>
       <tilted>1</tilted></_>
     <_>
       <rects>
         <_>
-          2 8 8 8 -1.</_>
+          18 13 2 7 -1.</_>
         <_>
-          2 8 4 4 2.</_>
+          19 13 1 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          6 12 4 4 2.</_></rects>
+          4 14 2 2 -1.</_>
+        <_>
+          5 14 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 5 4 9 -1.</_>
+        <_>
+          9 5 2 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 13 4 3 -1.</_>
+        <_>
+          4 14 2 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 3 3 -1.</_>
+        <_>
+          8 0 1 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 3 1 -1.</_>
+        <_>
+          7 1 1 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 2 9 1 -1.</_>
+        <_>
+          5 2 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 2 1 -1.</_>
+        <_>
+          15 0 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 10 4 5 -1.</_>
+        <_>
+          15 10 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 5 12 -1.</_>
+        <_>
+          7 14 5 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 2 10 -1.</_>
+        <_>
+          1 5 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 2 2 -1.</_>
+        <_>
+          1 0 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 2 4 15 -1.</_>
+        <_>
+          11 2 2 15 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 3 1 -1.</_>
+        <_>
+          1 1 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 6 10 -1.</_>
+        <_>
+          14 0 2 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 5 3 -1.</_>
+        <_>
+          7 9 5 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 7 7 6 -1.</_>
+        <_>
+          6 9 7 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 6 3 3 -1.</_>
+        <_>
+          13 7 1 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 12 2 8 -1.</_>
+        <_>
+          4 12 1 4 2.</_>
+        <_>
+          5 16 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 14 2 2 -1.</_>
+        <_>
+          6 14 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 2 9 -1.</_>
+        <_>
+          6 11 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 9 9 3 -1.</_>
+        <_>
+          4 10 9 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 1 2 -1.</_>
+        <_>
+          6 8 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 6 6 -1.</_>
+        <_>
+          8 0 2 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 2 1 -1.</_>
+        <_>
+          7 0 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 3 3 -1.</_>
+        <_>
+          2 11 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 1 3 -1.</_>
+        <_>
+          3 11 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 8 1 -1.</_>
+        <_>
+          7 9 4 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 14 2 2 -1.</_>
+        <_>
+          12 14 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 18 19 2 -1.</_>
+        <_>
+          0 19 19 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 14 12 4 -1.</_>
+        <_>
+          7 14 6 2 2.</_>
+        <_>
+          13 16 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 13 1 4 -1.</_>
+        <_>
+          14 15 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 4 8 -1.</_>
+        <_>
+          10 10 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 11 4 2 -1.</_>
+        <_>
+          13 11 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 13 4 -1.</_>
+        <_>
+          1 2 13 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 14 4 -1.</_>
+        <_>
+          3 2 14 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 8 6 -1.</_>
+        <_>
+          9 2 8 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 2 1 -1.</_>
+        <_>
+          14 0 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 11 2 8 -1.</_>
+        <_>
+          7 11 1 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 4 8 15 -1.</_>
+        <_>
+          9 9 8 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 16 6 -1.</_>
+        <_>
+          0 6 16 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 5 10 4 -1.</_>
+        <_>
+          5 6 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 5 3 3 -1.</_>
+        <_>
+          6 6 1 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 3 18 -1.</_>
+        <_>
+          12 0 1 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 3 4 17 -1.</_>
+        <_>
+          12 3 2 17 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 13 1 2 -1.</_>
+        <_>
+          13 14 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 13 9 2 -1.</_>
+        <_>
+          5 14 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 1 4 -1.</_>
+        <_>
+          6 14 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 6 2 -1.</_>
+        <_>
+          6 13 3 1 2.</_>
+        <_>
+          9 14 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 6 1 -1.</_>
+        <_>
+          6 12 3 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 7 2 11 -1.</_>
+        <_>
+          14 7 1 11 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 14 4 6 -1.</_>
+        <_>
+          5 14 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 4 3 -1.</_>
+        <_>
+          5 17 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 20 18 -1.</_>
+        <_>
+          0 2 10 9 2.</_>
+        <_>
+          10 11 10 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 1 3 2 -1.</_>
+        <_>
+          8 1 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 19 14 -1.</_>
+        <_>
+          0 11 19 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 3 2 2 -1.</_>
+        <_>
+          7 3 1 1 2.</_>
+        <_>
+          8 4 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 2 5 -1.</_>
+        <_>
+          10 0 1 5 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 4 1 -1.</_>
+        <_>
+          7 4 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 12 6 -1.</_>
+        <_>
+          8 6 4 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 3 4 7 -1.</_>
+        <_>
+          9 3 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 1 2 4 -1.</_>
+        <_>
+          18 2 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 9 10 -1.</_>
+        <_>
+          13 0 3 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 9 6 4 -1.</_>
+        <_>
+          5 9 3 4 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 12 6 2 -1.</_>
+        <_>
+          4 13 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 1 11 6 -1.</_>
+        <_>
+          4 3 11 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 4 4 -1.</_>
+        <_>
+          9 10 2 2 2.</_>
+        <_>
+          11 12 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 3 11 -1.</_>
+        <_>
+          7 6 1 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 14 6 3 -1.</_>
+        <_>
+          7 15 6 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 2 8 -1.</_>
+        <_>
+          7 9 1 4 2.</_>
+        <_>
+          8 13 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 1 8 19 -1.</_>
+        <_>
+          13 1 4 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 8 18 9 -1.</_>
+        <_>
+          7 11 6 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 1 10 6 -1.</_>
+        <_>
+          7 3 10 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 12 1 2 -1.</_>
+        <_>
+          13 13 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 12 4 3 -1.</_>
+        <_>
+          13 13 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 15 6 -1.</_>
+        <_>
+          3 12 15 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 6 6 -1.</_>
+        <_>
+          8 10 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 2 4 -1.</_>
+        <_>
+          0 9 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 6 2 -1.</_>
+        <_>
+          2 0 3 1 2.</_>
+        <_>
+          5 1 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 18 9 2 -1.</_>
+        <_>
+          12 18 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 2 9 -1.</_>
+        <_>
+          4 11 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 4 4 4 -1.</_>
+        <_>
+          8 5 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 15 4 5 -1.</_>
+        <_>
+          18 15 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 8 4 -1.</_>
+        <_>
+          6 7 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 1 2 -1.</_>
+        <_>
+          7 0 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 15 2 1 -1.</_>
+        <_>
+          6 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 17 2 -1.</_>
+        <_>
+          1 2 17 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 19 6 1 -1.</_>
+        <_>
+          12 19 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 15 4 3 -1.</_>
+        <_>
+          3 16 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 6 8 -1.</_>
+        <_>
+          5 6 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 4 9 -1.</_>
+        <_>
+          15 0 2 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 18 9 -1.</_>
+        <_>
+          6 3 6 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 10 2 -1.</_>
+        <_>
+          1 0 5 1 2.</_>
+        <_>
+          6 1 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 15 1 2 -1.</_>
+        <_>
+          13 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 11 2 4 -1.</_>
+        <_>
+          16 11 2 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 13 4 3 -1.</_>
+        <_>
+          4 13 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 14 3 3 -1.</_>
+        <_>
+          3 15 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 13 4 3 -1.</_>
+        <_>
+          8 14 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 4 8 -1.</_>
+        <_>
+          8 16 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 2 9 6 -1.</_>
+        <_>
+          7 4 9 2 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 20 1 -1.</_>
+        <_>
+          10 15 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 0 1 14 -1.</_>
+        <_>
+          19 7 1 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 10 2 10 -1.</_>
+        <_>
+          5 10 1 5 2.</_>
+        <_>
+          6 15 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 16 4 4 -1.</_>
+        <_>
+          12 18 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 14 8 6 -1.</_>
+        <_>
+          10 17 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 6 4 8 -1.</_>
+        <_>
+          8 6 2 4 2.</_>
+        <_>
+          10 10 2 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 1 2 -1.</_>
+        <_>
+          2 0 1 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 10 3 8 -1.</_>
+        <_>
+          6 10 1 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 13 2 7 -1.</_>
+        <_>
+          6 13 1 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 7 2 1 -1.</_>
+        <_>
+          5 7 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 19 2 -1.</_>
+        <_>
+          0 1 19 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 2 4 18 -1.</_>
+        <_>
+          3 2 2 18 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 9 6 -1.</_>
+        <_>
+          6 2 9 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 11 3 4 -1.</_>
+        <_>
+          8 12 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 13 4 3 -1.</_>
+        <_>
+          4 14 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 3 9 -1.</_>
+        <_>
+          1 5 1 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 19 4 1 -1.</_>
+        <_>
+          12 19 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 15 20 -1.</_>
+        <_>
+          9 0 5 20 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 10 3 8 -1.</_>
+        <_>
+          10 14 3 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 14 7 2 -1.</_>
+        <_>
+          7 15 7 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 13 3 3 -1.</_>
+        <_>
+          10 14 1 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 3 18 -1.</_>
+        <_>
+          13 0 1 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 7 4 6 -1.</_>
+        <_>
+          9 7 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 4 6 -1.</_>
+        <_>
+          9 8 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 4 8 12 -1.</_>
+        <_>
+          8 4 4 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 3 3 -1.</_>
+        <_>
+          10 0 1 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 12 4 1 -1.</_>
+        <_>
+          6 12 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 2 8 -1.</_>
+        <_>
+          4 9 1 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 3 18 -1.</_>
+        <_>
+          10 0 1 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 1 7 3 -1.</_>
+        <_>
+          6 2 7 1 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 4 3 -1.</_>
+        <_>
+          18 0 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 6 14 -1.</_>
+        <_>
+          7 7 6 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 4 6 7 -1.</_>
+        <_>
+          12 6 2 7 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 4 3 -1.</_>
+        <_>
+          8 13 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 2 4 8 -1.</_>
+        <_>
+          8 2 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 4 3 3 -1.</_>
+        <_>
+          3 5 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 16 3 -1.</_>
+        <_>
+          3 11 16 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 8 1 -1.</_>
+        <_>
+          8 10 4 1 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 15 2 2 -1.</_>
+        <_>
+          13 15 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 3 3 3 -1.</_>
+        <_>
+          4 4 1 3 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 8 2 12 -1.</_>
+        <_>
+          5 8 1 6 2.</_>
+        <_>
+          6 14 1 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 2 2 -1.</_>
+        <_>
+          8 6 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 12 4 4 -1.</_>
+        <_>
+          12 12 2 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 8 1 3 -1.</_>
+        <_>
+          15 9 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 11 2 2 -1.</_>
+        <_>
+          13 12 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 11 19 6 -1.</_>
+        <_>
+          0 13 19 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 12 1 6 -1.</_>
+        <_>
+          12 15 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 13 1 4 -1.</_>
+        <_>
+          9 15 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 12 4 3 -1.</_>
+        <_>
+          10 12 2 3 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 9 3 -1.</_>
+        <_>
+          6 14 9 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 4 4 2 -1.</_>
+        <_>
+          15 5 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 12 9 4 -1.</_>
+        <_>
+          5 14 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 4 3 16 -1.</_>
+        <_>
+          11 4 1 16 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 5 4 7 -1.</_>
+        <_>
+          17 5 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 2 2 -1.</_>
+        <_>
+          15 0 1 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 11 1 2 -1.</_>
+        <_>
+          14 12 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 10 12 -1.</_>
+        <_>
+          6 6 5 6 2.</_>
+        <_>
+          11 12 5 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 7 3 -1.</_>
+        <_>
+          4 12 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 8 4 12 -1.</_>
+        <_>
+          3 11 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 4 8 -1.</_>
+        <_>
+          1 12 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 6 3 4 -1.</_>
+        <_>
+          15 7 1 4 3.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 5 4 -1.</_>
+        <_>
+          9 10 5 2 2.</_></rects>
+      <tilted>1</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 14 6 2 -1.</_>
+        <_>
+          9 14 2 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 7 8 8 -1.</_>
+        <_>
+          8 7 4 4 2.</_>
+        <_>
+          12 11 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 11 3 6 -1.</_>
+        <_>
+          8 14 3 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 19 14 -1.</_>
+        <_>
+          0 7 19 7 2.</_></rects>
       <tilted>0</tilted></_></features></cascade>
 </opencv_storage>

@@ -18,11 +18,15 @@ stock=/usr/share/opencv4
 # Per class: images per purpose in the train set, positives and negatives per stage,
 # trainer options, and the stock cascades that do the same job.
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
+# Every class trains 20 stages; `ship` is the depth shipped, cut from the 20-stage run (a
+# run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
+ship=20
 case "$cls" in
-  # Negatives from the positive images too (victims' bodies); 18 stages, chosen on the
-  # validation set (training/configs/face_frontal_val.yaml).
-  face_frontal) count=3000 pos=4000 neg=4000 stages=18 opts="--mode ALL $jitter --negatives-from-positives"
+  # Negatives from the positive images too (victims' bodies); 19 stages, chosen on the
+  # validation set (training/configs/face_frontal_val.yaml) as the depth of highest recall
+  # whose share of false detections there is at most 16 %.
+  face_frontal) count=3000 pos=4000 neg=4000 ship=19 opts="--mode ALL $jitter --negatives-from-positives"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
   # Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
   # ones) so that `mjrescue cascade mirror` turns the left-profile cascade into the right one.
@@ -37,7 +41,8 @@ case "$cls" in
   chair) count=1500 pos=3000 neg=3000
     opts="--mode ALL --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives"
     refs="" ;;
-  plant) count=1000 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
+  # Plants: 3:4 windows (15x20) and negatives from the positive images too.
+  plant) count=1000 pos=3000 neg=3000 opts="--mode ALL $jitter --negatives-from-positives" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
 gen() {  # config out [count]
@@ -56,7 +61,16 @@ else
   # Exit code 3: training stopped early for the cause it printed; its stages are kept.
   [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
   [ "$rc" -eq 0 ] || echo "reproduce.sh: $cls: training stopped early; scoring its finished stages" >&2
-  cp "$work/${cls}_run/cascade.xml" "training/models/${cls}.xml"
+  run="$work/${cls}_run"
+  if [ "$ship" -lt "$stages" ]; then
+    # Cut a copy of the finished run to the shipped depth (train with fewer stages cuts).
+    rm -rf "${run}_$ship"
+    cp -r "$run" "${run}_$ship"
+    run="${run}_$ship"
+    "$bin" train --data "$work/${cls}_train" --class "$cls" --out "$run" \
+      --num-pos "$pos" --num-neg "$neg" --num-stages "$ship" --seed 1 $opts
+  fi
+  cp "$run/cascade.xml" "training/models/${cls}.xml"
 fi
 gen "training/configs/${cls}_test.yaml" "$work/${cls}_test"
 "$bin" dataset stats "$work/${cls}_test" --sheet "$work/${cls}_test/contact_sheet.png" | sed -n 1,8p

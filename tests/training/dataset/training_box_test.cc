@@ -35,24 +35,6 @@ TEST(TrainingBoxTest, ChairTwoByThree) {
   EXPECT_EQ(b->h, 45);
 }
 
-TEST(TrainingBoxTest, ContextGrowsTheBoxAroundTheCentre) {
-  // 20x20 at (100, 100), 1:1, 200 %: k = ceil(20 * 200 / 100) = 40, extra 20 split 10/10.
-  const auto b = FitTrainingBox({100, 100, 20, 20}, 1, 1, 400, 300, 200);
-  ASSERT_TRUE(b);
-  EXPECT_EQ(b->x, 90);
-  EXPECT_EQ(b->y, 90);
-  EXPECT_EQ(b->w, 40);
-  EXPECT_EQ(b->h, 40);
-  // 15x21, 1:1, 150 %: ceil(22.5) = 23, ceil(31.5) = 32 -> 32x32; extra 17 and 11 -> (92, 95).
-  const auto c = FitTrainingBox({100, 100, 15, 21}, 1, 1, 400, 300, 150);
-  ASSERT_TRUE(c);
-  EXPECT_EQ(c->x, 92);
-  EXPECT_EQ(c->y, 95);
-  EXPECT_EQ(c->w, 32);
-  // A context that makes the box larger than the image drops it: 200x160 at 200 % -> 400x400.
-  EXPECT_FALSE(FitTrainingBox({0, 0, 200, 160}, 1, 1, 400, 300, 200));
-}
-
 TEST(TrainingBoxTest, ShiftedInsideAtTheEdge) {
   // 10x20 at (0, 0): centred x would be -5; shifted to 0.
   const auto b = FitTrainingBox({0, 0, 10, 20}, 1, 1, 400, 300);

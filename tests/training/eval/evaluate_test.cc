@@ -94,24 +94,24 @@ class EvaluateTest : public ::testing::Test {
 };
 
 TEST_F(EvaluateTest, IgnoreBoxesTakeTheClassTrainingBoxWhereItFits) {
-  // Hands: 1:1 at 200 %. A 10x10 ignored hand at (50, 50) becomes 20x20 at (45, 45); a
-  // counted one keeps the training box its record carries.
-  SampleRecord counted = Sample("hand", {100, 20, 10, 10}, false, 1.0);
-  counted.training_bbox = {95, 15, 20, 20};
-  AddImage(0, {}, {Sample("hand", {50, 50, 10, 10}, true, 1.0), counted}, "hand");
+  // Faces: 1:1. A 10x16 ignored head at (50, 50) becomes 16x16 at (47, 50); a counted one
+  // keeps the training box its record carries.
+  SampleRecord counted = Sample("face_left", {100, 20, 10, 16}, false, 1.0);
+  counted.training_bbox = {97, 20, 16, 16};
+  AddImage(0, {}, {Sample("face_left", {50, 50, 10, 16}, true, 1.0), counted}, "face_left");
   // Plants: 3:4. A 30x20 ignore box: k = max(30 / 3, 20 / 4) = 10 -> 30x40, 10 above.
   // A 150x100 one would need 150x200 in the 160x120 image: it stays tight.
   AddImage(1, {},
            {Sample("plant", {60, 40, 30, 20}, true, 1.0), Sample("plant", {5, 10, 150, 100}, true, 1.0)},
            "plant");
   std::vector<std::string> files;
-  const auto hands = LoadTruth(dir_, "hand", &files);
-  ASSERT_EQ(hands.size(), 1u);
-  ASSERT_EQ(hands[0].truth.size(), 2u);
-  EXPECT_EQ(hands[0].truth[0].box, cv::Rect(45, 45, 20, 20));
-  EXPECT_EQ(hands[0].truth[0].kind, TruthBox::kIgnore);
-  EXPECT_EQ(hands[0].truth[1].box, cv::Rect(95, 15, 20, 20));
-  EXPECT_EQ(hands[0].truth[1].kind, TruthBox::kCounted);
+  const auto faces = LoadTruth(dir_, "face_left", &files);
+  ASSERT_EQ(faces.size(), 1u);
+  ASSERT_EQ(faces[0].truth.size(), 2u);
+  EXPECT_EQ(faces[0].truth[0].box, cv::Rect(47, 50, 16, 16));
+  EXPECT_EQ(faces[0].truth[0].kind, TruthBox::kIgnore);
+  EXPECT_EQ(faces[0].truth[1].box, cv::Rect(97, 20, 16, 16));
+  EXPECT_EQ(faces[0].truth[1].kind, TruthBox::kCounted);
   const auto plants = LoadTruth(dir_, "plant", &files);
   ASSERT_EQ(plants.size(), 1u);
   ASSERT_EQ(plants[0].truth.size(), 2u);
