@@ -8,7 +8,8 @@ worlds: [office, park, reactor_hall, street, warehouse]
 classes:
   face_lying: {positives: 4000, negatives: 8000}
 viewpoint:
-  height_m: [0.3, 1.0]
+  # Cameras up to 1.6 m, as for the upright face classes: lying heads are seen from above.
+  height_m: [0.3, 1.6]
   min_distance_m: 0.4
   max_box_fraction: 0.8
   aim_jitter_deg: 6

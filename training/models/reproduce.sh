@@ -34,7 +34,8 @@ case "$cls" in
     opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives"
     refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
   face_right) count=0 refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
-  face_lying) count=2000 pos=4000 neg=4000 opts="--mode ALL $jitter" refs="" ;;
+  # Lying heads: body negatives and cameras up to 1.6 m as for the upright faces.
+  face_lying) count=2000 pos=4000 neg=4000 opts="--mode ALL $jitter --negatives-from-positives" refs="" ;;
   hand) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
   # Chairs are thin frames on a background that shows through: shifted crops cut the legs
   # off, so jitter in scale only a little.
