@@ -42,6 +42,7 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
                                    std::vector<std::string>* image_files) {
   if (ClassIndex(cls) < 0)
     throw std::runtime_error("unknown class '" + cls + "' (known: " + ClassNames() + ")");
+  const ClassSpec& spec = ClassTable()[ClassIndex(cls)];
   const std::vector<fs::path> files = RecordFiles(data);
   std::vector<ImageResult> out;
   std::vector<std::string> classes_seen;
@@ -51,7 +52,6 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
     if (std::find(classes_seen.begin(), classes_seen.end(), r.cls) == classes_seen.end())
       classes_seen.push_back(r.cls);
     if (r.cls != cls) continue;
-    const ClassSpec& spec = ClassTable()[ClassIndex(cls)];
     ImageResult im;
     im.world = r.world;
     im.lighting = r.lighting.empty() ? "unknown" : r.lighting;

@@ -88,7 +88,7 @@ TEST(DatasetConfigTest, ErrorsNameFileLineColumnAndValue) {
               HasSubstr("bad.yaml:1:10: worlds: MJCF file not found"));
 }
 
-TEST(DatasetConfigTest, ClassTableHasTheDissertationAspects) {
+TEST(DatasetConfigTest, ClassTableHasTheClassAspects) {
   const auto& t = ClassTable();
   const ClassSpec& chair = t[ClassIndex("chair")];
   EXPECT_EQ(chair.aspect_w * 3, chair.aspect_h * 2);
