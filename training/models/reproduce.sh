@@ -18,8 +18,8 @@ stock=/usr/share/opencv4
 # Per class: images per purpose in the train set, positives and negatives per stage,
 # trainer options, and the stock cascades that do the same job.
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
-# Every class trains 20 stages; `ship` is the depth shipped, cut from the 20-stage run (a
-# run trained to fewer stages can differ: the acceptance floor depends on the stage count).
+# Every class trains `stages` (20, chair 26); `ship` is the depth shipped, cut from that run
+# (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
 ship=20
 case "$cls" in
@@ -38,9 +38,11 @@ case "$cls" in
   face_lying) count=2000 pos=4000 neg=4000 opts="--mode ALL $jitter --negatives-from-positives" refs="" ;;
   hand) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
   # Chairs are thin frames on a background that shows through: shifted crops cut the legs
-  # off, so jitter in scale only a little.
-  chair) count=1500 pos=3000 neg=3000
-    opts="--mode ALL --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives"
+  # off, so jitter in scale only a little. LBP features (Haar ALL on 20x30 took 5 minutes of
+  # boosting a stage and stalled at 13), body negatives, 26 stages; 24 shipped, the depth of
+  # highest AP50 on the validation set (training/configs/chair_val.yaml).
+  chair) count=1500 pos=3000 neg=3000 stages=26 ship=24
+    opts="--feature-type LBP --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives --negatives-from-positives"
     refs="" ;;
   # Plants: 3:4 windows (15x20) and negatives from the positive images too.
   plant) count=1000 pos=3000 neg=3000 opts="--mode ALL $jitter --negatives-from-positives" refs="" ;;
