@@ -14,7 +14,9 @@ viewpoint:
   max_box_fraction: 0.8
   aim_jitter_deg: 6
   clearance_m: 0.2
-  images_per_scene: 16
+  # Four images per built scene (16 until session 6): its 4000 positives show 1944
+  # distinct victims; 3000 at 16 a scene showed 542.
+  images_per_scene: 4
   max_attempts: 300
 filters:
   min_box_px: 20

@@ -23,10 +23,12 @@ jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positi
 stages=20
 ship=20
 case "$cls" in
-  # Negatives from the positive images too (victims' bodies); 19 stages, chosen on the
+  # Negatives from the positive images too (victims' bodies) and depth-2 trees (stumps stall
+  # at stage 17 on this train set's balls and round signs); 17 stages, chosen on the
   # validation set (training/configs/face_frontal_val.yaml) as the depth of highest recall
   # whose share of false detections there is at most 16 %.
-  face_frontal) count=3000 pos=4000 neg=4000 ship=19 opts="--mode ALL $jitter --negatives-from-positives"
+  face_frontal) count=4000 pos=4000 neg=4000 ship=17
+    opts="--mode ALL $jitter --negatives-from-positives --max-depth 2"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
   # Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
   # ones) so that `mjrescue cascade mirror` turns the left-profile cascade into the right one.
