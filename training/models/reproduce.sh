@@ -46,8 +46,11 @@ case "$cls" in
   chair) count=1500 pos=3000 neg=3000 stages=26 ship=24
     opts="--feature-type LBP --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives --negatives-from-positives"
     refs="" ;;
-  # Plants: 3:4 windows (15x20) and negatives from the positive images too.
-  plant) count=1000 pos=3000 neg=3000 opts="--mode ALL $jitter --negatives-from-positives" refs="" ;;
+  # Plants: 3:4 windows (15x20), negatives from the positive images too, and depth-2 trees
+  # (stumps stall after 18 stages); 17 stages, the depth of highest AP50 on the validation
+  # set (training/configs/plant_val.yaml).
+  plant) count=1000 pos=3000 neg=3000 ship=17
+    opts="--mode ALL $jitter --negatives-from-positives --max-depth 2" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
 gen() {  # config out [count]
