@@ -58,14 +58,17 @@ gen() {  # config out [count]
   [ -d "$2" ] && resume="--resume"
   "$bin" generate "$1" --out "$2" --seed 1 ${3:+--count $3} $resume
 }
+train() {  # run_dir stages: the class's training command (resumes; fewer stages cut)
+  "$bin" train --data "$work/${cls}_train" --class "$cls" --out "$1" \
+    --num-pos "$pos" --num-neg "$neg" --num-stages "$2" --seed 1 $opts
+}
 if [ "$cls" = face_right ]; then
   # The right-profile cascade is the left one mirrored (reproduce face_left first).
   "$bin" cascade mirror training/models/face_left.xml training/models/face_right.xml
 else
   gen "training/configs/${cls}_train.yaml" "$work/${cls}_train" "$count"
   rc=0
-  "$bin" train --data "$work/${cls}_train" --class "$cls" --out "$work/${cls}_run" \
-    --num-pos "$pos" --num-neg "$neg" --num-stages "$stages" --seed 1 $opts || rc=$?
+  train "$work/${cls}_run" "$stages" || rc=$?
   # Exit code 3: training stopped early for the cause it printed; its stages are kept.
   [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
   [ "$rc" -eq 0 ] || echo "reproduce.sh: $cls: training stopped early; scoring its finished stages" >&2
@@ -75,8 +78,7 @@ else
     rm -rf "${run}_$ship"
     cp -r "$run" "${run}_$ship"
     run="${run}_$ship"
-    "$bin" train --data "$work/${cls}_train" --class "$cls" --out "$run" \
-      --num-pos "$pos" --num-neg "$neg" --num-stages "$ship" --seed 1 $opts
+    train "$run" "$ship"
   fi
   cp "$run/cascade.xml" "training/models/${cls}.xml"
 fi
