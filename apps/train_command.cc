@@ -16,6 +16,7 @@ struct TrainArgs {
   std::string render_size = "1024x768";
   bool no_render = false;
   bool negatives_from_positives = false;
+  bool area_positives = false;
   training::CascadeTrainOptions options;
   training::RenderSettings render;
   training::PositiveAugment augment;
@@ -54,6 +55,8 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
     training::UseDataset(a.data, a.cls, &rq);
     // On by default for a dataset: the simulator's negatives never run out.
     rq.render.enabled = !a.no_render;
+    // Positives cut as the detector sees them, unless asked for the .vec's averaged crops.
+    a.augment.detector_view = !a.area_positives;
   } else {
     if (a.vec.empty() || a.bg.empty())
       throw std::invalid_argument("give --data DIR --class C, or --vec and --bg");
@@ -144,6 +147,9 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   cmd->add_option("--jitter-rotate", a->augment.rotate_deg,
                   "Jitter rotation in the image plane, up to this many degrees either way")
       ->capture_default_str();
+  cmd->add_flag("--area-positives", a->area_positives,
+                "With --data: positives box-averaged (INTER_AREA, as the .vec) instead of cut "
+                "as the detector sees them (the frame scaled bilinearly, noise and aliasing kept)");
   cmd->add_flag("--mirror-positives", a->augment.mirror,
                 "With --data: each positive crop mirrored as well (left-right symmetric classes)");
   return [cmd, a, w, h]() -> int {

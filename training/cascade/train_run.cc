@@ -59,6 +59,7 @@ ordered_json ParamsJson(const TrainRequest& rq) {
                     {"mirror", rq.augment.mirror},
                     {"seed", rq.augment.seed}};
     if (rq.augment.rotate_deg > 0) j["augment"]["rotate_deg"] = rq.augment.rotate_deg;
+    if (rq.augment.detector_view) j["augment"]["detector_view"] = true;
   }
   return j;
 }
@@ -202,6 +203,22 @@ void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
     throw std::runtime_error(dataset.string() + ": no positive image of class " + cls);
 }
 
+cv::Mat DetectorViewSample(const cv::Mat& grey, const cv::Rect& box, int width, int height) {
+  if (grey.channels() != 1 || box.width <= 0 || box.height <= 0 || width <= 0 || height <= 0)
+    throw std::invalid_argument("detector view: a grey image, a non-empty box and window");
+  const double f =
+      std::max(static_cast<double>(box.width) / width, static_cast<double>(box.height) / height);
+  const cv::Size level(std::max(width, static_cast<int>(std::lround(grey.cols / f))),
+                       std::max(height, static_cast<int>(std::lround(grey.rows / f))));
+  cv::Mat scaled;
+  cv::resize(grey, scaled, level, 0, 0, cv::INTER_LINEAR_EXACT);
+  const double sx = static_cast<double>(level.width) / grey.cols;
+  const double sy = static_cast<double>(level.height) / grey.rows;
+  const int x = std::clamp(static_cast<int>(std::lround(box.x * sx)), 0, level.width - width);
+  const int y = std::clamp(static_cast<int>(std::lround(box.y * sy)), 0, level.height - height);
+  return scaled(cv::Rect(x, y, width, height)).clone();
+}
+
 std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::string& cls,
                                         const PositiveAugment& a, int width, int height) {
   if (a.jitter_copies < 0 || !(a.shift >= 0 && a.shift <= 0.5) || !(a.scale >= 0 && a.scale <= 1) ||
@@ -224,7 +241,15 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
     const cv::Mat bgr = cv::imread(image_file.string(), cv::IMREAD_COLOR);
     if (bgr.empty()) throw std::runtime_error(image_file.string() + ": cannot read the image");
     const PixelBox& box = r.samples[r.target].training_bbox;
-    std::vector<cv::Mat> crops = {NormalisedSample(bgr, box, spec)};
+    // The detector view is cut from the grey frame, the averaged sample from the colour one.
+    cv::Mat src = bgr;
+    if (a.detector_view) cv::cvtColor(bgr, src, cv::COLOR_BGR2GRAY);
+    auto sample = [&](const cv::Mat& image, const PixelBox& b) {
+      return a.detector_view
+                 ? DetectorViewSample(image, {b.x, b.y, b.w, b.h}, spec.sample_w, spec.sample_h)
+                 : NormalisedSample(image, b, spec);
+    };
+    std::vector<cv::Mat> crops = {sample(src, box)};
     Rng rng = Rng::Derive(a.seed, "jitter", static_cast<uint64_t>(r.index));
     for (int c = 0; c < a.jitter_copies; ++c) {
       const double k = std::exp(rng.Uniform(-std::log1p(a.scale), std::log1p(a.scale)));
@@ -238,7 +263,7 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
       const double angle = a.rotate_deg > 0 ? rng.Uniform(-a.rotate_deg, a.rotate_deg) : 0;
       if (j.x < 0 || j.y < 0 || j.x + j.w > bgr.cols || j.y + j.h > bgr.rows) continue;
       if (angle == 0) {
-        crops.push_back(NormalisedSample(bgr, j, spec));
+        crops.push_back(sample(src, j));
         continue;
       }
       // The box's content turned about its centre: the rotation, then a shift that puts
@@ -247,8 +272,8 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
       m.at<double>(0, 2) -= j.x;
       m.at<double>(1, 2) -= j.y;
       cv::Mat patch;
-      cv::warpAffine(bgr, patch, m, cv::Size(j.w, j.h), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-      crops.push_back(NormalisedSample(patch, PixelBox{0, 0, j.w, j.h}, spec));
+      cv::warpAffine(src, patch, m, cv::Size(j.w, j.h), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+      crops.push_back(sample(patch, PixelBox{0, 0, j.w, j.h}));
     }
     for (const cv::Mat& m : crops) {
       out.push_back(m);

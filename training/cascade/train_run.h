@@ -50,8 +50,14 @@ struct PositiveAugment {
   /// way (uniform; about the crop's centre, edges reflected), in [0, 90]; 0 = none. Drawn
   /// only when above 0, so runs without rotation keep their crops.
   double rotate_deg = 0;
+  /// Cut each crop as the detector sees it: the whole image scaled bilinearly
+  /// (INTER_LINEAR_EXACT, as cv::CascadeClassifier and the mined negatives are) until the
+  /// box is the window's size, then the window taken from it. Off: the box alone reduced
+  /// with INTER_AREA, which averages away the noise and the aliasing that large objects
+  /// show the detector.
+  bool detector_view = false;
   uint64_t seed = 1;
-  bool enabled() const { return jitter_copies > 0 || mirror; }
+  bool enabled() const { return jitter_copies > 0 || mirror || detector_view; }
 };
 
 /// What to train from and where to.
@@ -77,6 +83,13 @@ struct TrainRequest {
 void PositiveImageNegatives(const std::filesystem::path& dataset, const std::string& cls,
                             std::vector<cv::Mat>* images,
                             std::vector<std::vector<cv::Rect>>* exclusions);
+
+/// The width × height window of grey image `grey` that a detector scanning with window
+/// width × height sees for `box`: the whole image scaled by the box's size over the window's
+/// (the larger of the two ratios) with cv::INTER_LINEAR_EXACT, as cv::CascadeClassifier
+/// scales its pyramid, and the window cut at the box's scaled corner (kept inside the
+/// level). A box smaller than the window is enlarged the same way.
+cv::Mat DetectorViewSample(const cv::Mat& grey, const cv::Rect& box, int width, int height);
 
 /// The positives of PositiveAugment for class `cls` of the dataset folder `dataset`, each
 /// width × height grey. Throws std::runtime_error naming a missing image, a class without

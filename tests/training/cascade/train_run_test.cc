@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
 #include <algorithm>
@@ -244,6 +245,15 @@ TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset)
   size_t shared = 0;
   for (const cv::Mat& p : rot) shared += count(p) > 0;
   EXPECT_LT(shared, rot.size());
+  // Cut as the detector sees them: as many crops, all the detector's view of their box, so
+  // the .vec samples (box-averaged) are not among them unless the box is the window's size.
+  PositiveAugment seen = a;
+  seen.detector_view = true;
+  const std::vector<cv::Mat> view = AugmentedPositives(tmp / "data", "face_frontal", seen, 20, 20);
+  EXPECT_EQ(view.size(), pool.size());
+  size_t averaged = 0;
+  for (const cv::Mat& p : view) averaged += count(p) > 0;
+  EXPECT_LT(averaged, view.size());
   turned.rotate_deg = 91;
   EXPECT_THROW(AugmentedPositives(tmp / "data", "face_frontal", turned, 20, 20),
                std::invalid_argument);
@@ -274,6 +284,35 @@ TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset)
               skip[i].end());
   }
   EXPECT_THROW(PositiveImageNegatives(tmp / "data", "chair", &shown, &skip), std::runtime_error);
+}
+
+TEST(TrainRunTest, DetectorViewSamplesAsThePyramidDoes) {
+  // A 90x60 frame, white on every pixel whose x and y are 1 modulo 3, black elsewhere. A
+  // 60x60 box seen by a 20x20 window: the frame is scaled by 1/3 to 30x20, and bilinear
+  // scaling by exactly 3 takes source pixel 3i + 1 for output pixel i (centres: (i + 0.5)
+  // * 3 - 0.5), so every pixel of the window is white; the box averaged (INTER_AREA) is
+  // 255 / 9 = 28 everywhere.
+  cv::Mat frame(60, 90, CV_8UC1, cv::Scalar(0));
+  for (int y = 1; y < 60; y += 3)
+    for (int x = 1; x < 90; x += 3) frame.at<uint8_t>(y, x) = 255;
+  const cv::Mat seen = DetectorViewSample(frame, {30, 0, 60, 60}, 20, 20);
+  ASSERT_EQ(seen.size(), cv::Size(20, 20));
+  EXPECT_EQ(cv::countNonZero(seen == 255), 400);
+  cv::Mat averaged;
+  cv::resize(frame(cv::Rect(30, 0, 60, 60)), averaged, {20, 20}, 0, 0, cv::INTER_AREA);
+  EXPECT_EQ(cv::countNonZero(averaged == 28), 400);
+  // A box of the window's size is the crop itself.
+  cv::Mat ramp(30, 40, CV_8UC1);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) ramp.at<uint8_t>(y, x) = static_cast<uint8_t>(5 * x + y);
+  EXPECT_EQ(cv::norm(DetectorViewSample(ramp, {7, 4, 20, 20}, 20, 20), ramp(cv::Rect(7, 4, 20, 20)),
+                     cv::NORM_INF),
+            0);
+  // A box reaching past the frame is cut inside the scaled frame.
+  EXPECT_EQ(cv::norm(DetectorViewSample(ramp, {25, 15, 20, 20}, 20, 20),
+                     ramp(cv::Rect(20, 10, 20, 20)), cv::NORM_INF),
+            0);
+  EXPECT_THROW(DetectorViewSample(ramp, {0, 0, 0, 20}, 20, 20), std::invalid_argument);
 }
 
 }  // namespace
