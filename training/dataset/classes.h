@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "training/dataset/training_box.h"
+
 namespace mjr::training {
 
 /// What a class is made of.
@@ -40,6 +42,9 @@ struct ClassSpec {
   int aspect_h = 1;           ///< training box aspect ratio, height part
   int sample_w = 20;          ///< normalised sample (.vec) width, pixels
   int sample_h = 20;          ///< normalised sample (.vec) height, pixels
+  /// How the training box meets the tight box (FitTrainingBox): plants keep their height,
+  /// so that a wide plant's box is not mostly the air above it.
+  BoxFit fit = BoxFit::kCover;
 };
 
 /// Tilt of the head's +z axis from world +z beyond which a head counts as lying, degrees.

@@ -52,7 +52,7 @@ FilterResult ApplyFilters(const ObjectLabel& o, const ClassSpec& spec, const Fil
   if (b.empty() || std::min(b.w, b.h) < f.min_box_px) return FilterResult::kTooSmall;
   if (o.visible_fraction < f.min_visible_fraction) return FilterResult::kOccluded;
   if (o.truncation > f.max_truncation) return FilterResult::kTruncated;
-  const auto tb = FitTrainingBox(b, spec.aspect_w, spec.aspect_h, image_w, image_h);
+  const auto tb = FitTrainingBox(b, spec.aspect_w, spec.aspect_h, image_w, image_h, spec.fit);
   if (!tb) return FilterResult::kNoTrainingBox;
   sample->box = b;
   sample->training_box = *tb;

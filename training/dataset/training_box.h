@@ -9,17 +9,25 @@
 
 namespace mjr::training {
 
+/// How a class's training box meets the tight box.
+enum class BoxFit {
+  kCover,       ///< the smallest box of the aspect that contains the tight box
+  kKeepHeight,  ///< the tight box's height (rounded up to the aspect), centred: wider
+                ///< objects are cut at the sides (the Caltech pedestrian benchmark's way)
+};
+
 /// Fits a box of aspect aspect_w:aspect_h (exact in integers) around `tight` in an image of
 /// image_w x image_h pixels:
-///  1. size: the smallest k with aspect_w*k >= tight.w and aspect_h*k >= tight.h gives
-///     width aspect_w*k and height aspect_h*k (so the short side grows);
+///  1. size: kCover: the smallest k with aspect_w*k >= tight.w and aspect_h*k >= tight.h;
+///     kKeepHeight: the smallest k with aspect_h*k >= tight.h; width aspect_w*k and height
+///     aspect_h*k;
 ///  2. position: centred on the tight box, the extra split with the smaller half on the
-///     left/top (floor);
+///     left/top (floor; a narrower box is centred the same way);
 ///  3. shifted (not shrunk) to lie inside the image;
 ///  4. none if it is larger than the image.
-/// The result always contains `tight`. Preconditions: tight non-empty and inside the image,
-/// aspect parts >= 1.
+/// With kCover the result always contains `tight`; with kKeepHeight it spans its height.
+/// Preconditions: tight non-empty and inside the image, aspect parts >= 1.
 std::optional<PixelBox> FitTrainingBox(const PixelBox& tight, int aspect_w, int aspect_h,
-                                       int image_w, int image_h);
+                                       int image_w, int image_h, BoxFit fit = BoxFit::kCover);
 
 }  // namespace mjr::training

@@ -67,7 +67,8 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
       // where that box would not fit the image.
       PixelBox b = s.training_bbox;
       if (s.ignore) {
-        const auto fit = FitTrainingBox(s.bbox, spec.aspect_w, spec.aspect_h, r.width, r.height);
+        const auto fit =
+            FitTrainingBox(s.bbox, spec.aspect_w, spec.aspect_h, r.width, r.height, spec.fit);
         b = fit ? *fit : s.bbox;
       }
       t.box = cv::Rect(b.x, b.y, b.w, b.h);

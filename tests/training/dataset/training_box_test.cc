@@ -48,6 +48,30 @@ TEST(TrainingBoxTest, ShiftedInsideAtTheEdge) {
   EXPECT_EQ(c->y, 280);
 }
 
+TEST(TrainingBoxTest, PlantsKeepTheirHeight) {
+  // A wide plant, 148x137 at (131, 67), 3:4, keeping its height: k = ceil(137 / 4) = 35 ->
+  // 105x140. The width changes by 105 - 148 = -43: x = 131 - floor(-43 / 2) = 131 + 22 = 153;
+  // the height by 3: y = 67 - floor(3 / 2) = 66. Covering it instead: k = max(50, 35) = 50,
+  // 150x200.
+  const auto b = FitTrainingBox({131, 67, 148, 137}, 3, 4, 400, 300, BoxFit::kKeepHeight);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->w, 105);
+  EXPECT_EQ(b->h, 140);
+  EXPECT_EQ(b->x, 153);
+  EXPECT_EQ(b->y, 66);
+  const auto c = FitTrainingBox({131, 67, 148, 137}, 3, 4, 400, 300);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->w, 150);
+  EXPECT_EQ(c->h, 200);
+  // A tall one is padded at the sides either way: 59x195 -> k = 49 -> 147x196, x = 232 - 44.
+  const auto t = FitTrainingBox({232, 70, 59, 195}, 3, 4, 400, 300, BoxFit::kKeepHeight);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->w, 147);
+  EXPECT_EQ(t->h, 196);
+  EXPECT_EQ(t->x, 188);
+  EXPECT_EQ(t->y, 70);
+}
+
 TEST(TrainingBoxTest, DroppedWhenLargerThanTheImage) {
   // 400x250, 2:3: k = 200 -> 400x600 > 300 high.
   EXPECT_FALSE(FitTrainingBox({0, 0, 400, 250}, 2, 3, 400, 300));

@@ -94,29 +94,35 @@ class EvaluateTest : public ::testing::Test {
 };
 
 TEST_F(EvaluateTest, IgnoreBoxesTakeTheClassTrainingBoxWhereItFits) {
-  // Faces: 1:1. A 10x16 ignored head at (50, 50) becomes 16x16 at (47, 50); a counted one
-  // keeps the training box its record carries.
+  // Faces: 1:1. A 10x16 ignored head at (50, 50) becomes 16x16 at (47, 50); a 150x20 one
+  // would need 150x150 in the 160x120 image: it stays tight. A counted one keeps the
+  // training box its record carries.
   SampleRecord counted = Sample("face_left", {100, 20, 10, 16}, false, 1.0);
   counted.training_bbox = {97, 20, 16, 16};
-  AddImage(0, {}, {Sample("face_left", {50, 50, 10, 16}, true, 1.0), counted}, "face_left");
-  // Plants: 3:4. A 30x20 ignore box: k = max(30 / 3, 20 / 4) = 10 -> 30x40, 10 above.
-  // A 150x100 one would need 150x200 in the 160x120 image: it stays tight.
+  AddImage(0, {},
+           {Sample("face_left", {50, 50, 10, 16}, true, 1.0), counted,
+            Sample("face_left", {5, 90, 150, 20}, true, 1.0)},
+           "face_left");
+  // Plants: 3:4, keeping the height. A 30x20 ignore box at (60, 40): k = ceil(20 / 4) = 5 ->
+  // 15x20, x = 60 - floor((15 - 30) / 2) = 68. A 150x100 one at (5, 10): k = 25 -> 75x100,
+  // x = 5 - floor(-75 / 2) = 43 (covering it would need 150x200: it would stay tight).
   AddImage(1, {},
            {Sample("plant", {60, 40, 30, 20}, true, 1.0), Sample("plant", {5, 10, 150, 100}, true, 1.0)},
            "plant");
   std::vector<std::string> files;
   const auto faces = LoadTruth(dir_, "face_left", &files);
   ASSERT_EQ(faces.size(), 1u);
-  ASSERT_EQ(faces[0].truth.size(), 2u);
+  ASSERT_EQ(faces[0].truth.size(), 3u);
   EXPECT_EQ(faces[0].truth[0].box, cv::Rect(47, 50, 16, 16));
   EXPECT_EQ(faces[0].truth[0].kind, TruthBox::kIgnore);
   EXPECT_EQ(faces[0].truth[1].box, cv::Rect(97, 20, 16, 16));
   EXPECT_EQ(faces[0].truth[1].kind, TruthBox::kCounted);
+  EXPECT_EQ(faces[0].truth[2].box, cv::Rect(5, 90, 150, 20));
   const auto plants = LoadTruth(dir_, "plant", &files);
   ASSERT_EQ(plants.size(), 1u);
   ASSERT_EQ(plants[0].truth.size(), 2u);
-  EXPECT_EQ(plants[0].truth[0].box, cv::Rect(60, 30, 30, 40));
-  EXPECT_EQ(plants[0].truth[1].box, cv::Rect(5, 10, 150, 100));
+  EXPECT_EQ(plants[0].truth[0].box, cv::Rect(68, 40, 15, 20));
+  EXPECT_EQ(plants[0].truth[1].box, cv::Rect(43, 10, 75, 100));
 }
 
 TEST_F(EvaluateTest, CountsTrueFalseAndIgnoredDetectionsByHand) {
