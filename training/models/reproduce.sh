@@ -16,7 +16,8 @@ bin=${MJRESCUE:-build/apps/mjrescue}
 export EGL_PLATFORM=${EGL_PLATFORM:-surfaceless}
 stock=/usr/share/opencv4
 # Per class: images per purpose in the train set, positives and negatives per stage,
-# trainer options, and the stock cascades that do the same job.
+# trainer options, and the stock cascades that do the same job. Every class's positives are
+# cut from the train images as the detector sees them (the trainer's default with --data).
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
 # Every class trains `stages` (20, chair 26); `ship` is the depth shipped, cut from that run
 # (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
@@ -24,32 +25,37 @@ stages=20
 ship=20
 case "$cls" in
   # Negatives from the positive images too (victims' bodies) and depth-2 trees (stumps stall
-  # at stage 17 on this train set's balls and round signs); 17 stages, chosen on the
+  # at stage 17 on this train set's balls and round signs); 18 stages, chosen on the
   # validation set (training/configs/face_frontal_val.yaml) as the depth of highest recall
   # whose share of false detections there is at most 16 %.
-  face_frontal) count=4000 pos=4000 neg=4000 ship=17
+  face_frontal) count=4000 pos=4000 neg=4000 ship=18
     opts="--mode ALL $jitter --negatives-from-positives --max-depth 2"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
   # Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
-  # ones) so that `mjrescue cascade mirror` turns the left-profile cascade into the right one.
-  face_left) count=2000 pos=4000 neg=4000
-    opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives"
+  # ones) so that `mjrescue cascade mirror` turns the left-profile cascade into the right one;
+  # depth-2 trees; 18 stages, chosen on training/configs/face_left_val.yaml as for frontal faces.
+  face_left) count=2000 pos=4000 neg=4000 ship=18
+    opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
     refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
   face_right) count=0 refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
-  # Lying heads: body negatives and cameras up to 1.6 m as for the upright faces.
-  face_lying) count=2000 pos=4000 neg=4000 opts="--mode ALL $jitter --negatives-from-positives" refs="" ;;
-  hand) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter" refs="" ;;
+  # Lying heads: body negatives and cameras up to 1.6 m as for the upright faces, depth-2
+  # trees (stumps stall after 14 stages).
+  face_lying) count=2000 pos=4000 neg=4000
+    opts="--mode ALL $jitter --negatives-from-positives --max-depth 2" refs="" ;;
+  # Hands: depth-2 trees, no body negatives (with them the hand, a capsule end like the
+  # feet, has no window that stumps can tell from the limbs).
+  hand) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter --max-depth 2" refs="" ;;
   # Chairs are thin frames on a background that shows through: shifted crops cut the legs
   # off, so jitter in scale only a little. LBP features (Haar ALL on 20x30 took 5 minutes of
-  # boosting a stage and stalled at 13), body negatives, 26 stages; 24 shipped, the depth of
+  # boosting a stage and stalled at 13), body negatives, 26 stages, all shipped: the depth of
   # highest AP50 on the validation set (training/configs/chair_val.yaml).
-  chair) count=1500 pos=3000 neg=3000 stages=26 ship=24
+  chair) count=1500 pos=3000 neg=3000 stages=26 ship=26
     opts="--feature-type LBP --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives --negatives-from-positives"
     refs="" ;;
-  # Plants: 3:4 windows (15x20), negatives from the positive images too, and depth-2 trees
-  # (stumps stall after 18 stages); 17 stages, the depth of highest AP50 on the validation
-  # set (training/configs/plant_val.yaml).
-  plant) count=1000 pos=3000 neg=3000 ship=17
+  # Plants: 3:4 windows (15x20) on boxes that keep the plant's height, negatives from the
+  # positive images too, and depth-2 trees (stumps stall after 18 stages); all 20 stages,
+  # the depth of highest AP50 on the validation set (training/configs/plant_val.yaml).
+  plant) count=1000 pos=3000 neg=3000
     opts="--mode ALL $jitter --negatives-from-positives --max-depth 2" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
