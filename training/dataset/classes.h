@@ -19,9 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "training/dataset/training_box.h"
-
 namespace mjr::training {
+
+/// How a class's training box meets the tight box.
+enum class BoxFit {
+  kCover,       ///< the smallest box of the aspect that contains the tight box
+  kKeepHeight,  ///< the tight box's height (rounded up to the aspect), centred: wider
+                ///< objects are cut at the sides (the Caltech pedestrian benchmark's way)
+};
 
 /// What a class is made of.
 enum class ClassSource {

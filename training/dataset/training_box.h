@@ -6,15 +6,9 @@
 #include <optional>
 
 #include "sim/labels.h"
+#include "training/dataset/classes.h"
 
 namespace mjr::training {
-
-/// How a class's training box meets the tight box.
-enum class BoxFit {
-  kCover,       ///< the smallest box of the aspect that contains the tight box
-  kKeepHeight,  ///< the tight box's height (rounded up to the aspect), centred: wider
-                ///< objects are cut at the sides (the Caltech pedestrian benchmark's way)
-};
 
 /// Fits a box of aspect aspect_w:aspect_h (exact in integers) around `tight` in an image of
 /// image_w x image_h pixels:
