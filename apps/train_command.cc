@@ -16,6 +16,7 @@ struct TrainArgs {
   std::string render_size = "1024x768";
   bool no_render = false;
   bool negatives_from_positives = false;
+  double part_negatives_iou = 0;
   bool area_positives = false;
   training::CascadeTrainOptions options;
   training::RenderSettings render;
@@ -75,6 +76,7 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
   rq.render.seed = a.render.seed;
   rq.augment = a.augment;
   rq.negatives_from_positives = a.negatives_from_positives;
+  rq.part_negatives_iou = a.part_negatives_iou;
   rq.augment.seed = a.render.seed;
   ParseSize(a.render_size, &rq.render.width, &rq.render.height);
   rq.options = a.options;
@@ -133,6 +135,11 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
                 "With --data: mine only the dataset's backgrounds, never render more");
   cmd->add_flag("--negatives-from-positives", a->negatives_from_positives,
                 "With --data: mine the positive images too, outside every labelled instance");
+  cmd->add_option("--part-negatives", a->part_negatives_iou,
+                  "With --negatives-from-positives: mine windows on the class's objects too "
+                  "when their IoU with the training box is below this (0 < IOU <= 0.5; "
+                  "0: none)")
+      ->capture_default_str();
   cmd->add_option("--render-size", a->render_size, "Size of rendered negative frames, WxH")
       ->capture_default_str();
   cmd->add_option("--seed", a->render.seed, "Seed of the rendered negatives and of the jitter")

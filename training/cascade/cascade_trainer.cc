@@ -40,18 +40,33 @@ NegativeSource::NegativeSource(std::vector<cv::Mat> images, int width, int heigh
   }
 }
 
-void NegativeSource::SetExclusions(std::vector<std::vector<cv::Rect>> boxes) {
+void NegativeSource::SetExclusions(std::vector<std::vector<Excluded>> boxes) {
   if (boxes.size() != images_.size()) {
     throw std::invalid_argument("negative exclusions: " + std::to_string(boxes.size()) +
                                 " lists of boxes for " + std::to_string(images_.size()) +
                                 " background images");
   }
+  for (const std::vector<Excluded>& list : boxes) {
+    for (const Excluded& e : list) {
+      if (!(e.min_iou >= 0 && e.min_iou <= 1))
+        throw std::invalid_argument("negative exclusions: IoU " + std::to_string(e.min_iou) +
+                                    " outside [0, 1]");
+    }
+  }
   exclusions_ = std::move(boxes);
+}
+
+void NegativeSource::SetExclusions(const std::vector<std::vector<cv::Rect>>& boxes) {
+  std::vector<std::vector<Excluded>> any(boxes.size());
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    for (const cv::Rect& b : boxes[i]) any[i].push_back({b, 0});
+  }
+  SetExclusions(std::move(any));
 }
 
 void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img, double phase,
                           bool full_resolution, const std::vector<Unit*>& slots,
-                          const std::vector<cv::Rect>* exclude) const {
+                          const std::vector<Excluded>* exclude) const {
   const int step_x = std::max(1, width_ / 2), step_y = std::max(1, height_ / 2);
   const bool tilted = cascade.needs_tilted();
   // The offsets of each row class y mod step_y, in ascending x: one dense sweep of a level
@@ -80,16 +95,22 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
     const sensor::WindowScanner scan(cascade, ii);
     // The excluded boxes on this level, [x0, x1) × [y0, y1): window (x, y) overlaps one when
     // x < x1, x + width > x0, and likewise in y. Each row keeps those its y overlaps, so
-    // the windows of rows without any are not checked at all.
+    // the windows of rows without any are not checked at all. A box with a minimum IoU
+    // skips an overlapping window only when their intersection is at least min_iou times
+    // their union.
     struct Span {
-      double x0, x1, y0, y1;
+      double x0, x1, y0, y1, min_iou;
     };
     const double sx = static_cast<double>(level->cols) / img.cols;
     const double sy = static_cast<double>(level->rows) / img.rows;
+    const double window_area = static_cast<double>(width_) * height_;
     std::vector<Span> spans, row_spans;
     if (exclude) {
-      for (const cv::Rect& b : *exclude)
-        spans.push_back({b.x * sx, (b.x + b.width) * sx, b.y * sy, (b.y + b.height) * sy});
+      for (const Excluded& e : *exclude) {
+        const cv::Rect& b = e.box;
+        spans.push_back(
+            {b.x * sx, (b.x + b.width) * sx, b.y * sy, (b.y + b.height) * sy, e.min_iou});
+      }
     }
     for (int y = 0; y + height_ <= level->rows; ++y) {
       const std::vector<std::pair<int, Unit*>>& row = row_slots[y % step_y];
@@ -100,7 +121,12 @@ void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat
       }
       auto excluded = [&](int x) {
         for (const Span& b : row_spans) {
-          if (x < b.x1 && x + width_ > b.x0) return true;
+          if (!(x < b.x1 && x + width_ > b.x0)) continue;
+          if (b.min_iou <= 0) return true;
+          const double inter = (std::min<double>(x + width_, b.x1) - std::max<double>(x, b.x0)) *
+                               (std::min<double>(y + height_, b.y1) - std::max<double>(y, b.y0));
+          const double uni = window_area + (b.x1 - b.x0) * (b.y1 - b.y0) - inter;
+          if (inter >= b.min_iou * uni) return true;
         }
         return false;
       };

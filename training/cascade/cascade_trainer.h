@@ -38,12 +38,22 @@ class NegativeSource {
   /// `images`: CV_8UC1, each at least one window in size.
   NegativeSource(std::vector<cv::Mat> images, int width, int height);
 
-  /// Windows of background image i that overlap any of boxes[i] (pixels of the image, at
-  /// any scale: a window at scale s covers its rectangle divided by s) are skipped: neither
+  /// A box of a background image (pixels of the image, at any scale: a window at scale s
+  /// covers its rectangle divided by s) around which windows are skipped: those that overlap
+  /// it at all when min_iou is 0, else those whose intersection over union with it is at
+  /// least min_iou (so that windows on parts of the object, below min_iou, are mined).
+  struct Excluded {
+    cv::Rect box;
+    double min_iou = 0;
+  };
+
+  /// Windows of background image i near one of boxes[i] (Excluded) are skipped: neither
   /// scanned nor counted. This lets images that show the class serve as negatives outside
   /// its instances. `boxes` has one entry per image (empty: none skipped). Throws
-  /// std::invalid_argument when the sizes differ.
-  void SetExclusions(std::vector<std::vector<cv::Rect>> boxes);
+  /// std::invalid_argument when the sizes differ or a min_iou is outside [0, 1].
+  void SetExclusions(std::vector<std::vector<Excluded>> boxes);
+  /// The same with every box excluding any overlapping window (min_iou 0).
+  void SetExclusions(const std::vector<std::vector<cv::Rect>>& boxes);
 
   /// Frames rendered on demand after the backgrounds: render(k) gives frame k (CV_8UC1, at
   /// least one window), the same k always the same frame. Called from one thread at a time.
@@ -77,15 +87,15 @@ class NegativeSource {
   };
   // Scans `img` at the scales first · phase · √2^k below 1 (and at 1 when
   // `full_resolution`), first making the whole image one window; slots[p] (null: skip) gets
-  // pass p's windows and count, each unit's in (scale, y, x) order. Windows overlapping one
-  // of `exclude` (image pixels; may be null) are skipped.
+  // pass p's windows and count, each unit's in (scale, y, x) order. Windows near one of
+  // `exclude` (image pixels; may be null) are skipped.
   void Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img, double phase,
             bool full_resolution, const std::vector<Unit*>& slots,
-            const std::vector<cv::Rect>* exclude = nullptr) const;
+            const std::vector<Excluded>* exclude = nullptr) const;
   // A rendered frame's kFrameViews views, every offset of each, into one unit.
   void ScanFrame(const sensor::CascadeEvaluator& cascade, const cv::Mat& frame, Unit* unit) const;
   std::vector<cv::Mat> images_;
-  std::vector<std::vector<cv::Rect>> exclusions_;  // empty, or one list per image
+  std::vector<std::vector<Excluded>> exclusions_;  // empty, or one list per image
   int width_, height_;
   long next_ = 0;
   std::function<cv::Mat(long)> render_;

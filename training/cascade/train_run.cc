@@ -51,6 +51,7 @@ ordered_json ParamsJson(const TrainRequest& rq) {
           {"render_height", rq.render.enabled ? rq.render.height : 0},
           {"seed", rq.render.enabled ? rq.render.seed : 0}};
   if (rq.negatives_from_positives) j["negatives_from_positives"] = true;
+  if (rq.part_negatives_iou > 0) j["part_negatives_iou"] = rq.part_negatives_iou;
   // Only runs that augment record it, so folders of earlier runs still resume.
   if (rq.augment.enabled()) {
     j["augment"] = {{"jitter_copies", rq.augment.jitter_copies},
@@ -183,7 +184,8 @@ class LazyRenderer {
 
 void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
                             std::vector<cv::Mat>* images,
-                            std::vector<std::vector<cv::Rect>>* exclusions) {
+                            std::vector<std::vector<NegativeSource::Excluded>>* exclusions,
+                            double part_iou) {
   size_t found = 0;
   for (const fs::path& f : RecordFiles(dataset)) {
     const ImageRecord r = ReadImageRecord(f);
@@ -191,9 +193,14 @@ void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
     const fs::path image_file = dataset / "images" / r.image;
     cv::Mat grey = cv::imread(image_file.string(), cv::IMREAD_GRAYSCALE);
     if (grey.empty()) throw std::runtime_error(image_file.string() + ": cannot read the image");
-    std::vector<cv::Rect> boxes;
+    std::vector<NegativeSource::Excluded> boxes;
     for (const SampleRecord& s : r.samples) {
-      for (const PixelBox& b : {s.bbox, s.training_bbox}) boxes.emplace_back(b.x, b.y, b.w, b.h);
+      const PixelBox& t = s.training_bbox;
+      if (part_iou > 0 && !s.ignore && s.cls == cls) {
+        boxes.push_back({cv::Rect(t.x, t.y, t.w, t.h), part_iou});
+        continue;
+      }
+      for (const PixelBox& b : {s.bbox, t}) boxes.push_back({cv::Rect(b.x, b.y, b.w, b.h), 0});
     }
     images->push_back(std::move(grey));
     exclusions->push_back(std::move(boxes));
@@ -317,13 +324,19 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
           ? AugmentedPositives(rq.render.dataset, rq.render.cls, rq.augment, o.width, o.height)
           : ReadVecFile(rq.vec, o.width, o.height);
   std::vector<cv::Mat> backgrounds = ReadBackgrounds(rq.bg, o.width, o.height);
-  std::vector<std::vector<cv::Rect>> exclusions;
+  std::vector<std::vector<NegativeSource::Excluded>> exclusions;
+  if (rq.part_negatives_iou != 0 && !rq.negatives_from_positives)
+    throw std::runtime_error("part negatives need negatives from the positive images");
+  if (!(rq.part_negatives_iou >= 0 && rq.part_negatives_iou <= 0.5))
+    throw std::runtime_error("part negatives: IoU " + std::to_string(rq.part_negatives_iou) +
+                             " outside [0, 0.5] (the scorer's match)");
   if (rq.negatives_from_positives) {
     if (rq.render.dataset.empty())
       throw std::runtime_error("negatives from positive images need a dataset (--data), not --vec");
     std::vector<cv::Mat> shown;
-    std::vector<std::vector<cv::Rect>> boxes;
-    PositiveImageNegatives(rq.render.dataset, rq.render.cls, &shown, &boxes);
+    std::vector<std::vector<NegativeSource::Excluded>> boxes;
+    PositiveImageNegatives(rq.render.dataset, rq.render.cls, &shown, &boxes,
+                           rq.part_negatives_iou);
     // Interleaved (background 0, positive image 0, background 1, ...), so that every
     // stage's mining, the first ones' included, meets both kinds.
     std::vector<cv::Mat> merged;

@@ -74,15 +74,24 @@ struct TrainRequest {
   /// furniture and clutter around the object are negatives that images without the class
   /// never show.
   bool negatives_from_positives = false;
+  /// With negatives_from_positives: 0 skips every window that overlaps an instance; above 0,
+  /// around each counted instance of `cls` only the windows whose IoU with its training box
+  /// is at least this, so that windows on parts of the object (a plant's crown, a chair's
+  /// seat) and half on it are mined, as the scorer counts them false (IoU below 0.5).
+  double part_negatives_iou = 0;
 };
 
 /// The positive images of class `cls` in the dataset folder `dataset` (grey), and for each
-/// the boxes to skip when mining it: the tight and the training box of every sample its
-/// record lists (counted and ignored instances alike). Throws std::runtime_error naming an
-/// unreadable image or record, or a class without positive images.
+/// the boxes to skip when mining it. With part_iou 0: windows overlapping the tight or the
+/// training box of any sample its record lists (counted and ignored instances alike). With
+/// part_iou above 0, a counted sample of `cls` skips only the windows whose IoU with its
+/// training box is at least part_iou; ignored samples and other classes still skip every
+/// overlapping window. Throws std::runtime_error naming an unreadable image or record, or a
+/// class without positive images.
 void PositiveImageNegatives(const std::filesystem::path& dataset, const std::string& cls,
                             std::vector<cv::Mat>* images,
-                            std::vector<std::vector<cv::Rect>>* exclusions);
+                            std::vector<std::vector<NegativeSource::Excluded>>* exclusions,
+                            double part_iou = 0);
 
 /// The width × height window of grey image `grey` that a detector scanning with window
 /// width × height sees for `box`: the whole image scaled by the box's size over the window's

@@ -160,7 +160,7 @@ TEST(CascadeTrainerTest, MiningTakesTheFirstAcceptedWindowsOfTheSweepWhateverThe
 void ReferenceSweep(const sensor::CascadeEvaluator& ev, const cv::Mat& img, double phase, bool full,
                     int ox, int oy, int sx, int sy, std::vector<cv::Mat>* accepted, long* scanned,
                     std::vector<long>* accepted_at = nullptr,
-                    const std::vector<cv::Rect>& exclude = {}) {
+                    const std::vector<NegativeSource::Excluded>& exclude = {}) {
   const double first =
       std::max(static_cast<double>(kW) / img.cols, static_cast<double>(kH) / img.rows);
   for (double scale = first * phase;; scale *= std::sqrt(2.0)) {
@@ -180,7 +180,12 @@ void ReferenceSweep(const sensor::CascadeEvaluator& ev, const cv::Mat& img, doub
       for (int x = ox; x + kW <= level.cols; x += sx) {
         const cv::Rect2d in_image(x / kx, y / ky, kW / kx, kH / ky);
         bool skip = false;
-        for (const cv::Rect& b : exclude) skip |= (in_image & cv::Rect2d(b)).area() > 0;
+        for (const NegativeSource::Excluded& e : exclude) {
+          // IoU is the same in the image as on the level (both axes scale every area alike).
+          const double inter = (in_image & cv::Rect2d(e.box)).area();
+          const double uni = in_image.area() + e.box.area() - inter;
+          skip |= inter > 0 && (e.min_iou <= 0 || inter >= e.min_iou * uni);
+        }
         if (skip) continue;
         ++*scanned;
         if (!ev.Accepts(ii, x, y)) continue;
@@ -262,7 +267,9 @@ TEST(CascadeTrainerTest, WindowsOverlappingAnExcludedBoxAreNeitherMinedNorCounte
   Noise(rng, patch.width, patch.height).copyTo(patched(patch));
   const cv::Mat noise = Noise(rng, 37, 29);
   const std::vector<cv::Mat> backgrounds = {patched, noise};
-  const std::vector<std::vector<cv::Rect>> boxes = {{patch}, {cv::Rect(0, 0, 15, 11)}};
+  const std::vector<std::vector<cv::Rect>> rects = {{patch}, {cv::Rect(0, 0, 15, 11)}};
+  const std::vector<std::vector<NegativeSource::Excluded>> boxes = {{{patch, 0}},
+                                                                    {{cv::Rect(0, 0, 15, 11), 0}}};
   const sensor::CascadeEvaluator half(HalfCascade());
   std::vector<cv::Mat> expected;
   long expected_scanned = 0;
@@ -273,7 +280,7 @@ TEST(CascadeTrainerTest, WindowsOverlappingAnExcludedBoxAreNeitherMinedNorCounte
                    &expected, &expected_scanned, nullptr, boxes[u % 2]);
   }
   NegativeSource src(backgrounds, kW, kH);
-  src.SetExclusions(boxes);
+  src.SetExclusions(rects);
   std::vector<cv::Mat> got;
   EXPECT_EQ(src.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &got), expected_scanned);
   ExpectSameWindows(got, expected);
@@ -289,7 +296,50 @@ TEST(CascadeTrainerTest, WindowsOverlappingAnExcludedBoxAreNeitherMinedNorCounte
   const long all_scanned = open.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &all);
   EXPECT_GT(all_scanned, expected_scanned);
   EXPECT_GT(all.size(), got.size());
-  EXPECT_THROW(src.SetExclusions({{patch}}), std::invalid_argument);
+  EXPECT_THROW(src.SetExclusions(std::vector<std::vector<cv::Rect>>{{patch}}),
+               std::invalid_argument);
+}
+
+TEST(CascadeTrainerTest, ABoxWithAMinimumIoUSkipsOnlyTheWindowsThatOverlapItThatMuch) {
+  // Noise with a 20x20 box excluded at IoU 0.3: a 12x12 window at the box's corner on the
+  // full-resolution level (inside it) has an IoU of 144 / 400 = 0.36 and is skipped; one at
+  // (22, 20), overlapping it by 8x8, has 64 / (144 + 400 - 64) = 0.13 and is mined. The sweep matches
+  // the reference window by window, and scans more than excluding every overlapping
+  // window and fewer than excluding none.
+  Rng rng(23);
+  const std::vector<cv::Mat> backgrounds = {Noise(rng, 50, 40)};
+  const cv::Rect box(10, 8, 20, 20);
+  const sensor::CascadeEvaluator half(HalfCascade());
+  auto sweep = [&](const std::vector<NegativeSource::Excluded>& ex, long* scanned) {
+    std::vector<cv::Mat> expected;
+    const int passes = (kW / 2) * (kH / 2);
+    for (int p = 0; p < passes; ++p) {
+      ReferenceSweep(half, backgrounds[0], 1.0, true, p % (kW / 2), p / (kW / 2), kW / 2, kH / 2,
+                     &expected, scanned, nullptr, ex);
+    }
+    NegativeSource src(backgrounds, kW, kH);
+    src.SetExclusions({ex});
+    std::vector<cv::Mat> got;
+    EXPECT_EQ(src.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &got), *scanned);
+    ExpectSameWindows(got, expected);
+    return got;
+  };
+  long part = 0, any = 0, none = 0;
+  const std::vector<cv::Mat> mined = sweep({{box, 0.3}}, &part);
+  sweep({{box, 0}}, &any);
+  sweep({}, &none);
+  EXPECT_GT(part, any);
+  EXPECT_LT(part, none);
+  auto has = [&](const cv::Rect& r) {
+    const cv::Mat w = backgrounds[0](r);
+    return std::any_of(mined.begin(), mined.end(),
+                       [&](const cv::Mat& m) { return cv::norm(m, w, cv::NORM_INF) == 0; });
+  };
+  // HalfCascade accepts every window of noise (σ > 10), so mined means scanned.
+  EXPECT_FALSE(has(cv::Rect(10, 8, kW, kH)));
+  EXPECT_TRUE(has(cv::Rect(22, 20, kW, kH)));
+  NegativeSource bad(backgrounds, kW, kH);
+  EXPECT_THROW(bad.SetExclusions({{{box, 1.5}}}), std::invalid_argument);
 }
 
 TEST(CascadeTrainerTest, RenderedFramesContinueTheSweepWhenTheBackgroundsAreUsedUp) {

@@ -261,8 +261,12 @@ TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset)
   EXPECT_THROW(AugmentedPositives(tmp / "data", "face_frontal", a, 24, 24), std::runtime_error);
 
   std::vector<cv::Mat> shown;
-  std::vector<std::vector<cv::Rect>> skip;
+  std::vector<std::vector<NegativeSource::Excluded>> skip;
   PositiveImageNegatives(tmp / "data", "face_frontal", &shown, &skip);
+  std::vector<cv::Mat> shown_parts;
+  std::vector<std::vector<NegativeSource::Excluded>> parts;
+  PositiveImageNegatives(tmp / "data", "face_frontal", &shown_parts, &parts, 0.3);
+  ASSERT_EQ(parts.size(), 2u);
   ASSERT_EQ(shown.size(), 2u);
   ASSERT_EQ(skip.size(), 2u);
   std::vector<ImageRecord> positives;
@@ -277,11 +281,25 @@ TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset)
     const ImageRecord& r = positives[i];
     EXPECT_EQ(shown[i].type(), CV_8UC1);
     EXPECT_EQ(shown[i].size(), cv::Size(r.width, r.height));
-    // Tight and training box of every sample, the target's among them.
+    // Tight and training box of every sample, the target's among them, each excluding any
+    // overlapping window.
     ASSERT_EQ(skip[i].size(), 2 * r.samples.size());
     const PixelBox& t = r.samples[r.target].training_bbox;
-    EXPECT_NE(std::find(skip[i].begin(), skip[i].end(), cv::Rect(t.x, t.y, t.w, t.h)),
-              skip[i].end());
+    const cv::Rect target(t.x, t.y, t.w, t.h);
+    auto at = [&](const std::vector<NegativeSource::Excluded>& list, double iou) {
+      return std::count_if(list.begin(), list.end(), [&](const NegativeSource::Excluded& e) {
+        return e.box == target && e.min_iou == iou;
+      });
+    };
+    EXPECT_GE(at(skip[i], 0), 1);
+    for (const NegativeSource::Excluded& e : skip[i]) EXPECT_EQ(e.min_iou, 0);
+    // With part negatives a counted face keeps only its training box, at IoU 0.3; ignored
+    // heads still exclude both of their boxes outright.
+    size_t counted = 0;
+    for (const SampleRecord& s : r.samples) counted += !s.ignore && s.cls == "face_frontal";
+    EXPECT_EQ(parts[i].size(), 2 * r.samples.size() - counted);
+    EXPECT_EQ(at(parts[i], 0.3), 1);
+    EXPECT_TRUE(cv::norm(shown_parts[i], shown[i], cv::NORM_INF) == 0);
   }
   EXPECT_THROW(PositiveImageNegatives(tmp / "data", "chair", &shown, &skip), std::runtime_error);
 }
