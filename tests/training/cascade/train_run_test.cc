@@ -183,6 +183,19 @@ TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
   EXPECT_NE(no_data.exit_code, 0);
   EXPECT_NE(no_data.output.find("need a dataset (--data)"), std::string::npos) << no_data.output;
   EXPECT_FALSE(std::filesystem::exists(in3 / "run"));
+  // Part negatives are windows of the positive images, so they need those; the IoU stays at
+  // or under the scorer's 0.5.
+  const auto no_body = testing::RunMjrescue(Args(in3, in3 / "run") + " --part-negatives 0.3");
+  EXPECT_NE(no_body.exit_code, 0);
+  EXPECT_NE(no_body.output.find("part negatives need negatives from the positive images"),
+            std::string::npos)
+      << no_body.output;
+  const auto too_high = testing::RunMjrescue(Args(in3, in3 / "run") +
+                                             " --negatives-from-positives --part-negatives 0.7");
+  EXPECT_NE(too_high.exit_code, 0);
+  EXPECT_NE(too_high.output.find("IoU 0.700000 outside [0, 0.5]"), std::string::npos)
+      << too_high.output;
+  EXPECT_FALSE(std::filesystem::exists(in3 / "run"));
 
   // Too few positives: the run stops with the cause and keeps what it finished.
   testing::TempDir in2;
