@@ -19,7 +19,7 @@ stock=/usr/share/opencv4
 # trainer options, and the stock cascades that do the same job. Every class's positives are
 # cut from the train images as the detector sees them (the trainer's default with --data).
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
-# Every class trains `stages` (20, chair 26); `ship` is the depth shipped, cut from that run
+# Every class trains `stages` (20, chair and plant 26); `ship` is the depth shipped, cut from that run
 # (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
 ship=20
@@ -53,10 +53,13 @@ case "$cls" in
     opts="--feature-type LBP --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives --negatives-from-positives"
     refs="" ;;
   # Plants: 3:4 windows (15x20) on boxes that keep the plant's height, negatives from the
-  # positive images too, and depth-2 trees (stumps stall after 18 stages); all 20 stages,
-  # the depth of highest AP50 on the validation set (training/configs/plant_val.yaml).
-  plant) count=1000 pos=3000 neg=3000
-    opts="--mode ALL $jitter --negatives-from-positives --max-depth 2" refs="" ;;
+  # positive images too, windows on the plants themselves among them when their IoU with
+  # the plant's box is below 0.4 (a crown without its trunk and pot), and depth-2 trees;
+  # 24 stages cut from a 26-stage run, chosen on the validation set
+  # (training/configs/plant_val.yaml) as the depth of highest recall whose share of false
+  # detections there is at most 9.3 %.
+  plant) count=1000 pos=3000 neg=3000 stages=26 ship=24
+    opts="--mode ALL $jitter --negatives-from-positives --part-negatives 0.4 --max-depth 2" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
 gen() {  # config out [count]
