@@ -19,7 +19,7 @@ stock=/usr/share/opencv4
 # trainer options, and the stock cascades that do the same job. Every class's positives are
 # cut from the train images as the detector sees them (the trainer's default with --data).
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
-# Every class trains `stages` (20, chair and plant 26); `ship` is the depth shipped, cut from that run
+# Every class trains `stages` (20; hand 22, chair and plant 26); `ship` is the depth shipped, cut from that run
 # (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
 ship=20
@@ -42,9 +42,11 @@ case "$cls" in
   # trees (stumps stall after 14 stages).
   face_lying) count=2000 pos=4000 neg=4000
     opts="--mode ALL $jitter --negatives-from-positives --max-depth 2" refs="" ;;
-  # Hands: depth-2 trees, no body negatives (with them the hand, a capsule end like the
-  # feet, has no window that stumps can tell from the limbs).
-  hand) count=1500 pos=3000 neg=3000 opts="--mode ALL $jitter --max-depth 2" refs="" ;;
+  # Hands: depth-2 trees, body negatives, and part negatives (windows on the hand whose IoU
+  # with its box is below 0.4: the forearm it ends); 22 stages, the depth of highest AP50 on
+  # the validation set (training/configs/hand_val.yaml).
+  hand) count=1500 pos=3000 neg=3000 stages=22 ship=22
+    opts="--mode ALL $jitter --negatives-from-positives --part-negatives 0.4 --max-depth 2" refs="" ;;
   # Chairs are thin frames on a background that shows through: shifted crops cut the legs
   # off, so jitter in scale only a little. LBP features (Haar ALL on 20x30 took 5 minutes of
   # boosting a stage and stalled at 13), body negatives, 26 stages, all shipped: the depth of
