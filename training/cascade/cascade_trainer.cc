@@ -56,14 +56,6 @@ void NegativeSource::SetExclusions(std::vector<std::vector<Excluded>> boxes) {
   exclusions_ = std::move(boxes);
 }
 
-void NegativeSource::SetExclusions(const std::vector<std::vector<cv::Rect>>& boxes) {
-  std::vector<std::vector<Excluded>> any(boxes.size());
-  for (size_t i = 0; i < boxes.size(); ++i) {
-    for (const cv::Rect& b : boxes[i]) any[i].push_back({b, 0});
-  }
-  SetExclusions(std::move(any));
-}
-
 void NegativeSource::Scan(const sensor::CascadeEvaluator& cascade, const cv::Mat& img, double phase,
                           bool full_resolution, const std::vector<Unit*>& slots,
                           const std::vector<Excluded>* exclude) const {

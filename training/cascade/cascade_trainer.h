@@ -52,8 +52,6 @@ class NegativeSource {
   /// its instances. `boxes` has one entry per image (empty: none skipped). Throws
   /// std::invalid_argument when the sizes differ or a min_iou is outside [0, 1].
   void SetExclusions(std::vector<std::vector<Excluded>> boxes);
-  /// The same with every box excluding any overlapping window (min_iou 0).
-  void SetExclusions(const std::vector<std::vector<cv::Rect>>& boxes);
 
   /// Frames rendered on demand after the backgrounds: render(k) gives frame k (CV_8UC1, at
   /// least one window), the same k always the same frame. Called from one thread at a time.

@@ -317,6 +317,11 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
   const CascadeTrainOptions& o = rq.options;
   o.stage.Validate();
   // Inputs first: nothing is written before they are read.
+  if (rq.part_negatives_iou != 0 && !rq.negatives_from_positives)
+    throw std::runtime_error("part negatives need negatives from the positive images");
+  if (!(rq.part_negatives_iou >= 0 && rq.part_negatives_iou <= 0.5))
+    throw std::runtime_error("part negatives: IoU " + std::to_string(rq.part_negatives_iou) +
+                             " outside [0, 0.5] (the scorer's match)");
   if (rq.augment.enabled() && rq.render.dataset.empty())
     throw std::runtime_error("positive jitter and mirroring need a dataset (--data), not --vec");
   const std::vector<cv::Mat> positives =
@@ -325,11 +330,6 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
           : ReadVecFile(rq.vec, o.width, o.height);
   std::vector<cv::Mat> backgrounds = ReadBackgrounds(rq.bg, o.width, o.height);
   std::vector<std::vector<NegativeSource::Excluded>> exclusions;
-  if (rq.part_negatives_iou != 0 && !rq.negatives_from_positives)
-    throw std::runtime_error("part negatives need negatives from the positive images");
-  if (!(rq.part_negatives_iou >= 0 && rq.part_negatives_iou <= 0.5))
-    throw std::runtime_error("part negatives: IoU " + std::to_string(rq.part_negatives_iou) +
-                             " outside [0, 0.5] (the scorer's match)");
   if (rq.negatives_from_positives) {
     if (rq.render.dataset.empty())
       throw std::runtime_error("negatives from positive images need a dataset (--data), not --vec");

@@ -267,7 +267,6 @@ TEST(CascadeTrainerTest, WindowsOverlappingAnExcludedBoxAreNeitherMinedNorCounte
   Noise(rng, patch.width, patch.height).copyTo(patched(patch));
   const cv::Mat noise = Noise(rng, 37, 29);
   const std::vector<cv::Mat> backgrounds = {patched, noise};
-  const std::vector<std::vector<cv::Rect>> rects = {{patch}, {cv::Rect(0, 0, 15, 11)}};
   const std::vector<std::vector<NegativeSource::Excluded>> boxes = {{{patch, 0}},
                                                                     {{cv::Rect(0, 0, 15, 11), 0}}};
   const sensor::CascadeEvaluator half(HalfCascade());
@@ -280,7 +279,7 @@ TEST(CascadeTrainerTest, WindowsOverlappingAnExcludedBoxAreNeitherMinedNorCounte
                    &expected, &expected_scanned, nullptr, boxes[u % 2]);
   }
   NegativeSource src(backgrounds, kW, kH);
-  src.SetExclusions(rects);
+  src.SetExclusions(boxes);
   std::vector<cv::Mat> got;
   EXPECT_EQ(src.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &got), expected_scanned);
   ExpectSameWindows(got, expected);
@@ -296,8 +295,7 @@ TEST(CascadeTrainerTest, WindowsOverlappingAnExcludedBoxAreNeitherMinedNorCounte
   const long all_scanned = open.Mine(half, 1 << 30, 2, std::numeric_limits<long>::max(), &all);
   EXPECT_GT(all_scanned, expected_scanned);
   EXPECT_GT(all.size(), got.size());
-  EXPECT_THROW(src.SetExclusions(std::vector<std::vector<cv::Rect>>{{patch}}),
-               std::invalid_argument);
+  EXPECT_THROW(src.SetExclusions({{{patch, 0}}}), std::invalid_argument);
 }
 
 TEST(CascadeTrainerTest, ABoxWithAMinimumIoUSkipsOnlyTheWindowsThatOverlapItThatMuch) {
