@@ -13,6 +13,7 @@ namespace {
 
 struct TrainArgs {
   std::string data, cls, vec, bg, out, mode = "BASIC", feature_type = "HAAR", boost = "GAB";
+  std::string mirrored_data, mirrored_cls;
   std::string render_size = "1024x768";
   bool no_render = false;
   bool negatives_from_positives = false;
@@ -54,11 +55,16 @@ int RunTrain(TrainArgs a, bool width_given, bool height_given) {
     if (!width_given) a.options.width = w;
     if (!height_given) a.options.height = h;
     training::UseDataset(a.data, a.cls, &rq);
+    if (!a.mirrored_data.empty()) {
+      rq.mirrored.dir = a.mirrored_data;
+      rq.mirrored.cls = a.mirrored_cls.empty() ? a.cls : a.mirrored_cls;
+    }
     // On by default for a dataset: the simulator's negatives never run out.
     rq.render.enabled = !a.no_render;
     // Positives cut as the detector sees them, unless asked for the .vec's averaged crops.
     a.augment.detector_view = !a.area_positives;
   } else {
+    if (!a.mirrored_data.empty()) throw std::invalid_argument("--mirrored-data needs --data");
     if (a.vec.empty() || a.bg.empty())
       throw std::invalid_argument("give --data DIR --class C, or --vec and --bg");
     rq.vec = a.vec;
@@ -94,6 +100,11 @@ std::function<int()> AddTrainCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("train", "Train a Haar or LBP cascade (resumes in --out)");
   cmd->add_option("--data", a->data, "Dataset folder of mjrescue generate");
   cmd->add_option("--class", a->cls, "Class of the dataset (face_frontal, chair, ...)");
+  cmd->add_option("--mirrored-data", a->mirrored_data,
+                  "With --data: a second dataset whose images join the training flipped left "
+                  "to right (a right-profile set read as left profiles)");
+  cmd->add_option("--mirrored-class", a->mirrored_cls,
+                  "Class of --mirrored-data that, mirrored, stands for --class (default: --class)");
   cmd->add_option("--vec", a->vec, "Positives: opencv_createsamples .vec file");
   cmd->add_option("--bg", a->bg, "Negatives: bg.txt listing background images");
   cmd->add_option("--out", a->out, "Run folder (params.json, stageN.json, cascade.xml)")

@@ -32,26 +32,31 @@ using nlohmann::ordered_json;
 ordered_json ParamsJson(const TrainRequest& rq) {
   const CascadeTrainOptions& o = rq.options;
   ordered_json j = {{"format", "mjrescue-train/2"},
-          {"width", o.width},
-          {"height", o.height},
-          {"feature_type", o.type == sensor::CascadeFeatureType::kHaar ? "HAAR" : "LBP"},
-          {"mode", HaarModeName(o.mode)},
-          {"symmetric", o.symmetric},
-          {"boost", BoostTypeName(o.stage.boost)},
-          {"max_depth", o.stage.max_depth},
-          {"num_pos", o.num_pos},
-          {"num_neg", o.num_neg},
-          {"num_stages", o.num_stages},
-          {"min_hit_rate", o.stage.min_hit_rate},
-          {"max_false_alarm", o.stage.max_false_alarm},
-          {"weight_trim_rate", o.stage.weight_trim_rate},
-          {"max_weak_count", o.stage.max_weak_count},
-          {"rendered_negatives", rq.render.enabled},
-          {"render_width", rq.render.enabled ? rq.render.width : 0},
-          {"render_height", rq.render.enabled ? rq.render.height : 0},
-          {"seed", rq.render.enabled ? rq.render.seed : 0}};
+                    {"width", o.width},
+                    {"height", o.height},
+                    {"feature_type", o.type == sensor::CascadeFeatureType::kHaar ? "HAAR" : "LBP"},
+                    {"mode", HaarModeName(o.mode)},
+                    {"symmetric", o.symmetric},
+                    {"boost", BoostTypeName(o.stage.boost)},
+                    {"max_depth", o.stage.max_depth},
+                    {"num_pos", o.num_pos},
+                    {"num_neg", o.num_neg},
+                    {"num_stages", o.num_stages},
+                    {"min_hit_rate", o.stage.min_hit_rate},
+                    {"max_false_alarm", o.stage.max_false_alarm},
+                    {"weight_trim_rate", o.stage.weight_trim_rate},
+                    {"max_weak_count", o.stage.max_weak_count},
+                    {"rendered_negatives", rq.render.enabled},
+                    {"render_width", rq.render.enabled ? rq.render.width : 0},
+                    {"render_height", rq.render.enabled ? rq.render.height : 0},
+                    {"seed", rq.render.enabled ? rq.render.seed : 0}};
   if (rq.negatives_from_positives) j["negatives_from_positives"] = true;
   if (rq.part_negatives_iou > 0) j["part_negatives_iou"] = rq.part_negatives_iou;
+  if (!rq.mirrored.empty()) {
+    fs::path d = rq.mirrored.dir;
+    if (d.filename().empty()) d = d.parent_path();  // "dir/"
+    j["mirrored_data"] = {{"name", d.filename().string()}, {"class", rq.mirrored.cls}};
+  }
   // Only runs that augment record it, so folders of earlier runs still resume.
   if (rq.augment.enabled()) {
     j["augment"] = {{"jitter_copies", rq.augment.jitter_copies},
@@ -65,8 +70,9 @@ ordered_json ParamsJson(const TrainRequest& rq) {
   return j;
 }
 
-
-std::vector<cv::Mat> ReadBackgrounds(const fs::path& bg, int width, int height) {
+// The images bg.txt lists, grey (flipped left to right with `mirror`).
+std::vector<cv::Mat> ReadBackgrounds(const fs::path& bg, int width, int height,
+                                     bool mirror = false) {
   std::ifstream in(bg);
   if (!in) throw std::runtime_error(bg.string() + ": cannot read the background list");
   std::vector<cv::Mat> out;
@@ -84,6 +90,7 @@ std::vector<cv::Mat> ReadBackgrounds(const fs::path& bg, int width, int height) 
                                std::to_string(width) + "x" + std::to_string(height) +
                                " window (value '" + line + "')");
     }
+    if (mirror) cv::flip(img, img, 1);
     out.push_back(std::move(img));
   }
   if (out.empty()) throw std::runtime_error(bg.string() + ": no background images listed");
@@ -185,7 +192,7 @@ class LazyRenderer {
 void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
                             std::vector<cv::Mat>* images,
                             std::vector<std::vector<NegativeSource::Excluded>>* exclusions,
-                            double part_iou) {
+                            double part_iou, bool mirror) {
   size_t found = 0;
   for (const fs::path& f : RecordFiles(dataset)) {
     const ImageRecord r = ReadImageRecord(f);
@@ -193,14 +200,19 @@ void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
     const fs::path image_file = dataset / "images" / r.image;
     cv::Mat grey = cv::imread(image_file.string(), cv::IMREAD_GRAYSCALE);
     if (grey.empty()) throw std::runtime_error(image_file.string() + ": cannot read the image");
+    const int cols = grey.cols;
+    auto rect = [&](const PixelBox& b) {
+      return cv::Rect(mirror ? cols - b.x - b.w : b.x, b.y, b.w, b.h);
+    };
+    if (mirror) cv::flip(grey, grey, 1);
     std::vector<NegativeSource::Excluded> boxes;
     for (const SampleRecord& s : r.samples) {
       const PixelBox& t = s.training_bbox;
       if (part_iou > 0 && !s.ignore && s.cls == cls) {
-        boxes.push_back({cv::Rect(t.x, t.y, t.w, t.h), part_iou});
+        boxes.push_back({rect(t), part_iou});
         continue;
       }
-      for (const PixelBox& b : {s.bbox, t}) boxes.push_back({cv::Rect(b.x, b.y, b.w, b.h), 0});
+      for (const PixelBox& b : {s.bbox, t}) boxes.push_back({rect(b), 0});
     }
     images->push_back(std::move(grey));
     exclusions->push_back(std::move(boxes));
@@ -226,13 +238,10 @@ cv::Mat DetectorViewSample(const cv::Mat& grey, const cv::Rect& box, int width, 
   return scaled(cv::Rect(x, y, width, height)).clone();
 }
 
-std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::string& cls,
-                                        const PositiveAugment& a, int width, int height) {
-  if (a.jitter_copies < 0 || !(a.shift >= 0 && a.shift <= 0.5) || !(a.scale >= 0 && a.scale <= 1) ||
-      !(a.rotate_deg >= 0 && a.rotate_deg <= 90))
-    throw std::invalid_argument(
-        "positive jitter: copies >= 0, shift in [0, 0.5], scale in [0, 1], rotation in [0, 90] "
-        "degrees");
+namespace {
+
+// The class's spec, checked against the window. Throws std::runtime_error.
+const ClassSpec& SampleSpec(const std::string& cls, int width, int height) {
   const int ci = ClassIndex(cls);
   if (ci < 0) throw std::runtime_error("unknown class '" + cls + "' (known: " + ClassNames() + ")");
   const ClassSpec& spec = ClassTable()[ci];
@@ -240,14 +249,27 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
     throw std::runtime_error("positive jitter: the window " + std::to_string(width) + "x" +
                              std::to_string(height) + " is not class " + cls + "'s sample size " +
                              std::to_string(spec.sample_w) + "x" + std::to_string(spec.sample_h));
-  std::vector<cv::Mat> out;
+  return spec;
+}
+
+// Appends the crops of AugmentedPositives for one dataset to `out`, unshuffled; with
+// `flip` each image (and its box) is flipped left to right first. The draws of image k come
+// from Rng::Derive(a.seed, stream, k).
+void AppendAugmented(const fs::path& dataset, const std::string& cls, const ClassSpec& spec,
+                     const PositiveAugment& a, bool flip, const char* stream,
+                     std::vector<cv::Mat>* out) {
+  const size_t before = out->size();
   for (const fs::path& f : RecordFiles(dataset)) {
     const ImageRecord r = ReadImageRecord(f);
     if (r.cls != cls || r.kind != "positive" || r.target < 0) continue;
     const fs::path image_file = dataset / "images" / r.image;
-    const cv::Mat bgr = cv::imread(image_file.string(), cv::IMREAD_COLOR);
+    cv::Mat bgr = cv::imread(image_file.string(), cv::IMREAD_COLOR);
     if (bgr.empty()) throw std::runtime_error(image_file.string() + ": cannot read the image");
-    const PixelBox& box = r.samples[r.target].training_bbox;
+    PixelBox box = r.samples[r.target].training_bbox;
+    if (flip) {
+      cv::flip(bgr, bgr, 1);
+      box.x = bgr.cols - box.x - box.w;
+    }
     // The detector view is cut from the grey frame, the averaged sample from the colour one.
     cv::Mat src = bgr;
     if (a.detector_view) cv::cvtColor(bgr, src, cv::COLOR_BGR2GRAY);
@@ -257,7 +279,7 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
                  : NormalisedSample(image, b, spec);
     };
     std::vector<cv::Mat> crops = {sample(src, box)};
-    Rng rng = Rng::Derive(a.seed, "jitter", static_cast<uint64_t>(r.index));
+    Rng rng = Rng::Derive(a.seed, stream, static_cast<uint64_t>(r.index));
     for (int c = 0; c < a.jitter_copies; ++c) {
       const double k = std::exp(rng.Uniform(-std::log1p(a.scale), std::log1p(a.scale)));
       const double dx = rng.Uniform(-a.shift, a.shift) * box.w;
@@ -275,7 +297,8 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
       }
       // The box's content turned about its centre: the rotation, then a shift that puts
       // the box at the patch's origin.
-      cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(j.x + 0.5f * j.w, j.y + 0.5f * j.h), angle, 1);
+      cv::Mat m =
+          cv::getRotationMatrix2D(cv::Point2f(j.x + 0.5f * j.w, j.y + 0.5f * j.h), angle, 1);
       m.at<double>(0, 2) -= j.x;
       m.at<double>(1, 2) -= j.y;
       cv::Mat patch;
@@ -283,19 +306,40 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
       crops.push_back(sample(patch, PixelBox{0, 0, j.w, j.h}));
     }
     for (const cv::Mat& m : crops) {
-      out.push_back(m);
+      out->push_back(m);
       if (a.mirror) {
         cv::Mat flipped;
         cv::flip(m, flipped, 1);
-        out.push_back(flipped);
+        out->push_back(flipped);
       }
     }
   }
-  if (out.empty()) throw std::runtime_error(dataset.string() + ": no positive image of class " + cls);
+  if (out->size() == before)
+    throw std::runtime_error(dataset.string() + ": no positive image of class " + cls);
+}
+
+}  // namespace
+
+std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::string& cls,
+                                        const PositiveAugment& a, int width, int height,
+                                        const MirroredDataset& mirrored) {
+  if (a.jitter_copies < 0 || !(a.shift >= 0 && a.shift <= 0.5) || !(a.scale >= 0 && a.scale <= 1) ||
+      !(a.rotate_deg >= 0 && a.rotate_deg <= 90))
+    throw std::invalid_argument(
+        "positive jitter: copies >= 0, shift in [0, 0.5], scale in [0, 1], rotation in [0, 90] "
+        "degrees");
+  const ClassSpec& spec = SampleSpec(cls, width, height);
+  std::vector<cv::Mat> out;
+  AppendAugmented(dataset, cls, spec, a, false, "jitter", &out);
+  if (!mirrored.empty()) {
+    const ClassSpec& other = SampleSpec(mirrored.cls, width, height);
+    AppendAugmented(mirrored.dir, mirrored.cls, other, a, true, "jitter_mirrored", &out);
+  }
   // Shuffled (seeded), so the positives a stage takes come from every image, not the first.
   Rng order = Rng::Derive(a.seed, "jitter_order");
   for (size_t i = out.size(); i > 1; --i)
-    std::swap(out[i - 1], out[static_cast<size_t>(order.UniformInt(0, static_cast<int64_t>(i) - 1))]);
+    std::swap(out[i - 1],
+              out[static_cast<size_t>(order.UniformInt(0, static_cast<int64_t>(i) - 1))]);
   return out;
 }
 
@@ -324,19 +368,41 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
                              " outside [0, 0.5] (the scorer's match)");
   if (rq.augment.enabled() && rq.render.dataset.empty())
     throw std::runtime_error("positive jitter and mirroring need a dataset (--data), not --vec");
+  const bool mirrored = !rq.mirrored.empty();
+  fs::path mirrored_bg;
+  if (mirrored) {
+    if (rq.render.dataset.empty())
+      throw std::runtime_error("a mirrored dataset joins a dataset (--data), not --vec");
+    mirrored_bg = rq.mirrored.dir / "opencv" / rq.mirrored.cls / "bg.txt";
+    if (!fs::is_regular_file(mirrored_bg)) {
+      throw std::runtime_error(mirrored_bg.string() + ": missing (is '" + rq.mirrored.cls +
+                               "' a class of the mirrored dataset in " + rq.mirrored.dir.string() +
+                               "?)");
+    }
+  }
+  // A mirrored dataset has no .vec of the request's class: its positives are cut from its
+  // images, so both datasets' are.
   const std::vector<cv::Mat> positives =
-      rq.augment.enabled()
-          ? AugmentedPositives(rq.render.dataset, rq.render.cls, rq.augment, o.width, o.height)
+      rq.augment.enabled() || mirrored
+          ? AugmentedPositives(rq.render.dataset, rq.render.cls, rq.augment, o.width, o.height,
+                               rq.mirrored)
           : ReadVecFile(rq.vec, o.width, o.height);
   std::vector<cv::Mat> backgrounds = ReadBackgrounds(rq.bg, o.width, o.height);
+  if (mirrored) {
+    std::vector<cv::Mat> more = ReadBackgrounds(mirrored_bg, o.width, o.height, true);
+    for (cv::Mat& m : more) backgrounds.push_back(std::move(m));
+  }
   std::vector<std::vector<NegativeSource::Excluded>> exclusions;
   if (rq.negatives_from_positives) {
     if (rq.render.dataset.empty())
       throw std::runtime_error("negatives from positive images need a dataset (--data), not --vec");
     std::vector<cv::Mat> shown;
     std::vector<std::vector<NegativeSource::Excluded>> boxes;
-    PositiveImageNegatives(rq.render.dataset, rq.render.cls, &shown, &boxes,
-                           rq.part_negatives_iou);
+    PositiveImageNegatives(rq.render.dataset, rq.render.cls, &shown, &boxes, rq.part_negatives_iou);
+    if (mirrored) {
+      PositiveImageNegatives(rq.mirrored.dir, rq.mirrored.cls, &shown, &boxes,
+                             rq.part_negatives_iou, true);
+    }
     // Interleaved (background 0, positive image 0, background 1, ...), so that every
     // stage's mining, the first ones' included, meets both kinds.
     std::vector<cv::Mat> merged;

@@ -60,6 +60,18 @@ struct PositiveAugment {
   bool enabled() const { return jitter_copies > 0 || mirror || detector_view; }
 };
 
+/// A second dataset of mjrescue generate whose images join a dataset's training flipped left
+/// to right: a right-profile set read as left profiles, so that one cascade learns the
+/// victims of both. Its class `cls` (its records' class, with the same sample size), once
+/// mirrored, stands for the request's class. Its positives, its backgrounds and (with
+/// negatives_from_positives) its positive images are used as the first dataset's are, all
+/// mirrored; rendered negatives come from the first dataset only.
+struct MirroredDataset {
+  std::filesystem::path dir;  ///< empty: none
+  std::string cls;
+  bool empty() const { return dir.empty(); }
+};
+
 /// What to train from and where to.
 struct TrainRequest {
   std::filesystem::path out;  ///< the run folder
@@ -79,6 +91,8 @@ struct TrainRequest {
   /// is at least this, so that windows on parts of the object (a plant's crown, a chair's
   /// seat) and half on it are mined, as the scorer counts them false (IoU below 0.5).
   double part_negatives_iou = 0;
+  /// With a dataset: a second one, used mirrored (MirroredDataset).
+  MirroredDataset mirrored;
 };
 
 /// The positive images of class `cls` in the dataset folder `dataset` (grey), and for each
@@ -86,12 +100,13 @@ struct TrainRequest {
 /// training box of any sample its record lists (counted and ignored instances alike). With
 /// part_iou above 0, a counted sample of `cls` skips only the windows whose IoU with its
 /// training box is at least part_iou; ignored samples and other classes still skip every
-/// overlapping window. Throws std::runtime_error naming an unreadable image or record, or a
-/// class without positive images.
+/// overlapping window. With `mirror`, each image and its boxes flipped left to right (a box
+/// at x of width w in an image of width W goes to W − x − w). Throws std::runtime_error
+/// naming an unreadable image or record, or a class without positive images.
 void PositiveImageNegatives(const std::filesystem::path& dataset, const std::string& cls,
                             std::vector<cv::Mat>* images,
                             std::vector<std::vector<NegativeSource::Excluded>>* exclusions,
-                            double part_iou = 0);
+                            double part_iou = 0, bool mirror = false);
 
 /// The width × height window of grey image `grey` that a detector scanning with window
 /// width × height sees for `box`: the whole image scaled by the box's size over the window's
@@ -103,10 +118,12 @@ cv::Mat DetectorViewSample(const cv::Mat& grey, const cv::Rect& box, int width, 
 /// The positives of PositiveAugment for class `cls` of the dataset folder `dataset`, each
 /// width × height grey. Throws std::runtime_error naming a missing image, a class without
 /// positives or a window that is not the class's sample size; std::invalid_argument for
-/// values out of range.
+/// values out of range. With a `mirrored` dataset its crops join the pool before the
+/// shuffle, each cut from the image flipped left to right (its box flipped with it), its
+/// draws from Rng::Derive(seed, "jitter_mirrored", k); without one the pool is as before.
 std::vector<cv::Mat> AugmentedPositives(const std::filesystem::path& dataset,
-                                        const std::string& cls, const PositiveAugment& a,
-                                        int width, int height);
+                                        const std::string& cls, const PositiveAugment& a, int width,
+                                        int height, const MirroredDataset& mirrored = {});
 
 /// Where a mjrescue generate dataset keeps a class's OpenCV inputs:
 /// DIR/opencv/<cls>/<cls>.vec and DIR/opencv/<cls>/bg.txt; also sets the dataset and class

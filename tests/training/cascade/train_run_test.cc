@@ -50,7 +50,8 @@ std::string Args(const testing::TempDir& in, const std::filesystem::path& out, i
                  int num_neg = 150, int num_stages = 8) {
   return "train --vec " + (in / "pos.vec").string() + " --bg " + (in / "bg.txt").string() +
          " --out " + out.string() + " --width 12 --height 12 --num-pos " + std::to_string(num_pos) +
-         " --num-neg " + std::to_string(num_neg) + " --num-stages " + std::to_string(num_stages) + " --threads 2";
+         " --num-neg " + std::to_string(num_neg) + " --num-stages " + std::to_string(num_stages) +
+         " --threads 2";
 }
 
 TEST(TrainRunTest, ResumedRunsGiveTheBytesOfAnUninterruptedOne) {
@@ -178,8 +179,7 @@ TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
   // Negatives from positive images need a dataset's records, which a .vec has not.
   testing::TempDir in3;
   WriteInputs(in3.path());
-  const auto no_data =
-      testing::RunMjrescue(Args(in3, in3 / "run") + " --negatives-from-positives");
+  const auto no_data = testing::RunMjrescue(Args(in3, in3 / "run") + " --negatives-from-positives");
   EXPECT_NE(no_data.exit_code, 0);
   EXPECT_NE(no_data.output.find("need a dataset (--data)"), std::string::npos) << no_data.output;
   EXPECT_FALSE(std::filesystem::exists(in3 / "run"));
@@ -253,7 +253,8 @@ TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset)
   turned.rotate_deg = 30;
   const std::vector<cv::Mat> rot = AugmentedPositives(tmp / "data", "face_frontal", turned, 20, 20);
   for (const cv::Mat& v : vec) {
-    EXPECT_GE(std::count_if(rot.begin(), rot.end(), [&](const cv::Mat& p) { return same(p, v); }), 1);
+    EXPECT_GE(std::count_if(rot.begin(), rot.end(), [&](const cv::Mat& p) { return same(p, v); }),
+              1);
   }
   size_t shared = 0;
   for (const cv::Mat& p : rot) shared += count(p) > 0;
@@ -315,6 +316,95 @@ TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset)
     EXPECT_TRUE(cv::norm(shown_parts[i], shown[i], cv::NORM_INF) == 0);
   }
   EXPECT_THROW(PositiveImageNegatives(tmp / "data", "chair", &shown, &skip), std::runtime_error);
+}
+
+TEST(TrainRunTest, AMirroredDatasetJoinsFlippedLeftToRight) {
+  // The two-face dataset of the test above, joined by itself mirrored: its positive images
+  // come back flipped with every box at W - x - w, and its positives join the pool flipped,
+  // the first dataset's crops unchanged.
+  testing::TempDir tmp;
+  std::ofstream(tmp / "room.xml") << testing::kTrainingSceneXml;
+  std::ofstream(tmp / "config.yaml")
+      << "name: mirror_test\nimage: {width: 160, height: 120, fovy_deg: 50}\n"
+         "worlds: [room.xml]\nclasses:\n  face_frontal: {positives: 2, negatives: 1}\n"
+         "viewpoint: {images_per_scene: 3, max_attempts: 200}\n"
+         "filters: {min_box_px: 16, min_visible_fraction: 0.9, max_truncation: 0.0}\n";
+  testing::GenerateQuietly(tmp / "config.yaml", tmp / "data", 5);
+  const MirroredDataset self{tmp / "data", "face_frontal"};
+
+  std::vector<cv::Mat> shown, flipped;
+  std::vector<std::vector<NegativeSource::Excluded>> skip, flipped_skip;
+  PositiveImageNegatives(tmp / "data", "face_frontal", &shown, &skip, 0.4);
+  PositiveImageNegatives(tmp / "data", "face_frontal", &flipped, &flipped_skip, 0.4, true);
+  ASSERT_EQ(flipped.size(), shown.size());
+  ASSERT_EQ(flipped_skip.size(), skip.size());
+  for (size_t i = 0; i < shown.size(); ++i) {
+    cv::Mat back;
+    cv::flip(flipped[i], back, 1);
+    EXPECT_EQ(cv::norm(back, shown[i], cv::NORM_INF), 0) << i;
+    ASSERT_EQ(flipped_skip[i].size(), skip[i].size());
+    for (size_t b = 0; b < skip[i].size(); ++b) {
+      const cv::Rect& o = skip[i][b].box;
+      EXPECT_EQ(flipped_skip[i][b].box,
+                cv::Rect(shown[i].cols - o.x - o.width, o.y, o.width, o.height));
+      EXPECT_EQ(flipped_skip[i][b].min_iou, skip[i][b].min_iou);
+    }
+  }
+
+  // Box-averaged samples without jitter: the .vec's two, then their mirror images (up to
+  // one grey level of rounding in the area average).
+  PositiveAugment plain;
+  const std::vector<cv::Mat> vec =
+      ReadVecFile(tmp / "data" / "opencv" / "face_frontal" / "face_frontal.vec", 20, 20);
+  ASSERT_EQ(vec.size(), 2u);
+  const std::vector<cv::Mat> both =
+      AugmentedPositives(tmp / "data", "face_frontal", plain, 20, 20, self);
+  ASSERT_EQ(both.size(), 4u);
+  for (const cv::Mat& v : vec) {
+    cv::Mat m;
+    cv::flip(v, m, 1);
+    size_t exact = 0, mirror = 0;
+    for (const cv::Mat& p : both) {
+      exact += cv::norm(p, v, cv::NORM_INF) == 0;
+      mirror += cv::norm(p, m, cv::NORM_INF) <= 1;
+    }
+    EXPECT_GE(exact, 1u);
+    EXPECT_GE(mirror, 1u);
+  }
+  // With jitter the first dataset's crops are those it gives alone.
+  PositiveAugment a;
+  a.jitter_copies = 3;
+  const std::vector<cv::Mat> alone = AugmentedPositives(tmp / "data", "face_frontal", a, 20, 20);
+  const std::vector<cv::Mat> joined =
+      AugmentedPositives(tmp / "data", "face_frontal", a, 20, 20, self);
+  EXPECT_GT(joined.size(), alone.size());
+  for (const cv::Mat& x : alone) {
+    EXPECT_TRUE(std::any_of(joined.begin(), joined.end(),
+                            [&](const cv::Mat& y) { return cv::norm(x, y, cv::NORM_INF) == 0; }));
+  }
+  // A mirrored class of another sample size, or one the dataset lacks, is refused.
+  EXPECT_THROW(AugmentedPositives(tmp / "data", "face_frontal", a, 20, 20, {tmp / "data", "chair"}),
+               std::runtime_error);
+  TrainRequest rq;
+  UseDataset(tmp / "data", "face_frontal", &rq);
+  rq.out = tmp / "run";
+  rq.options.width = rq.options.height = 20;
+  rq.mirrored = {tmp / "data", "face_left"};
+  try {
+    RunTraining(rq, nullptr);
+    ADD_FAILURE() << "a mirrored class the dataset lacks was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("opencv/face_left/bg.txt: missing"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp / "run"));
+  const auto no_data =
+      testing::RunMjrescue("train --vec x.vec --bg bg.txt --out " + (tmp / "run").string() +
+                           " --mirrored-data " + (tmp / "data").string());
+  EXPECT_NE(no_data.exit_code, 0);
+  EXPECT_NE(no_data.output.find("--mirrored-data needs --data"), std::string::npos)
+      << no_data.output;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "run"));
 }
 
 TEST(TrainRunTest, DetectorViewSamplesAsThePyramidDoes) {
