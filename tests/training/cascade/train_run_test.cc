@@ -206,18 +206,23 @@ TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
       << few.output;
 }
 
+// Two face_frontal positives and one negative rendered in the test room, in `tmp`/data.
+void GenerateTwoFaces(const testing::TempDir& tmp) {
+  std::ofstream(tmp / "room.xml") << testing::kTrainingSceneXml;
+  std::ofstream(tmp / "config.yaml")
+      << "name: two_faces\nimage: {width: 160, height: 120, fovy_deg: 50}\n"
+         "worlds: [room.xml]\nclasses:\n  face_frontal: {positives: 2, negatives: 1}\n"
+         "viewpoint: {images_per_scene: 3, max_attempts: 200}\n"
+         "filters: {min_box_px: 16, min_visible_fraction: 0.9, max_truncation: 0.0}\n";
+  testing::GenerateQuietly(tmp / "config.yaml", tmp / "data", 5);
+}
+
 TEST(TrainRunTest, JitteredPositivesAndPositiveImageNegativesComeFromTheDataset) {
   // Two face positives rendered in the test room: the pool holds each one's .vec sample and
   // up to `copies` jittered crops, each with its mirror; it is seeded, and shuffled. The
   // two positive images also serve as negatives outside every labelled head.
   testing::TempDir tmp;
-  std::ofstream(tmp / "room.xml") << testing::kTrainingSceneXml;
-  std::ofstream(tmp / "config.yaml")
-      << "name: jitter_test\nimage: {width: 160, height: 120, fovy_deg: 50}\n"
-         "worlds: [room.xml]\nclasses:\n  face_frontal: {positives: 2, negatives: 1}\n"
-         "viewpoint: {images_per_scene: 3, max_attempts: 200}\n"
-         "filters: {min_box_px: 16, min_visible_fraction: 0.9, max_truncation: 0.0}\n";
-  testing::GenerateQuietly(tmp / "config.yaml", tmp / "data", 5);
+  GenerateTwoFaces(tmp);
   const std::vector<cv::Mat> vec =
       ReadVecFile(tmp / "data" / "opencv" / "face_frontal" / "face_frontal.vec", 20, 20);
   ASSERT_EQ(vec.size(), 2u);
@@ -323,13 +328,7 @@ TEST(TrainRunTest, AMirroredDatasetJoinsFlippedLeftToRight) {
   // come back flipped with every box at W - x - w, and its positives join the pool flipped,
   // the first dataset's crops unchanged.
   testing::TempDir tmp;
-  std::ofstream(tmp / "room.xml") << testing::kTrainingSceneXml;
-  std::ofstream(tmp / "config.yaml")
-      << "name: mirror_test\nimage: {width: 160, height: 120, fovy_deg: 50}\n"
-         "worlds: [room.xml]\nclasses:\n  face_frontal: {positives: 2, negatives: 1}\n"
-         "viewpoint: {images_per_scene: 3, max_attempts: 200}\n"
-         "filters: {min_box_px: 16, min_visible_fraction: 0.9, max_truncation: 0.0}\n";
-  testing::GenerateQuietly(tmp / "config.yaml", tmp / "data", 5);
+  GenerateTwoFaces(tmp);
   const MirroredDataset self{tmp / "data", "face_frontal"};
 
   std::vector<cv::Mat> shown, flipped;
