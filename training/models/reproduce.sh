@@ -19,10 +19,11 @@ stock=/usr/share/opencv4
 # trainer options, and the stock cascades that do the same job. Every class's positives are
 # cut from the train images as the detector sees them (the trainer's default with --data).
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
-# Every class trains `stages` (20; hand 22, chair and plant 26); `ship` is the depth shipped, cut from that run
+# Every class trains `stages` (20; hand 22, chair 26, plant 28); `ship` is the depth shipped, cut from that run
 # (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
 ship=20
+tcls=$cls  # the class the cascade is trained as (face_right: face_left, then mirrored)
 case "$cls" in
   # Negatives from the positive images too (victims' bodies) and depth-2 trees (stumps stall
   # at stage 17 on this train set's balls and round signs); 18 stages, chosen on the
@@ -37,7 +38,13 @@ case "$cls" in
   face_left) count=2000 pos=4000 neg=4000 ship=18
     opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
     refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
-  face_right) count=0 refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
+  # Right profiles: one left-profile cascade trained on the left train set and the right
+  # train set mirrored (--mirrored-data: twice the distinct victims), the left-profile
+  # options otherwise; 18 stages cut from its 20, chosen on face_right_val.yaml (mirrored)
+  # as for frontal faces, then mirrored into a right-profile cascade.
+  face_right) count=2000 pos=4000 neg=4000 ship=18 tcls=face_left
+    opts="--mirrored-data $work/face_right_train --mirrored-class face_right --mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
+    refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
   # Lying heads: body negatives and cameras up to 1.6 m as for the upright faces, depth-2
   # trees (stumps stall after 14 stages).
   face_lying) count=2000 pos=4000 neg=4000
@@ -56,12 +63,13 @@ case "$cls" in
     refs="" ;;
   # Plants: 3:4 windows (15x20) on boxes that keep the plant's height, negatives from the
   # positive images too, windows on the plants themselves among them when their IoU with
-  # the plant's box is below 0.4 (a crown without its trunk and pot), and depth-2 trees;
-  # 24 stages cut from a 26-stage run, chosen on the validation set
+  # the plant's box is below 0.4 (a crown without its trunk and pot), depth-2 trees, and a
+  # per-stage hit rate of 0.998 (0.998^26 = 0.95 of the positives kept, 0.995^26 = 0.88);
+  # 26 stages cut from a 28-stage run, chosen on the validation set
   # (training/configs/plant_val.yaml) as the depth of highest recall whose share of false
   # detections there is at most 9.3 %.
-  plant) count=1000 pos=3000 neg=3000 stages=26 ship=24
-    opts="--mode ALL $jitter --negatives-from-positives --part-negatives 0.4 --max-depth 2" refs="" ;;
+  plant) count=1000 pos=3000 neg=3000 stages=28 ship=26
+    opts="--mode ALL $jitter --negatives-from-positives --part-negatives 0.4 --max-depth 2 --min-hit-rate 0.998" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
 gen() {  # config out [count]
@@ -70,28 +78,28 @@ gen() {  # config out [count]
   "$bin" generate "$1" --out "$2" --seed 1 ${3:+--count $3} $resume
 }
 train() {  # run_dir stages: the class's training command (resumes; fewer stages cut)
-  "$bin" train --data "$work/${cls}_train" --class "$cls" --out "$1" \
+  "$bin" train --data "$work/${tcls}_train" --class "$tcls" --out "$1" \
     --num-pos "$pos" --num-neg "$neg" --num-stages "$2" --seed 1 $opts
 }
-if [ "$cls" = face_right ]; then
-  # The right-profile cascade is the left one mirrored (reproduce face_left first).
-  "$bin" cascade mirror training/models/face_left.xml training/models/face_right.xml
-else
-  gen "training/configs/${cls}_train.yaml" "$work/${cls}_train" "$count"
-  rc=0
-  train "$work/${cls}_run" "$stages" || rc=$?
-  # Exit code 3: training stopped early for the cause it printed; its stages are kept.
-  [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
-  [ "$rc" -eq 0 ] || echo "reproduce.sh: $cls: training stopped early; scoring its finished stages" >&2
-  run="$work/${cls}_run"
-  if [ "$ship" -lt "$stages" ]; then
-    # Cut a copy of the finished run to the shipped depth (train with fewer stages cuts).
-    rm -rf "${run}_$ship"
-    cp -r "$run" "${run}_$ship"
-    run="${run}_$ship"
-    train "$run" "$ship"
-  fi
+gen "training/configs/${cls}_train.yaml" "$work/${cls}_train" "$count"
+[ "$tcls" = "$cls" ] || gen "training/configs/${tcls}_train.yaml" "$work/${tcls}_train" "$count"
+rc=0
+train "$work/${cls}_run" "$stages" || rc=$?
+# Exit code 3: training stopped early for the cause it printed; its stages are kept.
+[ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
+[ "$rc" -eq 0 ] || echo "reproduce.sh: $cls: training stopped early; scoring its finished stages" >&2
+run="$work/${cls}_run"
+if [ "$ship" -lt "$stages" ]; then
+  # Cut a copy of the finished run to the shipped depth (train with fewer stages cuts).
+  rm -rf "${run}_$ship"
+  cp -r "$run" "${run}_$ship"
+  run="${run}_$ship"
+  train "$run" "$ship"
+fi
+if [ "$tcls" = "$cls" ]; then
   cp "$run/cascade.xml" "training/models/${cls}.xml"
+else
+  "$bin" cascade mirror "$run/cascade.xml" "training/models/${cls}.xml"
 fi
 gen "training/configs/${cls}_test.yaml" "$work/${cls}_test"
 "$bin" dataset stats "$work/${cls}_test" --sheet "$work/${cls}_test/contact_sheet.png" | sed -n 1,8p
