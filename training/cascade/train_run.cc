@@ -343,18 +343,26 @@ std::vector<cv::Mat> AugmentedPositives(const fs::path& dataset, const std::stri
   return out;
 }
 
+namespace {
+
+// DIR/opencv/<cls>/<name>, as mjrescue generate writes it. Throws std::runtime_error when
+// it is missing.
+fs::path ClassInput(const fs::path& dir, const std::string& cls, const std::string& name) {
+  const fs::path p = dir / "opencv" / cls / name;
+  if (!fs::is_regular_file(p)) {
+    throw std::runtime_error(p.string() + ": missing (is '" + cls + "' a class of the dataset in " +
+                             dir.string() + "?)");
+  }
+  return p;
+}
+
+}  // namespace
+
 void UseDataset(const fs::path& dir, const std::string& cls, TrainRequest* request) {
   request->render.dataset = dir;
   request->render.cls = cls;
-  const fs::path d = dir / "opencv" / cls;
-  request->vec = d / (cls + ".vec");
-  request->bg = d / "bg.txt";
-  for (const fs::path& p : {request->vec, request->bg}) {
-    if (!fs::is_regular_file(p)) {
-      throw std::runtime_error(p.string() + ": missing (is '" + cls +
-                               "' a class of the dataset in " + dir.string() + "?)");
-    }
-  }
+  request->vec = ClassInput(dir, cls, cls + ".vec");
+  request->bg = ClassInput(dir, cls, "bg.txt");
 }
 
 CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
@@ -373,12 +381,7 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
   if (mirrored) {
     if (rq.render.dataset.empty())
       throw std::runtime_error("a mirrored dataset joins a dataset (--data), not --vec");
-    mirrored_bg = rq.mirrored.dir / "opencv" / rq.mirrored.cls / "bg.txt";
-    if (!fs::is_regular_file(mirrored_bg)) {
-      throw std::runtime_error(mirrored_bg.string() + ": missing (is '" + rq.mirrored.cls +
-                               "' a class of the mirrored dataset in " + rq.mirrored.dir.string() +
-                               "?)");
-    }
+    mirrored_bg = ClassInput(rq.mirrored.dir, rq.mirrored.cls, "bg.txt");
   }
   // A mirrored dataset has no .vec of the request's class: its positives are cut from its
   // images, so both datasets' are.

@@ -19,6 +19,10 @@ stock=/usr/share/opencv4
 # trainer options, and the stock cascades that do the same job. Every class's positives are
 # cut from the train images as the detector sees them (the trainer's default with --data).
 jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positives"
+# Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
+# ones) so that `mjrescue cascade mirror` turns a left-profile cascade into a right one;
+# body negatives and depth-2 trees.
+profile="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
 # Every class trains `stages` (20; hand 22, chair 26, plant 28); `ship` is the depth shipped, cut from that run
 # (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
@@ -32,18 +36,16 @@ case "$cls" in
   face_frontal) count=4000 pos=4000 neg=4000 ship=18
     opts="--mode ALL $jitter --negatives-from-positives --max-depth 2"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
-  # Profiles are not symmetric: jitter without mirroring, and CORE features (no 45-degree
-  # ones) so that `mjrescue cascade mirror` turns the left-profile cascade into the right one;
-  # depth-2 trees; 18 stages, chosen on training/configs/face_left_val.yaml as for frontal faces.
-  face_left) count=2000 pos=4000 neg=4000 ship=18
-    opts="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
+  # Left profiles: the profile options; 18 stages, chosen on
+  # training/configs/face_left_val.yaml as for frontal faces.
+  face_left) count=2000 pos=4000 neg=4000 ship=18 opts="$profile"
     refs="$stock/haarcascades/haarcascade_profileface.xml $stock/haarcascades/haarcascade_profileface.xml:mirror" ;;
   # Right profiles: one left-profile cascade trained on the left train set and the right
-  # train set mirrored (--mirrored-data: twice the distinct victims), the left-profile
-  # options otherwise; 18 stages cut from its 20, chosen on face_right_val.yaml (mirrored)
-  # as for frontal faces, then mirrored into a right-profile cascade.
+  # train set mirrored (--mirrored-data: twice the distinct victims), the profile options;
+  # 18 stages cut from its 20, chosen on face_right_val.yaml (mirrored) as for frontal
+  # faces, then mirrored into a right-profile cascade.
   face_right) count=2000 pos=4000 neg=4000 ship=18 tcls=face_left
-    opts="--mirrored-data $work/face_right_train --mirrored-class face_right --mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
+    opts="--mirrored-data $work/face_right_train --mirrored-class face_right $profile"
     refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
   # Lying heads: body negatives and cameras up to 1.6 m as for the upright faces, depth-2
   # trees (stumps stall after 14 stages).
