@@ -12,7 +12,9 @@ viewpoint:
   max_box_fraction: 0.8
   aim_jitter_deg: 6
   clearance_m: 0.2
-  images_per_scene: 16
+  # Four images per built scene (16 until session 10): with --count 5000 its positives show
+  # 3503 distinct chairs (mjrescue dataset stats counts them).
+  images_per_scene: 4
   max_attempts: 300
 filters:
   min_box_px: 20

@@ -23,7 +23,7 @@ jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positi
 # ones) so that `mjrescue cascade mirror` turns a left-profile cascade into a right one;
 # body negatives and depth-2 trees.
 profile="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
-# Every class trains `stages` (20; hand 22, chair 26, plant 28); `ship` is the depth shipped, cut from that run
+# Every class trains `stages` (20; hand 22, chair 28, plant 28); `ship` is the depth shipped, cut from that run
 # (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
 ship=20
@@ -58,9 +58,11 @@ case "$cls" in
     opts="--mode ALL $jitter --negatives-from-positives --part-negatives 0.4 --max-depth 2" refs="" ;;
   # Chairs are thin frames on a background that shows through: shifted crops cut the legs
   # off, so jitter in scale only a little. LBP features (Haar ALL on 20x30 took 5 minutes of
-  # boosting a stage and stalled at 13), body negatives, 26 stages, all shipped: the depth of
-  # highest AP50 on the validation set (training/configs/chair_val.yaml).
-  chair) count=1500 pos=3000 neg=3000 stages=26 ship=26
+  # boosting a stage and stalled at 13), body negatives, a train set of 5000 positive images
+  # at four a scene (3503 distinct chairs), 6000 positives and negatives a stage; 26 stages
+  # cut from a 28-stage run, the depth of highest AP50 on the validation set
+  # (training/configs/chair_val.yaml).
+  chair) count=5000 pos=6000 neg=6000 stages=28 ship=26
     opts="--feature-type LBP --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives --negatives-from-positives"
     refs="" ;;
   # Plants: 3:4 windows (15x20) on boxes that keep the plant's height, negatives from the
