@@ -188,6 +188,7 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
     rep.name = spec.name;
     rep.path = spec.spec;
     rep.cls = rq.cls;
+    rep.detect = rq.detect;
     for (ImageResult& im : full) im.match = MatchImage(im.truth, im.dets, rq.min_iou);
     rep.summary = Summarise(full);
     for (int k = 0; k < (rq.roc ? stages : 0); ++k) {

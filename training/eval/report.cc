@@ -165,7 +165,8 @@ std::string MdBins(const std::string& title, const std::string& column,
 std::string MetricsMd(const CascadeReport& r) {
   std::string out = "# " + MdCell(r.name) + ": " + MdCell(r.cls) + "\n\n";
   out += "Cascade `" + r.path + "` on " + std::to_string(r.summary.images) + " images with " +
-         std::to_string(r.summary.positives) + " positives.\n\n";
+         std::to_string(r.summary.positives) + " positives; detection: " +
+         DetectOptionsText(r.detect) + ".\n\n";
   out += kMdSummaryHeader + MdSummaryRow(MdCell(r.name), r);
   out += "\n## ROC (first k stages)\n\n";
   if (r.roc.empty()) {
@@ -225,6 +226,7 @@ std::string MdDistanceComparison(const std::vector<CascadeReport>& reports) {
 std::string ComparisonMd(const std::vector<CascadeReport>& reports) {
   std::string out = "# Comparison of " + std::to_string(reports.size()) +
                     " cascades: " + MdCell(Classes(reports)) + "\n\n";
+  out += "Detection: " + DetectOptionsText(reports.front().detect) + ".\n\n";
   out += kMdSummaryHeader;
   for (const CascadeReport& r : reports) {
     std::string link = "[";
@@ -523,11 +525,36 @@ cv::Mat ContactSheet(const std::vector<Tile>& tiles, int columns, int tile_px) {
   return sheet;
 }
 
+std::string DetectOptionsText(const sensor::DetectOptions& o) {
+  const auto size = [](cv::Size z) {
+    return std::to_string(z.width) + " × " + std::to_string(z.height) + " pixels";
+  };
+  std::string out = "scale factor " + Fmt("%g", o.scale_factor) + ", " +
+                    std::to_string(o.min_neighbors) + " neighbours, windows from " +
+                    (o.min_size.area() > 0 ? size(o.min_size) : std::string("any size")) +
+                    " to " + (o.max_size.area() > 0 ? size(o.max_size) : std::string("the image"));
+  if (!o.edges.enabled) return out + ", no edge pruning";
+  return out + ", edge pruning (Canny " + Fmt("%g", o.edges.canny_low) + "," +
+         Fmt("%g", o.edges.canny_high) + ", edge density at least " +
+         Fmt("%g", o.edges.min_density) + ")";
+}
+
 nlohmann::ordered_json MetricsJson(const CascadeReport& r) {
   const Summary& s = r.summary;
   nlohmann::ordered_json j;
   j["class"] = r.cls;
   j["cascade"] = r.path;
+  const sensor::DetectOptions& o = r.detect;
+  nlohmann::ordered_json d;
+  d["scale_factor"] = o.scale_factor;
+  d["min_neighbors"] = o.min_neighbors;
+  d["min_size"] = {o.min_size.width, o.min_size.height};
+  d["max_size"] = {o.max_size.width, o.max_size.height};
+  d["edge_pruning"] = o.edges.enabled;
+  d["canny_low"] = o.edges.canny_low;
+  d["canny_high"] = o.edges.canny_high;
+  d["min_edge_density"] = o.edges.min_density;
+  j["detect"] = std::move(d);
   j["images"] = s.images;
   j["positives"] = s.positives;
   j["true_positives"] = s.true_positives;

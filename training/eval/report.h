@@ -13,7 +13,8 @@
 //   recall_by_distance.png
 //   contact_sheet.png   when the report's sheet is not empty
 // Several reports: DIR/<name>/ holds each report's files as above, and DIR gets
-// comparison.md, comparison.csv (one row per cascade), and roc.png and
+// comparison.md (with the first report's detect options: one eval run shares them),
+// comparison.csv (one row per cascade), and roc.png and
 // recall_by_distance.png overlaying every cascade with a legend.
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "sensor/cascade_detector.h"
 #include "training/eval/metrics.h"
 
 namespace mjr::training {
@@ -32,6 +34,7 @@ struct CascadeReport {
   std::string name;  ///< cascade file stem; the sub-folder name when several are compared
   std::string path;  ///< the cascade file as given
   std::string cls;   ///< the class it detects ("face_frontal", ...)
+  sensor::DetectOptions detect;  ///< the detector's parameters the scores were made with
   Summary summary;
   std::vector<RocPoint> roc;     ///< the first k stages, k = 1 … stages (may be empty)
   std::vector<Bin> by_distance;  ///< recall by distance from the camera, metres
@@ -53,7 +56,13 @@ struct Tile {
 /// not 8-bit with 1, 3 or 4 channels.
 cv::Mat ContactSheet(const std::vector<Tile>& tiles, int columns, int tile_px);
 
-/// The report as JSON, keys in this order: class, cascade (the path), images, positives,
+/// The detector's parameters in one line of Markdown prose, e.g. "scale factor 1.2, 3
+/// neighbours, windows from 20 × 20 pixels to the image, no edge pruning".
+std::string DetectOptionsText(const sensor::DetectOptions& options);
+
+/// The report as JSON, keys in this order: class, cascade (the path), detect
+/// ({scale_factor, min_neighbors, min_size [w, h], max_size [w, h] (0 × 0: the image),
+/// edge_pruning, canny_low, canny_high, min_edge_density}), images, positives,
 /// true_positives, false_positives, ignored, painted_false, recall, false_share, fppi,
 /// precision, ap50, ms_per_image, roc ([{stages, recall, fppi, false_share}]), by_distance,
 /// by_size, by_world, by_lighting ([{label, lo, hi, positives, found, recall}]).

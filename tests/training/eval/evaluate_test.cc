@@ -144,6 +144,9 @@ TEST_F(EvaluateTest, CountsTrueFalseAndIgnoredDetectionsByHand) {
   const std::vector<EvalResult> results = Evaluate(rq);
   ASSERT_EQ(results.size(), 1u);
   const Summary& s = results[0].report.summary;
+  // The report carries the parameters it was scored with.
+  EXPECT_EQ(results[0].report.detect.min_neighbors, 0);
+  EXPECT_EQ(results[0].report.detect.max_size, cv::Size(20, 20));
   EXPECT_EQ(s.images, 3);
   EXPECT_EQ(s.positives, 2);        // the two counted boxes
   EXPECT_EQ(s.true_positives, 1);   // the square in image 0

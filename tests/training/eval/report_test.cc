@@ -38,6 +38,9 @@ CascadeReport Report(const std::string& name, double recall_scale = 1.0) {
   r.name = name;
   r.path = "runs/" + name + "/cascade.xml";
   r.cls = "face_frontal";
+  r.detect.scale_factor = 1.1;
+  r.detect.min_neighbors = 5;
+  r.detect.min_size = {20, 20};
   r.summary.images = 3;
   r.summary.positives = 4;
   r.summary.true_positives = 2;
@@ -103,12 +106,15 @@ TEST(ReportTest, OneReportWritesItsFiles) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   EXPECT_EQ(keys,
-            (std::vector<std::string>{"class", "cascade", "images", "positives", "true_positives",
+            (std::vector<std::string>{"class", "cascade", "detect", "images", "positives", "true_positives",
                                       "false_positives", "ignored", "painted_false", "recall",
                                       "false_share", "fppi", "precision", "ap50", "ms_per_image",
                                       "roc", "by_distance", "by_size", "by_world", "by_lighting"}));
   EXPECT_EQ(j["class"], "face_frontal");
   EXPECT_EQ(j["cascade"], "runs/alt/cascade.xml");
+  EXPECT_EQ(j["detect"].dump(),
+            R"({"scale_factor":1.1,"min_neighbors":5,"min_size":[20,20],"max_size":[0,0],)"
+            R"("edge_pruning":false,"canny_low":50.0,"canny_high":150.0,"min_edge_density":0.05})");
   EXPECT_EQ(j["images"], 3);
   EXPECT_EQ(j["positives"], 4);
   EXPECT_EQ(j["true_positives"], 2);
@@ -144,6 +150,8 @@ TEST(ReportTest, OneReportWritesItsFiles) {
   const std::string& md = files.at("metrics.md");
   EXPECT_THAT(md,
               HasSubstr("| alt | face_frontal | 3 | 4 | 50.0 | 60.0 | 1.000 | 0.400 | 0.337 |"));
+  EXPECT_THAT(md, HasSubstr("positives; detection: scale factor 1.1, 5 neighbours, windows "
+                            "from 20 × 20 pixels to the image, no edge pruning.\n"));
   EXPECT_THAT(md, HasSubstr("## Recall by distance"));
   EXPECT_THAT(md, HasSubstr("| 2.0-4.0 m | 2 | 0 | 0.0 |"));
   EXPECT_THAT(md, HasSubstr("| office | 3 | 1 | 33.3 |"));
@@ -197,6 +205,8 @@ TEST(ReportTest, SeveralReportsWriteAComparison) {
   EXPECT_THAT(md, HasSubstr("| [alt](alt/metrics.md) | face_frontal |"));
   EXPECT_THAT(md, HasSubstr("| [lbp](lbp/metrics.md) | face_frontal | 3 | 4 | 40.0 |"));
   EXPECT_THAT(md, HasSubstr("| 0.0-2.0 m | 100.0 (2/2) | 100.0 (2/2) |"));
+  EXPECT_THAT(md, HasSubstr("\nDetection: scale factor 1.1, 5 neighbours, windows from 20 × 20 "
+                            "pixels to the image, no edge pruning.\n"));
 
   const nlohmann::json lbp = nlohmann::json::parse(ReadFile(dir / "lbp" / "metrics.json"));
   EXPECT_NEAR(lbp["recall"].get<double>(), 0.4, kTol);
