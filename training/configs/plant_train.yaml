@@ -13,7 +13,7 @@ viewpoint:
   max_box_fraction: 0.8
   aim_jitter_deg: 6
   clearance_m: 0.2
-  images_per_scene: 16
+  images_per_scene: 4  # four views of a built scene: more distinct plants (16 until session 11)
   max_attempts: 300
 filters:
   min_box_px: 20

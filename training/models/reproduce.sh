@@ -23,10 +23,12 @@ jitter="--jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --mirror-positi
 # ones) so that `mjrescue cascade mirror` turns a left-profile cascade into a right one;
 # body negatives and depth-2 trees.
 profile="--mode CORE --jitter-copies 3 --jitter-shift 0.12 --jitter-scale 0.2 --negatives-from-positives --max-depth 2"
-# Every class trains `stages` (20; hand 22, chair 28, plant 28); `ship` is the depth shipped, cut from that run
+# Every class trains `stages` (20; hand 22, chair 28, plant 22); `ship` is the depth shipped, cut from that run
 # (a run trained to fewer stages can differ: the acceptance floor depends on the stage count).
 stages=20
 ship=20
+# Detect options for scoring (the defaults: scale factor 1.2, 3 neighbours, 20-pixel windows)
+detect=""
 tcls=$cls  # the class the cascade is trained as (face_right: face_left, then mirrored)
 case "$cls" in
   # Negatives from the positive images too (victims' bodies) and depth-2 trees (stumps stall
@@ -61,19 +63,23 @@ case "$cls" in
   # boosting a stage and stalled at 13), body negatives, a train set of 5000 positive images
   # at four a scene (3503 distinct chairs), 6000 positives and negatives a stage; 26 stages
   # cut from a 28-stage run, the depth of highest AP50 on the validation set
-  # (training/configs/chair_val.yaml).
+  # (training/configs/chair_val.yaml). Scored with scale factor 1.1 and 5 neighbours: of
+  # scale factors 1.1 and 1.2 and 1-5 neighbours, the setting of highest recall on the
+  # validation set whose share false there is at most the dissertation's (41.4 %).
   chair) count=5000 pos=6000 neg=6000 stages=28 ship=26
     opts="--feature-type LBP --jitter-copies 3 --jitter-shift 0.03 --jitter-scale 0.1 --mirror-positives --negatives-from-positives"
-    refs="" ;;
+    detect="--scale-factor 1.1 --min-neighbors 5" refs="" ;;
   # Plants: 3:4 windows (15x20) on boxes that keep the plant's height, negatives from the
   # positive images too, windows on the plants themselves among them when their IoU with
   # the plant's box is below 0.4 (a crown without its trunk and pot), depth-2 trees, and a
-  # per-stage hit rate of 0.998 (0.998^26 = 0.95 of the positives kept, 0.995^26 = 0.88);
-  # 26 stages cut from a 28-stage run, chosen on the validation set
-  # (training/configs/plant_val.yaml) as the depth of highest recall whose share of false
-  # detections there is at most 9.3 %.
-  plant) count=1000 pos=3000 neg=3000 stages=28 ship=26
-    opts="--mode ALL $jitter --negatives-from-positives --part-negatives 0.4 --max-depth 2 --min-hit-rate 0.998" refs="" ;;
+  # per-stage hit rate of 0.998 (0.998^22 = 0.96 of the positives kept, 0.995^22 = 0.90);
+  # a train set of 3000 positive images at four a scene (1807 distinct plants); 22 stages,
+  # chosen on the validation set (training/configs/plant_val.yaml) as the depth of highest
+  # recall whose share of false detections there is at most 9.3 %. Scored with scale factor
+  # 1.1 and 5 neighbours, chosen on the validation set by the same rule (as for chairs).
+  plant) count=3000 pos=3000 neg=3000 stages=22 ship=22
+    opts="--mode ALL $jitter --negatives-from-positives --part-negatives 0.4 --max-depth 2 --min-hit-rate 0.998"
+    detect="--scale-factor 1.1 --min-neighbors 5" refs="" ;;
   *) echo "reproduce.sh: unknown class '$cls'" >&2; exit 2 ;;
 esac
 gen() {  # config out [count]
@@ -109,4 +115,4 @@ gen "training/configs/${cls}_test.yaml" "$work/${cls}_test"
 "$bin" dataset stats "$work/${cls}_test" --sheet "$work/${cls}_test/contact_sheet.png" | sed -n 1,8p
 cascades=(--cascade "training/models/${cls}.xml")
 for r in $refs; do cascades+=(--cascade "$r"); done
-"$bin" eval "${cascades[@]}" --data "$work/${cls}_test" --class "$cls" --out "training/models/${cls}"
+"$bin" eval "${cascades[@]}" --data "$work/${cls}_test" --class "$cls" --out "training/models/${cls}" $detect
