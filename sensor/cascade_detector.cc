@@ -35,6 +35,17 @@ std::string SizeText(cv::Size s) {
 
 }  // namespace
 
+nlohmann::ordered_json DetectOptions::ToJson() const {
+  return {{"scale_factor", scale_factor},
+          {"min_neighbors", min_neighbors},
+          {"min_size", {min_size.width, min_size.height}},
+          {"max_size", {max_size.width, max_size.height}},
+          {"edge_pruning", edges.enabled},
+          {"canny_low", edges.canny_low},
+          {"canny_high", edges.canny_high},
+          {"min_edge_density", edges.min_density}};
+}
+
 void DetectOptions::Validate() const {
   if (!(std::isfinite(scale_factor) && scale_factor > 1)) {
     std::ostringstream s;

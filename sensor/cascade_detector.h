@@ -4,6 +4,7 @@
 // 4.6's cv::CascadeClassifier::detectMultiScale returns for the same cascade and parameters,
 // CPU path (../shared/reference/cascade_format.md, "The scan in detectMultiScale").
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
 #include <vector>
@@ -38,6 +39,9 @@ struct DetectOptions {
 
   /// Throws std::invalid_argument naming the bad field and its value.
   void Validate() const;
+  /// {scale_factor, min_neighbors, min_size [w, h], max_size [w, h], edge_pruning,
+  /// canny_low, canny_high, min_edge_density}, in that order.
+  nlohmann::ordered_json ToJson() const;
 };
 
 /// One detection: a cluster of accepted windows.

@@ -510,6 +510,17 @@ TEST(CascadeDetectorTest, MirroredCascadeSeesTheMirrorImage) {
   EXPECT_THROW(MirrorCascade(edge), CascadeError);
 }
 
+TEST(CascadeDetectorTest, OptionsAsJsonNameEveryField) {
+  DetectOptions o = Options(1.25, 4, {24, 36}, {200, 300});
+  o.edges.enabled = true;
+  o.edges.canny_low = 30;
+  o.edges.canny_high = 90;
+  o.edges.min_density = 0.1;
+  EXPECT_EQ(o.ToJson().dump(),
+            R"({"scale_factor":1.25,"min_neighbors":4,"min_size":[24,36],"max_size":[200,300],)"
+            R"("edge_pruning":true,"canny_low":30.0,"canny_high":90.0,"min_edge_density":0.1})");
+}
+
 TEST(CascadeDetectorTest, BadOptionsAndImagesAreRejectedByName) {
   auto message = [](const DetectOptions& o) {
     try {

@@ -544,17 +544,7 @@ nlohmann::ordered_json MetricsJson(const CascadeReport& r) {
   nlohmann::ordered_json j;
   j["class"] = r.cls;
   j["cascade"] = r.path;
-  const sensor::DetectOptions& o = r.detect;
-  nlohmann::ordered_json d;
-  d["scale_factor"] = o.scale_factor;
-  d["min_neighbors"] = o.min_neighbors;
-  d["min_size"] = {o.min_size.width, o.min_size.height};
-  d["max_size"] = {o.max_size.width, o.max_size.height};
-  d["edge_pruning"] = o.edges.enabled;
-  d["canny_low"] = o.edges.canny_low;
-  d["canny_high"] = o.edges.canny_high;
-  d["min_edge_density"] = o.edges.min_density;
-  j["detect"] = std::move(d);
+  j["detect"] = r.detect.ToJson();
   j["images"] = s.images;
   j["positives"] = s.positives;
   j["true_positives"] = s.true_positives;

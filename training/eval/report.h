@@ -61,8 +61,7 @@ cv::Mat ContactSheet(const std::vector<Tile>& tiles, int columns, int tile_px);
 std::string DetectOptionsText(const sensor::DetectOptions& options);
 
 /// The report as JSON, keys in this order: class, cascade (the path), detect
-/// ({scale_factor, min_neighbors, min_size [w, h], max_size [w, h] (0 × 0: the image),
-/// edge_pruning, canny_low, canny_high, min_edge_density}), images, positives,
+/// (DetectOptions::ToJson; a max_size of 0 × 0 is the image), images, positives,
 /// true_positives, false_positives, ignored, painted_false, recall, false_share, fppi,
 /// precision, ap50, ms_per_image, roc ([{stages, recall, fppi, false_share}]), by_distance,
 /// by_size, by_world, by_lighting ([{label, lo, hi, positives, found, recall}]).
