@@ -82,6 +82,8 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     context.render = options_.render;
     context.save_every = options_.save_every;
     context.frames_dir = options_.frames_dir;
+    context.bus = &loop_->bus();
+    context.settings = &setup_.sensors;
     for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors)) {
       std::unique_ptr<Sensor> s =
           sensor::FindSensorType(type)->mount(context, setup_.sensors.Options(type));
@@ -172,8 +174,12 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
   for (const auto& [name, n] : outcome.loop.sensor_updates) {
     const auto it = outcome.loop.sensor_outputs.find(name);
+    const auto wall = outcome.loop.sensor_wall_s.find(name);
+    const double wall_s = wall == outcome.loop.sensor_wall_s.end() ? 0 : wall->second;
     counts[name] = {{"updates", n},
-                    {"outputs", it == outcome.loop.sensor_outputs.end() ? 0 : it->second}};
+                    {"outputs", it == outcome.loop.sensor_outputs.end() ? 0 : it->second},
+                    {"wall_s", RoundTo(wall_s, 1e-3)},
+                    {"share_of_wall", outcome.wall_s > 0 ? RoundTo(wall_s / outcome.wall_s, 1e-4) : 0.0}};
   }
   outcome.summary = {{"scenario", setup_.scenario_file},
                      {"world", setup_.world},

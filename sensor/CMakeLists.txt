@@ -10,7 +10,10 @@ add_library(mjrescue_sensor
   odometry.cc
   sensor_registry.cc
   victim_sensor.cc
+  vision_sensor.cc
 )
 mjrescue_module_headers(mjrescue_sensor sensor)
 target_compile_options(mjrescue_sensor PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_sensor PUBLIC mjrescue_sim mjrescue_scenes nlohmann_json::nlohmann_json PRIVATE opencv_imgproc)
+# The vision sensor's default cascades are the shipped ones in this source tree.
+target_compile_definitions(mjrescue_sensor PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

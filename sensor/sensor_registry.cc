@@ -9,6 +9,7 @@
 #include "sensor/laser.h"
 #include "sensor/odometry.h"
 #include "sensor/victim_sensor.h"
+#include "sensor/vision_sensor.h"
 
 namespace mjr::sensor {
 namespace {
@@ -23,6 +24,7 @@ std::invalid_argument UnknownType(const std::string& type) {
 const std::vector<SensorType>& SensorTypes() {
   static const std::vector<SensorType> kTypes = {
       CameraSensorType(),
+      VisionSensorType(),  // after the camera: it takes the frame the camera just published
       LaserSensorType(),
       VictimSensorType(),
       OdometrySensorType(),

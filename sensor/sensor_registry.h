@@ -35,6 +35,8 @@ class YamlReader;
 
 namespace mjr::sensor {
 
+class SensorSettings;
+
 /// Everything a sensor is mounted with.
 struct MountContext {
   const mjModel* model = nullptr;
@@ -44,6 +46,10 @@ struct MountContext {
   bool render = true;                           ///< false: cameras are not mounted
   int save_every = 0;                           ///< camera: save every Nth frame (0 = none)
   std::filesystem::path frames_dir;             ///< camera: frames go to frames_dir/<robot>/
+  /// The bus the loop publishes on, for sensors that work on other sensors' values (the
+  /// vision sensor on camera frames); subscribe at mount.
+  SensorBus* bus = nullptr;
+  const SensorSettings* settings = nullptr;  ///< the run's `sensors:` section
 };
 
 /// Receives one log record of a published value: its payload and native text ("" = none).

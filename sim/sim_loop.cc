@@ -1,5 +1,6 @@
 #include "sim/sim_loop.h"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -106,7 +107,10 @@ void SimLoop::UpdateSensors(long step, double t_s, LoopResult* result) {
   for (Scheduled& s : sensors_) {
     if (step % s.steps_per_update != 0) continue;
     SensorOutputs out(bus_, {t_s, s.sensor->name(), s.sensor->kind(), s.sensor->robot()});
+    const auto start = std::chrono::steady_clock::now();
     s.sensor->Update(model_, data_, t_s, out);
+    result->sensor_wall_s[out.stamp().sensor] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++result->sensor_updates[out.stamp().sensor];
     if (out.count() > 0) result->sensor_outputs[out.stamp().sensor] += out.count();
   }

@@ -62,6 +62,9 @@ struct LoopResult {
   std::vector<RobotSummary> robots;
   std::map<std::string, long> sensor_updates;  ///< by sensor name
   std::map<std::string, long> sensor_outputs;  ///< by sensor name
+  /// Wall-clock seconds spent in each sensor's updates (its subscribers, the log among
+  /// them, included), by sensor name. Not deterministic: for summaries, never for logs.
+  std::map<std::string, double> sensor_wall_s;
 };
 
 /// Runs robots and sensors over one model. The model must have been prepared with

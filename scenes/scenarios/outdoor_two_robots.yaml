@@ -59,3 +59,4 @@ sensors:
   laser: {rate_hz: 10, fov_deg: 180, step_deg: 1, max_range_m: 20, noise_sigma_m: 0.01}
   victim_sensor: {range_m: 6}
   odometry: {rate_hz: 10}
+  vision: {every_n: 3}   # every shipped cascade on every 3rd camera frame

@@ -6,10 +6,12 @@
 #include <sstream>
 
 #include "scenes/robot_asset.h"
+#include "scenes/victim.h"
 #include "sensor/camera_sensor.h"
 #include "sensor/laser.h"
 #include "sensor/odometry.h"
 #include "sensor/victim_sensor.h"
+#include "sensor/vision_sensor.h"
 #include "tests/test_support.h"
 
 namespace mjr::run {
@@ -157,6 +159,96 @@ TEST(ScenarioRunTest, CamerasRenderAtTenHertzWithLabels) {
     }
   }
   EXPECT_TRUE(head);  // the victim 4 m ahead is in view of robot a
+}
+
+// A procedural victim sitting 2.2 m ahead of robot a, facing it; the shipped frontal-face
+// cascade runs on every second frame of a's camera.
+TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
+  auto& gl = testing::Gl();
+  (void)gl;
+  scenes::MjcfDocument doc;
+  Geom floor;
+  floor.name = "floor";
+  floor.type = "plane";
+  floor.size = {20, 20, 0.1};
+  doc.worldbody.geoms.push_back(floor);
+  scenes::Light l;
+  l.name = "sun";
+  l.directional = true;
+  l.pos = Eigen::Vector3d(0, 0, 10);
+  doc.worldbody.lights.push_back(l);
+  Rng rng = Rng::Derive(3, "vision_run_test");
+  scenes::AssetOptions vo;
+  vo.variant = "sitting";
+  Body victim = scenes::MakeVictim(doc, "1", rng, vo);
+  victim.Place({2.2, 0, 0}, M_PI);  // facing -x, towards the robot
+  doc.worldbody.children.push_back(victim);
+
+  RunSetup s;
+  s.scenario_file = "inline.yaml";
+  s.seed = 4;
+  s.duration_s = 0.6;
+  scenes::RobotConfig a;
+  a.name = "a";
+  a.start = {0, 0, 0};
+  a.path.waypoints = {{0.3, 0, {}, 0.05, 0}};
+  a.pan_tilt.keys = {{0, 0, 12}};
+  s.robots = {a};
+  s.sensors.Set("camera", sensor::CameraOptions{});
+  sensor::VisionOptions vision;
+  vision.every_n = 2;
+  vision.cascades = {{"face_frontal", sensor::ShippedCascadeFile("face_frontal"), {}, {}}};
+  s.sensors.Set("vision", vision);
+  RunOptions o;
+  o.render = true;
+  testing::TempDir dir;
+  std::string first;
+  for (int rep = 0; rep < 2; ++rep) {
+    ScenarioRun run(doc, s, o);
+    const RunOutcome out = run.Run(dir / ("run" + std::to_string(rep)));
+    const std::string log = testing::ReadFile(dir / ("run" + std::to_string(rep)) / "log.jsonl");
+    if (rep == 1) {
+      EXPECT_EQ(log, first);  // same scenario and seed: identical bytes
+      break;
+    }
+    first = log;
+    // Camera frames 0-6 (t = 0, 0.1, ..., 0.6); the vision sensor updates with the camera
+    // and reports frames 0, 2, 4, 6.
+    EXPECT_EQ(out.loop.sensor_updates.at("a/camera"), 7);
+    EXPECT_EQ(out.loop.sensor_updates.at("a/vision"), 7);
+    EXPECT_EQ(out.loop.sensor_outputs.at("a/vision"), 4);
+  }
+  std::map<long, double> frame_time;
+  std::map<long, cv::Rect> head_box;
+  int reports = 0, faces = 0;
+  for (const auto& j : Lines(first)) {
+    if (j["type"] != "sensor") continue;
+    const long frame = j["data"]["frame"].get<long>();
+    if (j["kind"] == "camera") {
+      frame_time[frame] = j["t"].get<double>();
+      for (const auto& obj : j["data"]["objects"]) {
+        if (obj.value("part", "") != "head") continue;
+        const auto& b = obj["bbox_visible"];
+        head_box[frame] = cv::Rect(b[0].get<int>(), b[1].get<int>(), b[2].get<int>(), b[3].get<int>());
+      }
+    } else if (j["kind"] == "vision") {
+      ++reports;
+      EXPECT_EQ(frame % 2, 0);
+      // Logged with the time of the frame it came from (logged before it, in the same tick).
+      ASSERT_TRUE(frame_time.count(frame)) << frame;
+      EXPECT_EQ(j["t"].get<double>(), frame_time[frame]);
+      ASSERT_TRUE(head_box.count(frame));
+      for (const auto& d : j["data"]["detections"]) {
+        EXPECT_EQ(d["class"], "face_frontal");
+        const cv::Rect box(d["box"][0].get<int>(), d["box"][1].get<int>(), d["box"][2].get<int>(),
+                           d["box"][3].get<int>());
+        const cv::Rect h = head_box[frame];
+        faces += (box & h).area() >= 0.5 * box.area();  // on the head
+      }
+    }
+  }
+  EXPECT_EQ(reports, 4);
+  EXPECT_GE(faces, 3) << "the face was found in " << faces << " of 4 frames";
 }
 
 TEST(ScenarioRunTest, BadPathThrowsBeforeAnyOutput) {

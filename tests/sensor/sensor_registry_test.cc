@@ -25,7 +25,7 @@ std::string ErrorOf(const std::string& yaml) {
 }
 
 TEST(SensorRegistryTest, ListsEverySensorTypeOnceInMountingOrder) {
-  EXPECT_EQ(SensorTypeNames(), "camera, laser, victim_sensor, odometry");
+  EXPECT_EQ(SensorTypeNames(), "camera, vision, laser, victim_sensor, odometry");
   for (const SensorType& t : SensorTypes()) {
     EXPECT_EQ(FindSensorType(t.name), &t);
     EXPECT_TRUE(t.parse && t.defaults && t.mount && t.subscribe_log) << t.name;
@@ -101,7 +101,7 @@ TEST(SensorRegistryTest, UnknownTypeInARobotListNamesItsPosition) {
     FAIL() << "sonar accepted";
   } catch (const scenes::ScenarioError& e) {
     EXPECT_STREQ(e.what(),
-                 "s.yaml:4:22: unknown sensor type (known: camera, laser, victim_sensor, odometry) "
+                 "s.yaml:4:22: unknown sensor type (known: camera, vision, laser, victim_sensor, odometry) "
                  "(value 'sonar')");
   }
 }

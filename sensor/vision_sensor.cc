@@ -1,0 +1,301 @@
+#include "sensor/vision_sensor.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/option_error.h"
+#include "common/yaml_reader.h"
+#include "sensor/camera_sensor.h"
+#include "sensor/cascade.h"
+
+#ifndef MJRESCUE_SOURCE_DIR
+#define MJRESCUE_SOURCE_DIR "."
+#endif
+
+namespace mjr::sensor {
+namespace {
+
+bool IsClassName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
+}
+
+const ShippedCascade* FindShipped(const std::string& cls) {
+  for (const ShippedCascade& s : ShippedCascades()) {
+    if (s.cls == cls) return &s;
+  }
+  return nullptr;
+}
+
+std::string ShippedNames() {
+  std::string out;
+  for (const ShippedCascade& s : ShippedCascades()) out += (out.empty() ? "" : ", ") + s.cls;
+  return out;
+}
+
+double Round4(double v) { return std::round(v * 1e4) / 1e4; }
+
+}  // namespace
+
+const std::vector<ShippedCascade>& ShippedCascades() {
+  // The parameters each was scored with (training/models/reproduce.sh, `detect=`).
+  static const std::vector<ShippedCascade> kShipped = {
+      {"face_frontal", 1.2, 3}, {"face_left", 1.2, 3}, {"face_right", 1.2, 3},
+      {"face_lying", 1.2, 3},   {"hand", 1.2, 3},      {"chair", 1.1, 5},
+      {"plant", 1.1, 5},
+  };
+  return kShipped;
+}
+
+std::filesystem::path ShippedCascadeFile(const std::string& cls) {
+  return std::filesystem::path(MJRESCUE_SOURCE_DIR) / "training" / "models" / (cls + ".xml");
+}
+
+std::vector<VisionCascade> VisionOptions::DefaultCascades() {
+  std::vector<VisionCascade> out;
+  for (const ShippedCascade& s : ShippedCascades()) {
+    out.push_back({s.cls, ShippedCascadeFile(s.cls), s.scale_factor, s.min_neighbors});
+  }
+  return out;
+}
+
+DetectOptions VisionOptions::DefaultDetect() {
+  DetectOptions d;
+  d.scale_factor = 1.2;
+  d.min_neighbors = 3;
+  d.min_size = {20, 20};
+  return d;
+}
+
+DetectOptions VisionOptions::DetectFor(size_t i) const {
+  DetectOptions d = detect;
+  const VisionCascade& c = cascades.at(i);
+  if (c.scale_factor) d.scale_factor = *c.scale_factor;
+  if (c.min_neighbors) d.min_neighbors = *c.min_neighbors;
+  return d;
+}
+
+void VisionOptions::Validate() const {
+  if (every_n < 1 || every_n > 1000)
+    throw OptionError("every_n", std::to_string(every_n), "must be in [1, 1000]");
+  if (cascades.empty()) throw OptionError("cascades", "[]", "must name at least one cascade");
+  for (size_t i = 0; i < cascades.size(); ++i) {
+    const std::string at = "cascades[" + std::to_string(i) + "]";
+    if (!IsClassName(cascades[i].cls))
+      throw OptionError(at + ".class", "'" + cascades[i].cls + "'",
+                        "must be a class name of a-z, 0-9 and _");
+    if (cascades[i].file.empty()) throw OptionError(at + ".file", "''", "must name a file");
+    try {
+      DetectFor(i).Validate();
+    } catch (const std::invalid_argument& e) {
+      throw OptionError(at, cascades[i].cls, std::string("detect options: ") + e.what());
+    }
+  }
+}
+
+VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
+  const YamlMap m = reader.Map(node, "sensors.vision",
+                               {"every_n", "cascades", "scale_factor", "min_neighbors", "min_size",
+                                "max_size", "edge_pruning", "canny", "min_edge_density"});
+  VisionOptions o;
+  o.every_n = m.Int("every_n", o.every_n, 1, 1000);
+  DetectOptions& d = o.detect;
+  d.scale_factor = m.Double("scale_factor", d.scale_factor);
+  reader.Require(d.scale_factor > 1, m["scale_factor"], "scale_factor must be > 1");
+  d.min_neighbors = m.Int("min_neighbors", d.min_neighbors, 0, 1000);
+  const int min_size = m.Int("min_size", d.min_size.width, 0, 100000);
+  const int max_size = m.Int("max_size", d.max_size.width, 0, 100000);
+  d.min_size = {min_size, min_size};
+  d.max_size = {max_size, max_size};
+  reader.Require(max_size == 0 || min_size <= max_size, m.Has("max_size") ? m["max_size"] : node,
+                 "max_size must be 0 or at least min_size");
+  d.edges.enabled = m.Bool("edge_pruning", d.edges.enabled);
+  if (m.Has("canny")) {
+    const auto [lo, hi] = reader.Range(m["canny"], "canny");
+    reader.Require(lo >= 0, m["canny"], "canny: thresholds must be >= 0");
+    d.edges.canny_low = lo;
+    d.edges.canny_high = hi;
+  }
+  d.edges.min_density = m.Double("min_edge_density", d.edges.min_density, 0, 1);
+
+  if (m.Has("cascades")) {
+    const YAML::Node list = m["cascades"];
+    reader.Require(list.IsSequence() && list.size() > 0, list,
+                   "cascades must be a non-empty list of shipped classes (" + ShippedNames() +
+                       ") or {class, file} entries");
+    const std::filesystem::path base =
+        std::filesystem::path(reader.file()).has_parent_path()
+            ? std::filesystem::path(reader.file()).parent_path()
+            : std::filesystem::path();
+    o.cascades.clear();
+    for (size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node e = list[i];
+      VisionCascade c;
+      if (e.IsScalar()) {
+        c.cls = reader.String(e);
+        const ShippedCascade* s = FindShipped(c.cls);
+        reader.Require(s != nullptr, e,
+                       "'" + c.cls + "' is not a shipped cascade (" + ShippedNames() +
+                           "); give {class, file} for another cascade");
+        c.file = ShippedCascadeFile(c.cls);
+        c.scale_factor = s->scale_factor;
+        c.min_neighbors = s->min_neighbors;
+      } else {
+        const YamlMap em =
+            reader.Map(e, "cascades entry", {"class", "file", "scale_factor", "min_neighbors"});
+        reader.Require(em.Has("class"), e, "a cascades entry needs a class");
+        c.cls = reader.String(em["class"], "class");
+        reader.Require(IsClassName(c.cls), em["class"], "class must be of a-z, 0-9 and _");
+        const ShippedCascade* s = FindShipped(c.cls);
+        if (em.Has("file")) {
+          const std::filesystem::path f = reader.String(em["file"], "file");
+          c.file = f.is_absolute() || base.empty() ? f : base / f;
+        } else {
+          reader.Require(s != nullptr, e,
+                         "'" + c.cls + "' is not a shipped cascade (" + ShippedNames() +
+                             "): the entry needs a file");
+          c.file = ShippedCascadeFile(c.cls);
+          c.scale_factor = s->scale_factor;
+          c.min_neighbors = s->min_neighbors;
+        }
+        if (em.Has("scale_factor")) {
+          c.scale_factor = em.Double("scale_factor", 1.2);
+          reader.Require(*c.scale_factor > 1, em["scale_factor"], "scale_factor must be > 1");
+        }
+        if (em.Has("min_neighbors")) c.min_neighbors = em.Int("min_neighbors", 3, 0, 1000);
+      }
+      // A missing or corrupt cascade fails here, at its entry, before the run starts.
+      try {
+        const CascadeModel model = LoadCascade(c.file);
+        model.Validate();
+      } catch (const std::exception& ex) {
+        reader.Fail(e.IsMap() && e["file"].IsDefined() ? e["file"] : e, ex.what());
+      }
+      o.cascades.push_back(std::move(c));
+    }
+  }
+  m.Validate([&] { o.Validate(); });
+  return o;
+}
+
+nlohmann::ordered_json ToJson(const VisionDetections& d) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const VisionDetection& v : d.detections) {
+    list.push_back({{"class", v.cls},
+                    {"box", {v.box.x, v.box.y, v.box.width, v.box.height}},
+                    {"score", Round4(v.score)},
+                    {"neighbors", v.neighbors}});
+  }
+  return {{"frame", d.frame}, {"width", d.width}, {"height", d.height}, {"detections", list}};
+}
+
+SensorType VisionSensorType() {
+  SensorType t = SensorTypeFor<VisionOptions>(
+      "vision", [](const MountContext& c, const VisionOptions& o) -> std::unique_ptr<Sensor> {
+        if (!c.render) return nullptr;  // no camera frames without rendering
+        if (!c.bus || !c.settings) throw std::invalid_argument("vision: mounted without a bus");
+        const auto mounted = MountedSensors(*c.config, *c.settings);
+        bool camera = false;
+        for (const std::string& s : mounted) camera = camera || s == "camera";
+        if (!camera) {
+          throw std::invalid_argument("robot '" + c.config->name +
+                                      "': the vision sensor needs the robot's camera");
+        }
+        const double rate = c.settings->Get<CameraOptions>("camera").rate_hz;
+        return std::make_unique<VisionSensor>(*c.bus, c.config->name, 1.0 / rate, o);
+      });
+  t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
+    bus.Subscribe<VisionDetections>(
+        [sink](const SensorStamp& s, const VisionDetections& d) { sink(s, ToJson(d), ""); });
+  };
+  t.header = [](const SensorOptions& any) -> std::optional<std::pair<std::string, nlohmann::ordered_json>> {
+    const auto& o = std::any_cast<const VisionOptions&>(any);
+    nlohmann::ordered_json cascades = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < o.cascades.size(); ++i) {
+      const VisionCascade& c = o.cascades[i];
+      // A shipped cascade by its place in the source tree (logs do not depend on where
+      // the tree is); another by the path as the scenario resolved it.
+      const std::string file = c.file == ShippedCascadeFile(c.cls)
+                                   ? "training/models/" + c.cls + ".xml"
+                                   : c.file.string();
+      cascades.push_back({{"class", c.cls},
+                          {"file", file},
+                          {"detect", o.DetectFor(i).ToJson()}});
+    }
+    return std::make_pair(std::string("vision"),
+                          nlohmann::ordered_json{{"every_n", o.every_n}, {"cascades", cascades}});
+  };
+  return t;
+}
+
+VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_period_s,
+                           const VisionOptions& options)
+    : robot_(std::move(robot)),
+      period_s_(camera_period_s),
+      options_(options),
+      pending_(std::make_shared<std::optional<Pending>>()) {
+  try {
+    options_.Validate();
+  } catch (const OptionError& e) {
+    throw std::invalid_argument("vision sensor '" + name() + "': " + e.what());
+  }
+  if (!(period_s_ > 0) || !std::isfinite(period_s_))
+    throw std::invalid_argument("vision sensor '" + name() + "': bad camera period");
+  for (size_t i = 0; i < options_.cascades.size(); ++i) {
+    const VisionCascade& c = options_.cascades[i];
+    try {
+      detectors_.push_back(std::make_unique<CascadeDetector>(LoadCascade(c.file)));
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("vision sensor '" + name() + "', class " + c.cls + ": " +
+                                  e.what());
+    }
+    detect_.push_back(options_.DetectFor(i));
+  }
+  // Keep the frame this robot's camera publishes; Update() takes it in the same tick.
+  bus.Subscribe<CameraFrame>(
+      [pending = pending_, robot = robot_](const SensorStamp& s, const CameraFrame& f) {
+        if (s.robot != robot || s.kind != "camera") return;
+        *pending = Pending{s.t_s, f.index, f.frame.rgb};
+      });
+}
+
+std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey) const {
+  std::vector<VisionDetection> out;
+  for (size_t i = 0; i < detectors_.size(); ++i) {
+    for (const Detection& d : detectors_[i]->DetectScored(grey, detect_[i])) {
+      out.push_back({options_.cascades[i].cls, d.box, d.score, d.neighbors});
+    }
+  }
+  return out;
+}
+
+void VisionSensor::Update(const mjModel*, const mjData*, double t_s, SensorOutputs& out) {
+  if (!pending_->has_value()) return;
+  const Pending p = std::move(**pending_);
+  pending_->reset();
+  // Only a frame of this tick, and only every n-th.
+  if (p.t_s != t_s || p.index % options_.every_n != 0) return;
+  const auto start = std::chrono::steady_clock::now();
+  cv::Mat grey;
+  cv::cvtColor(p.rgb, grey, cv::COLOR_RGB2GRAY);
+  VisionDetections v;
+  v.frame = p.index;
+  v.width = p.rgb.cols;
+  v.height = p.rgb.rows;
+  v.detections = Detect(grey);
+  detect_wall_s_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++examined_;
+  out.Publish(v);
+}
+
+}  // namespace mjr::sensor

@@ -1,0 +1,167 @@
+// The vision sensor: its scenario section (defaults, shipped classes, files relative to the
+// scenario, errors at file:line), and detection on the frames its robot's camera publishes:
+// every n-th frame, in the same tick, another robot's frames ignored.
+
+#include "sensor/vision_sensor.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/yaml_reader.h"
+#include "scenes/scenario.h"
+#include "sensor/camera_sensor.h"
+#include "tests/test_support.h"
+
+namespace mjr::sensor {
+namespace {
+
+VisionOptions Parse(const std::string& yaml, const std::string& file = "dir/s.yaml") {
+  const YamlReader reader = YamlReader::Throwing<scenes::ScenarioError>(file);
+  return VisionOptions::FromYaml(reader, YAML::Load(yaml));
+}
+
+std::string ErrorOf(const std::string& yaml, const std::string& file = "dir/s.yaml") {
+  try {
+    Parse(yaml, file);
+  } catch (const scenes::ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(VisionSensorTest, DefaultsRunEveryShippedCascadeWithItsOwnParameters) {
+  const VisionOptions o = Parse("{}");
+  EXPECT_EQ(o.every_n, 3);
+  ASSERT_EQ(o.cascades.size(), 7u);
+  EXPECT_EQ(o.cascades[0].cls, "face_frontal");
+  EXPECT_EQ(o.cascades[6].cls, "plant");
+  for (size_t i = 0; i < o.cascades.size(); ++i) {
+    EXPECT_TRUE(std::filesystem::exists(o.cascades[i].file)) << o.cascades[i].file;
+    // Chairs and plants were scored at scale factor 1.1 and 5 neighbours, the others at
+    // detect's defaults (1.2 and 3); every one with 20-pixel windows.
+    const bool tuned = o.cascades[i].cls == "chair" || o.cascades[i].cls == "plant";
+    const DetectOptions d = o.DetectFor(i);
+    EXPECT_EQ(d.scale_factor, tuned ? 1.1 : 1.2) << o.cascades[i].cls;
+    EXPECT_EQ(d.min_neighbors, tuned ? 5 : 3) << o.cascades[i].cls;
+    EXPECT_EQ(d.min_size, cv::Size(20, 20));
+  }
+}
+
+TEST(VisionSensorTest, ReadsShippedClassesFilesAndParameters) {
+  testing::TempDir dir;
+  const std::filesystem::path stock =
+      "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml";
+  std::filesystem::copy_file(stock, dir / "alt2.xml");
+  const VisionOptions o = Parse(R"({every_n: 2, scale_factor: 1.3, min_neighbors: 2,
+      min_size: 24, edge_pruning: true, canny: [40, 120],
+      cascades: [face_frontal, plant, {class: face, file: alt2.xml, min_neighbors: 4},
+                 {class: chair, min_neighbors: 1}]})",
+                                (dir / "s.yaml").string());
+  EXPECT_EQ(o.every_n, 2);
+  ASSERT_EQ(o.cascades.size(), 4u);
+  EXPECT_EQ(o.cascades[2].file, dir / "alt2.xml");  // relative to the scenario's folder
+  // A shipped class keeps its own parameters; an entry's keys override them; a cascade
+  // that sets none takes the section's.
+  EXPECT_EQ(o.DetectFor(0).scale_factor, 1.2);
+  EXPECT_EQ(o.DetectFor(1).scale_factor, 1.1);
+  EXPECT_EQ(o.DetectFor(1).min_neighbors, 5);
+  EXPECT_EQ(o.DetectFor(2).scale_factor, 1.3);
+  EXPECT_EQ(o.DetectFor(2).min_neighbors, 4);
+  EXPECT_EQ(o.DetectFor(3).scale_factor, 1.1);
+  EXPECT_EQ(o.DetectFor(3).min_neighbors, 1);
+  EXPECT_EQ(o.DetectFor(2).min_size, cv::Size(24, 24));
+  EXPECT_TRUE(o.DetectFor(0).edges.enabled);
+  EXPECT_EQ(o.DetectFor(0).edges.canny_low, 40);
+  EXPECT_EQ(o.DetectFor(0).edges.canny_high, 120);
+}
+
+TEST(VisionSensorTest, BadSectionsFailAtTheValueWithFileAndLine) {
+  EXPECT_EQ(ErrorOf("{every_n: 0}").rfind("dir/s.yaml:1:11: ", 0), 0u) << ErrorOf("{every_n: 0}");
+  EXPECT_NE(ErrorOf("{cascades: [cat]}").find("'cat' is not a shipped cascade"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("{cascades: [cat]}").rfind("dir/s.yaml:1:13: ", 0), 0u);
+  EXPECT_NE(ErrorOf("{cascades: []}").find("non-empty list"), std::string::npos);
+  EXPECT_NE(ErrorOf("{cascades: [{class: Face, file: a.xml}]}").find("a-z, 0-9"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{cascades: [{file: a.xml}]}").find("needs a class"), std::string::npos);
+  EXPECT_NE(ErrorOf("{cascades: [{class: car}]}").find("needs a file"), std::string::npos);
+  EXPECT_NE(ErrorOf("{scale_factor: 1.0}").find("scale_factor must be > 1"), std::string::npos);
+  EXPECT_NE(ErrorOf("{fps: 3}").find("fps"), std::string::npos);
+  // A missing or corrupt cascade file fails at its entry, naming the file.
+  testing::TempDir dir;
+  const std::string missing = ErrorOf("{cascades: [{class: car, file: none.xml}]}",
+                                      (dir / "s.yaml").string());
+  EXPECT_NE(missing.find(":1:32: "), std::string::npos) << missing;  // at the file
+  EXPECT_NE(missing.find("none.xml"), std::string::npos) << missing;
+  {
+    std::ofstream(dir / "bad.xml") << "<?xml version=\"1.0\"?><opencv_storage><cascade>";
+  }
+  const std::string corrupt = ErrorOf("{cascades: [{class: car, file: bad.xml}]}",
+                                      (dir / "s.yaml").string());
+  EXPECT_NE(corrupt.find("bad.xml"), std::string::npos) << corrupt;
+}
+
+// The sensor examines frames 0, 3, 6 of its own robot's camera, in the tick they are
+// published, and reports what the detector finds on the frame's grey image. (That it finds
+// a rendered victim's face in a run is tests/run/scenario_run_test.cc's.)
+TEST(VisionSensorTest, DetectsOnEveryNthFrameOfItsOwnRobotsCameraInTheSameTick) {
+  cv::Mat rgb(300, 400, CV_8UC3);
+  cv::RNG noise(5);
+  noise.fill(rgb, cv::RNG::UNIFORM, 0, 256);
+  VisionOptions o;
+  o.every_n = 3;
+  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0}};  // every window
+  SensorBus bus;
+  VisionSensor vision(bus, "r1", 0.1, o);
+  std::vector<std::pair<SensorStamp, VisionDetections>> seen;
+  bus.Subscribe<VisionDetections>([&](const SensorStamp& s, const VisionDetections& d) {
+    seen.emplace_back(s, d);
+  });
+  for (long k = 0; k < 7; ++k) {
+    const double t = 0.1 * k;
+    CameraFrame f;
+    f.index = k;
+    f.frame.rgb = rgb;
+    CameraFrame other = f;
+    other.index = 0;  // another robot's frame 0 in every tick: never examined
+    bus.Publish(SensorStamp{t, "r1/camera", "camera", "r1"}, f);
+    bus.Publish(SensorStamp{t, "r2/camera", "camera", "r2"}, other);
+    SensorOutputs out(bus, {t, vision.name(), vision.kind(), vision.robot()});
+    vision.Update(nullptr, nullptr, t, out);
+    EXPECT_EQ(out.count(), k % 3 == 0 ? 1 : 0) << k;
+  }
+  // A frame published in an earlier tick is never examined late.
+  SensorOutputs late(bus, {0.75, vision.name(), vision.kind(), vision.robot()});
+  vision.Update(nullptr, nullptr, 0.75, late);
+  EXPECT_EQ(late.count(), 0);
+
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(vision.frames_examined(), 3);
+  cv::Mat grey;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  const CascadeDetector detector(LoadCascade(ShippedCascadeFile("face_frontal")));
+  const std::vector<Detection> expected = detector.DetectScored(grey, o.DetectFor(0));
+  for (size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].second.frame, static_cast<long>(3 * i));
+    EXPECT_DOUBLE_EQ(seen[i].first.t_s, 0.3 * i);  // the frame's own time
+    EXPECT_EQ(seen[i].first.robot, "r1");
+    EXPECT_EQ(seen[i].second.width, 400);
+    ASSERT_EQ(seen[i].second.detections.size(), expected.size());
+    for (size_t j = 0; j < expected.size(); ++j) {
+      EXPECT_EQ(seen[i].second.detections[j].cls, "face_frontal");
+      EXPECT_EQ(seen[i].second.detections[j].box, expected[j].box);
+      EXPECT_EQ(seen[i].second.detections[j].score, expected[j].score);
+    }
+  }
+  const auto j = ToJson(seen[1].second);
+  EXPECT_EQ(j["frame"], 3);
+  EXPECT_EQ(j["detections"].size(), expected.size());
+}
+
+}  // namespace
+}  // namespace mjr::sensor
