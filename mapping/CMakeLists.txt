@@ -1,4 +1,8 @@
-# mapping: localisation, tracks and maps built from detections and poses. It holds no
-# sources yet; the run layer links it so that its consumers attach below the run.
-add_library(mjrescue_mapping INTERFACE)
-target_link_libraries(mjrescue_mapping INTERFACE mjrescue_sim)
+# mapping: localisation of detections (range, bearing, world position); tracks and maps
+# build on it. Knows nothing of rendering.
+add_library(mjrescue_mapping
+  localisation.cc
+)
+mjrescue_module_headers(mjrescue_mapping mapping)
+target_compile_options(mjrescue_mapping PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(mjrescue_mapping PUBLIC mjrescue_sim Eigen3::Eigen)

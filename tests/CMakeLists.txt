@@ -21,6 +21,7 @@ target_compile_definitions(mjrescue_test_support PRIVATE
   MJRESCUE_BIN="$<TARGET_FILE:mjrescue>")
 
 add_subdirectory(sim)
+add_subdirectory(mapping)
 add_subdirectory(apps)
 add_subdirectory(run)
 add_subdirectory(scenes)

@@ -1,0 +1,1 @@
+mjrescue_test(mapping localisation_test LIBS mjrescue_mapping)
