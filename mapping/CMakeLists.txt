@@ -2,6 +2,7 @@
 # build on it. Knows nothing of rendering.
 add_library(mjrescue_mapping
   localisation.cc
+  tracker.cc
 )
 mjrescue_module_headers(mjrescue_mapping mapping)
 target_compile_options(mjrescue_mapping PRIVATE ${MJRESCUE_WARNINGS})

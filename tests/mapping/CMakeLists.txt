@@ -1,1 +1,2 @@
 mjrescue_test(mapping localisation_test LIBS mjrescue_mapping)
+mjrescue_test(mapping tracker_test LIBS mjrescue_mapping)
