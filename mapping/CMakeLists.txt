@@ -2,6 +2,7 @@
 # build on it. Knows nothing of rendering.
 add_library(mjrescue_mapping
   localisation.cc
+  scoring.cc
   tracker.cc
 )
 mjrescue_module_headers(mjrescue_mapping mapping)

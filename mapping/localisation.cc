@@ -101,12 +101,13 @@ struct ClassWidth {
   double width_m;
 };
 
-// Median over 80-104 generated positives of each class (train worlds, seed 21) of the
-// training box's width times the object's depth over the focal length (docs/mapping.md
-// gives the quartiles: within 10 % for faces and chairs, 0.46-1.35 m for plants).
+// Median over the detections of each shipped cascade that match a counted positive (IoU
+// >= 0.5; 47-83 per class, 80 positive images of the class's validation config, train
+// worlds, seed 21) of the detection box's width times the object's depth over the focal
+// length (docs/mapping.md gives the quartiles and the training boxes' figures).
 constexpr ClassWidth kWidths[] = {
-    {"face_frontal", 0.215}, {"face_left", 0.222}, {"face_right", 0.219}, {"face_lying", 0.206},
-    {"hand", 0.160},         {"chair", 0.662},     {"plant", 0.784},
+    {"face_frontal", 0.221}, {"face_left", 0.222}, {"face_right", 0.220}, {"face_lying", 0.218},
+    {"hand", 0.150},         {"chair", 0.685},     {"plant", 0.714},
 };
 
 }  // namespace

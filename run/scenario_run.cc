@@ -91,6 +91,14 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     }
   }
 
+  // Vision mapping: localise, track and score the vision sensors' detections.
+  bool vision = false;
+  for (const scenes::RobotConfig& rc : setup_.robots) {
+    for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors))
+      vision = vision || (type == "vision" && options_.render);
+  }
+  if (vision) vision_ = std::make_unique<VisionMapping>(loop_->bus(), setup_.robots, loop_->robots());
+
   // The run log is the first subscriber: one "sensor" record per published value.
   const sensor::SensorLogSink sink = [this](const SensorStamp& st, nlohmann::ordered_json data,
                                             const std::string& text) {
@@ -196,6 +204,13 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
                      {"sensors", counts},
                      {"log_lines", outcome.log_lines}};
   AtomicFileSet files(out_dir);
+  if (vision_) {
+    // Tracks scored against the objects the scene placed (static: their final positions).
+    const nlohmann::ordered_json objects =
+        vision_->Result(VisionMapping::TrueObjects(model_.get(), data_.get()));
+    outcome.summary["vision"] = VisionMapping::Totals(objects);
+    files.AddText("objects.json", objects.dump(1) + "\n");
+  }
   files.AddText("summary.json", outcome.summary.dump(2) + "\n");
   files.Commit();
   return outcome;

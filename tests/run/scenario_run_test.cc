@@ -249,6 +249,26 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
   }
   EXPECT_EQ(reports, 4);
   EXPECT_GE(faces, 3) << "the face was found in " << faces << " of 4 frames";
+  // Localised from the box width and tracked: one confirmed track, the victim found, and no
+  // false report. Seen from one pose only, its position is as good as the range from the
+  // box width: within 30 % of the 2.5 m to the head (docs/mapping.md: heads vary by up to
+  // 13 % with the victim's height, boxes by up to about 20 % around the head).
+  const auto objects = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "objects.json"));
+  bool listed = false;
+  for (const auto& o : objects["objects"]) {
+    if (o["name"] != "victim:1") continue;
+    listed = true;
+    EXPECT_TRUE(o["found"].get<bool>());
+    EXPECT_GT(o["in_view_frames"].get<int>(), 0);
+    EXPECT_LT(o.value("error_m", 99.0), 0.3 * 2.5);
+    EXPECT_EQ(o.value("confirmed_robot", ""), "a");
+  }
+  EXPECT_TRUE(listed);
+  EXPECT_TRUE(objects["false_tracks"].empty()) << objects.dump();
+  const auto summary = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "summary.json"));
+  EXPECT_EQ(summary["vision"]["victims"]["found"], 1);
+  EXPECT_EQ(testing::ReadFile(dir / "run1" / "objects.json"),
+            testing::ReadFile(dir / "run0" / "objects.json"));
 }
 
 TEST(ScenarioRunTest, BadPathThrowsBeforeAnyOutput) {

@@ -1,0 +1,43 @@
+#pragma once
+// Scoring tracks against ground truth: each true object is found when a confirmed track of
+// its family lies within the match radius (the dissertation placed victims "within 2
+// metres in most cases"); pairs are made greedily, nearest first, one track per object.
+// Confirmed tracks left over are false reports; unconfirmed ones are rejected candidates.
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "mapping/tracker.h"
+
+namespace mjr::mapping {
+
+/// A true object, as the scene places it.
+struct TrueObject {
+  std::string name;    ///< e.g. "victim:3"
+  std::string family;  ///< the track family it is found by, e.g. "face_frontal"
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< world plane, metres (a victim: its head)
+};
+
+struct ObjectScore {
+  std::string name, family;
+  bool found = false;
+  int track = 0;                 ///< id of the matched track, 0 = none
+  double confirmed_t_s = -1;     ///< time of the confirming sighting
+  std::string confirmed_robot;   ///< robot of the confirming sighting
+  double confirmed_range_m = 0;  ///< its camera's distance to the true object then
+  double error_m = 0;            ///< final track position to the true position
+};
+
+struct ScoreResult {
+  std::vector<ObjectScore> objects;  ///< in the order given
+  std::vector<int> false_tracks;     ///< confirmed tracks that matched nothing
+  int rejected = 0;                  ///< unconfirmed tracks
+};
+
+/// Matches `tracker`'s tracks to `truth` within `match_radius_m` (> 0).
+ScoreResult Score(const Tracker& tracker, const std::vector<TrueObject>& truth,
+                  double match_radius_m = 2.0);
+
+}  // namespace mjr::mapping
