@@ -76,7 +76,8 @@ VisionMapping::VisionMapping(SensorBus& bus, const std::vector<scenes::RobotConf
       } else if ((o.cls == "chair" || o.cls == "plant") && !o.part) {
         key = o.name;
       }
-      if (key.empty() || o.bbox_visible.w < kMinViewPx) continue;
+      // In view when the square box a detector would need around it fits its windows.
+      if (key.empty() || std::max(o.bbox_visible.w, o.bbox_visible.h) < kMinViewPx) continue;
       auto [it, fresh] = in_view_.try_emplace(key, 0, o.distance_m);
       ++it->second.first;
       it->second.second = std::min(it->second.second, o.distance_m);

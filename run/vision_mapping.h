@@ -44,7 +44,8 @@ class VisionMapping {
   mapping::Tracker tracker_;
   long detections_ = 0;
   /// By object name: frames (over all cameras) whose labels show its head or hand, or the
-  /// object, at least 20 pixels wide, and the nearest such view's distance.
+  /// object, with a visible box at least 20 pixels on its longer side, and the nearest such
+  /// view's distance.
   std::map<std::string, std::pair<long, double>> in_view_;
 };
 

@@ -140,32 +140,29 @@ VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node e = list[i];
       VisionCascade c;
-      if (e.IsScalar()) {
-        c.cls = reader.String(e);
+      // A shipped class without a file: its file and the parameters it was scored with.
+      auto shipped = [&](const std::string& hint) {
         const ShippedCascade* s = FindShipped(c.cls);
         reader.Require(s != nullptr, e,
-                       "'" + c.cls + "' is not a shipped cascade (" + ShippedNames() +
-                           "); give {class, file} for another cascade");
+                       "'" + c.cls + "' is not a shipped cascade (" + ShippedNames() + ")" + hint);
         c.file = ShippedCascadeFile(c.cls);
         c.scale_factor = s->scale_factor;
         c.min_neighbors = s->min_neighbors;
+      };
+      if (e.IsScalar()) {
+        c.cls = reader.String(e);
+        shipped("; give {class, file} for another cascade");
       } else {
         const YamlMap em =
             reader.Map(e, "cascades entry", {"class", "file", "scale_factor", "min_neighbors"});
         reader.Require(em.Has("class"), e, "a cascades entry needs a class");
         c.cls = reader.String(em["class"], "class");
         reader.Require(IsClassName(c.cls), em["class"], "class must be of a-z, 0-9 and _");
-        const ShippedCascade* s = FindShipped(c.cls);
         if (em.Has("file")) {
           const std::filesystem::path f = reader.String(em["file"], "file");
           c.file = f.is_absolute() || base.empty() ? f : base / f;
         } else {
-          reader.Require(s != nullptr, e,
-                         "'" + c.cls + "' is not a shipped cascade (" + ShippedNames() +
-                             "): the entry needs a file");
-          c.file = ShippedCascadeFile(c.cls);
-          c.scale_factor = s->scale_factor;
-          c.min_neighbors = s->min_neighbors;
+          shipped(": the entry needs a file");
         }
         if (em.Has("scale_factor")) {
           c.scale_factor = em.Double("scale_factor", 1.2);

@@ -29,14 +29,25 @@ Geom Box(const std::string& name, Eigen::Vector3d pos, std::vector<double> size)
   return g;
 }
 
-// A floor, a wall across the far end, and a standing victim (prefixed part names).
-scenes::MjcfDocument Doc() {
+// A floor and a sun.
+scenes::MjcfDocument Floor() {
   scenes::MjcfDocument doc;
   Geom floor;
   floor.name = "floor";
   floor.type = "plane";
   floor.size = {20, 20, 0.1};
   doc.worldbody.geoms.push_back(floor);
+  scenes::Light l;
+  l.name = "sun";
+  l.directional = true;
+  l.pos = Eigen::Vector3d(0, 0, 10);
+  doc.worldbody.lights.push_back(l);
+  return doc;
+}
+
+// The floor, a wall across the far end, and a standing victim (prefixed part names).
+scenes::MjcfDocument Doc() {
+  scenes::MjcfDocument doc = Floor();
   doc.worldbody.geoms.push_back(Box("wall", {8, 0, 1}, {0.1, 5, 1}));
   Body v;
   v.name = "victim:1";
@@ -50,11 +61,6 @@ scenes::MjcfDocument Doc() {
   v.geoms.push_back(Box("victim:1/chest", {0, 0, 0.78}, {0.12, 0.2, 0.23}));
   v.geoms.push_back(Box("victim:1/pelvis", {0, 0, 0.45}, {0.12, 0.17, 0.1}));
   doc.worldbody.children.push_back(v);
-  scenes::Light l;
-  l.name = "sun";
-  l.directional = true;
-  l.pos = Eigen::Vector3d(0, 0, 10);
-  doc.worldbody.lights.push_back(l);
   return doc;
 }
 
@@ -166,17 +172,7 @@ TEST(ScenarioRunTest, CamerasRenderAtTenHertzWithLabels) {
 TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
   auto& gl = testing::Gl();
   (void)gl;
-  scenes::MjcfDocument doc;
-  Geom floor;
-  floor.name = "floor";
-  floor.type = "plane";
-  floor.size = {20, 20, 0.1};
-  doc.worldbody.geoms.push_back(floor);
-  scenes::Light l;
-  l.name = "sun";
-  l.directional = true;
-  l.pos = Eigen::Vector3d(0, 0, 10);
-  doc.worldbody.lights.push_back(l);
+  scenes::MjcfDocument doc = Floor();
   Rng rng = Rng::Derive(3, "vision_run_test");
   scenes::AssetOptions vo;
   vo.variant = "sitting";
