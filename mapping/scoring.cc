@@ -6,6 +6,13 @@
 
 namespace mjr::mapping {
 
+double TrueObject::DistanceTo(const Eigen::Vector2d& p) const {
+  if (parts.empty()) return (p - p_W).norm();
+  double best = (p - parts.front()).norm();
+  for (const Eigen::Vector2d& q : parts) best = std::min(best, (p - q).norm());
+  return best;
+}
+
 ScoreResult Score(const Tracker& tracker, const std::vector<TrueObject>& truth,
                   double match_radius_m) {
   if (!(match_radius_m > 0)) throw std::invalid_argument("score: match radius must be > 0");
@@ -16,7 +23,7 @@ ScoreResult Score(const Tracker& tracker, const std::vector<TrueObject>& truth,
   for (size_t o = 0; o < truth.size(); ++o) {
     for (size_t t = 0; t < tracks.size(); ++t) {
       if (!tracks[t].confirmed || tracks[t].family != truth[o].family) continue;
-      const double d = (tracks[t].p_W - truth[o].p_W).norm();
+      const double d = truth[o].DistanceTo(tracks[t].p_W);
       if (d <= match_radius_m) pairs.emplace_back(d, o, t);
     }
   }
@@ -40,13 +47,17 @@ ScoreResult Score(const Tracker& tracker, const std::vector<TrueObject>& truth,
     // The confirming sighting is the confirm_after-th.
     const Sighting& c = track.sightings.at(static_cast<size_t>(tracker.options().confirm_after) - 1);
     s.confirmed_robot = c.robot;
-    s.confirmed_range_m = (c.camera_W - truth[o].p_W).norm();
+    s.confirmed_range_m = truth[o].DistanceTo(c.camera_W);
   }
   for (size_t t = 0; t < tracks.size(); ++t) {
     if (!tracks[t].confirmed) {
       ++r.rejected;
     } else if (!used[t]) {
-      r.false_tracks.push_back(tracks[t].id);
+      bool near = false;
+      for (const TrueObject& o : truth) {
+        near = near || (o.family == tracks[t].family && o.DistanceTo(tracks[t].p_W) <= match_radius_m);
+      }
+      (near ? r.duplicate_tracks : r.false_tracks).push_back(tracks[t].id);
     }
   }
   return r;

@@ -2,7 +2,8 @@
 // Scoring tracks against ground truth: each true object is found when a confirmed track of
 // its family lies within the match radius (the dissertation placed victims "within 2
 // metres in most cases"); pairs are made greedily, nearest first, one track per object.
-// Confirmed tracks left over are false reports; unconfirmed ones are rejected candidates.
+// Confirmed tracks left over are duplicates when they lie within the radius of an object
+// of their family, false reports otherwise; unconfirmed ones are rejected candidates.
 
 #include <Eigen/Core>
 
@@ -18,6 +19,12 @@ struct TrueObject {
   std::string name;    ///< e.g. "victim:3"
   std::string family;  ///< the track family it is found by, e.g. "face_frontal"
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< world plane, metres (a victim: its head)
+  /// Where its parts are (a victim's part centres); empty = p_W alone. A track's distance
+  /// to the object is to the nearest of them, so that a face near the head and a
+  /// VictimSensor cluster near the chest score alike.
+  std::vector<Eigen::Vector2d> parts;
+  /// Distance from `p` to the nearest of parts (or to p_W).
+  double DistanceTo(const Eigen::Vector2d& p) const;
 };
 
 struct ObjectScore {
@@ -32,8 +39,13 @@ struct ObjectScore {
 
 struct ScoreResult {
   std::vector<ObjectScore> objects;  ///< in the order given
-  std::vector<int> false_tracks;     ///< confirmed tracks that matched nothing
-  int rejected = 0;                  ///< unconfirmed tracks
+  /// Confirmed tracks that matched nothing and lie within the radius of no object of their
+  /// family: false reports.
+  std::vector<int> false_tracks;
+  /// Confirmed tracks that matched nothing but lie within the radius of an object of their
+  /// family another track found (a second cluster on one victim): neither found nor false.
+  std::vector<int> duplicate_tracks;
+  int rejected = 0;  ///< unconfirmed tracks
 };
 
 /// Matches `tracker`'s tracks to `truth` within `match_radius_m` (> 0).

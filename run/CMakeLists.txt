@@ -1,7 +1,7 @@
 # run: one scenario run from file to log and summary, above sensors and mapping.
 add_library(mjrescue_run
   scenario_run.cc
-  vision_mapping.cc
+  object_mapping.cc
 )
 mjrescue_module_headers(mjrescue_run run)
 target_compile_options(mjrescue_run PRIVATE ${MJRESCUE_WARNINGS})

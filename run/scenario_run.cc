@@ -91,13 +91,18 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     }
   }
 
-  // Vision mapping: localise, track and score the vision sensors' detections.
-  bool vision = false;
+  // Object mapping: localise, track and score both victim sensors' outputs.
+  bool vision = false, victim_sensor = false;
   for (const scenes::RobotConfig& rc : setup_.robots) {
-    for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors))
+    for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors)) {
       vision = vision || (type == "vision" && options_.render);
+      victim_sensor = victim_sensor || type == "victim_sensor";
+    }
   }
-  if (vision) vision_ = std::make_unique<VisionMapping>(loop_->bus(), setup_.robots, loop_->robots());
+  if (vision || victim_sensor) {
+    mapping_ = std::make_unique<ObjectMapping>(loop_->bus(), setup_.robots, loop_->robots(),
+                                               vision, victim_sensor);
+  }
 
   // The run log is the first subscriber: one "sensor" record per published value.
   const sensor::SensorLogSink sink = [this](const SensorStamp& st, nlohmann::ordered_json data,
@@ -204,12 +209,13 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
                      {"sensors", counts},
                      {"log_lines", outcome.log_lines}};
   AtomicFileSet files(out_dir);
-  if (vision_) {
+  if (mapping_) {
     // Tracks scored against the objects the scene placed (static: their final positions).
     const nlohmann::ordered_json objects =
-        vision_->Result(VisionMapping::TrueObjects(model_.get(), data_.get()));
-    outcome.summary["vision"] = VisionMapping::Totals(objects);
+        mapping_->Result(ObjectMapping::TrueObjects(model_.get(), data_.get()));
+    outcome.summary["objects"] = ObjectMapping::Totals(objects);
     files.AddText("objects.json", objects.dump(1) + "\n");
+    files.AddText("comparison.md", ObjectMapping::ComparisonMarkdown(objects));
   }
   files.AddText("summary.json", outcome.summary.dump(2) + "\n");
   files.Commit();

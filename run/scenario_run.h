@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run/vision_mapping.h"
+#include "run/object_mapping.h"
 #include "scenes/mjcf.h"
 #include "scenes/robots_config.h"
 #include "sensor/sensor_registry.h"
@@ -85,7 +85,7 @@ class ScenarioRun {
   MjDataPtr data_;
   std::unique_ptr<SimLoop> loop_;
   RunLog* log_ = nullptr;  // the log Run() writes, for the sensor-record subscriber
-  std::unique_ptr<VisionMapping> vision_;  // when a vision sensor is mounted
+  std::unique_ptr<ObjectMapping> mapping_;  // when a vision or VictimSensor is mounted
 };
 
 /// Adds each robot's body (scenes/robot_asset.h) to `doc` at its start pose.

@@ -123,14 +123,7 @@ SensorType VictimSensorType() {
   t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
     bus.Subscribe<VictimReport>([sink](const SensorStamp& s, const VictimReport& report) {
       nlohmann::ordered_json j = ToJson(report);
-      const Eigen::Isometry3d& X_WS = report.X_WS;
-      const Eigen::Quaterniond q(X_WS.linear());
-      j["X_WS"] = {{"p",
-                    {RoundTo(X_WS.translation().x(), 1e-4), RoundTo(X_WS.translation().y(), 1e-4),
-                     RoundTo(X_WS.translation().z(), 1e-4)}},
-                   {"q_wxyz",
-                    {RoundTo(q.w(), 1e-6), RoundTo(q.x(), 1e-6), RoundTo(q.y(), 1e-6),
-                     RoundTo(q.z(), 1e-6)}}};
+      j["X_WS"] = PoseJson(report.X_WS);
       sink(s, std::move(j), ToSenMessage(report));
     });
   };
@@ -149,12 +142,23 @@ std::string ToConfMessage(const VictimSensorOptions& c) {
          Fixed(c.vfov_deg * kDegToRad, 4) + "}";
 }
 
+nlohmann::ordered_json PoseJson(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return {{"p",
+           {RoundTo(X.translation().x(), 1e-4), RoundTo(X.translation().y(), 1e-4),
+            RoundTo(X.translation().z(), 1e-4)}},
+          {"q_wxyz",
+           {RoundTo(q.w(), 1e-6), RoundTo(q.x(), 1e-6), RoundTo(q.y(), 1e-6), RoundTo(q.z(), 1e-6)}}};
+}
+
 nlohmann::ordered_json ToJson(const VictimReport& r) {
   nlohmann::ordered_json parts = nlohmann::ordered_json::array();
   for (const VictimPart& p : r.parts) {
     parts.push_back(
         {{"name", p.name},
-         {"p_S", {RoundTo(p.p_S.x(), 1e-4), RoundTo(p.p_S.y(), 1e-4), RoundTo(p.p_S.z(), 1e-4)}}});
+         {"p_S", {RoundTo(p.p_S.x(), 1e-4), RoundTo(p.p_S.y(), 1e-4), RoundTo(p.p_S.z(), 1e-4)}},
+         {"t", RoundTo(p.t_s, 1e-6)},
+         {"X_WS", PoseJson(p.X_WS)}});
   }
   return {{"name", r.sensor_name},
           {"status", r.parts.empty() ? "NoVictims" : "Victims"},
@@ -242,22 +246,22 @@ Eigen::Isometry3d VictimSensor::SensorPose(const mjData* d) const {
 }
 
 void VictimSensor::AddHit(int instance, const std::string& name, const std::string& side, int geom,
-                          const Eigen::Vector3d& p_S, bool exact) {
+                          const Eigen::Vector3d& c_W, bool exact, const Eigen::Isometry3d& X_WS,
+                          double t_s) {
   for (Hit& h : cycle_) {
     if (h.instance == instance && h.name == name && h.side == side) {
       if (std::find(h.geoms.begin(), h.geoms.end(), geom) == h.geoms.end()) {
         h.geoms.push_back(geom);
-        h.p_S.push_back(p_S);
+        h.p_S.push_back(h.X_WS.inverse() * c_W);  // in the frame of the part's first hit
       }
       return;
     }
   }
-  cycle_.push_back({instance, name, side, {p_S}, {geom}, exact});
+  cycle_.push_back({instance, name, side, {X_WS.inverse() * c_W}, {geom}, exact, t_s, X_WS});
 }
 
-void VictimSensor::ScanPhase(const mjModel* m, const mjData* d, int phase) {
+void VictimSensor::ScanPhase(const mjModel* m, const mjData* d, int phase, double t_s) {
   const Eigen::Isometry3d X_WS = SensorPose(d);
-  const Eigen::Isometry3d X_SW = X_WS.inverse();
   last_false_alarms_.clear();
   std::vector<char> decided(index_.instances().size(), 0);  // false alarms, this phase
   for (const auto& [yaw_deg, pitch_deg] : PhaseAngles(config_, phase)) {
@@ -271,9 +275,10 @@ void VictimSensor::ScanPhase(const mjModel* m, const mjData* d, int phase) {
     const int inst = index_.geom_instance(hit.geom);
     if (inst < 0) continue;
     const mjtNum* c = d->geom_xpos + 3 * hit.geom;
-    const Eigen::Vector3d centre_S = X_SW * Eigen::Vector3d(c[0], c[1], c[2]);
+    const Eigen::Vector3d centre_W(c[0], c[1], c[2]);
     if (instance_kind_[inst] == kVictim) {
-      AddHit(inst, geom_generic_[hit.geom], geom_side_[hit.geom], hit.geom, centre_S, false);
+      AddHit(inst, geom_generic_[hit.geom], geom_side_[hit.geom], hit.geom, centre_W, false, X_WS,
+             t_s);
     } else if (instance_kind_[inst] == kFalseAlarm && !decided[inst]) {
       // Suppressed when |d t| <= sigma R / 3 with t ~ N(0, sigma); ignored for the rest of
       // the phase either way.
@@ -284,8 +289,8 @@ void VictimSensor::ScanPhase(const mjModel* m, const mjData* d, int phase) {
       if (reported) {
         const int body = index_.instances()[inst].body_id;
         const mjtNum* b = d->xpos + 3 * body;
-        AddHit(inst, false_alarm_type_[inst], "", -1, X_SW * Eigen::Vector3d(b[0], b[1], b[2]),
-               false);
+        AddHit(inst, false_alarm_type_[inst], "", -1, Eigen::Vector3d(b[0], b[1], b[2]), false,
+               X_WS, t_s);
       }
     }
   }
@@ -294,7 +299,8 @@ void VictimSensor::ScanPhase(const mjModel* m, const mjData* d, int phase) {
     for (size_t i = 0; i < instance_kind_.size(); ++i) {
       if (instance_kind_[i] != kCar) continue;
       const mjtNum* b = d->xpos + 3 * index_.instances()[i].body_id;
-      AddHit(static_cast<int>(i), "Head", "", -1, X_SW * Eigen::Vector3d(b[0], b[1], b[2]), true);
+      AddHit(static_cast<int>(i), "Head", "", -1, Eigen::Vector3d(b[0], b[1], b[2]), true, X_WS,
+             t_s);
     }
   }
 }
@@ -314,7 +320,7 @@ VictimReport VictimSensor::FinishCycle(double t_s) {
       }
       sum += q;
     }
-    report.parts.push_back({h.name, sum / static_cast<double>(h.p_S.size())});
+    report.parts.push_back({h.name, sum / static_cast<double>(h.p_S.size()), h.t_s, h.X_WS});
   }
   cycle_.clear();
   return report;
@@ -323,7 +329,7 @@ VictimReport VictimSensor::FinishCycle(double t_s) {
 void VictimSensor::Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) {
   const int phase = static_cast<int>(phase_count_ % 4);
   ++phase_count_;
-  ScanPhase(m, d, phase);
+  ScanPhase(m, d, phase, t_s);
   if (phase != 3) return;
   VictimReport report = FinishCycle(t_s);
   report.X_WS = SensorPose(d);

@@ -51,7 +51,12 @@ struct VictimSensorOptions {
 /// One entry of a report: a generic part name and its noisy location.
 struct VictimPart {
   std::string name;  ///< Head, Arm, Hand, Chest, Pelvis, Leg, Foot, ...
-  Eigen::Vector3d p_S = Eigen::Vector3d::Zero();  ///< location in S, metres (noisy)
+  /// Location in S, metres (noisy), in the sensor frame of the phase whose ray first hit
+  /// the part (up to three phases, 0.6 s by default, before the report): X_WS below.
+  Eigen::Vector3d p_S = Eigen::Vector3d::Zero();
+  double t_s = 0;  ///< simulation time of that phase
+  /// Pose of that phase's sensor frame in W (true pose): p_W = X_WS * p_S.
+  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
 };
 
 /// One report (one cycle of four phases).
@@ -72,8 +77,11 @@ std::string ToSenMessage(const VictimReport& report);
 /// {HorizontalFOV rad} {VerticalFOV rad}" (range in metres, FOVs in radians, 4 decimals).
 std::string ToConfMessage(const VictimSensorOptions& config);
 
-/// Structured form of a report for the run log.
+/// Structured form of a report for the run log: {name, status, parts: [{name, p_S, t,
+/// X_WS}]} (each part with the time and sensor pose of the phase it was located in).
 nlohmann::ordered_json ToJson(const VictimReport& report);
+/// {p: [x, y, z] (1e-4 m), q_wxyz: [w, x, y, z] (1e-6)}.
+nlohmann::ordered_json PoseJson(const Eigen::Isometry3d& X);
 
 /// Generic name of a victim part geom (its part name, e.g. "upper_arm_left"): Head, Arm
 /// (upper/lower arm, forearm), Hand, Chest (chest, torso), Pelvis, Leg (thigh, calf,
@@ -111,8 +119,8 @@ class VictimSensor : public Sensor {
   /// otherwise nothing.
   void Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) override;
 
-  /// Casts phase `phase` (0..3) into the current cycle.
-  void ScanPhase(const mjModel* m, const mjData* d, int phase);
+  /// Casts phase `phase` (0..3), at simulation time t_s, into the current cycle.
+  void ScanPhase(const mjModel* m, const mjData* d, int phase, double t_s = 0);
   /// Ends the cycle: draws the noise, returns the report and clears the cycle.
   VictimReport FinishCycle(double t_s);
 
@@ -133,12 +141,15 @@ class VictimSensor : public Sensor {
   struct Hit {
     int instance = -1;
     std::string name, side;
-    std::vector<Eigen::Vector3d> p_S;  // exact centres of the distinct geoms hit
+    std::vector<Eigen::Vector3d> p_S;  // exact centres of the distinct geoms hit, in X_WS's S
     std::vector<int> geoms;
     bool exact = false;  // sedan quirk: no noise
+    double t_s = 0;      // phase of the first hit, and its sensor pose
+    Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
   };
+  /// `c_W`: the point in W; it is kept in the frame of the phase that first hit the part.
   void AddHit(int instance, const std::string& name, const std::string& side, int geom,
-              const Eigen::Vector3d& p_S, bool exact);
+              const Eigen::Vector3d& c_W, bool exact, const Eigen::Isometry3d& X_WS, double t_s);
 
   const mjModel* model_;
   int camera_;

@@ -37,9 +37,9 @@ TEST(ScoringTest, MatchesConfirmedTracksNearestFirstAndCountsTheRest) {
   tracker.Add(Seen("face_frontal", 6, "r1", {0, 5}, {3, 5}));
   ASSERT_EQ(tracker.tracks().size(), 4u);
 
-  const std::vector<TrueObject> truth = {{"victim:1", "face_frontal", {5, 0}},
-                                         {"victim:2", "face_frontal", {3, 5.2}},
-                                         {"chair:1", "chair", {5, 0.6}}};
+  const std::vector<TrueObject> truth = {{"victim:1", "face_frontal", {5, 0}, {}},
+                                         {"victim:2", "face_frontal", {3, 5.2}, {}},
+                                         {"chair:1", "chair", {5, 0.6}, {}}};
   const ScoreResult r = Score(tracker, truth);
   ASSERT_EQ(r.objects.size(), 3u);
   EXPECT_TRUE(r.objects[0].found);
@@ -60,15 +60,41 @@ TEST(ScoringTest, MatchesConfirmedTracksNearestFirstAndCountsTheRest) {
   EXPECT_THROW(Score(tracker, truth, 0), std::invalid_argument);
 }
 
+TEST(ScoringTest, DistancesAreToTheNearestPart) {
+  Tracker tracker;
+  for (int i = 0; i < 3; ++i) tracker.Add(Seen("victim_sensor", i, "r1", {0, 0}, {4, 1}));
+  // A lying victim: head at (4, -1), chest at (4, 0.5), feet at (4, 2): the track at (4, 1)
+  // is 2 m from the head but 0.5 m from the chest.
+  TrueObject v{"victim:1", "victim_sensor", {4, -1}, {{4, -1}, {4, 0.5}, {4, 2}}};
+  EXPECT_NEAR(v.DistanceTo({4, 1}), 0.5, 1e-12);
+  const ScoreResult r = Score(tracker, {v}, 0.6);
+  EXPECT_TRUE(r.objects[0].found);
+  EXPECT_NEAR(r.objects[0].error_m, 0.5, 1e-9);
+  // The confirming camera at (0, 0) is sqrt(16.25) m from the chest, its nearest part.
+  EXPECT_NEAR(r.objects[0].confirmed_range_m, std::sqrt(16.25), 1e-9);
+}
+
 TEST(ScoringTest, OneTrackFindsOneObjectOnly) {
   Tracker tracker;
   for (int i = 0; i < 3; ++i) tracker.Add(Seen("hand", i, "r1", {0, 0}, {4, 0}));
   // Two hands 0.4 and 0.5 m from the one track: the nearer is found, the other missed.
   const ScoreResult r =
-      Score(tracker, {{"a", "hand", {4.5, 0}}, {"b", "hand", {4, 0.4}}});
+      Score(tracker, {{"a", "hand", {4.5, 0}, {}}, {"b", "hand", {4, 0.4}, {}}});
   EXPECT_FALSE(r.objects[0].found);
   EXPECT_TRUE(r.objects[1].found);
   EXPECT_TRUE(r.false_tracks.empty());
+}
+
+TEST(ScoringTest, ASecondTrackOnAFoundObjectIsADuplicateNotAFalseReport) {
+  Tracker tracker;
+  for (int i = 0; i < 3; ++i) tracker.Add(Seen("victim_sensor", i, "r1", {0, 0}, {4, 0}));
+  for (int i = 0; i < 3; ++i) tracker.Add(Seen("victim_sensor", i, "r1", {0, 0}, {4, 1.5}));
+  for (int i = 0; i < 3; ++i) tracker.Add(Seen("victim_sensor", i, "r1", {0, 0}, {4, 6}));
+  ASSERT_EQ(tracker.tracks().size(), 3u);
+  const ScoreResult r = Score(tracker, {{"v", "victim_sensor", {4, 0.2}, {}}});
+  EXPECT_EQ(r.objects[0].track, 1);
+  EXPECT_EQ(r.duplicate_tracks, std::vector<int>{2});  // 1.3 m from the victim
+  EXPECT_EQ(r.false_tracks, std::vector<int>{3});      // 5.8 m from it
 }
 
 }  // namespace

@@ -140,6 +140,20 @@ TEST(ScenarioRunTest, LogsPosesSensorsAndCollisionsDeterministically) {
     }
   }
   EXPECT_TRUE(head_seen);  // robot a drives towards the victim 4 m ahead
+  // The VictimSensor's parts, placed from their phases' poses and clustered as vision's
+  // detections are: the victim found, within the sensor's noise (5 % of a 1-4 m range per
+  // axis, averaged over parts and reports), and no camera, so no vision section.
+  const auto objects = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "objects.json"));
+  EXPECT_FALSE(objects.contains("vision"));
+  ASSERT_TRUE(objects.contains("victim_sensor"));
+  ASSERT_EQ(objects["victim_sensor"]["objects"].size(), 1u);
+  const auto& v = objects["victim_sensor"]["objects"][0];
+  EXPECT_EQ(v["name"], "victim:1");
+  EXPECT_TRUE(v["found"].get<bool>());
+  EXPECT_LT(v.value("error_m", 99.0), 0.3);
+  EXPECT_TRUE(objects["victim_sensor"]["false_tracks"].empty());
+  EXPECT_EQ(objects["comparison"][0]["victim"], "victim:1");
+  EXPECT_NE(testing::ReadFile(dir / "run0" / "comparison.md").find("| victim:1 |"), std::string::npos);
 }
 
 TEST(ScenarioRunTest, CamerasRenderAtTenHertzWithLabels) {
@@ -249,7 +263,9 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
   // false report. Seen from one pose only, its position is as good as the range from the
   // box width: within 30 % of the 2.5 m to the head (docs/mapping.md: heads vary by up to
   // 13 % with the victim's height, boxes by up to about 20 % around the head).
-  const auto objects = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "objects.json"));
+  const auto all = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "objects.json"));
+  const auto& objects = all["vision"];
+  EXPECT_FALSE(all.contains("victim_sensor"));  // none mounted
   bool listed = false;
   for (const auto& o : objects["objects"]) {
     if (o["name"] != "victim:1") continue;
@@ -262,7 +278,7 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
   EXPECT_TRUE(listed);
   EXPECT_TRUE(objects["false_tracks"].empty()) << objects.dump();
   const auto summary = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "summary.json"));
-  EXPECT_EQ(summary["vision"]["victims"]["found"], 1);
+  EXPECT_EQ(summary["objects"]["vision"]["victims"]["found"], 1);
   EXPECT_EQ(testing::ReadFile(dir / "run1" / "objects.json"),
             testing::ReadFile(dir / "run0" / "objects.json"));
 }

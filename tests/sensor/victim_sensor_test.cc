@@ -99,6 +99,48 @@ TEST(VictimSensorTest, VictimAt3mIsReportedWithItsHead) {
   }
 }
 
+// The fan pans 20 degrees between the first phase and the rest of the cycle: each part is
+// located in the frame of the phase that first hit it, and carries that phase's pose and
+// time, so X_WS(part) * p_S is the part's centre; the report-time pose would misplace it.
+TEST(VictimSensorTest, PartsCarryThePoseOfThePhaseThatLocatedThem) {
+  VictimSensorOptions c;
+  c.sigma = 0;
+  Fixture f(Standing(1, 3, 0), c);
+  f.sensor->ScanPhase(f.model.get(), f.data.get(), 0, 0.2);
+  const Eigen::Isometry3d first = f.sensor->SensorPose(f.data.get());
+  // Turn the camera 20 degrees to the left (about the world z axis) for phases 1-3.
+  const double a = 20 * M_PI / 180;
+  Eigen::Quaterniond q0(f.model->cam_quat[0], f.model->cam_quat[1], f.model->cam_quat[2],
+                        f.model->cam_quat[3]);
+  const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ())) * q0;
+  f.model->cam_quat[0] = q.w();
+  f.model->cam_quat[1] = q.x();
+  f.model->cam_quat[2] = q.y();
+  f.model->cam_quat[3] = q.z();
+  mj_forward(f.model.get(), f.data.get());
+  for (int p = 1; p < 4; ++p) f.sensor->ScanPhase(f.model.get(), f.data.get(), p, 0.2 * (p + 1));
+  const VictimReport r = f.sensor->FinishCycle(0.8);
+  const Eigen::Isometry3d last = f.sensor->SensorPose(f.data.get());
+  ASSERT_FALSE(r.parts.empty());
+  // The victim 3 m ahead lies within 20 degrees of the first fan's centre: phase 0 (the
+  // first, at t = 0.2) hits the head.
+  bool head = false;
+  for (const VictimPart& p : r.parts) {
+    if (p.name != "Head") continue;
+    head = true;
+    EXPECT_DOUBLE_EQ(p.t_s, 0.2);
+    EXPECT_TRUE(p.X_WS.isApprox(first));
+    EXPECT_NEAR(((p.X_WS * p.p_S) - Eigen::Vector3d(3, 0, 1.1)).norm(), 0, 1e-9);
+    // With the report-time pose the head would be 2 * 3.0 * sin(10 deg) = 1.04 m off.
+    EXPECT_NEAR(((last * p.p_S) - Eigen::Vector3d(3, 0, 1.1)).norm(), 2 * 3.0 * std::sin(a / 2),
+                1e-6);
+  }
+  EXPECT_TRUE(head);
+  const auto j = ToJson(r);
+  EXPECT_EQ(j["parts"][0]["t"], r.parts[0].t_s);
+  EXPECT_EQ(j["parts"][0]["X_WS"]["p"].size(), 3u);
+}
+
 TEST(VictimSensorTest, VictimBehindAWallIsNotReported) {
   Fixture f(Standing(1, 3, 0) + R"(<geom name="wall" type="box" pos="1.5 0 1" size="0.05 3 2"/>)");
   const VictimReport r = f.Cycle();
