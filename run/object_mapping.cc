@@ -226,7 +226,7 @@ nlohmann::ordered_json ObjectMapping::Result(const std::vector<mapping::TrueObje
       if (!out.contains(sensor)) continue;
       for (const auto& o : out[sensor]["objects"]) {
         if (o["name"] != v.name) continue;
-        if (std::string(sensor) == "vision") row["in_view_frames"] = o["in_view_frames"];
+        row["in_view_frames"] = o["in_view_frames"];  // the same in every section
         row[sensor] = entry(o);
       }
     }

@@ -153,6 +153,8 @@ TEST(ScenarioRunTest, LogsPosesSensorsAndCollisionsDeterministically) {
   EXPECT_LT(v.value("error_m", 99.0), 0.3);
   EXPECT_TRUE(objects["victim_sensor"]["false_tracks"].empty());
   EXPECT_EQ(objects["comparison"][0]["victim"], "victim:1");
+  EXPECT_EQ(objects["comparison"][0]["in_view_frames"], 0);  // no camera: never in view
+  EXPECT_TRUE(objects["comparison"][0]["victim_sensor"]["found"].get<bool>());
   EXPECT_NE(testing::ReadFile(dir / "run0" / "comparison.md").find("| victim:1 |"), std::string::npos);
 }
 
