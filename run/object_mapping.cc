@@ -348,4 +348,38 @@ std::string ObjectMapping::ComparisonMarkdown(const nlohmann::ordered_json& resu
   return md;
 }
 
+std::string ObjectMapping::ComparisonCsv(const nlohmann::ordered_json& result) {
+  std::vector<std::string> sensors;
+  for (const char* sensor : {"vision", "victim_sensor"}) {
+    if (result.contains(sensor)) sensors.push_back(sensor);
+  }
+  std::string csv = "victim,in_view_frames";
+  for (const std::string& s : sensors) {
+    for (const char* f : {"found", "confirmed_t", "robot", "range_m", "error_m"}) csv += "," + s + "_" + f;
+  }
+  csv += "\n";
+  for (const auto& row : result["comparison"]) {
+    csv += row["victim"].get<std::string>() + "," + std::to_string(row.value("in_view_frames", 0L));
+    for (const std::string& s : sensors) {
+      const auto& e = row[s];
+      const bool found = e["found"].get<bool>();
+      csv += std::string(",") + (found ? "true" : "false");
+      if (!found) {
+        csv += ",,,,";
+        continue;
+      }
+      csv += "," + Fixed(e["confirmed_t"].get<double>(), 3) + "," + e["robot"].get<std::string>() + "," +
+             Fixed(e["range_m"].get<double>(), 3) + "," + Fixed(e["error_m"].get<double>(), 3);
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+nlohmann::ordered_json ObjectMapping::ComparisonJson(const nlohmann::ordered_json& result) {
+  return {{"match_radius_m", result["match_radius_m"]},
+          {"victims", result["comparison"]},
+          {"totals", Totals(result)}};
+}
+
 }  // namespace mjr::run

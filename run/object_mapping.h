@@ -46,6 +46,11 @@ class ObjectMapping {
   /// range of the first confirmed detection and the final position error of each sensor,
   /// the better one starred; totals below.
   static std::string ComparisonMarkdown(const nlohmann::ordered_json& result);
+  /// The same as CSV: victim, in_view_frames, then per mounted sensor found, confirmed_t,
+  /// robot, range_m, error_m (empty where not found).
+  static std::string ComparisonCsv(const nlohmann::ordered_json& result);
+  /// comparison.json: {"match_radius_m", "victims": [the comparison rows], "totals"}.
+  static nlohmann::ordered_json ComparisonJson(const nlohmann::ordered_json& result);
 
  private:
   nlohmann::ordered_json Section(const mapping::Tracker& tracker,

@@ -216,6 +216,8 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
     outcome.summary["objects"] = ObjectMapping::Totals(objects);
     files.AddText("objects.json", objects.dump(1) + "\n");
     files.AddText("comparison.md", ObjectMapping::ComparisonMarkdown(objects));
+    files.AddText("comparison.csv", ObjectMapping::ComparisonCsv(objects));
+    files.AddText("comparison.json", ObjectMapping::ComparisonJson(objects).dump(1) + "\n");
   }
   files.AddText("summary.json", outcome.summary.dump(2) + "\n");
   files.Commit();

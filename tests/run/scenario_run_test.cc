@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "scenes/robot_asset.h"
@@ -156,6 +157,18 @@ TEST(ScenarioRunTest, LogsPosesSensorsAndCollisionsDeterministically) {
   EXPECT_EQ(objects["comparison"][0]["in_view_frames"], 0);  // no camera: never in view
   EXPECT_TRUE(objects["comparison"][0]["victim_sensor"]["found"].get<bool>());
   EXPECT_NE(testing::ReadFile(dir / "run0" / "comparison.md").find("| victim:1 |"), std::string::npos);
+  // The CSV: a header and one row per victim, the VictimSensor's columns only.
+  const std::string csv = testing::ReadFile(dir / "run0" / "comparison.csv");
+  EXPECT_EQ(csv.rfind("victim,in_view_frames,victim_sensor_found,victim_sensor_confirmed_t,"
+                      "victim_sensor_robot,victim_sensor_range_m,victim_sensor_error_m\n"
+                      "victim:1,0,true,",
+                      0),
+            0u)
+      << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2);
+  const auto cmp = nlohmann::json::parse(testing::ReadFile(dir / "run0" / "comparison.json"));
+  EXPECT_EQ(cmp["victims"].size(), 1u);
+  EXPECT_EQ(cmp["totals"]["victim_sensor"]["victims"]["found"], 1);
 }
 
 TEST(ScenarioRunTest, CamerasRenderAtTenHertzWithLabels) {
