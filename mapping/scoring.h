@@ -48,8 +48,11 @@ struct ScoreResult {
   int rejected = 0;  ///< unconfirmed tracks
 };
 
+/// The default match radius, metres.
+constexpr double kMatchRadiusM = 2.0;
+
 /// Matches `tracker`'s tracks to `truth` within `match_radius_m` (> 0).
 ScoreResult Score(const Tracker& tracker, const std::vector<TrueObject>& truth,
-                  double match_radius_m = 2.0);
+                  double match_radius_m = kMatchRadiusM);
 
 }  // namespace mjr::mapping

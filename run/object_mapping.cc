@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "mapping/localisation.h"
 #include "sensor/camera_sensor.h"
@@ -29,10 +30,6 @@ nlohmann::ordered_json Point(const Eigen::Vector2d& p) {
   return {RoundTo(p.x(), 1e-3), RoundTo(p.y(), 1e-3)};
 }
 
-}  // namespace
-
-namespace {
-
 // The VictimSensor's noise is r N(0, 0.05) per axis (sensor/victim_sensor.h): 5 % of the
 // range along and across the ray; parts of one victim lie within about a metre.
 mapping::TrackerOptions VictimSensorTracking() {
@@ -53,6 +50,7 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const std::vector<scenes::RobotConf
       vision_(vision),
       victim_sensor_(victim_sensor),
       vs_tracker_(VictimSensorTracking()) {
+  for (const std::string& cls : mapping::ClassesWithWidths()) widths_[cls] = mapping::ClassWidthM(cls);
   bus.Subscribe<sensor::VictimReport>([this](const SensorStamp& s, const sensor::VictimReport& r) {
     for (const sensor::VictimPart& part : r.parts) {
       const Eigen::Vector3d p = part.X_WS * part.p_S;
@@ -82,10 +80,10 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const std::vector<scenes::RobotConf
     const mapping::CameraPose2d pose =
         mapping::CameraPoseOf(state.base.x_m, state.base.y_m, state.base.yaw_rad,
                               state.pan_deg * kDeg, state.tilt_deg * kDeg);
-    const std::vector<std::string> known = mapping::ClassesWithWidths();
     for (const sensor::VisionDetection& d : v.detections) {
-      if (std::find(known.begin(), known.end(), d.cls) == known.end()) continue;
-      const double depth = mapping::RangeFromWidth(d.box.width, mapping::ClassWidthM(d.cls), cam);
+      const auto width = widths_.find(d.cls);
+      if (width == widths_.end()) continue;  // a class without a physical width
+      const double depth = mapping::RangeFromWidth(d.box.width, width->second, cam);
       const mapping::Location l =
           mapping::LocateDetection(d.box.x + 0.5 * d.box.width, d.box.y + 0.5 * d.box.height,
                                    depth, mapping::RangeKind::kDepth, cam, pose);
@@ -123,6 +121,7 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const std::vector<scenes::RobotConf
 std::vector<mapping::TrueObject> ObjectMapping::TrueObjects(const mjModel* m, const mjData* d) {
   std::vector<mapping::TrueObject> out;
   std::map<std::string, std::vector<Eigen::Vector2d>> parts;  // by victim
+  std::set<std::string> hands;
   for (int g = 0; g < m->ngeom; ++g) {
     const char* n = mj_id2name(m, mjOBJ_GEOM, g);
     if (!n) continue;
@@ -130,14 +129,12 @@ std::vector<mapping::TrueObject> ObjectMapping::TrueObjects(const mjModel* m, co
     if (name.rfind("victim:", 0) != 0) continue;
     const std::string part = PartOf(name);
     const Eigen::Vector2d p(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1]);
-    parts[InstanceOf(name)].push_back(p);
-    if (name == InstanceOf(name) + "/head") {
-      out.push_back({InstanceOf(name), "face_frontal", p, {}});
-    } else if ((part == "hand_left" || part == "hand_right") &&
-               std::none_of(out.begin(), out.end(), [&](const mapping::TrueObject& t) {
-                 return t.name == InstanceOf(name) + "/" + part;
-               })) {
-      out.push_back({InstanceOf(name) + "/" + part, "hand", p, {}});  // its first geom
+    const std::string victim = InstanceOf(name);
+    parts[victim].push_back(p);
+    if (part == "head" && name == victim + "/head") {
+      out.push_back({victim, "face_frontal", p, {}});
+    } else if ((part == "hand_left" || part == "hand_right") && hands.insert(victim + "/" + part).second) {
+      out.push_back({victim + "/" + part, "hand", p, {}});  // at its first geom
     }
   }
   for (int b = 0; b < m->nbody; ++b) {
@@ -201,7 +198,7 @@ nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
 }
 
 nlohmann::ordered_json ObjectMapping::Result(const std::vector<mapping::TrueObject>& truth) const {
-  nlohmann::ordered_json out = {{"match_radius_m", 2.0}};
+  nlohmann::ordered_json out = {{"match_radius_m", mapping::kMatchRadiusM}};
   if (vision_) out["vision"] = Section(tracker_, truth);
   std::vector<mapping::TrueObject> victims;
   for (mapping::TrueObject o : truth) {
@@ -363,13 +360,17 @@ std::string ObjectMapping::ComparisonCsv(const nlohmann::ordered_json& result) {
     for (const std::string& s : sensors) {
       const auto& e = row[s];
       const bool found = e["found"].get<bool>();
-      csv += std::string(",") + (found ? "true" : "false");
       if (!found) {
-        csv += ",,,,";
+        csv += ",false,,,,";
         continue;
       }
-      csv += "," + Fixed(e["confirmed_t"].get<double>(), 3) + "," + e["robot"].get<std::string>() + "," +
-             Fixed(e["range_m"].get<double>(), 3) + "," + Fixed(e["error_m"].get<double>(), 3);
+      for (const std::string& field :
+           {std::string("true"), Fixed(e["confirmed_t"].get<double>(), 3),
+            e["robot"].get<std::string>(), Fixed(e["range_m"].get<double>(), 3),
+            Fixed(e["error_m"].get<double>(), 3)}) {
+        csv += ',';
+        csv += field;
+      }
     }
     csv += "\n";
   }

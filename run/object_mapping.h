@@ -61,6 +61,7 @@ class ObjectMapping {
   bool vision_, victim_sensor_;
   mapping::Tracker tracker_;     // vision
   mapping::Tracker vs_tracker_;  // VictimSensor parts
+  std::map<std::string, double> widths_;  // physical box width by vision class
   /// By object name: frames (over all cameras) whose labels show its head or hand, or the
   /// object, with a visible box at least 20 pixels on its longer side, and the nearest such
   /// view's distance.

@@ -71,6 +71,7 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
 
   // Mount each robot's sensors, with noise streams derived from the run seed.
   for (const scenes::RobotConfig& rc : setup_.robots) sensor::CheckRobotSensors(rc);
+  bool vision = false, victim_sensor = false;  // mounted on some robot
   for (size_t i = 0; i < setup_.robots.size(); ++i) {
     const scenes::RobotConfig& rc = setup_.robots[i];
     const RobotModel& rm = loop_->robots()[i].model();
@@ -87,18 +88,14 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors)) {
       std::unique_ptr<Sensor> s =
           sensor::FindSensorType(type)->mount(context, setup_.sensors.Options(type));
-      if (s) loop_->AddSensor(std::move(s));
+      if (!s) continue;  // not mounted in this run (a camera without rendering)
+      vision = vision || s->kind() == "vision";
+      victim_sensor = victim_sensor || s->kind() == "victim_sensor";
+      loop_->AddSensor(std::move(s));
     }
   }
 
   // Object mapping: localise, track and score both victim sensors' outputs.
-  bool vision = false, victim_sensor = false;
-  for (const scenes::RobotConfig& rc : setup_.robots) {
-    for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors)) {
-      vision = vision || (type == "vision" && options_.render);
-      victim_sensor = victim_sensor || type == "victim_sensor";
-    }
-  }
   if (vision || victim_sensor) {
     mapping_ = std::make_unique<ObjectMapping>(loop_->bus(), setup_.robots, loop_->robots(),
                                                vision, victim_sensor);

@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <chrono>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -13,6 +12,7 @@
 #include "common/yaml_reader.h"
 #include "sensor/camera_sensor.h"
 #include "sensor/cascade.h"
+#include "sim/run_log.h"
 
 #ifndef MJRESCUE_SOURCE_DIR
 #define MJRESCUE_SOURCE_DIR "."
@@ -42,7 +42,6 @@ std::string ShippedNames() {
   return out;
 }
 
-double Round4(double v) { return std::round(v * 1e4) / 1e4; }
 
 }  // namespace
 
@@ -189,7 +188,7 @@ nlohmann::ordered_json ToJson(const VisionDetections& d) {
   for (const VisionDetection& v : d.detections) {
     list.push_back({{"class", v.cls},
                     {"box", {v.box.x, v.box.y, v.box.width, v.box.height}},
-                    {"score", Round4(v.score)},
+                    {"score", RoundTo(v.score, 1e-4)},
                     {"neighbors", v.neighbors}});
   }
   return {{"frame", d.frame}, {"width", d.width}, {"height", d.height}, {"detections", list}};
@@ -281,7 +280,6 @@ void VisionSensor::Update(const mjModel*, const mjData*, double t_s, SensorOutpu
   pending_->reset();
   // Only a frame of this tick, and only every n-th.
   if (p.t_s != t_s || p.index % options_.every_n != 0) return;
-  const auto start = std::chrono::steady_clock::now();
   cv::Mat grey;
   cv::cvtColor(p.rgb, grey, cv::COLOR_RGB2GRAY);
   VisionDetections v;
@@ -289,8 +287,6 @@ void VisionSensor::Update(const mjModel*, const mjData*, double t_s, SensorOutpu
   v.width = p.rgb.cols;
   v.height = p.rgb.rows;
   v.detections = Detect(grey);
-  detect_wall_s_ +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++examined_;
   out.Publish(v);
 }

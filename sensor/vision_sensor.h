@@ -125,9 +125,8 @@ class VisionSensor : public Sensor {
 
   /// Detections on a grey image, every cascade in order (what Update runs on each frame).
   std::vector<VisionDetection> Detect(const cv::Mat& grey) const;
-  /// Frames examined so far, and the wall time spent detecting on them, seconds.
+  /// Frames examined so far (the loop times the sensor: LoopResult::sensor_wall_s).
   long frames_examined() const { return examined_; }
-  double detect_wall_s() const { return detect_wall_s_; }
 
  private:
   struct Pending {
@@ -142,7 +141,6 @@ class VisionSensor : public Sensor {
   std::vector<DetectOptions> detect_;
   std::shared_ptr<std::optional<Pending>> pending_;  // shared with the bus subscription
   long examined_ = 0;
-  double detect_wall_s_ = 0;
 };
 
 }  // namespace mjr::sensor
