@@ -4,8 +4,13 @@
 #include <cmath>
 #include <set>
 
+#include <opencv2/imgproc.hpp>
+
+#include "common/png.h"
 #include "mapping/localisation.h"
 #include "sensor/camera_sensor.h"
+#include "sensor/laser.h"
+#include "sensor/odometry.h"
 #include "sensor/victim_sensor.h"
 #include "sensor/vision_sensor.h"
 #include "sim/run_log.h"
@@ -43,62 +48,170 @@ mapping::TrackerOptions VictimSensorTracking() {
 
 }  // namespace
 
-ObjectMapping::ObjectMapping(SensorBus& bus, const std::vector<scenes::RobotConfig>& configs,
-                             const std::vector<Robot>& robots, bool vision, bool victim_sensor)
-    : configs_(configs),
+void MappingOptions::Validate() const {
+  RequireWithin("size_gate", size_gate, 0, 10);
+  RequireWithin("confirm_after", confirm_after, 1, 100);
+  RequireWithin("cell_m", cell_m, 0.01, 1);
+}
+
+MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
+  const YamlMap m = reader.Map(node, "mapping",
+                               {"pose", "range", "width_model", "size_gate", "confirm_after",
+                                "cell_m", "crops"});
+  MappingOptions o;
+  if (m.Has("pose")) {
+    const std::string v = reader.String(m["pose"], "pose");
+    if (v == "true") o.pose = PoseSource::kTrue;
+    else if (v == "odometry") o.pose = PoseSource::kOdometry;
+    else reader.Fail(m["pose"], "pose: must be true or odometry");
+  }
+  if (m.Has("range")) {
+    const std::string v = reader.String(m["range"], "range");
+    if (v == "width") o.range = RangeSource::kWidth;
+    else if (v == "depth") o.range = RangeSource::kDepth;
+    else if (v == "laser") o.range = RangeSource::kLaser;
+    else reader.Fail(m["range"], "range: must be width, depth or laser");
+  }
+  if (m.Has("width_model")) {
+    try {
+      o.width_model = mapping::ParseRangeModel(reader.String(m["width_model"], "width_model"));
+    } catch (const std::invalid_argument&) {
+      reader.Fail(m["width_model"], "width_model: must be pinhole, arc or stadiometry");
+    }
+  }
+  o.size_gate = m.Double("size_gate", o.size_gate);
+  o.confirm_after = m.Int("confirm_after", o.confirm_after, 1, 100);
+  o.cell_m = m.Double("cell_m", o.cell_m);
+  o.crops = m.Bool("crops", o.crops);
+  m.Validate([&] { o.Validate(); });
+  return o;
+}
+
+std::string ToString(PoseSource s) { return s == PoseSource::kTrue ? "true" : "odometry"; }
+
+std::string ToString(RangeSource s) {
+  switch (s) {
+    case RangeSource::kWidth: return "width";
+    case RangeSource::kDepth: return "depth";
+    case RangeSource::kLaser: return "laser";
+  }
+  return "width";
+}
+
+namespace {
+
+// A planar pose as a transform of W.
+Eigen::Isometry3d PlanarTransform(const PlanarPose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0);
+  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+// Median of the positive depths in the middle half of `box` (a face box holds background at
+// its corners); 0 when none.
+double MedianDepth(const cv::Mat& depth_m, const cv::Rect& box) {
+  const cv::Rect inner(box.x + box.width / 4, box.y + box.height / 4, std::max(1, box.width / 2),
+                       std::max(1, box.height / 2));
+  const cv::Rect r = inner & cv::Rect(0, 0, depth_m.cols, depth_m.rows);
+  std::vector<float> v;
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    const float* row = depth_m.ptr<float>(y);
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      if (row[x] > 0) v.push_back(row[x]);
+    }
+  }
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// A crop of `rgb` (RGB order) around `box` with a quarter of its size as margin, as BGR.
+cv::Mat CropOf(const cv::Mat& rgb, const cv::Rect& box) {
+  const int mx = box.width / 4, my = box.height / 4;
+  const cv::Rect r =
+      cv::Rect(box.x - mx, box.y - my, box.width + 2 * mx, box.height + 2 * my) &
+      cv::Rect(0, 0, rgb.cols, rgb.rows);
+  if (r.area() <= 0) return {};
+  cv::Mat bgr;
+  cv::cvtColor(rgb(r), bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+}  // namespace
+
+ObjectMapping::ObjectMapping(SensorBus& bus, const mjModel* m, const mjData* d,
+                             const std::vector<scenes::RobotConfig>& configs,
+                             const std::vector<Robot>& robots, bool vision, bool victim_sensor,
+                             MappingOptions options)
+    : model_(m),
+      data_(d),
+      configs_(configs),
       robots_(robots),
       vision_(vision),
       victim_sensor_(victim_sensor),
-      vs_tracker_(VictimSensorTracking()) {
+      options_(options),
+      odometry_error_(configs.size()),
+      laser_(configs.size()),
+      frames_(configs.size()),
+      tracker_([&] {
+        mapping::TrackerOptions o;
+        o.confirm_after = options.confirm_after;
+        return o;
+      }()),
+      vs_tracker_([&] {
+        mapping::TrackerOptions o = VictimSensorTracking();
+        o.confirm_after = options.confirm_after;
+        return o;
+      }()) {
+  options_.Validate();
   for (const std::string& cls : mapping::ClassesWithWidths()) widths_[cls] = mapping::ClassWidthM(cls);
+  bus.Subscribe<sensor::OdometryReading>([this](const SensorStamp& s, const sensor::OdometryReading& r) {
+    const size_t i = RobotIndex(s.robot);
+    if (i == configs_.size()) return;
+    odometry_error_[i] = PlanarTransform(r.pose) * PlanarTransform(robots_[i].state().base).inverse();
+  });
+  bus.Subscribe<sensor::LaserScan>([this](const SensorStamp& s, const sensor::LaserScan& scan) {
+    const size_t i = RobotIndex(s.robot);
+    if (i == configs_.size()) return;
+    const int site = robots_[i].model().laser_site;
+    if (site < 0) return;
+    // The site's pose now, moved by the pose source's correction.
+    const Eigen::Vector3d p(data_->site_xpos[3 * site], data_->site_xpos[3 * site + 1],
+                            data_->site_xpos[3 * site + 2]);
+    const mjtNum* R = data_->site_xmat + 9 * site;
+    const Eigen::Isometry3d C = Correction(i);
+    const Eigen::Vector3d o = C * p;
+    const double yaw = std::atan2(R[3], R[0]) + std::atan2(C.linear()(1, 0), C.linear()(0, 0));
+    LaserView v;
+    v.origin_W = o.head<2>();
+    v.yaw_rad = yaw;
+    v.angle_min_rad = scan.angle_min_deg * kDeg;
+    v.angle_step_rad = scan.angle_step_deg * kDeg;
+    v.max_range_m = scan.max_range_m;
+    v.ranges_m = scan.ranges_m;
+    laser_[i] = std::move(v);
+  });
   bus.Subscribe<sensor::VictimReport>([this](const SensorStamp& s, const sensor::VictimReport& r) {
-    for (const sensor::VictimPart& part : r.parts) {
-      const Eigen::Vector3d p = part.X_WS * part.p_S;
-      const Eigen::Vector2d c = part.X_WS.translation().head<2>();
-      const Eigen::Vector2d d = p.head<2>() - c;
-      if (d.norm() < 1e-6) continue;
-      mapping::Sighting sg;
-      sg.cls = "victim_sensor";
-      sg.t_s = part.t_s;
-      sg.robot = s.robot;
-      sg.camera_W = c;
-      sg.bearing_W_rad = std::atan2(d.y(), d.x());
-      sg.ground_range_m = d.norm();
-      vs_tracker_.Add(sg);
-    }
+    OnVictimReport(s, r);
   });
   bus.Subscribe<sensor::VisionDetections>([this](const SensorStamp& s,
                                                  const sensor::VisionDetections& v) {
-    size_t i = 0;
-    while (i < configs_.size() && configs_[i].name != s.robot) ++i;
-    if (i == configs_.size()) return;
-    const RobotState& state = robots_[i].state();
-    mapping::CameraGeometry cam;
-    cam.width_px = v.width;
-    cam.height_px = v.height;
-    cam.hfov_rad = configs_[i].camera.hfov_deg * kDeg;
-    const mapping::CameraPose2d pose =
-        mapping::CameraPoseOf(state.base.x_m, state.base.y_m, state.base.yaw_rad,
-                              state.pan_deg * kDeg, state.tilt_deg * kDeg);
-    for (const sensor::VisionDetection& d : v.detections) {
-      const auto width = widths_.find(d.cls);
-      if (width == widths_.end()) continue;  // a class without a physical width
-      const double depth = mapping::RangeFromWidth(d.box.width, width->second, cam);
-      const mapping::Location l =
-          mapping::LocateDetection(d.box.x + 0.5 * d.box.width, d.box.y + 0.5 * d.box.height,
-                                   depth, mapping::RangeKind::kDepth, cam, pose);
-      mapping::Sighting sg;
-      sg.cls = d.cls;
-      sg.t_s = s.t_s;
-      sg.robot = s.robot;
-      sg.camera_W = pose.p_W;
-      sg.bearing_W_rad = l.bearing_W_rad;
-      sg.ground_range_m = l.ground_range_m;
-      sg.score = d.score;
-      tracker_.Add(sg);
-    }
+    OnVision(s, v);
   });
-  bus.Subscribe<sensor::CameraFrame>([this](const SensorStamp&, const sensor::CameraFrame& f) {
+  bus.Subscribe<sensor::CameraFrame>([this](const SensorStamp& s, const sensor::CameraFrame& f) {
+    const size_t i = RobotIndex(s.robot);
+    if (i < frames_.size()) {
+      LastFrame& last = frames_[i];
+      last.index = f.index;
+      last.rgb = f.frame.rgb;  // cv::Mat shares the pixels; crops are cloned in this tick
+      last.depth_m = f.frame.depth_m;
+      last.X_WC = f.frame.X_WC;
+      last.fx = f.frame.intrinsics.fx;
+      last.fy = f.frame.intrinsics.fy;
+      last.cx = f.frame.intrinsics.cx;
+      last.cy = f.frame.intrinsics.cy;
+    }
     if (!f.labels) return;
     for (const ObjectLabel& o : f.labels->objects) {
       std::string key;
@@ -116,6 +229,142 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const std::vector<scenes::RobotConf
       it->second.second = std::min(it->second.second, o.distance_m);
     }
   });
+}
+
+size_t ObjectMapping::RobotIndex(const std::string& robot) const {
+  size_t i = 0;
+  while (i < configs_.size() && configs_[i].name != robot) ++i;
+  return i;
+}
+
+Eigen::Isometry3d ObjectMapping::Correction(size_t i) const {
+  if (options_.pose == PoseSource::kTrue || !odometry_error_[i]) return Eigen::Isometry3d::Identity();
+  return *odometry_error_[i];
+}
+
+PlanarPose ObjectMapping::PoseOf(size_t i) const {
+  const PlanarPose& t = robots_[i].state().base;
+  const Eigen::Isometry3d X = Correction(i) * PlanarTransform(t);
+  return {X.translation().x(), X.translation().y(), std::atan2(X.linear()(1, 0), X.linear()(0, 0))};
+}
+
+void ObjectMapping::KeepCrop(const mapping::Tracker& tracker, int id, const std::string& sensor,
+                             const cv::Mat& crop) {
+  if (!options_.crops || crop.empty()) return;
+  const mapping::Track& t = tracker.tracks()[static_cast<size_t>(id - 1)];
+  if (t.best + 1 != t.sightings.size()) return;
+  crops_[sensor + "_" + std::to_string(id) + ".png"] = crop.clone();
+}
+
+void ObjectMapping::OnVictimReport(const SensorStamp& s, const sensor::VictimReport& r) {
+  const size_t i = RobotIndex(s.robot);
+  const Eigen::Isometry3d C = i < configs_.size() ? Correction(i) : Eigen::Isometry3d::Identity();
+  for (const sensor::VictimPart& part : r.parts) {
+    const Eigen::Vector3d p = C * (part.X_WS * part.p_S);
+    const Eigen::Vector3d c3 = C * part.X_WS.translation();
+    const Eigen::Vector2d c = c3.head<2>();
+    const Eigen::Vector2d d = p.head<2>() - c;
+    if (d.norm() < 1e-6) continue;
+    mapping::Sighting sg;
+    sg.cls = "victim_sensor";
+    sg.t_s = part.t_s;
+    sg.robot = s.robot;
+    sg.camera_W = c;
+    sg.bearing_W_rad = std::atan2(d.y(), d.x());
+    sg.ground_range_m = d.norm();
+    const int id = vs_tracker_.Add(sg);
+    // What the robot's camera showed of the part: its true point projected into the latest
+    // frame (the crop is for a person reading the report).
+    if (i < frames_.size() && !frames_[i].rgb.empty()) {
+      const LastFrame& f = frames_[i];
+      const Eigen::Vector3d p_C = f.X_WC.inverse() * (part.X_WS * part.p_S);
+      if (p_C.z() > 0.1) {
+        const double u = f.cx + f.fx * p_C.x() / p_C.z(), v = f.cy + f.fy * p_C.y() / p_C.z();
+        const int half = std::clamp(static_cast<int>(0.3 * f.fx / p_C.z()), 10, 120);
+        const cv::Rect box(static_cast<int>(u) - half, static_cast<int>(v) - half, 2 * half, 2 * half);
+        if ((box & cv::Rect(0, 0, f.rgb.cols, f.rgb.rows)).area() > 0)
+          KeepCrop(vs_tracker_, id, "victim_sensor", CropOf(f.rgb, box));
+      }
+    }
+  }
+}
+
+void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetections& v) {
+  const size_t i = RobotIndex(s.robot);
+  if (i == configs_.size()) return;
+  const RobotState& state = robots_[i].state();
+  const PlanarPose base = PoseOf(i);
+  mapping::CameraGeometry cam;
+  cam.width_px = v.width;
+  cam.height_px = v.height;
+  cam.hfov_rad = configs_[i].camera.hfov_deg * kDeg;
+  const mapping::CameraPose2d pose = mapping::CameraPoseOf(
+      base.x_m, base.y_m, base.yaw_rad, state.pan_deg * kDeg, state.tilt_deg * kDeg);
+  const LastFrame& frame = frames_[i];
+  const bool same_frame = frame.index == v.frame;
+  for (const sensor::VisionDetection& d : v.detections) {
+    const auto width = widths_.find(d.cls);
+    if (width == widths_.end()) continue;  // a class without a physical width
+    const double cx = d.box.x + 0.5 * d.box.width, cy = d.box.y + 0.5 * d.box.height;
+    // Every range source available, as ground ranges along the ray.
+    const double w_range =
+        mapping::RangeFromWidth(d.box.width, width->second, cam, options_.width_model);
+    const mapping::Location by_width = mapping::LocateDetection(
+        cx, cy, w_range, mapping::KindOf(options_.width_model), cam, pose);
+    RangeSample sample;
+    sample.camera_W = pose.p_W;
+    sample.width_m = by_width.ground_range_m;
+    if (same_frame && !frame.depth_m.empty()) {
+      const double depth = MedianDepth(frame.depth_m, d.box);
+      if (depth > 0) {
+        sample.depth_m =
+            mapping::LocateDetection(cx, cy, depth, mapping::RangeKind::kDepth, cam, pose).ground_range_m;
+      }
+    }
+    if (laser_[i]) {
+      // The beam from the laser origin towards the point on the ray, refined twice from the
+      // width range (the laser sits a few centimetres from the camera).
+      const LaserView& l = *laser_[i];
+      const Eigen::Vector2d u(std::cos(by_width.bearing_W_rad), std::sin(by_width.bearing_W_rad));
+      double t = sample.width_m;
+      bool hit = false;
+      for (int k = 0; k < 2; ++k) {
+        const Eigen::Vector2d q = pose.p_W + t * u - l.origin_W;
+        const double a = std::remainder(std::atan2(q.y(), q.x()) - l.yaw_rad, 2 * M_PI);
+        const long b = std::lround((a - l.angle_min_rad) / l.angle_step_rad);
+        if (b < 0 || b >= static_cast<long>(l.ranges_m.size())) break;
+        const double r = l.ranges_m[static_cast<size_t>(b)];
+        if (r >= l.max_range_m) break;
+        const double ab = l.yaw_rad + l.angle_min_rad + static_cast<double>(b) * l.angle_step_rad;
+        const Eigen::Vector2d p = l.origin_W + r * Eigen::Vector2d(std::cos(ab), std::sin(ab));
+        t = (p - pose.p_W).dot(u);
+        hit = t > 0;
+        if (!hit) break;
+      }
+      if (hit) sample.laser_m = t;
+    }
+    // The size gate: a face whose width says 3 m where the depth image says 9 m is not a face.
+    if (options_.size_gate > 0 && sample.depth_m > 0 &&
+        std::abs(sample.width_m - sample.depth_m) > options_.size_gate * sample.depth_m) {
+      ++gated_;
+      continue;
+    }
+    const double range = options_.range == RangeSource::kDepth   ? sample.depth_m
+                         : options_.range == RangeSource::kLaser ? sample.laser_m
+                                                                 : sample.width_m;
+    if (!(range > 0)) continue;  // the chosen source has no range for it
+    mapping::Sighting sg;
+    sg.cls = d.cls;
+    sg.t_s = s.t_s;
+    sg.robot = s.robot;
+    sg.camera_W = pose.p_W;
+    sg.bearing_W_rad = by_width.bearing_W_rad;
+    sg.ground_range_m = range;
+    sg.score = d.score;
+    sample.track = tracker_.Add(sg);
+    samples_.push_back(sample);
+    if (same_frame) KeepCrop(tracker_, sample.track, "vision", CropOf(frame.rgb, d.box));
+  }
 }
 
 std::vector<mapping::TrueObject> ObjectMapping::TrueObjects(const mjModel* m, const mjData* d) {
@@ -153,6 +402,7 @@ std::vector<mapping::TrueObject> ObjectMapping::TrueObjects(const mjModel* m, co
 }
 
 nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
+                                              const std::string& sensor,
                                               const std::vector<mapping::TrueObject>& truth) const {
   const mapping::ScoreResult score = mapping::Score(tracker, truth);
   nlohmann::ordered_json tracks = nlohmann::ordered_json::array();
@@ -170,6 +420,8 @@ nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
                                 {"robot", best.robot},
                                 {"class", best.cls},
                                 {"score", RoundTo(best.score, 1e-4)}}}});
+    const std::string crop = sensor + "_" + std::to_string(t.id) + ".png";
+    if (t.confirmed && crops_.count(crop)) tracks.back()["crop"] = "crops/" + crop;
   }
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
   for (size_t i = 0; i < truth.size(); ++i) {
@@ -190,23 +442,88 @@ nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
     }
     objects.push_back(std::move(j));
   }
-  return {{"objects", objects},
-          {"false_tracks", score.false_tracks},
-          {"duplicate_tracks", score.duplicate_tracks},
-          {"rejected", score.rejected},
-          {"tracks", tracks}};
+  nlohmann::ordered_json out = {{"objects", objects},
+                                {"false_tracks", score.false_tracks},
+                                {"duplicate_tracks", score.duplicate_tracks},
+                                {"rejected", score.rejected}};
+  if (sensor == "vision") {
+    out["size_gated"] = gated_;
+    out["range_sources"] = RangeSources(tracker, truth);
+  }
+  out["tracks"] = std::move(tracks);
+  return out;
+}
+
+nlohmann::ordered_json ObjectMapping::RangeSources(
+    const mapping::Tracker& tracker, const std::vector<mapping::TrueObject>& truth) const {
+  // Each sighting on a track that was matched to a true object, against the true ground
+  // range from its camera to the object (a victim's head, a chair's or plant's centre).
+  const mapping::ScoreResult score = mapping::Score(tracker, truth);
+  std::map<int, size_t> object_of;  // track id -> truth index
+  for (size_t i = 0; i < score.objects.size(); ++i) {
+    if (score.objects[i].found) object_of[score.objects[i].track] = i;
+  }
+  std::map<std::string, std::map<std::string, std::vector<double>>> errors;  // family, source
+  for (const RangeSample& r : samples_) {
+    const auto it = object_of.find(r.track);
+    if (it == object_of.end()) continue;
+    const mapping::TrueObject& o = truth[it->second];
+    const double true_m = (o.p_W - r.camera_W).norm();
+    auto& e = errors[o.family];
+    e["width"].push_back(r.width_m - true_m);
+    if (r.depth_m > 0) e["depth"].push_back(r.depth_m - true_m);
+    if (r.laser_m > 0) e["laser"].push_back(r.laser_m - true_m);
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [family, by_source] : errors) {
+    nlohmann::ordered_json f = nlohmann::ordered_json::object();
+    for (const char* source : {"width", "depth", "laser"}) {
+      const auto e = by_source.find(source);
+      if (e == by_source.end() || e->second.empty()) {
+        f[source] = {{"sightings", 0}};
+        continue;
+      }
+      std::vector<double> abs_e;
+      for (double x : e->second) abs_e.push_back(std::abs(x));
+      f[source] = {{"sightings", e->second.size()},
+                   {"median_error_m", RoundTo(median(e->second), 1e-3)},
+                   {"median_abs_error_m", RoundTo(median(abs_e), 1e-3)}};
+    }
+    out[family] = std::move(f);
+  }
+  return out;
+}
+
+std::map<std::string, std::string> ObjectMapping::CropPngs() const {
+  std::map<std::string, std::string> out;
+  for (const auto& [sensor, tracker] : {std::pair<std::string, const mapping::Tracker*>{"vision", &tracker_},
+                                        {"victim_sensor", &vs_tracker_}}) {
+    for (const mapping::Track& t : tracker->tracks()) {
+      const std::string name = sensor + "_" + std::to_string(t.id) + ".png";
+      const auto it = crops_.find(name);
+      if (t.confirmed && it != crops_.end()) out[name] = EncodePng(it->second);
+    }
+  }
+  return out;
 }
 
 nlohmann::ordered_json ObjectMapping::Result(const std::vector<mapping::TrueObject>& truth) const {
   nlohmann::ordered_json out = {{"match_radius_m", mapping::kMatchRadiusM}};
-  if (vision_) out["vision"] = Section(tracker_, truth);
+  out["pose_source"] = ToString(options_.pose);
+  out["range_source"] = ToString(options_.range);
+  if (vision_) out["vision"] = Section(tracker_, "vision", truth);
   std::vector<mapping::TrueObject> victims;
   for (mapping::TrueObject o : truth) {
     if (o.family != "face_frontal") continue;
     o.family = "victim_sensor";
     victims.push_back(std::move(o));
   }
-  if (victim_sensor_) out["victim_sensor"] = Section(vs_tracker_, victims);
+  if (victim_sensor_) out["victim_sensor"] = Section(vs_tracker_, "victim_sensor", victims);
   // Per victim, both sensors side by side.
   nlohmann::ordered_json comparison = nlohmann::ordered_json::array();
   auto entry = [](const nlohmann::ordered_json& o) -> nlohmann::ordered_json {
@@ -342,6 +659,30 @@ std::string ObjectMapping::ComparisonMarkdown(const nlohmann::ordered_json& resu
   };
   if (vision) total_row("vision", totals["vision"]["victims"]);
   if (vs) total_row("VictimSensor", totals["victim_sensor"]["victims"]);
+  if (vision && !result["vision"]["range_sources"].empty()) {
+    md += "\nVision's range sources (tracks placed by **" + result["range_source"].get<std::string>() +
+          "**, poses from **" + result["pose_source"].get<std::string>() +
+          "**): per sighting of a found object, its ground range by each source against the "
+          "true one (camera to the victim's head, the chair's or plant's centre).\n\n";
+    md += "| class | source | sightings | median error | median absolute error |\n";
+    md += "|---|---|---:|---:|---:|\n";
+    for (const auto& [family, sources] : result["vision"]["range_sources"].items()) {
+      for (const auto& [source, e] : sources.items()) {
+        const int n = e["sightings"].get<int>();
+        md += "| " + family + " | " + source + " | " + std::to_string(n) + " | ";
+        if (n == 0) {
+          md += "— | — |\n";
+          continue;
+        }
+        md += Fixed(e["median_error_m"].get<double>(), 2) + " m | ";
+        md += Fixed(e["median_abs_error_m"].get<double>(), 2) + " m |\n";
+      }
+    }
+    if (result["vision"]["size_gated"].get<long>() > 0) {
+      md += "\nThe size gate dropped " + std::to_string(result["vision"]["size_gated"].get<long>()) +
+            " detections whose width range disagreed with the depth image.\n";
+    }
+  }
   return md;
 }
 

@@ -8,28 +8,79 @@
 // The cameras' labels record which objects were ever in view. At the end both are scored
 // (mapping/scoring.h) and compared per victim: DIR/objects.json and DIR/comparison.md.
 
+#include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "common/yaml_reader.h"
+#include "mapping/localisation.h"
 #include "mapping/scoring.h"
 #include "mapping/tracker.h"
 #include "scenes/robots_config.h"
+#include "sensor/victim_sensor.h"
+#include "sensor/vision_sensor.h"
 #include "sim/robot.h"
 #include "sim/sensor.h"
 
 namespace mjr::run {
 
+/// The robot pose that detections are placed from.
+enum class PoseSource {
+  kTrue,      ///< the simulator's true pose
+  kOdometry,  ///< the robot's odometry (its latest reading's error applied to the pose)
+};
+
+/// The range that places a vision detection along its ray.
+enum class RangeSource {
+  kWidth,  ///< from the box width and the class's physical width (the dissertation's 6.4.1)
+  kDepth,  ///< the camera's depth image at the box centre (needs camera labels)
+  kLaser,  ///< the laser beam towards the object (needs the laser; misses what it passes over)
+};
+
+/// The scenario's `mapping:` section, every key optional:
+///   mapping:
+///     pose: true            # true | odometry
+///     range: width          # width | depth | laser
+///     width_model: pinhole  # pinhole | arc | stadiometry (mapping/localisation.h)
+///     size_gate: 0          # > 0: drop a detection whose width range and depth range
+///                           #      differ by more than this share of the depth range
+///     confirm_after: 3      # sightings that confirm a track
+///     cell_m: 0.1           # occupancy grid cell, metres (the map)
+///     crops: true           # keep the image crop of each track's best detection
+struct MappingOptions {
+  PoseSource pose = PoseSource::kTrue;
+  RangeSource range = RangeSource::kWidth;
+  mapping::RangeModel width_model = mapping::RangeModel::kPinhole;
+  double size_gate = 0;  ///< share, [0, 10]; 0 = off
+  int confirm_after = 3; ///< [1, 100]
+  double cell_m = 0.1;   ///< [0.01, 1]
+  bool crops = true;
+
+  /// Throws OptionError naming the first bad value.
+  void Validate() const;
+  /// Reads the section (null = defaults). Throws the reader's error at the bad value.
+  static MappingOptions FromYaml(const YamlReader& reader, const YAML::Node& node);
+};
+
+/// "true" / "odometry", "width" / "depth" / "laser".
+std::string ToString(PoseSource s);
+std::string ToString(RangeSource s);
+
 class ObjectMapping {
  public:
   /// Subscribes on `bus` to VisionDetections (when `vision`), VictimReport (when
-  /// `victim_sensor`) and CameraFrame. `robots` (the loop's, by index as `configs`) give the
-  /// pose at each detection; both must outlive this object.
-  ObjectMapping(SensorBus& bus, const std::vector<scenes::RobotConfig>& configs,
-                const std::vector<Robot>& robots, bool vision, bool victim_sensor);
+  /// `victim_sensor`), CameraFrame, LaserScan and OdometryReading. `robots` (the loop's, by
+  /// index as `configs`) give the pose at each detection, `m` and `d` the laser sites'
+  /// poses; all must outlive this object.
+  ObjectMapping(SensorBus& bus, const mjModel* m, const mjData* d,
+                const std::vector<scenes::RobotConfig>& configs, const std::vector<Robot>& robots,
+                bool vision, bool victim_sensor, MappingOptions options = {});
 
   /// The true objects of the scene, positions from `d` (static objects): victims (family
   /// face_frontal; p_W the head, parts every part's centre), hands (hand), chairs, plants.
@@ -52,13 +103,64 @@ class ObjectMapping {
   /// comparison.json: {"match_radius_m", "victims": [the comparison rows], "totals"}.
   static nlohmann::ordered_json ComparisonJson(const nlohmann::ordered_json& result);
 
- private:
-  nlohmann::ordered_json Section(const mapping::Tracker& tracker,
-                                 const std::vector<mapping::TrueObject>& truth) const;
+  /// PNG bytes of the crop of each confirmed track's best detection, by file name under
+  /// DIR/crops/ ("vision_<track>.png", "victim_sensor_<track>.png"); Result() names them.
+  std::map<std::string, std::string> CropPngs() const;
 
+  const mapping::Tracker& vision_tracker() const { return tracker_; }
+  const mapping::Tracker& victim_sensor_tracker() const { return vs_tracker_; }
+  const MappingOptions& options() const { return options_; }
+
+ private:
+  /// Every range a vision sighting had, for comparing the sources (0 = not available).
+  struct RangeSample {
+    int track = 0;
+    Eigen::Vector2d camera_W = Eigen::Vector2d::Zero();
+    double width_m = 0, depth_m = 0, laser_m = 0;  ///< ground ranges along the ray
+  };
+  /// The latest laser scan of a robot, with its origin in W (by the pose source).
+  struct LaserView {
+    Eigen::Vector2d origin_W = Eigen::Vector2d::Zero();
+    double yaw_rad = 0;
+    double angle_min_rad = 0, angle_step_rad = 0, max_range_m = 0;
+    std::vector<double> ranges_m;
+  };
+  /// The latest camera frame of a robot: its index, RGB and depth (when labels are on).
+  struct LastFrame {
+    long index = -1;
+    cv::Mat rgb, depth_m;
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+    double fx = 0, fy = 0, cx = 0, cy = 0;
+  };
+
+  size_t RobotIndex(const std::string& robot) const;
+  /// The planar pose of robot i by the pose source.
+  PlanarPose PoseOf(size_t i) const;
+  /// The pose-source correction: odometry's error at its latest reading, as a planar
+  /// transform of W (identity for the true pose).
+  Eigen::Isometry3d Correction(size_t i) const;
+  void OnVision(const SensorStamp& s, const sensor::VisionDetections& v);
+  void OnVictimReport(const SensorStamp& s, const sensor::VictimReport& r);
+  /// Keeps `crop` for track `id` of `tracker` when its latest sighting is now its best.
+  void KeepCrop(const mapping::Tracker& tracker, int id, const std::string& sensor,
+                const cv::Mat& crop);
+  nlohmann::ordered_json Section(const mapping::Tracker& tracker, const std::string& sensor,
+                                 const std::vector<mapping::TrueObject>& truth) const;
+  nlohmann::ordered_json RangeSources(const mapping::Tracker& tracker,
+                                      const std::vector<mapping::TrueObject>& truth) const;
+
+  const mjModel* model_;
+  const mjData* data_;
   const std::vector<scenes::RobotConfig>& configs_;
   const std::vector<Robot>& robots_;
   bool vision_, victim_sensor_;
+  MappingOptions options_;
+  std::vector<std::optional<Eigen::Isometry3d>> odometry_error_;  // by robot: X_odom X_true^-1
+  std::vector<std::optional<LaserView>> laser_;            // by robot
+  std::vector<LastFrame> frames_;                          // by robot
+  std::vector<RangeSample> samples_;
+  long gated_ = 0;  // vision detections dropped by the size gate
+  std::map<std::string, cv::Mat> crops_;  // by file name: BGR crops of best detections
   mapping::Tracker tracker_;     // vision
   mapping::Tracker vs_tracker_;  // VictimSensor parts
   std::map<std::string, double> widths_;  // physical box width by vision class

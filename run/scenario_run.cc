@@ -1,5 +1,6 @@
 #include "run/scenario_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -95,10 +96,34 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     }
   }
 
-  // Object mapping: localise, track and score both victim sensors' outputs.
+  // Object mapping: localise, track and score both victim sensors' outputs. The pose and
+  // range sources need their sensors on every robot that detects.
   if (vision || victim_sensor) {
-    mapping_ = std::make_unique<ObjectMapping>(loop_->bus(), setup_.robots, loop_->robots(),
-                                               vision, victim_sensor);
+    for (const scenes::RobotConfig& rc : setup_.robots) {
+      const auto mounted = sensor::MountedSensors(rc, setup_.sensors);
+      auto has = [&](const char* type) {
+        return std::find(mounted.begin(), mounted.end(), type) != mounted.end();
+      };
+      auto need = [&](const char* type, const std::string& why) {
+        if (!has(type)) {
+          throw scenes::ScenarioError(setup_.mapping_where + ": " + why + " needs the " + type +
+                                      " sensor on robot '" + rc.name + "'");
+        }
+      };
+      if (setup_.mapping.pose == PoseSource::kOdometry) need("odometry", "mapping.pose: odometry");
+      if (has("vision") && setup_.mapping.range == RangeSource::kLaser)
+        need("laser", "mapping.range: laser");
+      if (has("vision") && setup_.mapping.range == RangeSource::kDepth &&
+          !(setup_.sensors.Has("camera") &&
+            setup_.sensors.Get<sensor::CameraOptions>("camera").labels)) {
+        throw scenes::ScenarioError(setup_.mapping_where +
+                                    ": mapping.range: depth needs camera labels (sensors: "
+                                    "camera: {labels: true}), which render the depth image");
+      }
+    }
+    mapping_ = std::make_unique<ObjectMapping>(loop_->bus(), model_.get(), data_.get(),
+                                               setup_.robots, loop_->robots(), vision,
+                                               victim_sensor, setup_.mapping);
   }
 
   // The run log is the first subscriber: one "sensor" record per published value.
@@ -215,6 +240,12 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
     files.AddText("comparison.md", ObjectMapping::ComparisonMarkdown(objects));
     files.AddText("comparison.csv", ObjectMapping::ComparisonCsv(objects));
     files.AddText("comparison.json", ObjectMapping::ComparisonJson(objects).dump(1) + "\n");
+    const std::map<std::string, std::string> crops = mapping_->CropPngs();
+    if (!crops.empty()) {
+      std::filesystem::create_directories(out_dir / "crops", ec);
+      if (ec) throw OutputError((out_dir / "crops").string() + ": cannot create folder: " + ec.message());
+    }
+    for (const auto& [name, png] : crops) files.AddText("crops/" + name, png);
   }
   files.AddText("summary.json", outcome.summary.dump(2) + "\n");
   files.Commit();
@@ -233,6 +264,11 @@ RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* s
   setup.robots = scenes::ParseRobots(scenario.robots, scenario.file);
   for (const scenes::RobotConfig& r : setup.robots) sensor::CheckRobotSensors(r);
   setup.sensors = sensor::ParseSensors(scenario.sensors, scenario.file);
+  {
+    const YamlReader reader = YamlReader::Throwing<scenes::ScenarioError>(scenario.file);
+    setup.mapping = MappingOptions::FromYaml(reader, scenario.mapping);
+    setup.mapping_where = scenario.mapping ? reader.Where(scenario.mapping) : scenario.file;
+  }
   if (request.camera_labels && setup.sensors.Has("camera")) {
     auto camera = setup.sensors.Get<sensor::CameraOptions>("camera");
     camera.labels = *request.camera_labels;

@@ -35,6 +35,8 @@ struct RunSetup {
   double duration_s = 60;     ///< simulated seconds
   std::vector<scenes::RobotConfig> robots;
   sensor::SensorSettings sensors;
+  MappingOptions mapping;     ///< the scenario's `mapping:` section
+  std::string mapping_where;  ///< "file:line:column" of that section, for messages
 };
 
 /// How to run it.

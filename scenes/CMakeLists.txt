@@ -6,6 +6,7 @@ add_library(mjrescue_scenes
   asset_util.cc
   chair.cc
   clutter.cc
+  false_alarm.cc
   face_texture.cc
   mesh_builder.cc
   mesh_import.cc

@@ -76,7 +76,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   if (!root.IsDefined() || root.IsNull()) throw ScenarioError(file + ":1:1: empty scenario file");
   r.CheckMap(root,
              {"world", "seed", "world_options", "objects", "robots", "sensors", "corruptions",
-              "duration_s", "expectations", "description"},
+              "duration_s", "expectations", "mapping", "description"},
              {"world", "seed"}, "scenario");
   Scenario s;
   s.file = file;
@@ -157,6 +157,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
     if (!s.expectations.IsMap() && !s.expectations.IsSequence()) {
       r.Fail(s.expectations, "expectations must be a map or a list");
     }
+  }
+  if (root["mapping"]) {
+    s.mapping = root["mapping"];
+    if (!s.mapping.IsMap()) r.Fail(s.mapping, "mapping must be a map");
   }
   if (root["duration_s"]) {
     s.duration_s = r.Double(root["duration_s"]);

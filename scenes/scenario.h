@@ -15,6 +15,7 @@
 //   corruptions: [...]       # raw (stage names and parameters)
 //   duration_s: 60
 //   expectations: {...}      # raw
+//   mapping: {...}           # raw (run/object_mapping.h: pose and range sources, the grid)
 //
 // Unknown keys and bad values throw ScenarioError "file:line:column: message (value 'x')".
 
@@ -45,6 +46,7 @@ struct Scenario {
   double duration_s = 60;      ///< simulated duration, seconds (> 0)
   YAML::Node robots, sensors, expectations;  ///< kept raw, with their marks
   YAML::Node corruptions;                    ///< kept raw (camera corruption stages)
+  YAML::Node mapping;                        ///< kept raw (run/object_mapping.h)
   YAML::Node root;  ///< the whole document, for later sections' error marks
 };
 

@@ -66,6 +66,14 @@ LaserScanner::LaserScanner(const mjModel* m, int site, std::vector<char> skip, s
     throw std::invalid_argument("laser '" + name() + "': " + e.what());
   }
   beams_ = static_cast<int>(std::floor(config_.fov_deg / config_.step_deg + 1e-9)) + 1;
+  // USARSim's false-alarm volumes ("false_alarm:..." bodies) exist for the VictimSensor
+  // only: the beams pass through them.
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+    if (!body || std::string(body).rfind("false_alarm:", 0) != 0) continue;
+    if (skip_.empty()) skip_.assign(static_cast<size_t>(m->ngeom), 0);
+    skip_[static_cast<size_t>(g)] = 1;
+  }
 }
 
 std::string LaserScanner::name() const { return robot_.empty() ? "laser" : robot_ + "/laser"; }

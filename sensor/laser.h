@@ -46,7 +46,8 @@ SensorType LaserSensorType();
 class LaserScanner : public Sensor {
  public:
   /// `site`: model site id of the scanner origin (x forward, z up). `skip`: per model geom,
-  /// 1 for geoms the beams pass through (the robot's own), or empty.
+  /// 1 for geoms the beams pass through (the robot's own), or empty; the geoms of
+  /// false-alarm volumes (bodies "false_alarm:...") are always passed through.
   LaserScanner(const mjModel* m, int site, std::vector<char> skip, std::string robot,
                LaserOptions options, Rng rng);
 
