@@ -1,3 +1,4 @@
 mjrescue_test(mapping localisation_test LIBS mjrescue_mapping)
 mjrescue_test(mapping tracker_test LIBS mjrescue_mapping)
 mjrescue_test(mapping scoring_test LIBS mjrescue_mapping)
+mjrescue_test(mapping occupancy_grid_test LIBS mjrescue_mapping)
