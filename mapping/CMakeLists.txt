@@ -2,6 +2,7 @@
 # the occupancy grid and its map image (2-D drawing only). Knows nothing of rendering.
 add_library(mjrescue_mapping
   localisation.cc
+  map_image.cc
   occupancy_grid.cc
   scoring.cc
   tracker.cc
