@@ -2,6 +2,7 @@
 add_library(mjrescue_run
   scenario_run.cc
   object_mapping.cc
+  map_recorder.cc
 )
 mjrescue_module_headers(mjrescue_run run)
 target_compile_options(mjrescue_run PRIVATE ${MJRESCUE_WARNINGS})
