@@ -138,7 +138,9 @@ std::vector<mapping::MapDrawing::True> MapRecorder::TruthOf(
 }
 
 std::vector<mapping::MapDrawing::Estimate> MapRecorder::EstimatesOf(
-    const nlohmann::ordered_json& result) {
+    const nlohmann::ordered_json& result, const std::vector<mapping::MapDrawing::True>& truth) {
+  std::map<std::string, int> index_of;
+  for (size_t k = 0; k < truth.size(); ++k) index_of.emplace(truth[k].name, static_cast<int>(k));
   std::vector<mapping::MapDrawing::Estimate> out;
   for (const char* sensor : {"vision", "victim_sensor"}) {
     if (!result.contains(sensor)) continue;
@@ -147,8 +149,9 @@ std::vector<mapping::MapDrawing::Estimate> MapRecorder::EstimatesOf(
     std::map<int, int> match;
     const nlohmann::ordered_json& objects = section.at("objects");
     for (size_t k = 0; k < objects.size(); ++k) {
-      if (objects[k].at("found").get<bool>()) {
-        match[objects[k].at("track").get<int>()] = static_cast<int>(k);
+      const auto name = index_of.find(objects[k].at("name").get<std::string>());
+      if (objects[k].at("found").get<bool>() && name != index_of.end()) {
+        match[objects[k].at("track").get<int>()] = name->second;
       }
     }
     for (const nlohmann::ordered_json& t : section.at("tracks")) {

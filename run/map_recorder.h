@@ -29,6 +29,7 @@
 #include "mapping/map_image.h"
 #include "mapping/occupancy_grid.h"
 #include "mapping/scoring.h"
+#include "run/pose_source.h"
 #include "scenes/robots_config.h"
 #include "sim/path.h"
 #include "sim/robot.h"
@@ -39,12 +40,6 @@ struct LaserScan;
 }  // namespace mjr::sensor
 
 namespace mjr::run {
-
-/// Where the map takes the poses of the scans from.
-enum class PoseSource {
-  kTrue,      ///< ground truth from the simulation
-  kOdometry,  ///< the robot's odometry readings (drifting)
-};
 
 /// Options of the map recorder.
 struct MapRecorderOptions {
@@ -92,12 +87,13 @@ class MapRecorder {
   /// The true objects for the map, in the order given (so that indices match).
   static std::vector<mapping::MapDrawing::True> TruthOf(
       const std::vector<mapping::TrueObject>& truth);
-  /// Every track of ObjectMapping::Result() (objects.json's content, computed for `truth`'s
-  /// objects in the same order) as an estimate: sensor "vision" or "victim_sensor" from
-  /// its section, its family, position and confirmation, and the index of the true object
-  /// whose match it is ("track" of a found object), -1 for none.
+  /// Every track of ObjectMapping::Result() (objects.json's content) as an estimate: sensor
+  /// "vision" or "victim_sensor" from its section, its family, position and confirmation,
+  /// and the index in `truth` of the object (by name) whose match it is ("track" of a found
+  /// object), -1 for none. Each section lists its own objects (the VictimSensor's only the
+  /// victims), so matches go by name.
   static std::vector<mapping::MapDrawing::Estimate> EstimatesOf(
-      const nlohmann::ordered_json& result);
+      const nlohmann::ordered_json& result, const std::vector<mapping::MapDrawing::True>& truth);
 
  private:
   // Planar pose of the laser site of robot `i` in d.

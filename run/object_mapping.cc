@@ -87,8 +87,6 @@ MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::No
   return o;
 }
 
-std::string ToString(PoseSource s) { return s == PoseSource::kTrue ? "true" : "odometry"; }
-
 std::string ToString(RangeSource s) {
   switch (s) {
     case RangeSource::kWidth: return "width";

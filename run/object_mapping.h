@@ -22,6 +22,7 @@
 #include "mapping/localisation.h"
 #include "mapping/scoring.h"
 #include "mapping/tracker.h"
+#include "run/pose_source.h"
 #include "scenes/robots_config.h"
 #include "sensor/victim_sensor.h"
 #include "sensor/vision_sensor.h"
@@ -29,12 +30,6 @@
 #include "sim/sensor.h"
 
 namespace mjr::run {
-
-/// The robot pose that detections are placed from.
-enum class PoseSource {
-  kTrue,      ///< the simulator's true pose
-  kOdometry,  ///< the robot's odometry (its latest reading's error applied to the pose)
-};
 
 /// The range that places a vision detection along its ray.
 enum class RangeSource {
@@ -68,8 +63,7 @@ struct MappingOptions {
   static MappingOptions FromYaml(const YamlReader& reader, const YAML::Node& node);
 };
 
-/// "true" / "odometry", "width" / "depth" / "laser".
-std::string ToString(PoseSource s);
+/// "width", "depth" or "laser".
 std::string ToString(RangeSource s);
 
 class ObjectMapping {

@@ -72,7 +72,7 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
 
   // Mount each robot's sensors, with noise streams derived from the run seed.
   for (const scenes::RobotConfig& rc : setup_.robots) sensor::CheckRobotSensors(rc);
-  bool vision = false, victim_sensor = false;  // mounted on some robot
+  bool vision = false, victim_sensor = false, laser = false;  // mounted on some robot
   for (size_t i = 0; i < setup_.robots.size(); ++i) {
     const scenes::RobotConfig& rc = setup_.robots[i];
     const RobotModel& rm = loop_->robots()[i].model();
@@ -92,6 +92,7 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
       if (!s) continue;  // not mounted in this run (a camera without rendering)
       vision = vision || s->kind() == "vision";
       victim_sensor = victim_sensor || s->kind() == "victim_sensor";
+      laser = laser || s->kind() == "laser";
       loop_->AddSensor(std::move(s));
     }
   }
@@ -124,6 +125,15 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     mapping_ = std::make_unique<ObjectMapping>(loop_->bus(), model_.get(), data_.get(),
                                                setup_.robots, loop_->robots(), vision,
                                                victim_sensor, setup_.mapping);
+  }
+
+  // The occupancy grid and map from the lasers, by the same pose source.
+  if (laser) {
+    MapRecorderOptions mo;
+    mo.grid.cell_m = setup_.mapping.cell_m;
+    mo.pose = setup_.mapping.pose;
+    map_ = std::make_unique<MapRecorder>(loop_->bus(), model_.get(), data_.get(), setup_.robots,
+                                         loop_->robots(), mo);
   }
 
   // The run log is the first subscriber: one "sensor" record per published value.
@@ -231,10 +241,16 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
                      {"sensors", counts},
                      {"log_lines", outcome.log_lines}};
   AtomicFileSet files(out_dir);
+  // Tracks scored against the objects the scene placed (static: their final positions).
+  const std::vector<mapping::TrueObject> truth = ObjectMapping::TrueObjects(model_.get(), data_.get());
+  if (map_) {
+    const auto true_marks = MapRecorder::TruthOf(truth);
+    const auto estimates = mapping_ ? MapRecorder::EstimatesOf(mapping_->Result(truth), true_marks)
+                                    : std::vector<mapping::MapDrawing::Estimate>{};
+    files.AddText("map.png", map_->MapPng(estimates, true_marks));
+  }
   if (mapping_) {
-    // Tracks scored against the objects the scene placed (static: their final positions).
-    const nlohmann::ordered_json objects =
-        mapping_->Result(ObjectMapping::TrueObjects(model_.get(), data_.get()));
+    const nlohmann::ordered_json objects = mapping_->Result(truth);
     outcome.summary["objects"] = ObjectMapping::Totals(objects);
     files.AddText("objects.json", objects.dump(1) + "\n");
     files.AddText("comparison.md", ObjectMapping::ComparisonMarkdown(objects));

@@ -4,7 +4,8 @@
 // the registry (sensor/sensor_registry.h) into a SimLoop, and subscribes its consumers to
 // the sensors' typed values: the run log (JSON only there) today; mapping and scoring attach
 // to bus() the same way. DIR/log.jsonl is written as the run goes, DIR/summary.json at the
-// end. `mjrescue run` and bench/run_bench call RunScenarioFile().
+// end, with DIR/map.png when a laser is mounted. `mjrescue run` and bench/run_bench call
+// RunScenarioFile().
 
 #include <atomic>
 #include <cstdint>
@@ -17,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run/map_recorder.h"
 #include "run/object_mapping.h"
 #include "scenes/mjcf.h"
 #include "scenes/robots_config.h"
@@ -88,6 +90,7 @@ class ScenarioRun {
   std::unique_ptr<SimLoop> loop_;
   RunLog* log_ = nullptr;  // the log Run() writes, for the sensor-record subscriber
   std::unique_ptr<ObjectMapping> mapping_;  // when a vision or VictimSensor is mounted
+  std::unique_ptr<MapRecorder> map_;        // when a laser is mounted
 };
 
 /// Adds each robot's body (scenes/robot_asset.h) to `doc` at its start pose.

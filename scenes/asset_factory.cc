@@ -4,14 +4,13 @@
 
 #include "scenes/chair.h"
 #include "scenes/clutter.h"
-#include "scenes/false_alarm.h"
 #include "scenes/plant.h"
 #include "scenes/victim.h"
 
 namespace mjr::scenes {
 
 std::vector<std::string> AssetKinds() {
-  std::vector<std::string> kinds = {"victim", "chair", "plant", "false_alarm"};
+  std::vector<std::string> kinds = {"victim", "chair", "plant"};
   for (const auto& k : ClutterKinds()) kinds.push_back(k);
   return kinds;
 }
@@ -20,7 +19,6 @@ std::vector<std::string> AssetVariants(const std::string& kind) {
   if (kind == "victim") return VictimPostures();
   if (kind == "chair") return ChairDesigns();
   if (kind == "plant") return PlantDesigns();
-  if (kind == "false_alarm") return FalseAlarmParts();
   return ClutterVariants(kind);
 }
 
@@ -40,7 +38,6 @@ Body MakeAsset(MjcfDocument& doc, const std::string& kind, const std::string& id
   if (kind == "victim") return MakeVictim(doc, id, rng, options);
   if (kind == "chair") return MakeChair(doc, id, rng, options);
   if (kind == "plant") return MakePlant(doc, id, rng, options);
-  if (kind == "false_alarm") return MakeFalseAlarm(id, options);
   return MakeClutter(doc, kind, id, rng, options);
 }
 

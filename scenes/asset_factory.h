@@ -20,8 +20,7 @@
 
 namespace mjr::scenes {
 
-/// Every kind MakeAsset() knows: "victim", "chair", "plant", "false_alarm"
-/// (scenes/false_alarm.h: an invisible volume for the VictimSensor), "car", "tyre", "ball",
+/// Every kind MakeAsset() knows: "victim", "chair", "plant", "car", "tyre", "ball",
 /// "round_sign", "picture", "poster", "table", "desk", "shelf", "box", "barrel", "debris",
 /// "rubble", "door", "window".
 std::vector<std::string> AssetKinds();

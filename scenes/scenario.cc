@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "scenes/asset_factory.h"
+#include "scenes/false_alarm.h"
 #include "scenes/worlds_internal.h"
 
 namespace mjr::scenes {
@@ -29,7 +30,7 @@ FixedObject ParseObject(const YamlReader& r, const YAML::Node& n,
   }
   if (n["variant"]) {
     f.variant = r.String(n["variant"]);
-    const auto variants = AssetVariants(f.kind);
+    const auto variants = f.kind == "false_alarm" ? FalseAlarmParts() : AssetVariants(f.kind);
     if (std::find(variants.begin(), variants.end(), f.variant) == variants.end()) {
       r.Fail(n["variant"], "unknown " + f.kind + " variant (known: " + Join(variants) + ")");
     }
@@ -127,7 +128,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   }
   if (const YAML::Node objs = root["objects"]) {
     if (!objs.IsSequence()) r.Fail(objs, "objects must be a list");
-    const auto kinds = AssetKinds();
+    auto kinds = AssetKinds();
+    kinds.push_back("false_alarm");  // scenes/false_alarm.h: for the VictimSensor only
     for (const auto& n : objs) {
       FixedObject f = ParseObject(r, n, kinds);
       for (const auto& prev : o.fixed) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenes/false_alarm.h"
 #include "scenes/scenario.h"
 #include "scenes/surface_textures.h"
 #include "scenes/worlds_internal.h"
@@ -540,6 +541,23 @@ void SiteBuilder::PlaceFixedObjects() {
     ao.head_pitch_deg = f.head_pitch_deg;
     ao.params = f.params;
     Body body;
+    if (f.kind == "false_alarm") {
+      // An invisible volume: placed as given, overlapping whatever it overlaps, and kept out
+      // of the placer's bookkeeping and the labelled bodies.
+      try {
+        body = MakeFalseAlarm(f.id, ao);
+      } catch (const std::invalid_argument& e) {
+        throw WorldError((f.where.empty() ? std::string("object") : f.where) + ": " + e.what());
+      }
+      body.Place(f.p_W, f.yaw_deg * M_PI / 180.0);
+      PlacedObject o;
+      o.body = body.name;
+      o.kind = f.kind;
+      o.bounds_W = body.Bounds(&doc());
+      scene_.objects.push_back(o);
+      doc().worldbody.children.push_back(std::move(body));
+      continue;
+    }
     try {
       body = MakeAsset(doc(), f.kind, f.id, rng, ao);
     } catch (const std::invalid_argument& e) {

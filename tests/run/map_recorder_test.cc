@@ -194,7 +194,8 @@ TEST(MapRecorderTest, MapPngIsDeterministicAndEstimatesComeFromTheResult) {
             {"tracks",
              {{{"id", 1}, {"family", "chair"}, {"confirmed", false}, {"p_W", {0.5, -1.0}}},
               {{"id", 2}, {"family", "face_frontal"}, {"confirmed", true}, {"p_W", {1.2, 1.7}}}}}}}};
-      const auto estimates = MapRecorder::EstimatesOf(result);
+      const auto objects = MapRecorder::TruthOf(truth);
+      const auto estimates = MapRecorder::EstimatesOf(result, objects);
       ASSERT_EQ(estimates.size(), 2u);
       EXPECT_EQ(estimates[0].sensor, "vision");
       EXPECT_EQ(estimates[0].truth, -1);
@@ -202,7 +203,6 @@ TEST(MapRecorderTest, MapPngIsDeterministicAndEstimatesComeFromTheResult) {
       EXPECT_EQ(estimates[1].family, "face_frontal");
       EXPECT_EQ(estimates[1].truth, 0);
       EXPECT_EQ(estimates[1].p_W, Eigen::Vector2d(1.2, 1.7));
-      const auto objects = MapRecorder::TruthOf(truth);
       ASSERT_EQ(objects.size(), 2u);
       EXPECT_EQ(objects[1].name, "chair:1");
       *out = r.MapPng(estimates, objects);

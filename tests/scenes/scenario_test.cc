@@ -145,6 +145,47 @@ TEST(ScenarioTest, BuildPlacesFixedObjectsAtTheirPoses) {
   EXPECT_EQ(std::count(b.labelled_bodies.begin(), b.labelled_bodies.end(), "victim:v1"), 1);
 }
 
+TEST(ScenarioTest, FalseAlarmVolumesAreInvisibleBoxesForTheVictimSensor) {
+  const std::string text =
+      "world: office\nseed: 3\nworld_options: {layout: open_plan}\nobjects:\n"
+      "  - {kind: box, id: b, pose: {x: 0, y: 0}}\n"
+      "  - {kind: false_alarm, variant: Head, id: fa1, pose: {x: 0.1, y: 0, z: 0.5},\n"
+      "     params: {size_x_m: 0.4, size_z_m: 0.2}}\n"
+      "  - {kind: false_alarm, id: fa2, pose: {x: 3, y: 1}}\n";
+  const BuiltScene b = BuildScenario(ParseScenario(text, "fa.yaml"));
+  auto find = [&](const std::string& name) {
+    return std::find_if(b.doc.worldbody.children.begin(), b.doc.worldbody.children.end(),
+                        [&](const Body& body) { return body.name == name; });
+  };
+  // Overlapping the box is allowed: a volume is not a physical object.
+  const auto fa1 = find("false_alarm:Head:fa1");
+  ASSERT_NE(fa1, b.doc.worldbody.children.end());
+  ASSERT_EQ(fa1->geoms.size(), 1u);
+  const Geom& g = fa1->geoms[0];
+  EXPECT_EQ(g.group, 3);  // not rendered (MuJoCo shows groups 0-2)
+  EXPECT_EQ(g.contype, 0);
+  EXPECT_EQ(g.conaffinity, 0);
+  EXPECT_EQ(g.size, (std::vector<double>{0.2, 0.15, 0.1}));  // half sizes; y the default 0.3
+  EXPECT_NEAR(fa1->pos.z() + g.pos.z() - g.size[2], 0.5, 1e-12);  // its underside at z
+  EXPECT_NE(find("false_alarm:fa2"), b.doc.worldbody.children.end());  // reported "FalseAlarm"
+  // Not a labelled object for the cameras.
+  for (const std::string& n : b.labelled_bodies) EXPECT_EQ(n.rfind("false_alarm", 0), std::string::npos);
+
+  auto fails = [](const std::string& object, const std::string& message) {
+    const std::string t = "world: office\nseed: 3\nobjects:\n  - " + object + "\n";
+    try {
+      BuildScenario(ParseScenario(t, "fa.yaml"));
+      ADD_FAILURE() << "no error for " << object;
+    } catch (const ScenarioError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(message));
+    }
+  };
+  fails("{kind: false_alarm, variant: Tail, id: x, pose: {x: 0, y: 0}}",
+        "fa.yaml:4:34: unknown false_alarm variant (known: FalseAlarm, Head, Arm, Hand");
+  fails("{kind: false_alarm, id: x, pose: {x: 0, y: 0}, params: {size_x_m: 0}}",
+        "fa.yaml:4:5: false_alarm 'x': size_x_m must be in (0, 10]");
+}
+
 TEST(ScenarioTest, ObjectInAWallFailsWithItsLine) {
   // x = 40 lies outside any office (at most 28 m wide).
   const std::string text =

@@ -87,5 +87,28 @@ TEST(LaserTest, OwnRobotDoesNotBlockTheBeams) {
   EXPECT_NEAR(got[0].second.ranges_m[0], 2.0, 1e-9);
 }
 
+TEST(LaserTest, BeamsPassThroughFalseAlarmVolumes) {
+  InstallMujocoErrorHandlers();
+  // A false-alarm volume 1 m ahead of the laser (USARSim's, for the VictimSensor only) and
+  // the wall face 2 m ahead: the beam reads the wall.
+  auto m = LoadModelFromString(testing::RobotWorldXml(
+      R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>
+         <body name="false_alarm:Head:fa" pos="1.25 0 0.32">
+           <geom type="box" size="0.2 0.2 0.2" group="3" contype="0" conaffinity="0"/>
+         </body>)"));
+  auto d = MakeData(m.get());
+  const RobotModel r = RobotModel::Find(m.get(), "r1");
+  mj_kinematics(m.get(), d.get());
+  LaserOptions c;
+  c.noise_sigma_m = 0;
+  c.fov_deg = 0;
+  LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(1));
+  EXPECT_NEAR(laser.Scan(m.get(), d.get()).ranges_m[0], 2.0, 1e-9);
+  // With no skip list at all, the same.
+  LaserScanner bare(m.get(), r.laser_site, {}, "r1", c, Rng(1));
+  const double bare_range = bare.Scan(m.get(), d.get()).ranges_m[0];
+  EXPECT_GT(bare_range, 1.5);  // not the volume at 1.05 m (the robot's hull may return)
+}
+
 }  // namespace
 }  // namespace mjr::sensor
