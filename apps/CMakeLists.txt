@@ -10,6 +10,7 @@ add_executable(mjrescue
   detect_options.cc
   eval_command.cc
   cascade_command.cc
+  range_sweep_command.cc
 )
 target_compile_options(mjrescue PRIVATE ${MJRESCUE_WARNINGS})
 mjrescue_module_headers(mjrescue apps)

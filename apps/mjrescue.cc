@@ -15,6 +15,7 @@
 #include "apps/detect_command.h"
 #include "apps/eval_command.h"
 #include "apps/generate_command.h"
+#include "apps/range_sweep_command.h"
 #include "apps/render_command.h"
 #include "apps/run_command.h"
 #include "apps/scenes_command.h"
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
       mjr::app::AddDatasetCommand(app), mjr::app::AddScenesCommand(app),
       mjr::app::AddRunCommand(app),     mjr::app::AddTrainCommand(app),
       mjr::app::AddDetectCommand(app),  mjr::app::AddEvalCommand(app),
-      mjr::app::AddCascadeCommand(app),
+      mjr::app::AddCascadeCommand(app), mjr::app::AddRangeSweepCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -2,7 +2,11 @@
 add_library(mjrescue_run
   scenario_run.cc
   object_mapping.cc
+  range_sweep.cc
+  range_sweep_report.cc
 )
 mjrescue_module_headers(mjrescue_run run)
 target_compile_options(mjrescue_run PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_run PUBLIC mjrescue_sensor mjrescue_mapping mjrescue_scenes mjrescue_sim)
+# The range sweep's chart is drawn with PLplot (found by training/eval, GLOBAL).
+target_link_libraries(mjrescue_run PRIVATE PkgConfig::PLPLOT opencv_imgproc)

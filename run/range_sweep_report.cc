@@ -1,0 +1,484 @@
+// The outputs of a range sweep: CSV (rows only, no wall clock), JSON and Markdown (with the
+// timings), and the PLplot chart, drawn into memory like training/eval/report.cc's plots.
+
+#include <plplot/plplot.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+
+#include "common/file_io.h"
+#include "common/png.h"
+#include "run/range_sweep.h"
+#include "sim/run_log.h"
+
+namespace mjr::run {
+namespace {
+
+constexpr int kPlotWidth = 1400, kPlotHeight = 600;  // pixels
+constexpr double kCharScale = 0.75;                 // of PLplot's default character height
+
+// printf-style formatting in the C locale's digits.
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// A number for CSV and Markdown: six significant digits, no trailing zeros.
+std::string Num(double v) { return Fmt("%.6g", v); }
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(at)), hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) return 0;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+std::vector<double> DetectMs(const std::vector<FrameTiming>& frames) {
+  std::vector<double> out;
+  for (const FrameTiming& f : frames) out.push_back(f.detect_ms);
+  return out;
+}
+
+std::vector<double> RenderMs(const std::vector<FrameTiming>& frames) {
+  std::vector<double> out;
+  for (const FrameTiming& f : frames) out.push_back(f.render_ms);
+  return out;
+}
+
+// Stops in view per job.
+std::vector<int> InViewPerJob(const RangeSweepResult& r) {
+  std::vector<int> n(r.jobs.size(), 0);
+  for (const SweepRow& row : r.rows) n[row.job] += row.in_view ? 1 : 0;
+  return n;
+}
+
+nlohmann::ordered_json ConfigJson(const RangeSweepConfig& c) {
+  nlohmann::ordered_json res = nlohmann::ordered_json::array();
+  for (const SweepResolution& r : c.resolutions) res.push_back({r.width, r.height});
+  nlohmann::ordered_json cascades = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < c.vision.cascades.size(); ++i) {
+    const sensor::VisionCascade& v = c.vision.cascades[i];
+    // A shipped cascade by its place in the source tree, so the report does not depend on
+    // where the tree is.
+    const std::string file = v.file == sensor::ShippedCascadeFile(v.cls)
+                                 ? "training/models/" + v.cls + ".xml"
+                                 : v.file.string();
+    cascades.push_back({{"class", v.cls}, {"file", file}, {"detect", c.vision.DetectFor(i).ToJson()}});
+  }
+  const sensor::VictimSensorOptions& vs = c.victim_sensor;
+  return {{"file", c.file},
+          {"seed", c.seed},
+          {"worlds", c.worlds},
+          {"lightings", c.lightings},
+          {"postures", c.postures},
+          {"approach_deg", c.approach_deg},
+          {"distances", {{"from_m", c.distances.from_m}, {"to_m", c.distances.to_m},
+                         {"step_m", c.distances.step_m}}},
+          {"resolutions", res},
+          {"victim", {{"height_m", c.victim_height_m}}},
+          {"camera",
+           {{"height_m", c.camera_height_m},
+            {"hfov_deg", c.camera_hfov_deg},
+            {"shadows", c.shadows},
+            {"exposure", c.exposure.ToJson()}}},
+          {"vision", {{"cascades", cascades}}},
+          {"victim_sensor",
+           {{"range_m", vs.range_m},
+            {"hfov_deg", vs.hfov_deg},
+            {"vfov_deg", vs.vfov_deg},
+            {"step_deg", vs.step_deg},
+            {"phase_period_s", vs.phase_period_s},
+            {"mean", vs.mean},
+            {"sigma", vs.sigma}}}};
+}
+
+// Appends every part to `out`, one at a time (GCC 12 warns falsely on chained
+// concatenations of temporaries).
+template <typename... Parts>
+void Cat(std::string& out, const Parts&... parts) {
+  (out.append(parts), ...);
+}
+
+// Markdown text of an optional range.
+std::string RangeText(const std::optional<double>& r) { return r ? Num(*r) + " m" : "none"; }
+
+// ---- The chart -----------------------------------------------------------------------
+
+// Colours of cmap0: 0 background, 1 axes and text, 2 grid, then one per series.
+constexpr int kBackground = 0, kInk = 1, kGrid = 2, kFirstSeries = 3, kSeriesColours = 6;
+constexpr unsigned char kPalette[kFirstSeries + kSeriesColours][3] = {
+    {255, 255, 255}, {0, 0, 0},      {220, 220, 220}, {31, 119, 180}, {214, 39, 40},
+    {44, 160, 44},   {255, 127, 14}, {148, 103, 189}, {140, 86, 75}};
+// Hershey markers, one per series: circle, square, triangle, diamond, star, filled circle.
+constexpr const char* kMarkers[] = {"#(840)", "#(841)", "#(842)", "#(843)", "#(844)", "#(850)"};
+constexpr int kMarkerCount = sizeof kMarkers / sizeof kMarkers[0];
+
+// PLplot keeps global state: one chart at a time in this module.
+std::mutex& PlotMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// A PLplot stream of its own with the "mem" driver drawing into an RGB buffer; ends the
+// stream and restores the caller's on destruction. Non-copyable.
+class MemPlot {
+ public:
+  MemPlot(int width, int height)
+      : lock_(PlotMutex()), rgb_(height, width, CV_8UC3, cv::Scalar(255, 255, 255)) {
+    plgstrm(&previous_);
+    plmkstrm(&stream_);
+    if (stream_ < 0) throw std::runtime_error("PLplot: no free plot stream");
+    plsdev("mem");
+    plsmem(width, height, rgb_.data);
+    plscmap0n(kFirstSeries + kSeriesColours);
+    for (int i = 0; i < kFirstSeries + kSeriesColours; ++i) {
+      plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+    }
+    plinit();
+  }
+  ~MemPlot() {
+    plsstrm(stream_);
+    plend1();
+    plsstrm(previous_);
+  }
+  MemPlot(const MemPlot&) = delete;
+  MemPlot& operator=(const MemPlot&) = delete;
+
+  cv::Mat Bgr() const {
+    cv::Mat bgr;
+    cv::cvtColor(rgb_, bgr, cv::COLOR_RGB2BGR);
+    return bgr;
+  }
+
+ private:
+  std::lock_guard<std::mutex> lock_;
+  cv::Mat rgb_;
+  PLINT previous_ = 0, stream_ = -1;
+};
+
+// One curve; points with no value break the line.
+struct Series {
+  std::string name;
+  std::vector<double> x;
+  std::vector<std::optional<double>> y;
+};
+
+// A panel in the viewport [x0, x1] × [y0, y1] (normalised page coordinates).
+struct Panel {
+  double vx0, vx1, vy0, vy1;
+  std::string title, x_label, y_label;
+  double x_min, x_max, y_min, y_max;
+  bool log_y = false;  ///< y values and range are log10 of the data
+  PLINT legend_position = PL_POSITION_RIGHT | PL_POSITION_TOP;
+};
+
+void DrawPanel(const Panel& p, const std::vector<Series>& series) {
+  plschr(0, kCharScale);
+  plvpor(p.vx0, p.vx1, p.vy0, p.vy1);
+  plwind(p.x_min, p.x_max, p.y_min, p.y_max);
+  plcol0(kGrid);
+  plbox("g", 0, 0, p.log_y ? "gl" : "g", 0, 0);
+  plcol0(kInk);
+  plbox("bcnst", 0, 0, p.log_y ? "bcnstlv" : "bcnstv", 0, 0);
+  pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
+  for (size_t i = 0; i < series.size(); ++i) {
+    const Series& s = series[i];
+    plcol0(kFirstSeries + static_cast<int>(i % kSeriesColours));
+    // Runs of consecutive defined points: a line each, and the markers.
+    std::vector<PLFLT> xs, ys;
+    auto flush = [&] {
+      if (xs.size() >= 2) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+      if (!xs.empty())
+        plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), kMarkers[i % kMarkerCount]);
+      xs.clear();
+      ys.clear();
+    };
+    for (size_t k = 0; k < s.x.size(); ++k) {
+      if (!s.y[k]) {
+        flush();
+        continue;
+      }
+      xs.push_back(s.x[k]);
+      ys.push_back(p.log_y ? std::log10(std::max(*s.y[k], 1e-3)) : *s.y[k]);
+    }
+    flush();
+  }
+  // Legend.
+  const int n = static_cast<int>(series.size());
+  std::vector<PLINT> opt(n, PL_LEGEND_LINE | PL_LEGEND_SYMBOL), text_colours(n, kInk), colours(n),
+      styles(n, 1), symbol_numbers(n, 3);
+  std::vector<PLFLT> widths(n, 1.0), symbol_scales(n, 1.0);
+  std::vector<const char*> text(n), symbols(n);
+  for (int i = 0; i < n; ++i) {
+    colours[i] = kFirstSeries + i % kSeriesColours;
+    text[i] = series[i].name.c_str();
+    symbols[i] = kMarkers[i % kMarkerCount];
+  }
+  PLFLT legend_width = 0, legend_height = 0;
+  plschr(0, 0.65);
+  pllegend(&legend_width, &legend_height, PL_LEGEND_BOUNDING_BOX,
+           p.legend_position | PL_POSITION_INSIDE, 0.02, 0.02, 0.08,
+           kBackground, kInk, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 0.0, text_colours.data(),
+           text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
+           widths.data(), colours.data(), symbol_scales.data(), symbol_numbers.data(),
+           symbols.data());
+  plschr(0, kCharScale);
+}
+
+}  // namespace
+
+std::string RangeSweepCsv(const RangeSweepResult& r) {
+  const std::vector<std::string> res_labels = [&] {
+    std::vector<std::string> v;
+    for (const SweepResolution& s : r.config.resolutions) v.push_back(s.Label());
+    return v;
+  }();
+  std::string out = "world,lighting,posture,approach_deg,distance_m,in_view";
+  for (const std::string& l : res_labels) {
+    out += ",detected_";
+    out += l;
+  }
+  out += ",detected_victim_sensor,victim_sensor_parts";
+  for (const std::string& l : res_labels) {
+    out += ",head_w_px_";
+    out += l;
+  }
+  for (const std::string& l : res_labels) {
+    out += ",detections_";
+    out += l;
+  }
+  out += "\n";
+  // Fields are appended one at a time (GCC 12 warns falsely on chained concatenation).
+  auto field = [&out](const std::string& s) {
+    out += ',';
+    out += s;
+  };
+  for (const SweepRow& row : r.rows) {
+    const SweepJob& job = r.jobs[row.job];
+    out += job.world;
+    field(r.placements[row.job].lighting);
+    field(job.posture);
+    field(Num(job.approach_deg));
+    field(Num(row.distance_m));
+    field(row.in_view ? "1" : "0");
+    // Stops out of view were not examined: their sensor fields are empty.
+    for (size_t i = 0; i < res_labels.size(); ++i)
+      field(row.in_view ? (row.vision[i].detected ? "1" : "0") : "");
+    field(row.in_view ? (row.victim_sensor_detected ? "1" : "0") : "");
+    field(row.in_view ? std::to_string(row.victim_sensor_parts) : "");
+    for (size_t i = 0; i < res_labels.size(); ++i)
+      field(row.in_view ? std::to_string(row.vision[i].head_w_px) : "");
+    for (size_t i = 0; i < res_labels.size(); ++i)
+      field(row.in_view ? std::to_string(row.vision[i].detections) : "");
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::ordered_json RangeSweepJson(const RangeSweepResult& r) {
+  const std::vector<int> in_view = InViewPerJob(r);
+  nlohmann::ordered_json jobs = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < r.jobs.size(); ++i) {
+    const SweepJob& j = r.jobs[i];
+    const SweepPlacement& p = r.placements[i];
+    jobs.push_back({{"index", j.index},
+                    {"world", j.world},
+                    {"lighting", j.lighting},
+                    {"lighting_used", p.lighting},
+                    {"posture", j.posture},
+                    {"approach_deg", j.approach_deg},
+                    {"victim_p_W", {RoundTo(p.p_WV.x(), 1e-4), RoundTo(p.p_WV.y(), 1e-4)}},
+                    {"victim_yaw_deg", RoundTo(p.victim_yaw_deg, 1e-4)},
+                    {"head_p_W",
+                     {RoundTo(p.p_WH.x(), 1e-4), RoundTo(p.p_WH.y(), 1e-4),
+                      RoundTo(p.p_WH.z(), 1e-4)}},
+                    {"approach_heading_deg", RoundTo(p.approach_heading_deg, 1e-4)},
+                    {"facing_deg", RoundTo(p.facing_deg, 1e-4)},
+                    {"clear_floor_m", RoundTo(p.clear_m, 1e-4)},
+                    {"stops_in_view", in_view[i]}});
+  }
+  nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+  nlohmann::ordered_json max_range = nlohmann::ordered_json::object();
+  for (const DetectionCurve& c : DetectionCurves(r)) {
+    nlohmann::ordered_json p = nlohmann::ordered_json::array();
+    for (const auto& v : c.p) p.push_back(v ? nlohmann::ordered_json(RoundTo(*v, 1e-4)) : nullptr);
+    curves.push_back({{"sensor", c.sensor},
+                      {"distance_m", c.distance_m},
+                      {"in_view", c.in_view},
+                      {"detected", c.detected},
+                      {"p_detected", p},
+                      {"max_range_m", c.max_range_m ? nlohmann::ordered_json(*c.max_range_m)
+                                                    : nlohmann::ordered_json(nullptr)}});
+    max_range[c.sensor] =
+        c.max_range_m ? nlohmann::ordered_json(*c.max_range_m) : nlohmann::ordered_json(nullptr);
+  }
+  nlohmann::ordered_json timing = {{"workers", r.timings.workers},
+                                   {"renderer", r.timings.renderer},
+                                   {"wall_s", RoundTo(r.timings.wall_s, 1e-3)}};
+  nlohmann::ordered_json per_res = nlohmann::ordered_json::object();
+  for (size_t i = 0; i < r.config.resolutions.size(); ++i) {
+    const std::vector<FrameTiming>& f = r.timings.frames[i];
+    const std::vector<double> det = DetectMs(f), ren = RenderMs(f);
+    per_res[r.config.resolutions[i].Label()] = {
+        {"frames", f.size()},
+        {"detect_ms_median", RoundTo(Median(det), 1e-3)},
+        {"detect_ms_mean", RoundTo(Mean(det), 1e-3)},
+        {"detect_ms_p90", RoundTo(Quantile(det, 0.9), 1e-3)},
+        {"render_ms_median", RoundTo(Median(ren), 1e-3)}};
+  }
+  timing["per_resolution"] = per_res;
+  return {{"format", "mjrescue-range-sweep/1"},
+          {"config", ConfigJson(r.config)},
+          {"rule",
+           {{"in_view",
+             "the camera stands on free floor (or over the victim) and the first geom on the "
+             "line from the camera centre to the head centre is the victim's"},
+            {"vision", "a detection's centre lies in the head's amodal label box"},
+            {"victim_sensor", "one cycle of four phases reports at least one part"},
+            {"max_range",
+             "the largest distance with P(detected) >= 0.5 (at the farthest stop, the range may "
+             "be longer)"}}},
+          {"jobs", jobs},
+          {"max_range_m", max_range},
+          {"curves", curves},
+          {"timing", timing}};
+}
+
+std::string RangeSweepMarkdown(const RangeSweepResult& r) {
+  const RangeSweepConfig& c = r.config;
+  const std::vector<DetectionCurve> curves = DetectionCurves(r);
+  const std::vector<int> in_view = InViewPerJob(r);
+  std::string md = "# Detection range sweep\n\n";
+  Cat(md, "Config `", c.file.empty() ? std::string("(built in code)") : c.file, "`, seed ",
+      std::to_string(c.seed), ": ", std::to_string(r.jobs.size()),
+      " jobs (worlds × lightings × postures × approach angles), ",
+      std::to_string(c.distances.Values().size()), " stops each from ", Num(c.distances.from_m),
+      " m to ", Num(c.distances.to_m), " m in ", Num(c.distances.step_m), " m steps; camera ",
+      Num(c.camera_height_m), " m above the floor, ", Num(c.camera_hfov_deg),
+      "° horizontal field of view.\n\n");
+  md += "## Maximum range with P(detected) ≥ 0.5\n\n| sensor | range |\n|---|---|\n";
+  for (const DetectionCurve& cv : curves) {
+    Cat(md, "| ", cv.sensor, " | ", RangeText(cv.max_range_m));
+    if (cv.max_range_m && *cv.max_range_m >= c.distances.from_m - 1e-9) {
+      md += " (the farthest stop: the range may be longer)";
+    }
+    md += " |\n";
+  }
+  md += "\n## Detection time per frame (wall clock, every cascade)\n\n";
+  md += "| resolution | frames | median ms | mean ms | 90th percentile ms | render ms (median) |\n";
+  md += "|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < c.resolutions.size(); ++i) {
+    const std::vector<FrameTiming>& f = r.timings.frames[i];
+    const std::vector<double> det = DetectMs(f);
+    Cat(md, "| ", c.resolutions[i].Label(), " | ", std::to_string(f.size()), " | ",
+        Fmt("%.1f", Median(det)), " | ", Fmt("%.1f", Mean(det)), " | ",
+        Fmt("%.1f", Quantile(det, 0.9)), " | ", Fmt("%.1f", Median(RenderMs(f))), " |\n");
+  }
+  Cat(md, "\n", std::to_string(r.timings.workers), " worker(s), ", Fmt("%.1f", r.timings.wall_s),
+      " s in all; ", r.timings.renderer, ".\n\n");
+  md += "## P(detected | distance)\n\nOver the stops in view (the others are not counted).\n\n";
+  md += "| distance m | in view";
+  for (const DetectionCurve& cv : curves) Cat(md, " | ", cv.sensor);
+  md += " |\n|---|---";
+  for (size_t i = 0; i < curves.size(); ++i) md += "|---";
+  md += "|\n";
+  const size_t stops = curves.empty() ? 0 : curves[0].distance_m.size();
+  for (size_t k = 0; k < stops; ++k) {
+    Cat(md, "| ", Num(curves[0].distance_m[k]), " | ", std::to_string(curves[0].in_view[k]));
+    for (const DetectionCurve& cv : curves) Cat(md, " | ", cv.p[k] ? Fmt("%.2f", *cv.p[k]) : "–");
+    md += " |\n";
+  }
+  md += "\n## Jobs\n\n| # | world | lighting | posture | approach ° | free floor m | stops in view |\n";
+  md += "|---|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < r.jobs.size(); ++i) {
+    const SweepJob& j = r.jobs[i];
+    Cat(md, "| ", std::to_string(i), " | ", j.world, " | ", r.placements[i].lighting, " | ",
+        j.posture, " | ", Num(j.approach_deg), " | ", Fmt("%.1f", r.placements[i].clear_m), " | ",
+        std::to_string(in_view[i]), " |\n");
+  }
+  md += "\nFiles: `range_sweep.csv` (one row per job and stop; no wall-clock values), "
+        "`range_sweep.json`, `range_sweep.png`.\n";
+  return md;
+}
+
+cv::Mat RangeSweepPlot(const RangeSweepResult& r) {
+  const std::vector<DetectionCurve> curves = DetectionCurves(r);
+  const double x_max = r.config.distances.from_m * 1.02;
+  std::vector<Series> left;
+  for (const DetectionCurve& c : curves) left.push_back({c.sensor, c.distance_m, c.p});
+  // Median detection time per stop, per resolution.
+  std::vector<Series> right;
+  double y_lo = 1e9, y_hi = 0;
+  const std::vector<double> distances = r.config.distances.Values();
+  for (size_t i = 0; i < r.config.resolutions.size(); ++i) {
+    Series s;
+    s.name = "vision_" + r.config.resolutions[i].Label();
+    s.x = distances;
+    for (double d : distances) {
+      std::vector<double> ms;
+      for (const FrameTiming& f : r.timings.frames[i]) {
+        if (f.distance_m == d) ms.push_back(f.detect_ms);
+      }
+      if (ms.empty()) {
+        s.y.push_back(std::nullopt);
+        continue;
+      }
+      const double m = Median(ms);
+      s.y.push_back(m);
+      y_lo = std::min(y_lo, m);
+      y_hi = std::max(y_hi, m);
+    }
+    right.push_back(std::move(s));
+  }
+  if (y_hi <= 0) y_lo = y_hi = 1;
+  MemPlot plot(kPlotWidth, kPlotHeight);
+  pladv(0);
+  DrawPanel({0.06, 0.47, 0.13, 0.9, "P(detected | distance), stops in view",
+             "distance from the camera to the head, m", "P(detected)", 0, x_max, 0, 1.05, false,
+             PL_POSITION_RIGHT},
+            left);
+  DrawPanel({0.57, 0.98, 0.13, 0.9, "Detection time per frame (median, all cascades)",
+             "distance from the camera to the head, m", "ms per frame (log scale)", 0, x_max,
+             std::floor(std::log10(std::max(y_lo, 1e-3))),
+             std::ceil(std::log10(std::max(y_hi, 1e-3)) + 1e-9), true,
+             PL_POSITION_RIGHT | PL_POSITION_BOTTOM},
+            right);
+  return plot.Bgr();
+}
+
+void WriteRangeSweep(const std::filesystem::path& dir, const RangeSweepResult& result) {
+  // Everything is encoded before the first byte is staged.
+  const std::string csv = RangeSweepCsv(result);
+  const std::string json = RangeSweepJson(result).dump(1) + "\n";
+  const std::string md = RangeSweepMarkdown(result);
+  const std::string png = EncodePng(RangeSweepPlot(result));
+  AtomicFileSet files(dir);
+  files.AddText("range_sweep.csv", csv);
+  files.AddText("range_sweep.json", json);
+  files.AddText("range_sweep.md", md);
+  files.AddText("range_sweep.png", png);
+  files.Commit();
+}
+
+}  // namespace mjr::run
