@@ -441,8 +441,15 @@ JobOutput RunJob(const RangeSweepConfig& c, const SweepJob& job,
     return cls == "victim" && part && *part == "head";
   };
   const Labeller labeller(m, lo);
+  // Noise streams are named by what the job is, not by its place in the grid, so that a
+  // cell measures the same in any config that holds it.
+  std::string key = job.world;
+  for (const std::string& part : {job.lighting, job.posture, std::to_string(job.approach_deg)}) {
+    key += '/';
+    key += part;
+  }
   sensor::VictimSensor victim_sensor(m, camera, {}, "range_sweep", c.victim_sensor,
-                                     Rng::Derive(c.seed, "range_sweep/victim_sensor", job.index));
+                                     Rng::Derive(c.seed, "range_sweep/victim_sensor/" + key));
 
   JobOutput out;
   out.placement = place;
@@ -481,7 +488,6 @@ JobOutput RunJob(const RangeSweepConfig& c, const SweepJob& job,
     }
     row.in_view = in_view;
     if (in_view) {
-      const size_t stop = job.index * distances.size() + k;
       for (size_t ri = 0; ri < c.resolutions.size(); ++ri) {
         const SweepResolution& res = c.resolutions[ri];
         CameraSpec spec;
@@ -499,11 +505,11 @@ JobOutput RunJob(const RangeSweepConfig& c, const SweepJob& job,
         for (const ObjectLabel& o : labels.objects) {
           if (o.name == kVictimBody && o.part && *o.part == "head") head = o.bbox_full;
         }
-        // The camera's exposure (its own noise stream per stop and resolution), then the
+        // The camera's exposure (its own noise draws per stop and resolution), then the
         // cascades on the grey image, as the vision sensor runs them.
         cv::Mat exposed = frame.rgb.clone();
         Rng exposure_rng =
-            Rng::Derive(c.seed, "range_sweep/exposure", stop * c.resolutions.size() + ri);
+            Rng::Derive(c.seed, "range_sweep/exposure/" + key, k * c.resolutions.size() + ri);
         sensor::ApplyExposure(exposed, c.exposure, exposure_rng);
         cv::Mat grey;
         cv::cvtColor(exposed, grey, cv::COLOR_RGB2GRAY);
