@@ -203,7 +203,16 @@ MapView MapViewOf(const OccupancyGrid& grid, const MapDrawing& drawing,
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   };
-  const CellBox& seen = grid.observed_bounds();
+  CellBox seen = grid.observed_bounds();
+  if (options.crop_to_occupied && !seen.empty()) {
+    CellBox occupied;
+    for (int j = seen.min.y(); j <= seen.max.y(); ++j) {
+      for (int i = seen.min.x(); i <= seen.max.x(); ++i) {
+        if (grid.CellStateOf({i, j}) == CellState::kOccupied) occupied.Extend({i, j});
+      }
+    }
+    seen = occupied;
+  }
   if (!seen.empty()) {
     add(seen.min.cast<double>() * c);
     add((seen.max.cast<double>() + Eigen::Vector2d(1, 1)) * c);

@@ -58,6 +58,10 @@ struct MapImageOptions {
   int max_size_px = 4000;
   /// Space around everything drawn (observed cells, paths, objects), metres, in [0, 100].
   double margin_m = 1.0;
+  /// Show only the occupied cells' extent (with paths and objects), not every cell a
+  /// no-return beam cleared: in open ground the laser's 20 m of free space would otherwise
+  /// shrink the site to a corner of the image.
+  bool crop_to_occupied = false;
   int star_radius_px = 10;  ///< outer radius of an estimate's star, pixels, in [2, 50]
   int dot_radius_px = 4;   ///< radius of a true position's dot, pixels, in [1, 50]
   bool legend = true;      ///< add the legend panel (with scale bar and axes) on the right
@@ -80,7 +84,8 @@ struct MapView {
   cv::Point2d ToPixel(const Eigen::Vector2d& p_W) const;
 };
 
-/// The map area for `grid` and `drawing`: the observed cells, every path point and object
+/// The map area for `grid` and `drawing`: the observed (or, with crop_to_occupied, the
+/// occupied) cells, every path point and object
 /// position, plus options.margin_m, widened to whole cells; a square of 2 margins around
 /// the origin when there is nothing at all. Throws std::invalid_argument for bad options.
 MapView MapViewOf(const OccupancyGrid& grid, const MapDrawing& drawing,

@@ -124,6 +124,16 @@ double MedianDepth(const cv::Mat& depth_m, const cv::Rect& box) {
   return v[v.size() / 2];
 }
 
+// `box` in an image of w x h pixels, scaled to one of the size of `to` (the vision sensor
+// may detect on a larger view of the same camera).
+cv::Rect ScaledBox(const cv::Rect& box, int w, int h, const cv::Mat& to) {
+  if (to.cols == w && to.rows == h) return box;
+  const double sx = static_cast<double>(to.cols) / w, sy = static_cast<double>(to.rows) / h;
+  return cv::Rect(static_cast<int>(std::floor(box.x * sx)), static_cast<int>(std::floor(box.y * sy)),
+                  std::max(1, static_cast<int>(std::lround(box.width * sx))),
+                  std::max(1, static_cast<int>(std::lround(box.height * sy))));
+}
+
 // A crop of `rgb` (RGB order) around `box` with a quarter of its size as margin, as BGR.
 cv::Mat CropOf(const cv::Mat& rgb, const cv::Rect& box) {
   const int mx = box.width / 4, my = box.height / 4;
@@ -313,7 +323,8 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
     sample.camera_W = pose.p_W;
     sample.width_m = by_width.ground_range_m;
     if (same_frame && !frame.depth_m.empty()) {
-      const double depth = MedianDepth(frame.depth_m, d.box);
+      const double depth =
+          MedianDepth(frame.depth_m, ScaledBox(d.box, v.width, v.height, frame.depth_m));
       if (depth > 0) {
         sample.depth_m =
             mapping::LocateDetection(cx, cy, depth, mapping::RangeKind::kDepth, cam, pose).ground_range_m;
@@ -361,7 +372,10 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
     sg.score = d.score;
     sample.track = tracker_.Add(sg);
     samples_.push_back(sample);
-    if (same_frame) KeepCrop(tracker_, sample.track, "vision", CropOf(frame.rgb, d.box));
+    if (same_frame) {
+      KeepCrop(tracker_, sample.track, "vision",
+               CropOf(frame.rgb, ScaledBox(d.box, v.width, v.height, frame.rgb)));
+    }
   }
 }
 

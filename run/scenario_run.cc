@@ -132,6 +132,8 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     MapRecorderOptions mo;
     mo.grid.cell_m = setup_.mapping.cell_m;
     mo.pose = setup_.mapping.pose;
+    mo.image.crop_to_occupied = true;  // what the lasers hit, the paths and the objects
+    mo.image.margin_m = 2.0;
     map_ = std::make_unique<MapRecorder>(loop_->bus(), model_.get(), data_.get(), setup_.robots,
                                          loop_->robots(), mo);
   }

@@ -28,7 +28,8 @@ Body MakeFalseAlarm(const std::string& id, const AssetOptions& options) {
   g.type = "box";
   g.size = {size.x() / 2, size.y() / 2, size.z() / 2};
   g.pos = Eigen::Vector3d(0, 0, size.z() / 2);
-  g.rgba = Eigen::Vector4d(1, 0, 1, 0);
+  // Not transparent: MuJoCo's rays ignore geoms of alpha 0. Group 3 keeps it unrendered.
+  g.rgba = Eigen::Vector4d(1, 0, 1, 0.5);
   g.group = 3;
   g.contype = 0;
   g.conaffinity = 0;

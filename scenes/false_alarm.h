@@ -7,7 +7,8 @@
 //      params: {size_x_m: 0.3, size_y_m: 0.3, size_z_m: 0.3}}
 // The body is "false_alarm:<variant>:<id>" (reported as that part name) or, for the variant
 // "FalseAlarm", "false_alarm:<id>" (reported as "FalseAlarm"); its one box geom is in
-// MuJoCo's group 3 (not rendered), fully transparent, and collides with nothing.
+// MuJoCo's group 3 (not rendered) and collides with nothing. It is not transparent: MuJoCo's
+// rays pass through geoms of alpha 0, and the VictimSensor's must hit it.
 
 #include <string>
 #include <vector>

@@ -12,6 +12,8 @@
 #include "common/yaml_reader.h"
 #include "sensor/camera_sensor.h"
 #include "sensor/cascade.h"
+#include "sim/camera.h"
+#include "sim/robot.h"
 #include "sim/run_log.h"
 
 #ifndef MJRESCUE_SOURCE_DIR
@@ -99,13 +101,27 @@ void VisionOptions::Validate() const {
       throw OptionError(at, cascades[i].cls, std::string("detect options: ") + e.what());
     }
   }
+  if (resolution && (resolution->first < 16 || resolution->first > 4096 ||
+                     resolution->second < 16 || resolution->second > 4096)) {
+    throw OptionError("resolution",
+                      std::to_string(resolution->first) + "x" + std::to_string(resolution->second),
+                      "must be [width, height], each in [16, 4096]");
+  }
 }
 
 VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
   const YamlMap m = reader.Map(node, "sensors.vision",
                                {"every_n", "cascades", "scale_factor", "min_neighbors", "min_size",
-                                "max_size", "edge_pruning", "canny", "min_edge_density"});
+                                "max_size", "edge_pruning", "canny", "min_edge_density",
+                                "resolution"});
   VisionOptions o;
+  if (m.Has("resolution")) {
+    const YAML::Node r = m["resolution"];
+    reader.Require(r.IsSequence() && r.size() == 2, r, "resolution must be [width, height]");
+    const int w = static_cast<int>(reader.IntIn(r[0], 16, 4096, "resolution"));
+    const int h = static_cast<int>(reader.IntIn(r[1], 16, 4096, "resolution"));
+    o.resolution = std::make_pair(w, h);
+  }
   o.every_n = m.Int("every_n", o.every_n, 1, 1000);
   DetectOptions& d = o.detect;
   d.scale_factor = m.Double("scale_factor", d.scale_factor);
@@ -206,8 +222,19 @@ SensorType VisionSensorType() {
           throw std::invalid_argument("robot '" + c.config->name +
                                       "': the vision sensor needs the robot's camera");
         }
-        const double rate = c.settings->Get<CameraOptions>("camera").rate_hz;
-        return std::make_unique<VisionSensor>(*c.bus, c.config->name, 1.0 / rate, o);
+        const CameraOptions& camera_options = c.settings->Get<CameraOptions>("camera");
+        const double period = 1.0 / camera_options.rate_hz;
+        if (!o.resolution) return std::make_unique<VisionSensor>(*c.bus, c.config->name, period, o);
+        VisionView view;
+        view.model = c.model;
+        view.camera = RobotNames::Camera(c.config->name);
+        view.width = o.resolution->first;
+        view.height = o.resolution->second;
+        view.fovy_deg = VerticalFovFromHorizontal(c.config->camera.hfov_deg, view.width, view.height);
+        view.shadows = camera_options.shadows;
+        view.exposure = camera_options.exposure;
+        view.seed = c.seed;
+        return std::make_unique<VisionSensor>(*c.bus, c.config->name, period, o, view);
       });
   t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
     bus.Subscribe<VisionDetections>(
@@ -227,11 +254,27 @@ SensorType VisionSensorType() {
                           {"file", file},
                           {"detect", o.DetectFor(i).ToJson()}});
     }
-    return std::make_pair(std::string("vision"),
-                          nlohmann::ordered_json{{"every_n", o.every_n}, {"cascades", cascades}});
+    nlohmann::ordered_json header = {{"every_n", o.every_n}, {"cascades", cascades}};
+    if (o.resolution) header["resolution"] = {o.resolution->first, o.resolution->second};
+    return std::make_pair(std::string("vision"), header);
   };
   return t;
 }
+
+VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_period_s,
+                           const VisionOptions& options, const VisionView& view)
+    : VisionSensor(bus, std::move(robot), camera_period_s, options) {
+  if (!view.model) throw std::invalid_argument("vision sensor '" + name() + "': view without a model");
+  view_ = view;
+  RendererOptions ro;
+  ro.width = view.width;
+  ro.height = view.height;
+  ro.shadows = view.shadows;
+  ro.reflections = false;
+  renderer_ = std::make_unique<Renderer>(view.model, ro);
+}
+
+VisionSensor::~VisionSensor() = default;
 
 VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_period_s,
                            const VisionOptions& options)
@@ -274,12 +317,22 @@ std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey) const {
   return out;
 }
 
-void VisionSensor::Update(const mjModel*, const mjData*, double t_s, SensorOutputs& out) {
+void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOutputs& out) {
   if (!pending_->has_value()) return;
-  const Pending p = std::move(**pending_);
+  Pending p = std::move(**pending_);
   pending_->reset();
   // Only a frame of this tick, and only every n-th.
   if (p.t_s != t_s || p.index % options_.every_n != 0) return;
+  if (view_) {
+    // The second view, from the same camera in the same state, exposed as the camera is.
+    CameraSpec spec;
+    spec.name = view_->camera;
+    spec.fovy_deg = view_->fovy_deg;
+    Frame f = renderer_->Render(const_cast<mjData*>(d), spec, kRenderRgb);
+    p.rgb = f.rgb.clone();
+    Rng noise = Rng::Derive(view_->seed, "exposure-vision:" + robot_, static_cast<uint64_t>(p.index));
+    ApplyExposure(p.rgb, view_->exposure, noise);
+  }
   cv::Mat grey;
   cv::cvtColor(p.rgb, grey, cv::COLOR_RGB2GRAY);
   VisionDetections v;

@@ -17,6 +17,9 @@
 //     min_size: 20               # pixels, square; 0 = none
 //     max_size: 0                # pixels, square; 0 = the image
 //     edge_pruning: false        # ours (OpenCV 4 ignores CASCADE_DO_CANNY_PRUNING)
+//     resolution: [1024, 768]    # detect on a second view of the robot's camera, rendered
+//                                # at this size (same horizontal field of view and exposure)
+//                                # on each examined frame; default: the camera's own image
 //     canny: [50, 150]
 //     min_edge_density: 0.05
 // A cascade file is any OpenCV cascade XML (ours or OpenCV's stock ones), relative to the
@@ -33,7 +36,9 @@
 #include <opencv2/core.hpp>
 
 #include "sensor/cascade_detector.h"
+#include "sensor/exposure.h"
 #include "sensor/sensor_registry.h"
+#include "sim/renderer.h"
 #include "sim/sensor.h"
 
 namespace mjr::sensor {
@@ -67,6 +72,9 @@ struct VisionOptions {
   /// detect's parameters (scale factor 1.2, 3 neighbours, 20-pixel windows, no pruning)
   /// for cascades that set none of their own.
   DetectOptions detect = DefaultDetect();
+  /// Width and height of a second, high-resolution view to detect on; unset = the camera's
+  /// image. Each in [16, 4096].
+  std::optional<std::pair<int, int>> resolution;
 
   /// Every shipped cascade with its shipped parameters.
   static std::vector<VisionCascade> DefaultCascades();
@@ -105,6 +113,18 @@ nlohmann::ordered_json ToJson(const VisionDetections& d);
 /// when rendering.
 SensorType VisionSensorType();
 
+/// A second view of the robot's camera that the vision sensor renders itself (a
+/// high-resolution camera beside the robot's 400 x 300 one, as the dissertation compared).
+struct VisionView {
+  const mjModel* model = nullptr;
+  std::string camera;     ///< model camera name (the robot's pan-tilt camera)
+  int width = 1024, height = 768;
+  double fovy_deg = 0;    ///< vertical FOV at this size for the robot camera's horizontal FOV
+  bool shadows = false;
+  ExposureOptions exposure;
+  uint64_t seed = 0;      ///< frame k's noise: Rng::Derive(seed, "exposure-vision:<robot>", k)
+};
+
 /// Runs the cascades on the frames of one robot's camera. It subscribes to CameraFrame on
 /// the bus at construction and keeps the frame its camera published in the current tick;
 /// Update(), called by the loop in the same tick right after the camera (same period,
@@ -116,6 +136,11 @@ class VisionSensor : public Sensor {
   /// option.
   VisionSensor(SensorBus& bus, std::string robot, double camera_period_s,
                const VisionOptions& options);
+  /// The same, detecting on `view` (rendered in Update(), which then needs a current
+  /// OpenGL context) instead of the camera's image.
+  VisionSensor(SensorBus& bus, std::string robot, double camera_period_s,
+               const VisionOptions& options, const VisionView& view);
+  ~VisionSensor() override;
 
   std::string name() const override { return robot_ + "/vision"; }
   std::string kind() const override { return "vision"; }
@@ -141,6 +166,8 @@ class VisionSensor : public Sensor {
   std::vector<DetectOptions> detect_;
   std::shared_ptr<std::optional<Pending>> pending_;  // shared with the bus subscription
   long examined_ = 0;
+  std::optional<VisionView> view_;
+  std::unique_ptr<Renderer> renderer_;  // the view's, when there is one
 };
 
 }  // namespace mjr::sensor

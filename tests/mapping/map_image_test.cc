@@ -79,6 +79,24 @@ TEST(MapImageTest, ViewCoversTheObservedCellsAndObjectsWithTheMargin) {
   EXPECT_GE(w.x_min_m + w.width_px / w.px_per_m, 21.0 - 1e-6);
 }
 
+TEST(MapImageTest, CropToOccupiedLeavesOutWhatNoReturnBeamsCleared) {
+  // From the centre of cell (0, 0) one beam hits at 1 m (cell (10, 0)) and one, straight
+  // up, returns nothing within 20 m: observed cells reach y = 20 m, occupied only cell
+  // (10, 0). Cropped with a 1 m margin: x from 1.0 - 1 to 1.1 + 1 m (cells 0..21), y from
+  // 0 - 1 to 0.1 + 1 m (cells -10..11): 21 x 21 cells of 4 px.
+  OccupancyGrid grid;
+  grid.Insert({0.05, 0.05}, 0.0, 0.0, 90 * kDeg, {1.0, 20.0}, 20.0);
+  MapImageOptions o;
+  o.crop_to_occupied = true;
+  const MapView v = MapViewOf(grid, MapDrawing{}, o);
+  EXPECT_EQ(v.width_px, 84);
+  EXPECT_EQ(v.height_px, 84);
+  EXPECT_NEAR(v.x_min_m, 0.0, 1e-9);
+  EXPECT_NEAR(v.y_max_m, 1.1, 1e-9);
+  o.crop_to_occupied = false;
+  EXPECT_GT(MapViewOf(grid, MapDrawing{}, o).height_px, 20 * 40);  // the 20 m of free cells
+}
+
 TEST(MapImageTest, PixelsShowWallsFreeUnknownAndObjects) {
   const OccupancyGrid grid = Room();
   const MapImageOptions o;

@@ -15,6 +15,10 @@
 #include "common/yaml_reader.h"
 #include "scenes/scenario.h"
 #include "sensor/camera_sensor.h"
+#include "sim/egl_context.h"
+#include "sim/model.h"
+#include "sim/robot.h"
+#include "tests/sim/robot_fixture.h"
 #include "tests/test_support.h"
 
 namespace mjr::sensor {
@@ -92,6 +96,12 @@ TEST(VisionSensorTest, BadSectionsFailAtTheValueWithFileAndLine) {
   EXPECT_NE(ErrorOf("{cascades: [{class: car}]}").find("needs a file"), std::string::npos);
   EXPECT_NE(ErrorOf("{scale_factor: 1.0}").find("scale_factor must be > 1"), std::string::npos);
   EXPECT_NE(ErrorOf("{fps: 3}").find("fps"), std::string::npos);
+  EXPECT_EQ(Parse("{resolution: [1024, 768]}").resolution, std::make_pair(1024, 768));
+  EXPECT_FALSE(Parse("{}").resolution.has_value());
+  EXPECT_NE(ErrorOf("{resolution: [1024]}").find("resolution must be [width, height]"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("{resolution: [8, 8]}").rfind("dir/s.yaml:1:15: ", 0), 0u)
+      << "got: " << ErrorOf("{resolution: [8, 8]}");
   // A missing or corrupt cascade file fails at its entry, naming the file.
   testing::TempDir dir;
   const std::string missing = ErrorOf("{cascades: [{class: car, file: none.xml}]}",
@@ -161,6 +171,60 @@ TEST(VisionSensorTest, DetectsOnEveryNthFrameOfItsOwnRobotsCameraInTheSameTick) 
   const auto j = ToJson(seen[1].second);
   EXPECT_EQ(j["frame"], 3);
   EXPECT_EQ(j["detections"].size(), expected.size());
+}
+
+// With a resolution the sensor renders its own view of the robot's camera at that size in
+// the tick of each examined frame and detects on it: the detections' image size is the
+// view's, and the view is the camera's (a box straight ahead is in the middle of both).
+TEST(VisionSensorTest, DetectsOnItsOwnHighResolutionViewOfTheCamera) {
+  auto egl = EglContext::Create();
+  auto m = LoadModelFromString(testing::RobotWorldXml(
+      R"(<geom type="box" pos="3 0 0.5" size="0.05 0.4 0.4" rgba="1 1 1 1"/>)"));
+  auto d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  VisionOptions o;
+  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0}};
+  o.resolution = std::make_pair(800, 600);
+  VisionView view;
+  view.model = m.get();
+  view.camera = RobotNames::Camera("r1");
+  view.width = 800;
+  view.height = 600;
+  view.fovy_deg = 34.5;
+  view.exposure.enabled = false;
+  SensorBus bus;
+  VisionSensor vision(bus, "r1", 0.1, o, view);
+  std::vector<VisionDetections> seen;
+  bus.Subscribe<VisionDetections>(
+      [&](const SensorStamp&, const VisionDetections& v) { seen.push_back(v); });
+  CameraFrame f;
+  f.index = 0;
+  f.frame.rgb = cv::Mat(300, 400, CV_8UC3, cv::Scalar(0, 0, 0));
+  bus.Publish(SensorStamp{0, "r1/camera", "camera", "r1"}, f);
+  SensorOutputs out(bus, {0, vision.name(), vision.kind(), vision.robot()});
+  vision.Update(m.get(), d.get(), 0, out);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].width, 800);
+  EXPECT_EQ(seen[0].height, 600);
+  EXPECT_EQ(seen[0].frame, 0);
+  // What it found is what the cascade finds on that view rendered here (not on the black
+  // camera image it was handed).
+  RendererOptions ro;
+  ro.width = 800;
+  ro.height = 600;
+  ro.shadows = false;
+  ro.reflections = false;
+  Renderer renderer(m.get(), ro);
+  CameraSpec spec;
+  spec.name = view.camera;
+  spec.fovy_deg = view.fovy_deg;
+  cv::Mat grey;
+  cv::cvtColor(renderer.Render(d.get(), spec, kRenderRgb).rgb, grey, cv::COLOR_RGB2GRAY);
+  const std::vector<VisionDetection> expected = vision.Detect(grey);
+  ASSERT_EQ(seen[0].detections.size(), expected.size());
+  for (size_t j = 0; j < expected.size(); ++j) EXPECT_EQ(seen[0].detections[j].box, expected[j].box);
+  cv::Mat black(300, 400, CV_8UC1, cv::Scalar(0));
+  EXPECT_TRUE(vision.Detect(black).empty());
 }
 
 }  // namespace
