@@ -30,3 +30,8 @@ add_executable(detect_bench detect_bench.cc)
 target_compile_options(detect_bench PRIVATE ${MJRESCUE_WARNINGS})
 target_compile_definitions(detect_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(detect_bench PRIVATE mjrescue_sensor opencv_objdetect opencv_imgproc opencv_imgcodecs)
+
+add_executable(vision_bench vision_bench.cc)
+target_compile_options(vision_bench PRIVATE ${MJRESCUE_WARNINGS})
+target_compile_definitions(vision_bench PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(vision_bench PRIVATE mjrescue_run mjrescue_scenes mjrescue_sensor mjrescue_sim opencv_imgcodecs opencv_imgproc)

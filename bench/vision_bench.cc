@@ -1,0 +1,132 @@
+// What the vision sensor costs in the loop, measured in one run: a shipped scenario with
+// its vision sensor (default the two-robot street, every shipped cascade on every 3rd frame
+// at 400x300) is run for a few simulated seconds with rendering and labels, and each
+// sensor's wall time and share of the loop's wall time are printed from the run's summary;
+// then the frames the sensor examined are saved in a second short run and every cascade is
+// timed on them alone, so that the share can be traced to its cascades.
+//
+//   vision_bench [scenario.yaml] [seconds]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "run/scenario_run.h"
+#include "scenes/scenario.h"
+#include "sensor/cascade_detector.h"
+#include "sensor/vision_sensor.h"
+#include "sim/egl_context.h"
+
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string file =
+      argc > 1 ? argv[1]
+               : std::string(MJRESCUE_SOURCE_DIR) + "/scenes/scenarios/outdoor_two_robots.yaml";
+  const double seconds = argc > 2 ? std::atof(argv[2]) : 30.0;
+  try {
+    const mjr::scenes::Scenario scenario = mjr::scenes::LoadScenario(file);
+    const mjr::sensor::SensorSettings settings =
+        mjr::sensor::ParseSensors(scenario.sensors, scenario.file);
+    if (!settings.Has("vision")) {
+      std::fprintf(stderr, "vision_bench: %s has no vision sensor\n", file.c_str());
+      return 1;
+    }
+    const auto vision = settings.Get<mjr::sensor::VisionOptions>("vision");
+    auto egl = mjr::EglContext::Create();
+    std::printf("scenario %s, %.0f s simulated with rendering and labels; renderer %s\n",
+                file.c_str(), seconds, egl->description().c_str());
+
+    // 1. The loop with the sensor: each sensor's wall time from the summary.
+    const auto dir = std::filesystem::temp_directory_path() / "mjrescue_vision_bench";
+    std::filesystem::remove_all(dir);
+    const mjr::run::RunOutcome run = mjr::run::RunScenarioFile(
+        {.scenario = file, .out = dir, .render = true, .duration_s = seconds, .camera_labels = true});
+    std::printf("loop: %.1f s simulated in %.2f s wall (real-time factor %.3f)\n",
+                run.loop.simulated_s, run.wall_s, run.real_time_factor);
+    double vision_wall = 0, camera_wall = 0;
+    long vision_updates = 0, camera_frames = 0;
+    for (const auto& [name, s] : run.summary["sensors"].items()) {
+      const double wall = s["wall_s"].get<double>();
+      const long outputs = s["outputs"].get<long>();
+      std::printf("  %-20s %6ld outputs %8.2f s wall  %5.1f %% of the loop", name.c_str(), outputs,
+                  wall, 100 * s["share_of_wall"].get<double>());
+      if (outputs > 0) std::printf("  %7.1f ms per output", 1000 * wall / outputs);
+      std::printf("\n");
+      if (name.size() > 7 && name.substr(name.size() - 7) == "/vision") {
+        vision_wall += wall;
+        vision_updates += outputs;
+      }
+      if (name.size() > 7 && name.substr(name.size() - 7) == "/camera") {
+        camera_wall += wall;
+        camera_frames += outputs;
+      }
+    }
+    std::printf(
+        "vision sensors together: %.1f %% of the loop's wall time (target at most 20 %%); "
+        "%.1f ms per examined frame against %.1f ms per rendered camera frame (ratio %.2f)\n",
+        100 * vision_wall / run.wall_s, 1000 * vision_wall / std::max(1L, vision_updates),
+        1000 * camera_wall / std::max(1L, camera_frames),
+        (vision_wall / std::max(1L, vision_updates)) / (camera_wall / std::max(1L, camera_frames)));
+
+    // 2. Each cascade alone on the frames the sensor examines (every n-th, saved by a second
+    //    run of the same length without timing anything else).
+    std::filesystem::remove_all(dir);
+    mjr::run::RunScenarioFile({.scenario = file,
+                               .out = dir,
+                               .render = true,
+                               .duration_s = std::min(seconds, 10.0),
+                               .save_every = vision.every_n,
+                               .camera_labels = true});
+    std::vector<cv::Mat> greys;
+    for (const auto& robot : std::filesystem::directory_iterator(dir / "frames")) {
+      std::vector<std::filesystem::path> frames;
+      for (const auto& f : std::filesystem::directory_iterator(robot.path())) frames.push_back(f.path());
+      std::sort(frames.begin(), frames.end());
+      for (const auto& f : frames) {
+        cv::Mat grey = cv::imread((f / "rgb.png").string(), cv::IMREAD_GRAYSCALE);
+        if (!grey.empty()) greys.push_back(grey);
+      }
+    }
+    std::filesystem::remove_all(dir);
+    std::printf("each cascade on the %zu examined frames of the first %.0f s (median ms per frame):\n",
+                greys.size(), std::min(seconds, 10.0));
+    double total = 0;
+    for (size_t i = 0; i < vision.cascades.size(); ++i) {
+      const mjr::sensor::CascadeDetector detector(mjr::sensor::LoadCascade(vision.cascades[i].file));
+      const mjr::sensor::DetectOptions o = vision.DetectFor(i);
+      std::vector<double> ms;
+      for (const cv::Mat& g : greys) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto found = detector.DetectScored(g, o);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        (void)found;
+      }
+      const double m = Median(ms);
+      total += m;
+      std::printf("  %-14s scale %.2f, %d neighbours%s: %6.1f ms\n", vision.cascades[i].cls.c_str(),
+                  o.scale_factor, o.min_neighbors, o.edges.enabled ? ", pruned" : "", m);
+    }
+    std::printf("  all %zu cascades: %.1f ms per frame\n", vision.cascades.size(), total);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vision_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
