@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scenes/false_alarm.h"
 #include "scenes/placement.h"
 #include "scenes/scenario.h"
 #include "scenes/world.h"
@@ -52,14 +53,19 @@ TEST(ShippedFilesTest, EveryScenarioLoadsAndBuilds) {
     SCOPED_TRACE(f.string());
     const Scenario sc = LoadScenario(f);
     const BuiltScene s = BuildScenario(sc);
+    // False-alarm volumes are neither labelled nor physical (scenes/false_alarm.h): they
+    // may overlap anything.
     for (const auto& fixed : sc.world_options.fixed) {
+      if (fixed.kind == "false_alarm") continue;
       EXPECT_EQ(std::count(s.labelled_bodies.begin(), s.labelled_bodies.end(),
                            fixed.kind + ":" + fixed.id),
                 1);
     }
     // Random objects kept clear of the hand-placed ones (and of each other and the walls).
     std::vector<Aabb> boxes;
-    for (const Body& b : s.doc.worldbody.children) boxes.push_back(b.Bounds(&s.doc));
+    for (const Body& b : s.doc.worldbody.children) {
+      if (!IsFalseAlarmBody(b.name)) boxes.push_back(b.Bounds(&s.doc));
+    }
     EXPECT_TRUE(FindIntersections(boxes).empty());
     for (const Aabb& b : boxes) {
       for (const Aabb& w : s.walls_W) EXPECT_FALSE(b.Intersects(w));
