@@ -123,7 +123,21 @@ int main(int argc, char** argv) {
       std::printf("  %-14s scale %.2f, %d neighbours%s: %6.1f ms\n", vision.cascades[i].cls.c_str(),
                   o.scale_factor, o.min_neighbors, o.edges.enabled ? ", pruned" : "", m);
     }
-    std::printf("  all %zu cascades: %.1f ms per frame\n", vision.cascades.size(), total);
+    std::printf("  all %zu cascades one after another: %.1f ms per frame\n", vision.cascades.size(),
+                total);
+    // As the sensor runs them: side by side.
+    mjr::SensorBus bus;
+    const mjr::sensor::VisionSensor sensor(bus, "bench", 0.1, vision);
+    std::vector<double> ms;
+    for (const cv::Mat& g : greys) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto found = sensor.Detect(g);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      (void)found;
+    }
+    std::printf("  all %zu cascades as the sensor runs them (side by side): %.1f ms per frame "
+                "(%.2f x faster)\n",
+                vision.cascades.size(), Median(ms), total / std::max(Median(ms), 1e-9));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision_bench: %s\n", e.what());
     return 1;

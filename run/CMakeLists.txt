@@ -9,5 +9,5 @@ add_library(mjrescue_run
 mjrescue_module_headers(mjrescue_run run)
 target_compile_options(mjrescue_run PRIVATE ${MJRESCUE_WARNINGS})
 target_link_libraries(mjrescue_run PUBLIC mjrescue_sensor mjrescue_mapping mjrescue_scenes mjrescue_sim)
-# The range sweep's chart is drawn with PLplot (found by training/eval, GLOBAL).
-target_link_libraries(mjrescue_run PRIVATE PkgConfig::PLPLOT opencv_imgproc)
+# The range sweep's chart is drawn with PLplot through training/eval's MemPlot.
+target_link_libraries(mjrescue_run PRIVATE mjrescue_eval PkgConfig::PLPLOT opencv_imgproc)

@@ -8,16 +8,24 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <stdexcept>
 
 #include "common/file_io.h"
 #include "common/png.h"
 #include "run/range_sweep.h"
 #include "sim/run_log.h"
+#include "training/eval/mem_plot.h"
 
 namespace mjr::run {
 namespace {
+
+using training::MemPlot;
+using training::PlotMarker;
+using training::kPlotBackground;
+using training::kPlotFirstSeries;
+using training::kPlotGrid;
+using training::kPlotInk;
+using training::kPlotSeriesColours;
 
 constexpr int kPlotWidth = 1400, kPlotHeight = 600;  // pixels
 constexpr double kCharScale = 0.75;                 // of PLplot's default character height
@@ -125,57 +133,6 @@ std::string RangeText(const std::optional<double>& r) { return r ? Num(*r) + " m
 
 // ---- The chart -----------------------------------------------------------------------
 
-// Colours of cmap0: 0 background, 1 axes and text, 2 grid, then one per series.
-constexpr int kBackground = 0, kInk = 1, kGrid = 2, kFirstSeries = 3, kSeriesColours = 6;
-constexpr unsigned char kPalette[kFirstSeries + kSeriesColours][3] = {
-    {255, 255, 255}, {0, 0, 0},      {220, 220, 220}, {31, 119, 180}, {214, 39, 40},
-    {44, 160, 44},   {255, 127, 14}, {148, 103, 189}, {140, 86, 75}};
-// Hershey markers, one per series: circle, square, triangle, diamond, star, filled circle.
-constexpr const char* kMarkers[] = {"#(840)", "#(841)", "#(842)", "#(843)", "#(844)", "#(850)"};
-constexpr int kMarkerCount = sizeof kMarkers / sizeof kMarkers[0];
-
-// PLplot keeps global state: one chart at a time in this module.
-std::mutex& PlotMutex() {
-  static std::mutex m;
-  return m;
-}
-
-// A PLplot stream of its own with the "mem" driver drawing into an RGB buffer; ends the
-// stream and restores the caller's on destruction. Non-copyable.
-class MemPlot {
- public:
-  MemPlot(int width, int height)
-      : lock_(PlotMutex()), rgb_(height, width, CV_8UC3, cv::Scalar(255, 255, 255)) {
-    plgstrm(&previous_);
-    plmkstrm(&stream_);
-    if (stream_ < 0) throw std::runtime_error("PLplot: no free plot stream");
-    plsdev("mem");
-    plsmem(width, height, rgb_.data);
-    plscmap0n(kFirstSeries + kSeriesColours);
-    for (int i = 0; i < kFirstSeries + kSeriesColours; ++i) {
-      plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
-    }
-    plinit();
-  }
-  ~MemPlot() {
-    plsstrm(stream_);
-    plend1();
-    plsstrm(previous_);
-  }
-  MemPlot(const MemPlot&) = delete;
-  MemPlot& operator=(const MemPlot&) = delete;
-
-  cv::Mat Bgr() const {
-    cv::Mat bgr;
-    cv::cvtColor(rgb_, bgr, cv::COLOR_RGB2BGR);
-    return bgr;
-  }
-
- private:
-  std::lock_guard<std::mutex> lock_;
-  cv::Mat rgb_;
-  PLINT previous_ = 0, stream_ = -1;
-};
 
 // One curve; points with no value break the line.
 struct Series {
@@ -197,20 +154,20 @@ void DrawPanel(const Panel& p, const std::vector<Series>& series) {
   plschr(0, kCharScale);
   plvpor(p.vx0, p.vx1, p.vy0, p.vy1);
   plwind(p.x_min, p.x_max, p.y_min, p.y_max);
-  plcol0(kGrid);
+  plcol0(kPlotGrid);
   plbox("g", 0, 0, p.log_y ? "gl" : "g", 0, 0);
-  plcol0(kInk);
+  plcol0(kPlotInk);
   plbox("bcnst", 0, 0, p.log_y ? "bcnstlv" : "bcnstv", 0, 0);
   pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
   for (size_t i = 0; i < series.size(); ++i) {
     const Series& s = series[i];
-    plcol0(kFirstSeries + static_cast<int>(i % kSeriesColours));
+    plcol0(kPlotFirstSeries + static_cast<int>(i % kPlotSeriesColours));
     // Runs of consecutive defined points: a line each, and the markers.
     std::vector<PLFLT> xs, ys;
     auto flush = [&] {
       if (xs.size() >= 2) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
       if (!xs.empty())
-        plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), kMarkers[i % kMarkerCount]);
+        plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), PlotMarker(i));
       xs.clear();
       ys.clear();
     };
@@ -226,20 +183,20 @@ void DrawPanel(const Panel& p, const std::vector<Series>& series) {
   }
   // Legend.
   const int n = static_cast<int>(series.size());
-  std::vector<PLINT> opt(n, PL_LEGEND_LINE | PL_LEGEND_SYMBOL), text_colours(n, kInk), colours(n),
+  std::vector<PLINT> opt(n, PL_LEGEND_LINE | PL_LEGEND_SYMBOL), text_colours(n, kPlotInk), colours(n),
       styles(n, 1), symbol_numbers(n, 3);
   std::vector<PLFLT> widths(n, 1.0), symbol_scales(n, 1.0);
   std::vector<const char*> text(n), symbols(n);
   for (int i = 0; i < n; ++i) {
-    colours[i] = kFirstSeries + i % kSeriesColours;
+    colours[i] = kPlotFirstSeries + i % kPlotSeriesColours;
     text[i] = series[i].name.c_str();
-    symbols[i] = kMarkers[i % kMarkerCount];
+    symbols[i] = PlotMarker(i);
   }
   PLFLT legend_width = 0, legend_height = 0;
   plschr(0, 0.65);
   pllegend(&legend_width, &legend_height, PL_LEGEND_BOUNDING_BOX,
            p.legend_position | PL_POSITION_INSIDE, 0.02, 0.02, 0.08,
-           kBackground, kInk, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 0.0, text_colours.data(),
+           kPlotBackground, kPlotInk, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 0.0, text_colours.data(),
            text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
            widths.data(), colours.data(), symbol_scales.data(), symbol_numbers.data(),
            symbols.data());

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/option_error.h"
@@ -308,11 +309,19 @@ VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_peri
 }
 
 std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey) const {
-  std::vector<VisionDetection> out;
-  for (size_t i = 0; i < detectors_.size(); ++i) {
-    for (const Detection& d : detectors_[i]->DetectScored(grey, detect_[i])) {
-      out.push_back({options_.cascades[i].cls, d.box, d.score, d.neighbors});
+  // The cascades side by side, one task each (a detector's own row loop then runs serially
+  // inside its task): whole cascades balance the cores better than the rows of one scale,
+  // whose pyramid level is resized and integrated serially. Gathered in the options' order.
+  std::vector<std::vector<Detection>> found(detectors_.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(detectors_.size())), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) {
+      found[static_cast<size_t>(i)] =
+          detectors_[static_cast<size_t>(i)]->DetectScored(grey, detect_[static_cast<size_t>(i)]);
     }
+  });
+  std::vector<VisionDetection> out;
+  for (size_t i = 0; i < found.size(); ++i) {
+    for (const Detection& d : found[i]) out.push_back({options_.cascades[i].cls, d.box, d.score, d.neighbors});
   }
   return out;
 }

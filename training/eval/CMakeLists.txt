@@ -7,6 +7,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET GLOBAL plplot)
 
 add_library(mjrescue_eval
   evaluate.cc
+  mem_plot.cc
   metrics.cc
   report.cc
 )

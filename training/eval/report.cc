@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string_view>
@@ -17,6 +16,7 @@
 
 #include "common/file_io.h"
 #include "common/png.h"
+#include "training/eval/mem_plot.h"
 
 namespace mjr::training {
 namespace {
@@ -238,61 +238,6 @@ std::string ComparisonMd(const std::vector<CascadeReport>& reports) {
 
 // ---- Plots ------------------------------------------------------------------------------
 
-// Colours of cmap0: 0 background, 1 axes and text, 2 grid, then one per series (cycled).
-constexpr int kBackground = 0, kInk = 1, kGrid = 2, kFirstSeries = 3, kSeriesColours = 8;
-constexpr unsigned char kPalette[kFirstSeries + kSeriesColours][3] = {
-    {255, 255, 255}, {0, 0, 0},       {220, 220, 220}, {31, 119, 180},
-    {214, 39, 40},   {44, 160, 44},   {255, 127, 14},  {148, 103, 189},
-    {140, 86, 75},   {227, 119, 194}, {23, 190, 207}};
-// Hershey markers, one per series (cycled): circle, square, triangle, diamond, star,
-// filled circle, filled square, filled triangle.
-constexpr const char* kMarkers[] = {"#(840)", "#(841)", "#(842)", "#(843)",
-                                    "#(844)", "#(850)", "#(851)", "#(852)"};
-constexpr int kMarkerCount = sizeof kMarkers / sizeof kMarkers[0];
-
-// PLplot keeps global state: one plot at a time in this process.
-std::mutex& PlotMutex() {
-  static std::mutex m;
-  return m;
-}
-
-// A PLplot stream of its own drawing with the "mem" driver into an RGB buffer; ends the
-// stream and makes the caller's stream current again on destruction. Non-copyable.
-class MemPlot {
- public:
-  MemPlot(int width, int height)
-      : lock_(PlotMutex()), rgb_(height, width, CV_8UC3, cv::Scalar(255, 255, 255)) {
-    plgstrm(&previous_);
-    plmkstrm(&stream_);
-    if (stream_ < 0) throw std::runtime_error("PLplot: no free plot stream");
-    plsdev("mem");
-    plsmem(width, height, rgb_.data);  // the driver only draws; the buffer starts white
-    plscmap0n(kFirstSeries + kSeriesColours);
-    for (int i = 0; i < kFirstSeries + kSeriesColours; ++i) {
-      plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
-    }
-    plinit();
-  }
-  ~MemPlot() {
-    plsstrm(stream_);
-    plend1();
-    plsstrm(previous_);
-  }
-  MemPlot(const MemPlot&) = delete;
-  MemPlot& operator=(const MemPlot&) = delete;
-
-  /// The picture so far, 8-bit BGR.
-  cv::Mat Bgr() const {
-    cv::Mat bgr;
-    cv::cvtColor(rgb_, bgr, cv::COLOR_RGB2BGR);
-    return bgr;
-  }
-
- private:
-  std::lock_guard<std::mutex> lock_;
-  cv::Mat rgb_;  // rows top to bottom, as the mem driver writes them
-  PLINT previous_ = 0, stream_ = -1;
-};
 
 // One curve: points (x, y), each with an optional label written beside it.
 struct Series {
@@ -316,9 +261,9 @@ cv::Mat DrawPlot(const PlotFrame& f, const std::vector<Series>& series) {
   pladv(0);
   plvsta();
   plwind(f.x_min, f.x_max, f.y_min, f.y_max);
-  plcol0(kGrid);
+  plcol0(kPlotGrid);
   plbox(f.log_x ? "gl" : "g", 0, 0, "g", 0, 0);
-  plcol0(kInk);
+  plcol0(kPlotInk);
   plbox(f.log_x ? "bcnstl" : "bcnst", 0, 0, "bcnstv", 0, 0);
   pllab(PlText(f.x_label).c_str(), PlText(f.y_label).c_str(), PlText(f.title).c_str());
 
@@ -327,9 +272,9 @@ cv::Mat DrawPlot(const PlotFrame& f, const std::vector<Series>& series) {
   for (size_t i = 0; i < series.size(); ++i) {
     const Series& s = series[i];
     const int n = static_cast<int>(s.x.size());
-    plcol0(kFirstSeries + static_cast<int>(i % kSeriesColours));
+    plcol0(kPlotFirstSeries + static_cast<int>(i % kPlotSeriesColours));
     if (n >= 2) plline(n, s.x.data(), s.y.data());
-    if (n >= 1) plstring(n, s.x.data(), s.y.data(), kMarkers[i % kMarkerCount]);
+    if (n >= 1) plstring(n, s.x.data(), s.y.data(), PlotMarker(i));
     plschr(0, 0.6);
     for (int k = 0; k < n && k < static_cast<int>(s.labels.size()); ++k) {
       if (!s.labels[k].empty()) {
@@ -342,21 +287,21 @@ cv::Mat DrawPlot(const PlotFrame& f, const std::vector<Series>& series) {
   // Legend: line and marker of each curve with its name.
   if (f.legend && !series.empty()) {
     const int n = static_cast<int>(series.size());
-    std::vector<PLINT> opt(n, PL_LEGEND_LINE | PL_LEGEND_SYMBOL), text_colours(n, kInk), colours(n),
+    std::vector<PLINT> opt(n, PL_LEGEND_LINE | PL_LEGEND_SYMBOL), text_colours(n, kPlotInk), colours(n),
         styles(n, 1), symbol_numbers(n, 3);
     std::vector<PLFLT> widths(n, 1.0), symbol_scales(n, 1.0);
     std::vector<std::string> names(n);
     std::vector<const char*> text(n), symbols(n);
     for (int i = 0; i < n; ++i) {
-      colours[i] = kFirstSeries + i % kSeriesColours;
+      colours[i] = kPlotFirstSeries + i % kPlotSeriesColours;
       names[i] = PlText(series[i].name);
       text[i] = names[i].c_str();
-      symbols[i] = kMarkers[i % kMarkerCount];
+      symbols[i] = PlotMarker(i);
     }
     PLFLT legend_width = 0, legend_height = 0;
     plschr(0, 0.8);
     pllegend(&legend_width, &legend_height, PL_LEGEND_BOUNDING_BOX,
-             f.legend_position | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, kBackground, kInk, 1, 0, 0,
+             f.legend_position | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, kPlotBackground, kPlotInk, 1, 0, 0,
              n, opt.data(), 1.0, 1.0, 2.0, 0.0, text_colours.data(), text.data(), nullptr, nullptr,
              nullptr, nullptr, colours.data(), styles.data(), widths.data(), colours.data(),
              symbol_scales.data(), symbol_numbers.data(), symbols.data());
