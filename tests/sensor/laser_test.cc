@@ -60,18 +60,30 @@ TEST(LaserTest, NoiseHasTheConfiguredSpread) {
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.05, 0.005);
 }
 
+// The fixture robot at the origin facing +x with `extra` in the world, and the options of
+// one noiseless beam straight ahead.
+struct OneBeam {
+  explicit OneBeam(const std::string& extra) {
+    InstallMujocoErrorHandlers();
+    m = LoadModelFromString(testing::RobotWorldXml(extra));
+    d = MakeData(m.get());
+    r = RobotModel::Find(m.get(), "r1");
+    mj_kinematics(m.get(), d.get());
+    options.noise_sigma_m = 0;
+    options.fov_deg = 0;
+  }
+  MjModelPtr m;
+  MjDataPtr d;
+  RobotModel r;
+  LaserOptions options;
+};
+
 TEST(LaserTest, OwnRobotDoesNotBlockTheBeams) {
-  InstallMujocoErrorHandlers();
   // The robot's own geoms never return a beam; the wall face is 2 m ahead of the laser.
-  auto m = LoadModelFromString(
-      testing::RobotWorldXml(R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>)"));
-  auto d = MakeData(m.get());
-  RobotModel r = RobotModel::Find(m.get(), "r1");
-  mj_kinematics(m.get(), d.get());
-  LaserOptions c;
-  c.noise_sigma_m = 0;
-  c.fov_deg = 0;
-  LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(1));
+  const OneBeam w(R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>)");
+  const auto& m = w.m;
+  const auto& d = w.d;
+  LaserScanner laser(m.get(), w.r.laser_site, w.r.is_own, "r1", w.options, Rng(1));
   EXPECT_NEAR(laser.Scan(m.get(), d.get()).ranges_m[0], 2.0, 1e-9);
   // Update publishes the scan on the bus, stamped with the sensor and robot.
   SensorBus bus;
@@ -88,25 +100,17 @@ TEST(LaserTest, OwnRobotDoesNotBlockTheBeams) {
 }
 
 TEST(LaserTest, BeamsPassThroughFalseAlarmVolumes) {
-  InstallMujocoErrorHandlers();
   // A false-alarm volume 1 m ahead of the laser (USARSim's, for the VictimSensor only) and
   // the wall face 2 m ahead: the beam reads the wall.
-  auto m = LoadModelFromString(testing::RobotWorldXml(
-      R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>
+  const OneBeam w(R"(<geom name="wall" type="box" pos="2.35 0 1" size="0.1 4 1"/>
          <body name="false_alarm:Head:fa" pos="1.25 0 0.32">
            <geom type="box" size="0.2 0.2 0.2" group="3" contype="0" conaffinity="0"/>
-         </body>)"));
-  auto d = MakeData(m.get());
-  const RobotModel r = RobotModel::Find(m.get(), "r1");
-  mj_kinematics(m.get(), d.get());
-  LaserOptions c;
-  c.noise_sigma_m = 0;
-  c.fov_deg = 0;
-  LaserScanner laser(m.get(), r.laser_site, r.is_own, "r1", c, Rng(1));
-  EXPECT_NEAR(laser.Scan(m.get(), d.get()).ranges_m[0], 2.0, 1e-9);
+         </body>)");
+  LaserScanner laser(w.m.get(), w.r.laser_site, w.r.is_own, "r1", w.options, Rng(1));
+  EXPECT_NEAR(laser.Scan(w.m.get(), w.d.get()).ranges_m[0], 2.0, 1e-9);
   // With no skip list at all, the same.
-  LaserScanner bare(m.get(), r.laser_site, {}, "r1", c, Rng(1));
-  const double bare_range = bare.Scan(m.get(), d.get()).ranges_m[0];
+  LaserScanner bare(w.m.get(), w.r.laser_site, {}, "r1", w.options, Rng(1));
+  const double bare_range = bare.Scan(w.m.get(), w.d.get()).ranges_m[0];
   EXPECT_GT(bare_range, 1.5);  // not the volume at 1.05 m (the robot's hull may return)
 }
 
