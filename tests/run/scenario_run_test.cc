@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "scenes/false_alarm.h"
 #include "scenes/robot_asset.h"
 #include "scenes/victim.h"
 #include "sensor/camera_sensor.h"
@@ -296,6 +297,68 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
   EXPECT_EQ(summary["objects"]["vision"]["victims"]["found"], 1);
   EXPECT_EQ(testing::ReadFile(dir / "run1" / "objects.json"),
             testing::ReadFile(dir / "run0" / "objects.json"));
+}
+
+// A USARSim false-alarm volume 3 m ahead of a robot that stands still: the VictimSensor
+// reports it (at d = 3 m, R = 6 m a hit is reported when |d t| > sigma R / 3, t ~ N(0, sigma):
+// P(|z| > R / 3d) = P(|z| > 0.67) = 0.50 per phase, so about 15 of 30 phases in 6 s) and
+// its reports cluster into one false victim; the camera never shows it and the laser's
+// beam straight ahead passes through it.
+TEST(ScenarioRunTest, FalseAlarmVolumesAreForTheVictimSensorOnly) {
+  auto& gl = testing::Gl();
+  (void)gl;
+  scenes::MjcfDocument doc = Floor();
+  scenes::AssetOptions fo;
+  fo.variant = "Head";
+  Body volume = scenes::MakeFalseAlarm("fa", fo);
+  volume.Place({3.2, 0, 0.3}, 0);
+  doc.worldbody.children.push_back(volume);
+  RunSetup s;
+  s.scenario_file = "inline.yaml";
+  s.seed = 5;
+  s.duration_s = 6;
+  scenes::RobotConfig a;
+  a.name = "a";
+  a.start = {0, 0, 0};
+  s.robots = {a};
+  sensor::CameraOptions camera;
+  camera.rate_hz = 2;
+  s.sensors.Set("camera", camera);
+  sensor::LaserOptions laser;
+  laser.noise_sigma_m = 0;
+  s.sensors.Set("laser", laser);
+  s.sensors.Set("victim_sensor", sensor::VictimSensorOptions{});
+  RunOptions o;
+  o.render = true;
+  testing::TempDir dir;
+  ScenarioRun run(doc, s, o);
+  run.Run(dir / "run");
+  int reported = 0, frames = 0;
+  for (const auto& j : Lines(testing::ReadFile(dir / "run" / "log.jsonl"))) {
+    if (j["type"] != "sensor") continue;
+    if (j["kind"] == "victim_sensor") {
+      for (const auto& part : j["data"]["parts"]) reported += part["name"] == "Head";
+    } else if (j["kind"] == "camera") {
+      ++frames;
+      for (const auto& obj : j["data"]["objects"]) {
+        EXPECT_EQ(obj["name"].get<std::string>().rfind("false_alarm", 0), std::string::npos);
+      }
+    } else if (j["kind"] == "laser") {
+      const auto& r = j["data"]["ranges_mm"];
+      EXPECT_EQ(r[r.size() / 2], 20000);  // straight ahead: no return within 20 m
+    }
+  }
+  EXPECT_EQ(frames, 13);
+  EXPECT_GE(reported, 3);
+  const auto objects = nlohmann::json::parse(testing::ReadFile(dir / "run" / "objects.json"));
+  ASSERT_EQ(objects["victim_sensor"]["false_tracks"].size(), 1u) << objects["victim_sensor"].dump();
+  const int id = objects["victim_sensor"]["false_tracks"][0].get<int>();
+  for (const auto& t : objects["victim_sensor"]["tracks"]) {
+    if (t["id"] != id) continue;
+    EXPECT_NEAR(t["p_W"][0].get<double>(), 3.2, 0.5);  // reported at the volume's centre
+    EXPECT_NEAR(t["p_W"][1].get<double>(), 0.0, 0.5);
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "map.png"));
 }
 
 TEST(ScenarioRunTest, BadPathThrowsBeforeAnyOutput) {
