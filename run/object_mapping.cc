@@ -56,7 +56,7 @@ void MappingOptions::Validate() const {
 
 MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
   const YamlMap m = reader.Map(node, "mapping",
-                               {"pose", "range", "width_model", "size_gate", "confirm_after",
+                               {"pose", "range", "width_model", "size_gate", "size_gate_classes", "confirm_after",
                                 "cell_m", "crops"});
   MappingOptions o;
   if (m.Has("pose")) {
@@ -80,6 +80,7 @@ MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::No
     }
   }
   o.size_gate = m.Double("size_gate", o.size_gate);
+  if (m.Has("size_gate_classes")) o.size_gate_classes = reader.Strings(m["size_gate_classes"], "size_gate_classes");
   o.confirm_after = m.Int("confirm_after", o.confirm_after, 1, 100);
   o.cell_m = m.Double("cell_m", o.cell_m);
   o.crops = m.Bool("crops", o.crops);
@@ -353,7 +354,10 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
       if (hit) sample.laser_m = t;
     }
     // The size gate: a face whose width says 3 m where the depth image says 9 m is not a face.
-    if (options_.size_gate > 0 && sample.depth_m > 0 &&
+    const bool gated_class = std::find(options_.size_gate_classes.begin(),
+                                       options_.size_gate_classes.end(),
+                                       d.cls) != options_.size_gate_classes.end();
+    if (options_.size_gate > 0 && gated_class && sample.depth_m > 0 &&
         std::abs(sample.width_m - sample.depth_m) > options_.size_gate * sample.depth_m) {
       ++gated_;
       continue;
@@ -451,6 +455,10 @@ nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
       j["confirmed_robot"] = o.confirmed_robot;
       j["confirmed_range_m"] = RoundTo(o.confirmed_range_m, 1e-3);
       j["error_m"] = RoundTo(o.error_m, 1e-3);
+      // The distance to the object's own point too (a victim's head): the match distance is
+      // to its nearest part, which a track anywhere on the body nearly touches.
+      const Eigen::Vector2d& p = tracker.tracks()[static_cast<size_t>(o.track - 1)].p_W;
+      j["point_error_m"] = RoundTo((p - truth[i].p_W).norm(), 1e-3);
     }
     objects.push_back(std::move(j));
   }
@@ -544,7 +552,8 @@ nlohmann::ordered_json ObjectMapping::Result(const std::vector<mapping::TrueObje
             {"confirmed_t", o["confirmed_t"]},
             {"robot", o["confirmed_robot"]},
             {"range_m", o["confirmed_range_m"]},
-            {"error_m", o["error_m"]}};
+            {"error_m", o["error_m"]},
+            {"head_error_m", o["point_error_m"]}};
   };
   for (const mapping::TrueObject& v : victims) {
     nlohmann::ordered_json row = {{"victim", v.name}};
@@ -569,7 +578,7 @@ nlohmann::ordered_json FamilyTotals(const nlohmann::ordered_json& section, const
   std::map<int, std::string> family_of;
   for (const auto& t : section["tracks"]) family_of[t["id"].get<int>()] = t["family"];
   int total = 0, in_view = 0, found = 0, found_in_view = 0, false_reports = 0;
-  std::vector<double> errors, ranges;
+  std::vector<double> errors, point_errors, ranges;
   for (const auto& o : section["objects"]) {
     if (o["family"] != family) continue;
     ++total;
@@ -579,6 +588,7 @@ nlohmann::ordered_json FamilyTotals(const nlohmann::ordered_json& section, const
       ++found;
       found_in_view += seen;
       errors.push_back(o["error_m"].get<double>());
+      point_errors.push_back(o["point_error_m"].get<double>());
       ranges.push_back(o["confirmed_range_m"].get<double>());
     }
   }
@@ -595,7 +605,8 @@ nlohmann::ordered_json FamilyTotals(const nlohmann::ordered_json& section, const
           {"found_in_view", found_in_view},
           {"false_reports", false_reports},
           {"median_range_m", RoundTo(median(ranges), 1e-3)},
-          {"median_error_m", RoundTo(median(errors), 1e-3)}};
+          {"median_error_m", RoundTo(median(errors), 1e-3)},
+          {"median_point_error_m", RoundTo(median(point_errors), 1e-3)}};
 }
 
 std::string Fixed(double v, int digits) {
@@ -626,7 +637,8 @@ std::string ObjectMapping::ComparisonMarkdown(const nlohmann::ordered_json& resu
   const bool vision = result.contains("vision"), vs = result.contains("victim_sensor");
   std::string md = "# Victims found: vision against the VictimSensor\n\n";
   md += "Per victim, the range of the first confirmed detection (the confirming robot's camera "
-        "to the victim's nearest part) and the final position error; the better of the two "
+        "to the victim's nearest part) and the final position error (to its nearest part; "
+        "the totals give the error to the head too); the better of the two "
         "starred. A victim is found when a confirmed track lies within " +
         Fixed(result["match_radius_m"].get<double>(), 1) +
         " m of it. \"in view\": camera frames that showed its head at least 20 pixels "
@@ -659,15 +671,16 @@ std::string ObjectMapping::ComparisonMarkdown(const nlohmann::ordered_json& resu
     md += "\n";
   }
   const nlohmann::ordered_json totals = Totals(result);
-  md += "\n| sensor | victims found | of them in view | false reports | median range | median error |\n";
-  md += "|---|---:|---:|---:|---:|---:|\n";
+  md += "\n| sensor | victims found | of them in view | false reports | median range | median error | median error to the head |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|\n";
   auto total_row = [&](const std::string& label, const nlohmann::ordered_json& t) {
     md += "| " + label + " | " + std::to_string(t["found"].get<int>()) + " of " +
           std::to_string(t["total"].get<int>()) + " | " + std::to_string(t["found_in_view"].get<int>()) +
           " of " + std::to_string(t["in_view"].get<int>()) + " | " +
           std::to_string(t["false_reports"].get<int>()) + " | " +
           Fixed(t["median_range_m"].get<double>(), 1) + " m | " +
-          Fixed(t["median_error_m"].get<double>(), 2) + " m |\n";
+          Fixed(t["median_error_m"].get<double>(), 2) + " m | " +
+          Fixed(t["median_point_error_m"].get<double>(), 2) + " m |\n";
   };
   if (vision) total_row("vision", totals["vision"]["victims"]);
   if (vs) total_row("VictimSensor", totals["victim_sensor"]["victims"]);

@@ -45,6 +45,9 @@ enum class RangeSource {
 ///     width_model: pinhole  # pinhole | arc | stadiometry (mapping/localisation.h)
 ///     size_gate: 0          # > 0: drop a detection whose width range and depth range
 ///                           #      differ by more than this share of the depth range
+///     size_gate_classes: [face_frontal, face_left, face_right, face_lying, hand]
+///                           # the classes it checks: those of a tight physical width
+///                           # (plants vary by a factor of 1.7, chairs by design)
 ///     confirm_after: 3      # sightings that confirm a track
 ///     cell_m: 0.1           # occupancy grid cell, metres (the map)
 ///     crops: true           # keep the image crop of each track's best detection
@@ -53,6 +56,8 @@ struct MappingOptions {
   RangeSource range = RangeSource::kWidth;
   mapping::RangeModel width_model = mapping::RangeModel::kPinhole;
   double size_gate = 0;  ///< share, [0, 10]; 0 = off
+  std::vector<std::string> size_gate_classes = {"face_frontal", "face_left", "face_right",
+                                                "face_lying", "hand"};
   int confirm_after = 3; ///< [1, 100]
   double cell_m = 0.1;   ///< [0.01, 1]
   bool crops = true;

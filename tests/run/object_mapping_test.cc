@@ -75,7 +75,7 @@ struct Fixture {
 
   // Camera frame `index` with a uniform depth image, then one face_frontal detection on it,
   // 38 px wide (x 181..218, centre 200), centred on the optical axis.
-  void Detect(double t_s, long index, float depth_m) {
+  void Detect(double t_s, long index, float depth_m, const std::string& cls = "face_frontal") {
     sensor::CameraFrame f;
     f.index = index;
     f.frame.rgb = cv::Mat(300, 400, CV_8UC3, cv::Scalar(90, 120, 150));
@@ -85,7 +85,7 @@ struct Fixture {
     v.frame = index;
     v.width = 400;
     v.height = 300;
-    v.detections.push_back({"face_frontal", cv::Rect(181, 131, 38, 38), 1.0, 5});
+    v.detections.push_back({cls, cv::Rect(181, 131, 38, 38), 1.0, 5});
     bus.Publish(Stamp(t_s, "vision"), v);
   }
 
@@ -141,6 +141,13 @@ TEST(ObjectMappingTest, TheSizeGateDropsAFaceTheDepthImageDisowns) {
     EXPECT_EQ(f.mapping->vision_tracker().tracks().size(), 1u);
     EXPECT_EQ(f.Result()["vision"]["size_gated"], 0);
   }
+  {
+    // Plants are not checked by default (their widths vary by a factor of 1.7): kept.
+    Fixture f(o);
+    for (int k = 0; k < 3; ++k) f.Detect(0.1 * k, k, 6.0f, "plant");
+    EXPECT_EQ(f.mapping->vision_tracker().tracks().size(), 1u);
+    EXPECT_EQ(f.Result()["vision"]["size_gated"], 0);
+  }
 }
 
 TEST(ObjectMappingTest, OdometryPosesMoveDetectionsAndVictimSensorPartsByItsError) {
@@ -179,12 +186,14 @@ TEST(ObjectMappingTest, OptionsFailAtTheirValue) {
     return MappingOptions::FromYaml(r, r.Parse(yaml));
   };
   const MappingOptions o =
-      parse("{pose: odometry, range: depth, width_model: stadiometry, size_gate: 0.4, crops: false}");
+      parse("{pose: odometry, range: depth, width_model: stadiometry, size_gate: 0.4, crops: false,"
+            " size_gate_classes: [plant]}");
   EXPECT_EQ(o.pose, PoseSource::kOdometry);
   EXPECT_EQ(o.range, RangeSource::kDepth);
   EXPECT_EQ(o.width_model, mapping::RangeModel::kStadiometry);
   EXPECT_DOUBLE_EQ(o.size_gate, 0.4);
   EXPECT_FALSE(o.crops);
+  EXPECT_EQ(o.size_gate_classes, std::vector<std::string>{"plant"});
   auto fails = [&](const std::string& yaml, const std::string& message) {
     try {
       parse(yaml);
