@@ -261,8 +261,11 @@ void ObjectMapping::KeepCrop(const mapping::Tracker& tracker, int id, const std:
                              const cv::Mat& crop) {
   if (!options_.crops || crop.empty()) return;
   const mapping::Track& t = tracker.tracks()[static_cast<size_t>(id - 1)];
-  if (t.best + 1 != t.sightings.size()) return;
-  crops_[sensor + "_" + std::to_string(id) + ".png"] = crop.clone();
+  const std::string name = sensor + "_" + std::to_string(id) + ".png";
+  // The best sighting's, or the first one a camera showed (a VictimSensor part near the
+  // edge of its 40-degree fan can lie outside the camera's narrower vertical view).
+  if (t.best + 1 != t.sightings.size() && crops_.count(name)) return;
+  crops_[name] = crop.clone();
 }
 
 void ObjectMapping::OnVictimReport(const SensorStamp& s, const sensor::VictimReport& r) {

@@ -140,7 +140,8 @@ class ObjectMapping {
   Eigen::Isometry3d Correction(size_t i) const;
   void OnVision(const SensorStamp& s, const sensor::VisionDetections& v);
   void OnVictimReport(const SensorStamp& s, const sensor::VictimReport& r);
-  /// Keeps `crop` for track `id` of `tracker` when its latest sighting is now its best.
+  /// Keeps `crop` for track `id` of `tracker` when its latest sighting is now its best, or
+  /// when the track has no crop yet.
   void KeepCrop(const mapping::Tracker& tracker, int id, const std::string& sensor,
                 const cv::Mat& crop);
   nlohmann::ordered_json Section(const mapping::Tracker& tracker, const std::string& sensor,

@@ -357,6 +357,9 @@ TEST(ScenarioRunTest, FalseAlarmVolumesAreForTheVictimSensorOnly) {
     if (t["id"] != id) continue;
     EXPECT_NEAR(t["p_W"][0].get<double>(), 3.2, 0.5);  // reported at the volume's centre
     EXPECT_NEAR(t["p_W"][1].get<double>(), 0.0, 0.5);
+    // What the camera showed there (nothing: the volume is invisible), kept as its crop.
+    ASSERT_TRUE(t.contains("crop"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "run" / t["crop"].get<std::string>()));
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "run" / "map.png"));
 }
