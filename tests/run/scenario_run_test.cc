@@ -89,6 +89,19 @@ RunSetup TwoRobotSetup(double duration_s) {
   return s;
 }
 
+// Robot "a" at the origin facing +x, standing still, no sensors yet.
+RunSetup OneRobotSetup(uint64_t seed, double duration_s) {
+  RunSetup s;
+  s.scenario_file = "inline.yaml";
+  s.seed = seed;
+  s.duration_s = duration_s;
+  scenes::RobotConfig a;
+  a.name = "a";
+  a.start = {0, 0, 0};
+  s.robots = {a};
+  return s;
+}
+
 std::vector<nlohmann::json> Lines(const std::string& text) {
   std::vector<nlohmann::json> out;
   std::istringstream in(text);
@@ -210,16 +223,9 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
   victim.Place({2.2, 0, 0}, M_PI);  // facing -x, towards the robot
   doc.worldbody.children.push_back(victim);
 
-  RunSetup s;
-  s.scenario_file = "inline.yaml";
-  s.seed = 4;
-  s.duration_s = 0.6;
-  scenes::RobotConfig a;
-  a.name = "a";
-  a.start = {0, 0, 0};
-  a.path.waypoints = {{0.3, 0, {}, 0.05, 0}};
-  a.pan_tilt.keys = {{0, 0, 12}};
-  s.robots = {a};
+  RunSetup s = OneRobotSetup(4, 0.6);
+  s.robots[0].path.waypoints = {{0.3, 0, {}, 0.05, 0}};
+  s.robots[0].pan_tilt.keys = {{0, 0, 12}};
   s.sensors.Set("camera", sensor::CameraOptions{});
   sensor::VisionOptions vision;
   vision.every_n = 2;
@@ -313,14 +319,7 @@ TEST(ScenarioRunTest, FalseAlarmVolumesAreForTheVictimSensorOnly) {
   Body volume = scenes::MakeFalseAlarm("fa", fo);
   volume.Place({3.2, 0, 0.3}, 0);
   doc.worldbody.children.push_back(volume);
-  RunSetup s;
-  s.scenario_file = "inline.yaml";
-  s.seed = 5;
-  s.duration_s = 6;
-  scenes::RobotConfig a;
-  a.name = "a";
-  a.start = {0, 0, 0};
-  s.robots = {a};
+  RunSetup s = OneRobotSetup(5, 6);
   sensor::CameraOptions camera;
   camera.rate_hz = 2;
   s.sensors.Set("camera", camera);
