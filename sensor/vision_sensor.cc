@@ -65,7 +65,7 @@ std::filesystem::path ShippedCascadeFile(const std::string& cls) {
 std::vector<VisionCascade> VisionOptions::DefaultCascades() {
   std::vector<VisionCascade> out;
   for (const ShippedCascade& s : ShippedCascades()) {
-    out.push_back({s.cls, ShippedCascadeFile(s.cls), s.scale_factor, s.min_neighbors});
+    out.push_back({s.cls, ShippedCascadeFile(s.cls), s.scale_factor, s.min_neighbors, {}});
   }
   return out;
 }
@@ -83,6 +83,7 @@ DetectOptions VisionOptions::DetectFor(size_t i) const {
   const VisionCascade& c = cascades.at(i);
   if (c.scale_factor) d.scale_factor = *c.scale_factor;
   if (c.min_neighbors) d.min_neighbors = *c.min_neighbors;
+  if (c.edge_pruning) d.edges.enabled = *c.edge_pruning;
   return d;
 }
 
@@ -170,7 +171,8 @@ VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node
         shipped("; give {class, file} for another cascade");
       } else {
         const YamlMap em =
-            reader.Map(e, "cascades entry", {"class", "file", "scale_factor", "min_neighbors"});
+            reader.Map(e, "cascades entry",
+                       {"class", "file", "scale_factor", "min_neighbors", "edge_pruning"});
         reader.Require(em.Has("class"), e, "a cascades entry needs a class");
         c.cls = reader.String(em["class"], "class");
         reader.Require(IsClassName(c.cls), em["class"], "class must be of a-z, 0-9 and _");
@@ -185,6 +187,7 @@ VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node
           reader.Require(*c.scale_factor > 1, em["scale_factor"], "scale_factor must be > 1");
         }
         if (em.Has("min_neighbors")) c.min_neighbors = em.Int("min_neighbors", 3, 0, 1000);
+        if (em.Has("edge_pruning")) c.edge_pruning = em.Bool("edge_pruning", false);
       }
       // A missing or corrupt cascade fails here, at its entry, before the run starts.
       try {

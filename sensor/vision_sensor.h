@@ -11,7 +11,8 @@
 //     every_n: 3                 # every 3rd camera frame (the dissertation: 2 to 4)
 //     cascades:                  # default: every shipped cascade (ShippedCascades())
 //       - face_frontal           # a shipped class: training/models/face_frontal.xml
-//       - {class: plant, file: my_plant.xml, scale_factor: 1.1, min_neighbors: 5}
+//       - {class: plant, file: my_plant.xml, scale_factor: 1.1, min_neighbors: 5,
+//          edge_pruning: true}
 //     scale_factor: 1.2          # detect's parameters, for cascades that set none
 //     min_neighbors: 3
 //     min_size: 20               # pixels, square; 0 = none
@@ -63,6 +64,7 @@ struct VisionCascade {
   std::filesystem::path file;  ///< cascade XML (absolute, or relative to the working folder)
   std::optional<double> scale_factor;  ///< unset: the section's
   std::optional<int> min_neighbors;    ///< unset: the section's
+  std::optional<bool> edge_pruning;    ///< unset: the section's
 };
 
 /// Options of the vision sensor.

@@ -229,7 +229,7 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
   s.sensors.Set("camera", sensor::CameraOptions{});
   sensor::VisionOptions vision;
   vision.every_n = 2;
-  vision.cascades = {{"face_frontal", sensor::ShippedCascadeFile("face_frontal"), {}, {}}};
+  vision.cascades = {{"face_frontal", sensor::ShippedCascadeFile("face_frontal"), {}, {}, {}}};
   s.sensors.Set("vision", vision);
   RunOptions o;
   o.render = true;

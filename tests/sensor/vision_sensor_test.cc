@@ -64,10 +64,15 @@ TEST(VisionSensorTest, ReadsShippedClassesFilesAndParameters) {
   const VisionOptions o = Parse(R"({every_n: 2, scale_factor: 1.3, min_neighbors: 2,
       min_size: 24, edge_pruning: true, canny: [40, 120],
       cascades: [face_frontal, plant, {class: face, file: alt2.xml, min_neighbors: 4},
-                 {class: chair, min_neighbors: 1}]})",
+                 {class: chair, min_neighbors: 1}, {class: hand, edge_pruning: false}]})",
                                 (dir / "s.yaml").string());
   EXPECT_EQ(o.every_n, 2);
-  ASSERT_EQ(o.cascades.size(), 4u);
+  ASSERT_EQ(o.cascades.size(), 5u);
+  // The section prunes every cascade but the one whose entry says otherwise.
+  EXPECT_TRUE(o.DetectFor(0).edges.enabled);
+  EXPECT_TRUE(o.DetectFor(3).edges.enabled);
+  EXPECT_FALSE(o.DetectFor(4).edges.enabled);
+  EXPECT_EQ(o.DetectFor(4).scale_factor, 1.2);  // the hand's shipped parameters kept
   EXPECT_EQ(o.cascades[2].file, dir / "alt2.xml");  // relative to the scenario's folder
   // A shipped class keeps its own parameters; an entry's keys override them; a cascade
   // that sets none takes the section's.
@@ -125,7 +130,7 @@ TEST(VisionSensorTest, DetectsOnEveryNthFrameOfItsOwnRobotsCameraInTheSameTick) 
   noise.fill(rgb, cv::RNG::UNIFORM, 0, 256);
   VisionOptions o;
   o.every_n = 3;
-  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0}};  // every window
+  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0, {}}};  // every window
   SensorBus bus;
   VisionSensor vision(bus, "r1", 0.1, o);
   std::vector<std::pair<SensorStamp, VisionDetections>> seen;
@@ -183,7 +188,7 @@ TEST(VisionSensorTest, DetectsOnItsOwnHighResolutionViewOfTheCamera) {
   auto d = MakeData(m.get());
   mj_forward(m.get(), d.get());
   VisionOptions o;
-  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0}};
+  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0, {}}};
   o.resolution = std::make_pair(800, 600);
   VisionView view;
   view.model = m.get();
