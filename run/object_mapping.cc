@@ -21,6 +21,14 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kMinViewPx = 20;  // the detectors' smallest window
 
+// Median of `v` (the mean of the middle two for an even count); 0 for none.
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 std::string PartOf(const std::string& name) {
   const size_t slash = name.rfind('/');
   return slash == std::string::npos ? "" : name.substr(slash + 1);
@@ -471,17 +479,16 @@ nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
                                 {"rejected", score.rejected}};
   if (sensor == "vision") {
     out["size_gated"] = gated_;
-    out["range_sources"] = RangeSources(tracker, truth);
+    out["range_sources"] = RangeSources(score, truth);
   }
   out["tracks"] = std::move(tracks);
   return out;
 }
 
 nlohmann::ordered_json ObjectMapping::RangeSources(
-    const mapping::Tracker& tracker, const std::vector<mapping::TrueObject>& truth) const {
+    const mapping::ScoreResult& score, const std::vector<mapping::TrueObject>& truth) const {
   // Each sighting on a track that was matched to a true object, against the true ground
   // range from its camera to the object (a victim's head, a chair's or plant's centre).
-  const mapping::ScoreResult score = mapping::Score(tracker, truth);
   std::map<int, size_t> object_of;  // track id -> truth index
   for (size_t i = 0; i < score.objects.size(); ++i) {
     if (score.objects[i].found) object_of[score.objects[i].track] = i;
@@ -497,11 +504,6 @@ nlohmann::ordered_json ObjectMapping::RangeSources(
     if (r.depth_m > 0) e["depth"].push_back(r.depth_m - true_m);
     if (r.laser_m > 0) e["laser"].push_back(r.laser_m - true_m);
   }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  };
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   for (const auto& [family, by_source] : errors) {
     nlohmann::ordered_json f = nlohmann::ordered_json::object();
@@ -514,8 +516,8 @@ nlohmann::ordered_json ObjectMapping::RangeSources(
       std::vector<double> abs_e;
       for (double x : e->second) abs_e.push_back(std::abs(x));
       f[source] = {{"sightings", e->second.size()},
-                   {"median_error_m", RoundTo(median(e->second), 1e-3)},
-                   {"median_abs_error_m", RoundTo(median(abs_e), 1e-3)}};
+                   {"median_error_m", RoundTo(Median(e->second), 1e-3)},
+                   {"median_abs_error_m", RoundTo(Median(abs_e), 1e-3)}};
     }
     out[family] = std::move(f);
   }
@@ -596,20 +598,14 @@ nlohmann::ordered_json FamilyTotals(const nlohmann::ordered_json& section, const
     }
   }
   for (const auto& id : section["false_tracks"]) false_reports += family_of[id.get<int>()] == family;
-  auto median = [](std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  };
   return {{"total", total},
           {"in_view", in_view},
           {"found", found},
           {"found_in_view", found_in_view},
           {"false_reports", false_reports},
-          {"median_range_m", RoundTo(median(ranges), 1e-3)},
-          {"median_error_m", RoundTo(median(errors), 1e-3)},
-          {"median_point_error_m", RoundTo(median(point_errors), 1e-3)}};
+          {"median_range_m", RoundTo(Median(ranges), 1e-3)},
+          {"median_error_m", RoundTo(Median(errors), 1e-3)},
+          {"median_point_error_m", RoundTo(Median(point_errors), 1e-3)}};
 }
 
 std::string Fixed(double v, int digits) {

@@ -146,7 +146,8 @@ class ObjectMapping {
                 const cv::Mat& crop);
   nlohmann::ordered_json Section(const mapping::Tracker& tracker, const std::string& sensor,
                                  const std::vector<mapping::TrueObject>& truth) const;
-  nlohmann::ordered_json RangeSources(const mapping::Tracker& tracker,
+  /// The vision samples of the tracks `score` matched (score of the vision tracker).
+  nlohmann::ordered_json RangeSources(const mapping::ScoreResult& score,
                                       const std::vector<mapping::TrueObject>& truth) const;
 
   const mjModel* model_;

@@ -245,14 +245,15 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   AtomicFileSet files(out_dir);
   // Tracks scored against the objects the scene placed (static: their final positions).
   const std::vector<mapping::TrueObject> truth = ObjectMapping::TrueObjects(model_.get(), data_.get());
+  // Scored once: objects.json and the map's markers come from the same result.
+  const nlohmann::ordered_json objects = mapping_ ? mapping_->Result(truth) : nlohmann::ordered_json();
   if (map_) {
     const auto true_marks = MapRecorder::TruthOf(truth);
-    const auto estimates = mapping_ ? MapRecorder::EstimatesOf(mapping_->Result(truth), true_marks)
+    const auto estimates = mapping_ ? MapRecorder::EstimatesOf(objects, true_marks)
                                     : std::vector<mapping::MapDrawing::Estimate>{};
     files.AddText("map.png", map_->MapPng(estimates, true_marks));
   }
   if (mapping_) {
-    const nlohmann::ordered_json objects = mapping_->Result(truth);
     outcome.summary["objects"] = ObjectMapping::Totals(objects);
     files.AddText("objects.json", objects.dump(1) + "\n");
     files.AddText("comparison.md", ObjectMapping::ComparisonMarkdown(objects));
