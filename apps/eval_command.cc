@@ -19,6 +19,7 @@ struct EvalArgs {
   DetectFlags flags;
   bool no_roc = false;
   int sheet = 24;
+  double skin_gate = 0;
 };
 
 int RunEval(const EvalArgs& a) {
@@ -27,6 +28,8 @@ int RunEval(const EvalArgs& a) {
   rq.cls = a.cls;
   rq.detect = a.flags.Options();
   rq.roc = !a.no_roc;
+  rq.skin.min_share = a.skin_gate;
+  rq.skin.Validate();
   if (a.sheet < 0) throw std::invalid_argument("--sheet " + std::to_string(a.sheet) + " must be >= 0");
   rq.sheet_tiles = a.sheet;
   for (const std::string& c : a.cascades) rq.cascades.push_back(training::EvalCascade::Parse(c));
@@ -69,6 +72,10 @@ std::function<int()> AddEvalCommand(CLI::App& app) {
   cmd->add_option("--class", args->cls, "Class to score (face_frontal, chair, ...)")->required();
   cmd->add_option("--out", args->out, "Report folder")->required();
   AddDetectFlags(cmd, &args->flags);
+  cmd->add_option("--skin-gate", args->skin_gate,
+                  "After the cascade, keep a face or hand detection only when at least this "
+                  "share of its box centre is skin-coloured (0 = off)")
+      ->capture_default_str();
   cmd->add_flag("--no-roc", args->no_roc, "Skip the curve of the first k stages (faster)");
   cmd->add_option("--sheet", args->sheet, "Examples on the contact sheet (misses and false ones)")
       ->capture_default_str();

@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libmujoco-dev libmujoco-samples libqhull-dev
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libopencv-dev opencv-data libeigen3-dev libassimp-dev
+  libopencv-dev opencv-data libeigen3-dev libassimp-dev libtbb-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev
   libplplot-dev

@@ -1,5 +1,6 @@
 # sensor: the loop's sensors (camera, laser, VictimSensor, odometry), their options and
 # the registry of sensor types.
+find_package(TBB REQUIRED)
 add_library(mjrescue_sensor
   camera_sensor.cc
   cascade.cc
@@ -9,11 +10,12 @@ add_library(mjrescue_sensor
   laser.cc
   odometry.cc
   sensor_registry.cc
+  skin.cc
   victim_sensor.cc
   vision_sensor.cc
 )
 mjrescue_module_headers(mjrescue_sensor sensor)
 target_compile_options(mjrescue_sensor PRIVATE ${MJRESCUE_WARNINGS})
-target_link_libraries(mjrescue_sensor PUBLIC mjrescue_sim mjrescue_scenes nlohmann_json::nlohmann_json PRIVATE opencv_imgproc)
+target_link_libraries(mjrescue_sensor PUBLIC mjrescue_sim mjrescue_scenes nlohmann_json::nlohmann_json PRIVATE opencv_imgproc TBB::tbb)
 # The vision sensor's default cascades are the shipped ones in this source tree.
 target_compile_definitions(mjrescue_sensor PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,8 @@
 #include "sensor/cascade_detector.h"
 
 #include <opencv2/imgproc.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -302,13 +304,19 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
     std::vector<double> sums;
     long windows = 0, pruned = 0;
   };
-  for (const float s : scales) {
+  // Scales and, inside each, rows as nested tasks (TBB's work stealing balances one scan
+  // across the cores, and several scans run side by side, as the vision sensor runs its
+  // cascades), each into its own slot, concatenated in scale then row order: the result
+  // does not depend on the number of threads or on which thread ran what.
+  std::vector<std::vector<Row>> by_scale(scales.size());
+  tbb::parallel_for(size_t{0}, scales.size(), [&](size_t si) {
+    const float s = scales[si];
     const cv::Size resized = resized_size(s);
     const cv::Size positions = working_size(resized);
     const int step = s >= 2 ? 1 : 2;
     const int stripe = std::max((positions.height / step + stripes - 1) / stripes, 1) * step;
     const int y_end = std::min(stripes * stripe, positions.height);
-    if (y_end <= 0) continue;
+    if (y_end <= 0) return;
 
     // The pyramid level: OpenCV 4.6 resizes the whole image to the rounded size with the
     // bit-exact bilinear filter (plain INTER_LINEAR differs by a grey level here and there,
@@ -320,12 +328,12 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
     const WindowScanner scanner(evaluator_, ii);
     const cv::Size box(Round(window.width * s), Round(window.height * s));
 
-    // Rows in parallel, each into its own list, concatenated in row order: deterministic.
     const int rows = (y_end + step - 1) / step;
-    std::vector<Row> found(rows);
-    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+    std::vector<Row>& found = by_scale[si];
+    found.resize(rows);
+    tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& range) {
       std::vector<double> sums(std::max(stages, 1));
-      for (int r = range.start; r < range.end; ++r) {
+      for (int r = range.begin(); r < range.end(); ++r) {
         const int y = r * step;
         Row& row = found[r];
         for (int x = 0; x < positions.width; x += step) {
@@ -353,6 +361,8 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
         }
       }
     });
+  });
+  for (std::vector<Row>& found : by_scale) {
     for (Row& row : found) {
       out.boxes.insert(out.boxes.end(), row.boxes.begin(), row.boxes.end());
       out.passed.insert(out.passed.end(), row.passed.begin(), row.passed.end());

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <opencv2/core/utility.hpp>
+#include <tbb/parallel_for.h>
 #include <opencv2/imgproc.hpp>
 
 #include "common/option_error.h"
@@ -103,6 +104,11 @@ void VisionOptions::Validate() const {
       throw OptionError(at, cascades[i].cls, std::string("detect options: ") + e.what());
     }
   }
+  try {
+    skin.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw OptionError("skin_gate", std::to_string(skin.min_share), e.what());
+  }
   if (resolution && (resolution->first < 16 || resolution->first > 4096 ||
                      resolution->second < 16 || resolution->second > 4096)) {
     throw OptionError("resolution",
@@ -115,7 +121,7 @@ VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node
   const YamlMap m = reader.Map(node, "sensors.vision",
                                {"every_n", "cascades", "scale_factor", "min_neighbors", "min_size",
                                 "max_size", "edge_pruning", "canny", "min_edge_density",
-                                "resolution"});
+                                "resolution", "skin_gate", "skin_classes"});
   VisionOptions o;
   if (m.Has("resolution")) {
     const YAML::Node r = m["resolution"];
@@ -143,6 +149,12 @@ VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node
     d.edges.canny_high = hi;
   }
   d.edges.min_density = m.Double("min_edge_density", d.edges.min_density, 0, 1);
+  o.skin.min_share = m.Double("skin_gate", o.skin.min_share, 0, 1);
+  if (m.Has("skin_classes")) {
+    o.skin.classes = reader.Strings(m["skin_classes"], "skin_classes");
+    for (const std::string& c : o.skin.classes)
+      reader.Require(IsClassName(c), m["skin_classes"], "skin_classes: '" + c + "' is not a class name");
+  }
 
   if (m.Has("cascades")) {
     const YAML::Node list = m["cascades"];
@@ -211,7 +223,10 @@ nlohmann::ordered_json ToJson(const VisionDetections& d) {
                     {"score", RoundTo(v.score, 1e-4)},
                     {"neighbors", v.neighbors}});
   }
-  return {{"frame", d.frame}, {"width", d.width}, {"height", d.height}, {"detections", list}};
+  nlohmann::ordered_json j = {
+      {"frame", d.frame}, {"width", d.width}, {"height", d.height}, {"detections", list}};
+  if (d.skin_gated) j["skin_gated"] = *d.skin_gated;
+  return j;
 }
 
 SensorType VisionSensorType() {
@@ -260,6 +275,8 @@ SensorType VisionSensorType() {
     }
     nlohmann::ordered_json header = {{"every_n", o.every_n}, {"cascades", cascades}};
     if (o.resolution) header["resolution"] = {o.resolution->first, o.resolution->second};
+    if (o.skin.enabled())
+      header["skin_gate"] = {{"min_share", o.skin.min_share}, {"classes", o.skin.classes}};
     return std::make_pair(std::string("vision"), header);
   };
   return t;
@@ -312,21 +329,27 @@ VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_peri
 }
 
 std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey) const {
-  // The cascades side by side, one task each (a detector's own row loop then runs serially
-  // inside its task): whole cascades balance the cores better than the rows of one scale,
-  // whose pyramid level is resized and integrated serially. Gathered in the options' order.
+  // The cascades side by side, one task each; each scan's scales and rows are tasks too
+  // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
+  // Gathered in the options' order.
   std::vector<std::vector<Detection>> found(detectors_.size());
-  cv::parallel_for_(cv::Range(0, static_cast<int>(detectors_.size())), [&](const cv::Range& r) {
-    for (int i = r.start; i < r.end; ++i) {
-      found[static_cast<size_t>(i)] =
-          detectors_[static_cast<size_t>(i)]->DetectScored(grey, detect_[static_cast<size_t>(i)]);
-    }
+  tbb::parallel_for(size_t{0}, detectors_.size(), [&](size_t i) {
+    found[i] = detectors_[i]->DetectScored(grey, detect_[i]);
   });
   std::vector<VisionDetection> out;
   for (size_t i = 0; i < found.size(); ++i) {
     for (const Detection& d : found[i]) out.push_back({options_.cascades[i].cls, d.box, d.score, d.neighbors});
   }
   return out;
+}
+
+int VisionSensor::ApplySkinGate(const cv::Mat& rgb, std::vector<VisionDetection>& detections) const {
+  if (!options_.skin.enabled()) return 0;
+  const size_t before = detections.size();
+  std::erase_if(detections, [&](const VisionDetection& v) {
+    return !options_.skin.Passes(rgb, v.cls, v.box);
+  });
+  return static_cast<int>(before - detections.size());
 }
 
 void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOutputs& out) {
@@ -352,6 +375,8 @@ void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOut
   v.width = p.rgb.cols;
   v.height = p.rgb.rows;
   v.detections = Detect(grey);
+  const int rejected = ApplySkinGate(p.rgb, v.detections);
+  if (options_.skin.enabled()) v.skin_gated = rejected;
   ++examined_;
   out.Publish(v);
 }

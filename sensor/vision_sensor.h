@@ -23,6 +23,10 @@
 //                                # on each examined frame; default: the camera's own image
 //     canny: [50, 150]
 //     min_edge_density: 0.05
+//     skin_gate: 0               # > 0: after the cascades, keep a detection of a skin class
+//                                # only when at least this share of its box centre is
+//                                # skin-coloured (sensor/skin.h); 0 = off
+//     skin_classes: [face_frontal, face_left, face_right, face_lying, hand]
 // A cascade file is any OpenCV cascade XML (ours or OpenCV's stock ones), relative to the
 // scenario file's folder. A shipped class named without a file uses its shipped detect
 // parameters (chair and plant: scale factor 1.1, 5 neighbours) unless its entry sets them.
@@ -38,6 +42,7 @@
 
 #include "sensor/cascade_detector.h"
 #include "sensor/exposure.h"
+#include "sensor/skin.h"
 #include "sensor/sensor_registry.h"
 #include "sim/renderer.h"
 #include "sim/sensor.h"
@@ -77,6 +82,8 @@ struct VisionOptions {
   /// Width and height of a second, high-resolution view to detect on; unset = the camera's
   /// image. Each in [16, 4096].
   std::optional<std::pair<int, int>> resolution;
+  /// The colour check after the cascades; off by default.
+  SkinGate skin;
 
   /// Every shipped cascade with its shipped parameters.
   static std::vector<VisionCascade> DefaultCascades();
@@ -105,10 +112,12 @@ struct VisionDetections {
   int width = 0, height = 0; ///< camera image size, pixels
   /// By cascade in the options' order, then as the detector returns them (x, y, w, h).
   std::vector<VisionDetection> detections;
+  /// Detections the skin check dropped in this frame; unset when the check is off.
+  std::optional<int> skin_gated;
 };
 
 /// Log record of a VisionDetections: {frame, width, height, detections: [{class, box
-/// [x, y, w, h], score (4 decimals), neighbors}]}.
+/// [x, y, w, h], score (4 decimals), neighbors}]}, then skin_gated when it is set.
 nlohmann::ordered_json ToJson(const VisionDetections& d);
 
 /// The registry entry "vision": one vision sensor per robot that has a camera, mounted only
@@ -150,8 +159,12 @@ class VisionSensor : public Sensor {
   double period_s() const override { return period_s_; }
   void Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) override;
 
-  /// Detections on a grey image, every cascade in order (what Update runs on each frame).
+  /// Detections on a grey image, every cascade in order (what Update runs on each frame
+  /// before the skin check).
   std::vector<VisionDetection> Detect(const cv::Mat& grey) const;
+  /// Removes the detections the skin check rejects in `rgb` (the image they were found in,
+  /// CV_8UC3 RGB) and returns how many it removed (0 when the check is off).
+  int ApplySkinGate(const cv::Mat& rgb, std::vector<VisionDetection>& detections) const;
   /// Frames examined so far (the loop times the sensor: LoopResult::sensor_wall_s).
   long frames_examined() const { return examined_; }
 

@@ -74,4 +74,12 @@ sensors:
   laser: {rate_hz: 10, fov_deg: 180, step_deg: 1, max_range_m: 20, noise_sigma_m: 0.01}
   victim_sensor: {range_m: 6}
   odometry: {rate_hz: 10}
-  vision: {every_n: 3}   # every shipped cascade on every 3rd camera frame
+  # Every shipped cascade on every 3rd camera frame, edge-pruned (docs/robots.md) but for
+  # hands, which lose recall pruned; a face or hand detection is kept only when at least
+  # 15 % of its box centre is skin-coloured (sensor/skin.h).
+  vision:
+    every_n: 3
+    edge_pruning: true
+    skin_gate: 0.15
+    cascades: [face_frontal, face_left, face_right, face_lying,
+               {class: hand, edge_pruning: false}, chair, plant]

@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/yaml_reader.h"
+#include "scenes/face_texture.h"
 #include "scenes/scenario.h"
 #include "sensor/camera_sensor.h"
 #include "sim/egl_context.h"
@@ -101,6 +102,13 @@ TEST(VisionSensorTest, BadSectionsFailAtTheValueWithFileAndLine) {
   EXPECT_NE(ErrorOf("{cascades: [{class: car}]}").find("needs a file"), std::string::npos);
   EXPECT_NE(ErrorOf("{scale_factor: 1.0}").find("scale_factor must be > 1"), std::string::npos);
   EXPECT_NE(ErrorOf("{fps: 3}").find("fps"), std::string::npos);
+  EXPECT_NE(ErrorOf("{skin_gate: 1.5}").find("skin_gate"), std::string::npos);
+  EXPECT_EQ(ErrorOf("{skin_gate: 1.5}").rfind("dir/s.yaml:1:", 0), 0u) << ErrorOf("{skin_gate: 1.5}");
+  EXPECT_NE(ErrorOf("{skin_classes: [Hand]}").find("not a class name"), std::string::npos);
+  EXPECT_FALSE(Parse("{}").skin.enabled());
+  const VisionOptions skin = Parse("{skin_gate: 0.2, skin_classes: [hand]}");
+  EXPECT_EQ(skin.skin.min_share, 0.2);
+  EXPECT_EQ(skin.skin.classes, std::vector<std::string>{"hand"});
   EXPECT_EQ(Parse("{resolution: [1024, 768]}").resolution, std::make_pair(1024, 768));
   EXPECT_FALSE(Parse("{}").resolution.has_value());
   EXPECT_NE(ErrorOf("{resolution: [1024]}").find("resolution must be [width, height]"),
@@ -176,6 +184,62 @@ TEST(VisionSensorTest, DetectsOnEveryNthFrameOfItsOwnRobotsCameraInTheSameTick) 
   const auto j = ToJson(seen[1].second);
   EXPECT_EQ(j["frame"], 3);
   EXPECT_EQ(j["detections"].size(), expected.size());
+}
+
+// With the skin check on, the sensor publishes exactly the detections whose box centre is
+// skin-coloured (SkinGate::Passes on the frame) and counts the rest; on a grey frame it
+// drops every face and counts them all.
+TEST(VisionSensorTest, TheSkinCheckDropsDetectionsWhoseBoxIsNotSkinColoured) {
+  // Two painted faces on mid grey: the left one in colour, the right one in its own grey
+  // levels (a face the cascade sees the same, with no chroma).
+  cv::Mat rgb(300, 400, CV_8UC3, cv::Scalar(120, 120, 120));
+  Rng rng = Rng::Derive(3, "face", 0);
+  const cv::Mat tex = scenes::PaintFaceTexture(scenes::RandomFaceStyle(rng), 128);
+  cv::Mat face;
+  cv::resize(tex(cv::Rect(tex.cols / 3, tex.rows / 6, tex.cols / 3, tex.rows * 2 / 3)), face,
+             cv::Size(90, 90), 0, 0, cv::INTER_AREA);
+  cv::cvtColor(face, face, cv::COLOR_BGR2RGB);
+  face.copyTo(rgb(cv::Rect(40, 100, 90, 90)));
+  cv::Mat face_grey;
+  cv::cvtColor(face, face_grey, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(face_grey, face_grey, cv::COLOR_GRAY2RGB);
+  face_grey.copyTo(rgb(cv::Rect(260, 100, 90, 90)));
+  VisionOptions o;
+  o.every_n = 1;
+  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0, {}}};  // every window
+  o.skin.min_share = 0.3;
+  SensorBus bus;
+  VisionSensor vision(bus, "r1", 0.1, o);
+  std::vector<VisionDetections> seen;
+  bus.Subscribe<VisionDetections>([&](const SensorStamp&, const VisionDetections& d) { seen.push_back(d); });
+  cv::Mat grey_rgb;
+  cv::cvtColor(rgb, grey_rgb, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(grey_rgb, grey_rgb, cv::COLOR_GRAY2RGB);  // the same grey levels, no chroma
+  for (long k = 0; k < 2; ++k) {
+    CameraFrame f;
+    f.index = k;
+    f.frame.rgb = k == 0 ? rgb : grey_rgb;
+    bus.Publish(SensorStamp{0.1 * k, "r1/camera", "camera", "r1"}, f);
+    SensorOutputs out(bus, {0.1 * k, vision.name(), vision.kind(), vision.robot()});
+    vision.Update(nullptr, nullptr, 0.1 * k, out);
+  }
+  ASSERT_EQ(seen.size(), 2u);
+  cv::Mat grey;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  const std::vector<VisionDetection> all = vision.Detect(grey);
+  ASSERT_GE(all.size(), 2u) << all.size();
+  std::vector<cv::Rect> kept;
+  for (const VisionDetection& d : all) {
+    if (o.skin.Passes(rgb, d.cls, d.box)) kept.push_back(d.box);
+  }
+  ASSERT_GT(kept.size(), 0u);           // the coloured face's windows
+  ASSERT_LT(kept.size(), all.size());  // the grey face's do not pass
+  ASSERT_EQ(seen[0].detections.size(), kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(seen[0].detections[i].box, kept[i]);
+  EXPECT_EQ(seen[0].skin_gated, static_cast<int>(all.size() - kept.size()));
+  EXPECT_TRUE(seen[1].detections.empty());
+  EXPECT_EQ(seen[1].skin_gated, static_cast<int>(all.size()));
+  EXPECT_EQ(ToJson(seen[1])["skin_gated"], static_cast<int>(all.size()));
 }
 
 // With a resolution the sensor renders its own view of the robot's camera at that size in

@@ -129,6 +129,14 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
     grey[i] = cv::imread(files[i], cv::IMREAD_GRAYSCALE);
     if (grey[i].empty()) throw std::runtime_error(files[i] + ": cannot read the image");
   }
+  rq.skin.Validate();
+  const bool skin = rq.skin.AppliesTo(rq.cls);
+  std::vector<cv::Mat> rgb(skin ? files.size() : 0);
+  for (size_t i = 0; i < rgb.size(); ++i) {
+    rgb[i] = cv::imread(files[i], cv::IMREAD_COLOR);
+    if (rgb[i].empty()) throw std::runtime_error(files[i] + ": cannot read the image");
+    cv::cvtColor(rgb[i], rgb[i], cv::COLOR_BGR2RGB);
+  }
 
   std::vector<EvalResult> results;
   for (size_t c = 0; c < rq.cascades.size(); ++c) {
@@ -156,6 +164,11 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
         cv::Mat image = grey[i];
         if (spec.mirror) cv::flip(grey[i], image, 1);
         full[i].dets = ToScored(detector.DetectScored(image, rq.detect), spec.mirror, image.cols);
+        if (skin) {
+          std::erase_if(full[i].dets, [&](const ScoredBox& d) {
+            return !rq.skin.Passes(rgb[i], rq.cls, d.box);
+          });
+        }
         if (rq.roc) {
           const std::vector<std::vector<sensor::Detection>> windows =
               detector.DetectByStages(image, raw);
@@ -189,6 +202,7 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
     rep.path = spec.spec;
     rep.cls = rq.cls;
     rep.detect = rq.detect;
+    rep.skin_gate = skin ? rq.skin.min_share : 0;
     for (ImageResult& im : full) im.match = MatchImage(im.truth, im.dets, rq.min_iou);
     rep.summary = Summarise(full);
     for (int k = 0; k < (rq.roc ? stages : 0); ++k) {

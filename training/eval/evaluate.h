@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sensor/cascade_detector.h"
+#include "sensor/skin.h"
 #include "training/eval/report.h"
 
 namespace mjr::training {
@@ -39,6 +40,10 @@ struct EvalRequest {
   std::string cls;             ///< a ClassTable() class
   std::vector<EvalCascade> cascades;
   sensor::DetectOptions detect;
+  /// The colour check after the cascade (sensor/skin.h), applied when it is on and covers
+  /// `cls`: detections whose box centre is not skin-coloured are dropped. The ROC by depth
+  /// stays the cascade's own (windows before any check).
+  sensor::SkinGate skin;
   double min_iou = 0.5;
   bool roc = true;      ///< the first-k-stages curve (one more scan per image)
   int sheet_tiles = 24; ///< contact sheet: half worst misses, half highest-scored false ones

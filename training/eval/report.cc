@@ -166,7 +166,7 @@ std::string MetricsMd(const CascadeReport& r) {
   std::string out = "# " + MdCell(r.name) + ": " + MdCell(r.cls) + "\n\n";
   out += "Cascade `" + r.path + "` on " + std::to_string(r.summary.images) + " images with " +
          std::to_string(r.summary.positives) + " positives; detection: " +
-         DetectOptionsText(r.detect) + ".\n\n";
+         DetectOptionsText(r.detect, r.skin_gate) + ".\n\n";
   out += kMdSummaryHeader + MdSummaryRow(MdCell(r.name), r);
   out += "\n## ROC (first k stages)\n\n";
   if (r.roc.empty()) {
@@ -226,7 +226,8 @@ std::string MdDistanceComparison(const std::vector<CascadeReport>& reports) {
 std::string ComparisonMd(const std::vector<CascadeReport>& reports) {
   std::string out = "# Comparison of " + std::to_string(reports.size()) +
                     " cascades: " + MdCell(Classes(reports)) + "\n\n";
-  out += "Detection: " + DetectOptionsText(reports.front().detect) + ".\n\n";
+  out += "Detection: " +
+         DetectOptionsText(reports.front().detect, reports.front().skin_gate) + ".\n\n";
   out += kMdSummaryHeader;
   for (const CascadeReport& r : reports) {
     std::string link = "[";
@@ -484,12 +485,22 @@ std::string DetectOptionsText(const sensor::DetectOptions& o) {
          Fmt("%g", o.edges.min_density) + ")";
 }
 
+std::string DetectOptionsText(const sensor::DetectOptions& o, double skin_gate) {
+  std::string out = DetectOptionsText(o);
+  if (skin_gate > 0) {
+    out += ", then a skin check (at least " + Fmt("%g", skin_gate) +
+           " of the box centre skin-coloured)";
+  }
+  return out;
+}
+
 nlohmann::ordered_json MetricsJson(const CascadeReport& r) {
   const Summary& s = r.summary;
   nlohmann::ordered_json j;
   j["class"] = r.cls;
   j["cascade"] = r.path;
   j["detect"] = r.detect.ToJson();
+  if (r.skin_gate > 0) j["skin_gate"] = r.skin_gate;
   j["images"] = s.images;
   j["positives"] = s.positives;
   j["true_positives"] = s.true_positives;

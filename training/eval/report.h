@@ -35,6 +35,9 @@ struct CascadeReport {
   std::string path;  ///< the cascade file as given
   std::string cls;   ///< the class it detects ("face_frontal", ...)
   sensor::DetectOptions detect;  ///< the detector's parameters the scores were made with
+  /// The skin check's share after the cascade (sensor/skin.h), 0 when none ran; the JSON has
+  /// "skin_gate" after "detect" only when one ran.
+  double skin_gate = 0;
   Summary summary;
   std::vector<RocPoint> roc;     ///< the first k stages, k = 1 … stages (may be empty)
   std::vector<Bin> by_distance;  ///< recall by distance from the camera, metres
@@ -59,6 +62,9 @@ cv::Mat ContactSheet(const std::vector<Tile>& tiles, int columns, int tile_px);
 /// The detector's parameters in one line of Markdown prose, e.g. "scale factor 1.2, 3
 /// neighbours, windows from 20 × 20 pixels to the image, no edge pruning".
 std::string DetectOptionsText(const sensor::DetectOptions& options);
+/// The same, with ", then a skin check (at least S of the box centre skin-coloured)" when
+/// `skin_gate` > 0.
+std::string DetectOptionsText(const sensor::DetectOptions& options, double skin_gate);
 
 /// The report as JSON, keys in this order: class, cascade (the path), detect
 /// (DetectOptions::ToJson; a max_size of 0 × 0 is the image), images, positives,
