@@ -20,6 +20,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)  # the cascade scans' nested tasks (sensor/cascade_detector.cc)
 
 set(MJRESCUE_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 

@@ -94,14 +94,19 @@ int main(int argc, char** argv) {
                                .duration_s = std::min(seconds, 10.0),
                                .save_every = vision.every_n,
                                .camera_labels = true});
-    std::vector<cv::Mat> greys;
+    std::vector<cv::Mat> greys, rgbs;
     for (const auto& robot : std::filesystem::directory_iterator(dir / "frames")) {
       std::vector<std::filesystem::path> frames;
       for (const auto& f : std::filesystem::directory_iterator(robot.path())) frames.push_back(f.path());
       std::sort(frames.begin(), frames.end());
       for (const auto& f : frames) {
-        cv::Mat grey = cv::imread((f / "rgb.png").string(), cv::IMREAD_GRAYSCALE);
-        if (!grey.empty()) greys.push_back(grey);
+        cv::Mat bgr = cv::imread((f / "rgb.png").string(), cv::IMREAD_COLOR);
+        if (bgr.empty()) continue;
+        cv::Mat rgb, grey;
+        cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+        cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+        rgbs.push_back(rgb);
+        greys.push_back(grey);
       }
     }
     std::filesystem::remove_all(dir);
@@ -111,17 +116,29 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < vision.cascades.size(); ++i) {
       const mjr::sensor::CascadeDetector detector(mjr::sensor::LoadCascade(vision.cascades[i].file));
       const mjr::sensor::DetectOptions o = vision.DetectFor(i);
-      std::vector<double> ms;
-      for (const cv::Mat& g : greys) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const auto found = detector.DetectScored(g, o);
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      // With the skin prefilter where the sensor applies it (its mask made per frame, timed
+      // with the scan).
+      const bool skin = vision.skin.AppliesTo(vision.cascades[i].cls);
+      std::vector<double> ms, ms_plain;
+      for (size_t k = 0; k < greys.size(); ++k) {
+        auto t0 = std::chrono::steady_clock::now();
+        if (skin) {
+          const mjr::sensor::WindowMask mask = vision.skin.Prefilter(rgbs[k]);
+          const auto found = detector.DetectScored(greys[k], o, nullptr, &mask);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+          (void)found;
+          t0 = std::chrono::steady_clock::now();
+        }
+        const auto found = detector.DetectScored(greys[k], o);
+        ms_plain.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         (void)found;
       }
-      const double m = Median(ms);
+      const double m = Median(skin ? ms : ms_plain);
       total += m;
-      std::printf("  %-14s scale %.2f, %d neighbours%s: %6.1f ms\n", vision.cascades[i].cls.c_str(),
+      std::printf("  %-14s scale %.2f, %d neighbours%s: %6.1f ms", vision.cascades[i].cls.c_str(),
                   o.scale_factor, o.min_neighbors, o.edges.enabled ? ", pruned" : "", m);
+      if (skin) std::printf(" with the skin prefilter, %.1f ms without", Median(ms_plain));
+      std::printf("\n");
     }
     std::printf("  all %zu cascades one after another: %.1f ms per frame\n", vision.cascades.size(),
                 total);
@@ -129,13 +146,13 @@ int main(int argc, char** argv) {
     mjr::SensorBus bus;
     const mjr::sensor::VisionSensor sensor(bus, "bench", 0.1, vision);
     std::vector<double> ms;
-    for (const cv::Mat& g : greys) {
+    for (const cv::Mat& rgb : rgbs) {
       const auto t0 = std::chrono::steady_clock::now();
-      const auto found = sensor.Detect(g);
+      const auto found = sensor.DetectFrame(rgb);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       (void)found;
     }
-    std::printf("  all %zu cascades as the sensor runs them (side by side): %.1f ms per frame "
+    std::printf("  all %zu cascades as the sensor runs them (side by side, with its skin check): %.1f ms per frame "
                 "(%.2f x faster)\n",
                 vision.cascades.size(), Median(ms), total / std::max(Median(ms), 1e-9));
   } catch (const std::exception& e) {

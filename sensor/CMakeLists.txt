@@ -1,6 +1,5 @@
 # sensor: the loop's sensors (camera, laser, VictimSensor, odometry), their options and
 # the registry of sensor types.
-find_package(TBB REQUIRED)
 add_library(mjrescue_sensor
   camera_sensor.cc
   cascade.cc

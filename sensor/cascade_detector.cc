@@ -253,7 +253,7 @@ struct CascadeDetector::Scan {
 };
 
 CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOptions& options,
-                                           bool all_stages) const {
+                                           bool all_stages, const WindowMask* mask) const {
   options.Validate();
   Scan out;
   const int stages = evaluator_.stage_count();
@@ -284,6 +284,35 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
     return n < options.edges.min_density * c.area();
   };
 
+  // The caller's mask: the count of candidate pixels in the central part of each window,
+  // from the integral of the candidates.
+  cv::Mat mask_sum;
+  if (mask) {
+    if (mask->candidates.type() != CV_8UC1 || mask->candidates.size() != grey.size())
+      throw std::invalid_argument("CascadeDetector: the window mask must be CV_8UC1 of " +
+                                  SizeText(grey.size()) + ", got type " +
+                                  std::to_string(mask->candidates.type()) + " of " +
+                                  SizeText(mask->candidates.size()));
+    if (!(mask->centre > 0 && mask->centre <= 1) || !(mask->min_share >= 0 && mask->min_share <= 1))
+      throw std::invalid_argument("CascadeDetector: window mask centre " +
+                                  std::to_string(mask->centre) + " or share " +
+                                  std::to_string(mask->min_share) + " out of range");
+    cv::Mat ones;
+    cv::threshold(mask->candidates, ones, 0, 1, cv::THRESH_BINARY);
+    cv::integral(ones, mask_sum, CV_32S);
+  }
+  auto masked_out = [&](const cv::Rect& r) {
+    const int w = std::max(1, static_cast<int>(std::lround(r.width * mask->centre)));
+    const int h = std::max(1, static_cast<int>(std::lround(r.height * mask->centre)));
+    const cv::Rect c = cv::Rect(r.x + (r.width - w) / 2, r.y + (r.height - h) / 2, w, h) &
+                       cv::Rect(0, 0, grey.cols, grey.rows);
+    if (c.area() <= 0) return true;
+    const int n = mask_sum.at<int>(c.y, c.x) - mask_sum.at<int>(c.y, c.x + c.width) -
+                  mask_sum.at<int>(c.y + c.height, c.x) +
+                  mask_sum.at<int>(c.y + c.height, c.x + c.width);
+    return n < mask->min_share * c.area();
+  };
+
   // OpenCV splits each scale's rows into the same number of stripes, one per 32 window
   // positions of the first scale's row, each a whole number of steps high; rows past the
   // last stripe are never scanned (it can drop the bottom row of windows).
@@ -302,7 +331,7 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
     std::vector<cv::Rect> boxes;
     std::vector<int> passed;
     std::vector<double> sums;
-    long windows = 0, pruned = 0;
+    long windows = 0, pruned = 0, masked = 0;
   };
   // Scales and, inside each, rows as nested tasks (TBB's work stealing balances one scan
   // across the cores, and several scans run side by side, as the vision sensor runs its
@@ -347,6 +376,11 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
             x += step;
             continue;
           }
+          if (mask && masked_out(rect)) {
+            ++row.masked;
+            x += step;
+            continue;
+          }
           const int passed = scanner.StagesPassed(x, y, sums.data());
           if (all_stages ? passed >= 1 : passed == stages) {
             row.boxes.push_back(rect);
@@ -369,6 +403,7 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
       out.sums.insert(out.sums.end(), row.sums.begin(), row.sums.end());
       out.stats.windows += row.windows;
       out.stats.pruned += row.pruned;
+      out.stats.masked += row.masked;
     }
   }
   return out;
@@ -397,8 +432,9 @@ std::vector<Detection> CascadeDetector::Group(const cv::Mat& grey, const DetectO
 
 std::vector<Detection> CascadeDetector::DetectScored(const cv::Mat& grey,
                                                      const DetectOptions& options,
-                                                     DetectStats* stats) const {
-  const Scan scan = Run(grey, options, false);
+                                                     DetectStats* stats,
+                                                     const WindowMask* mask) const {
+  const Scan scan = Run(grey, options, false, mask);
   if (stats) *stats = scan.stats;
   if (scan.boxes.empty()) return {};
   return Group(grey, options, scan.boxes, scan.sums);

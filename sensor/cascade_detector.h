@@ -53,12 +53,23 @@ struct Detection {
   double score = 0;
 };
 
+/// A prefilter the caller derives from the image (the vision sensor's skin check: its
+/// candidates are the pixels of skin chroma and those too dark or clipped to judge): a
+/// window whose central part holds too small a share of candidate pixels is dropped before
+/// the cascade runs, as edge pruning drops one with too few edges.
+struct WindowMask {
+  cv::Mat candidates;    ///< CV_8UC1 of the image's size; nonzero = candidate pixel
+  double centre = 0.6;   ///< middle share of the window's sides that is counted, (0, 1]
+  double min_share = 0;  ///< share of the counted pixels that must be candidates, [0, 1]
+};
+
 /// What a detection scanned.
 struct DetectStats {
   long windows = 0;  ///< window positions visited, over all scales
   /// Of them, dropped by edge pruning before the cascade (each such window also skips the
   /// next position, as a first-stage rejection does).
   long pruned = 0;
+  long masked = 0;  ///< dropped by the WindowMask (each also skips the next position)
 };
 
 /// Detects a cascade's objects at all scales. Immutable after construction, so one detector
@@ -75,9 +86,12 @@ class CascadeDetector {
                                std::vector<int>* neighbors = nullptr) const;
 
   /// The same detections with their scores, in the same order; `stats` (optional) receives
-  /// the window counts.
+  /// the window counts. `mask` (optional) drops windows before the cascade; throws
+  /// std::invalid_argument when its candidates are not CV_8UC1 of the image's size or its
+  /// shares are out of range.
   std::vector<Detection> DetectScored(const cv::Mat& grey, const DetectOptions& options,
-                                      DetectStats* stats = nullptr) const;
+                                      DetectStats* stats = nullptr,
+                                      const WindowMask* mask = nullptr) const;
 
   /// The detections of the cascade cut to its first k stages, for every k in
   /// 1..stage_count(): element k − 1 equals DetectScored of that k-stage cascade (one scan
@@ -89,7 +103,8 @@ class CascadeDetector {
 
  private:
   struct Scan;
-  Scan Run(const cv::Mat& grey, const DetectOptions& options, bool all_stages) const;
+  Scan Run(const cv::Mat& grey, const DetectOptions& options, bool all_stages,
+           const WindowMask* mask = nullptr) const;
   std::vector<Detection> Group(const cv::Mat& grey, const DetectOptions& options,
                                const std::vector<cv::Rect>& boxes,
                                const std::vector<double>& weights) const;

@@ -18,6 +18,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "sensor/cascade_detector.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +39,13 @@ struct SkinChroma {
 std::optional<double> SkinShare(const cv::Mat& rgb, const cv::Rect& box, double centre = 0.6,
                                 const SkinChroma& chroma = {});
 
+/// The pixels of `rgb` (CV_8UC3, RGB order) the skin check could accept: 1 where the chroma
+/// is skin's or the pixel cannot be judged (too dark or clipped), 0 elsewhere; CV_8UC1. A
+/// window whose centre holds a share s of them has a skin share of at most s over its judged
+/// pixels, or an unknown one (then s > 3/4): the vision sensor drops windows below half its
+/// gate's share before the cascades run (WindowMask, sensor/cascade_detector.h).
+cv::Mat SkinCandidates(const cv::Mat& rgb, const SkinChroma& chroma = {});
+
 /// The skin check as a detector stage: which classes it applies to and the share they need.
 struct SkinGate {
   double min_share = 0;  ///< [0, 1]; 0 = off
@@ -49,6 +58,9 @@ struct SkinGate {
   /// True when a detection of `cls` at `box` in `rgb` passes: always for other classes,
   /// when off, or when the share is unknown.
   bool Passes(const cv::Mat& rgb, const std::string& cls, const cv::Rect& box) const;
+  /// The prefilter for the cascades of its classes: SkinCandidates of `rgb`, this centre,
+  /// half this share (a margin: the check itself judges the grouped box, not each window).
+  WindowMask Prefilter(const cv::Mat& rgb) const;
   /// Throws std::invalid_argument naming the bad value.
   void Validate() const;
 };

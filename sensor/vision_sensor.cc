@@ -328,13 +328,15 @@ VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_peri
       });
 }
 
-std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey) const {
+std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey,
+                                                  const WindowMask* skin_mask) const {
   // The cascades side by side, one task each; each scan's scales and rows are tasks too
   // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
   // Gathered in the options' order.
   std::vector<std::vector<Detection>> found(detectors_.size());
   tbb::parallel_for(size_t{0}, detectors_.size(), [&](size_t i) {
-    found[i] = detectors_[i]->DetectScored(grey, detect_[i]);
+    const bool masked = skin_mask && options_.skin.AppliesTo(options_.cascades[i].cls);
+    found[i] = detectors_[i]->DetectScored(grey, detect_[i], nullptr, masked ? skin_mask : nullptr);
   });
   std::vector<VisionDetection> out;
   for (size_t i = 0; i < found.size(); ++i) {
@@ -343,13 +345,17 @@ std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey) const {
   return out;
 }
 
-int VisionSensor::ApplySkinGate(const cv::Mat& rgb, std::vector<VisionDetection>& detections) const {
-  if (!options_.skin.enabled()) return 0;
-  const size_t before = detections.size();
-  std::erase_if(detections, [&](const VisionDetection& v) {
-    return !options_.skin.Passes(rgb, v.cls, v.box);
-  });
-  return static_cast<int>(before - detections.size());
+std::vector<VisionDetection> VisionSensor::DetectFrame(const cv::Mat& rgb, int* skin_gated) const {
+  cv::Mat grey;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  if (skin_gated) *skin_gated = 0;
+  if (!options_.skin.enabled()) return Detect(grey);
+  const WindowMask mask = options_.skin.Prefilter(rgb);
+  std::vector<VisionDetection> out = Detect(grey, &mask);
+  const size_t before = out.size();
+  std::erase_if(out, [&](const VisionDetection& v) { return !options_.skin.Passes(rgb, v.cls, v.box); });
+  if (skin_gated) *skin_gated = static_cast<int>(before - out.size());
+  return out;
 }
 
 void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOutputs& out) {
@@ -368,14 +374,12 @@ void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOut
     Rng noise = Rng::Derive(view_->seed, "exposure-vision:" + robot_, static_cast<uint64_t>(p.index));
     ApplyExposure(p.rgb, view_->exposure, noise);
   }
-  cv::Mat grey;
-  cv::cvtColor(p.rgb, grey, cv::COLOR_RGB2GRAY);
   VisionDetections v;
   v.frame = p.index;
   v.width = p.rgb.cols;
   v.height = p.rgb.rows;
-  v.detections = Detect(grey);
-  const int rejected = ApplySkinGate(p.rgb, v.detections);
+  int rejected = 0;
+  v.detections = DetectFrame(p.rgb, &rejected);
   if (options_.skin.enabled()) v.skin_gated = rejected;
   ++examined_;
   out.Publish(v);

@@ -25,7 +25,8 @@
 //     min_edge_density: 0.05
 //     skin_gate: 0               # > 0: after the cascades, keep a detection of a skin class
 //                                # only when at least this share of its box centre is
-//                                # skin-coloured (sensor/skin.h); 0 = off
+//                                # skin-coloured (sensor/skin.h), and skip their windows
+//                                # with less than half that share before the cascades; 0 = off
 //     skin_classes: [face_frontal, face_left, face_right, face_lying, hand]
 // A cascade file is any OpenCV cascade XML (ours or OpenCV's stock ones), relative to the
 // scenario file's folder. A shipped class named without a file uses its shipped detect
@@ -159,12 +160,13 @@ class VisionSensor : public Sensor {
   double period_s() const override { return period_s_; }
   void Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) override;
 
-  /// Detections on a grey image, every cascade in order (what Update runs on each frame
-  /// before the skin check).
-  std::vector<VisionDetection> Detect(const cv::Mat& grey) const;
-  /// Removes the detections the skin check rejects in `rgb` (the image they were found in,
-  /// CV_8UC3 RGB) and returns how many it removed (0 when the check is off).
-  int ApplySkinGate(const cv::Mat& rgb, std::vector<VisionDetection>& detections) const;
+  /// Detections on a grey image, every cascade in order; `skin_mask`, when given, prefilters
+  /// the windows of the skin check's classes (SkinGate::Prefilter).
+  std::vector<VisionDetection> Detect(const cv::Mat& grey, const WindowMask* skin_mask = nullptr) const;
+  /// What Update runs on each examined frame (CV_8UC3, RGB): its grey image, the skin
+  /// prefilter and the cascades, then the skin check; `skin_gated` (optional) receives how
+  /// many detections the check dropped.
+  std::vector<VisionDetection> DetectFrame(const cv::Mat& rgb, int* skin_gated = nullptr) const;
   /// Frames examined so far (the loop times the sensor: LoopResult::sensor_wall_s).
   long frames_examined() const { return examined_; }
 

@@ -9,6 +9,7 @@
 #include "sensor/cascade_detector.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -348,13 +349,17 @@ TEST(CascadeDetectorTest, GroupingEqualsCvGroupRectangles) {
 TEST(CascadeDetectorTest, ResultDoesNotDependOnTheThreadCount) {
   const CascadeDetector detector(LoadCascade(kOpenCvData + kLbpFace));
   const cv::Mat image = FaceScene("house", {200, 150}, {{7, 100, 40, 20}});
-  const int threads = cv::getNumThreads();
+  // The scan's scales and rows are TBB tasks: one worker, then two.
   std::vector<int> n1, n2;
-  cv::setNumThreads(1);
-  const std::vector<cv::Rect> one = detector.Detect(image, Options(1.1, 0), &n1);
-  cv::setNumThreads(2);
-  const std::vector<cv::Rect> two = detector.Detect(image, Options(1.1, 0), &n2);
-  cv::setNumThreads(threads);
+  std::vector<cv::Rect> one, two;
+  {
+    const tbb::global_control only(tbb::global_control::max_allowed_parallelism, 1);
+    one = detector.Detect(image, Options(1.1, 0), &n1);
+  }
+  {
+    const tbb::global_control both(tbb::global_control::max_allowed_parallelism, 2);
+    two = detector.Detect(image, Options(1.1, 0), &n2);
+  }
   EXPECT_FALSE(one.empty());
   EXPECT_EQ(one, two);
   EXPECT_EQ(n1, n2);
@@ -467,6 +472,48 @@ TEST(CascadeDetectorTest, EdgePruningDropsFlatWindowsAndKeepsTexturedOnes) {
   EXPECT_THROW(detector.DetectScored(image, bad), std::invalid_argument);
 }
 
+// A window mask drops the windows whose centre holds too few candidates before the cascade:
+// with every pixel a candidate nothing changes; with the left half's pixels only, the right
+// half's windows are all dropped and the left half's kept exactly (rows run left to right,
+// so the left half is visited at the same positions either way).
+TEST(CascadeDetectorTest, AWindowMaskDropsWindowsWithTooFewCandidates) {
+  const int W = 240, H = 120, half = W / 2;
+  cv::Mat image(H, W, CV_8UC1);
+  Rng rng(9);
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) image.at<uchar>(y, x) = static_cast<uchar>(rng.UniformInt(0, 255));
+  }
+  const CascadeDetector detector(HalfCascade(CascadeFeatureType::kLbp, 24, 24, 2424));
+  const DetectOptions o = Options(1.2, 0);
+  DetectStats plain, everything, left_only;
+  const std::vector<Detection> all = detector.DetectScored(image, o, &plain);
+  WindowMask mask{cv::Mat(H, W, CV_8UC1, cv::Scalar(1)), 0.6, 0.5};
+  const std::vector<Detection> same = detector.DetectScored(image, o, &everything, &mask);
+  ASSERT_EQ(same.size(), all.size());
+  for (size_t i = 0; i < all.size(); ++i) EXPECT_EQ(same[i].box, all[i].box);
+  EXPECT_EQ(everything.masked, 0);
+  mask.candidates(cv::Rect(half, 0, W - half, H)).setTo(0);
+  const std::vector<Detection> left = detector.DetectScored(image, o, &left_only, &mask);
+  auto inside = [](const std::vector<Detection>& d, int x0, int x1) {
+    std::vector<cv::Rect> out;
+    for (const Detection& e : d) {
+      if (e.box.x >= x0 && e.box.x + e.box.width <= x1) out.push_back(e.box);
+    }
+    return out;
+  };
+  EXPECT_GT(inside(all, half, W).size(), 10u);  // the cascade does fire on the right
+  EXPECT_TRUE(inside(left, half, W).empty());
+  EXPECT_GT(inside(all, 0, half).size(), 10u);
+  EXPECT_EQ(inside(left, 0, half), inside(all, 0, half));
+  EXPECT_GT(left_only.masked, left_only.windows / 4);
+
+  mask.min_share = 1.5;
+  EXPECT_THROW(detector.DetectScored(image, o, nullptr, &mask), std::invalid_argument);
+  mask.min_share = 0.5;
+  mask.candidates = cv::Mat(10, 10, CV_8UC1, cv::Scalar(1));
+  EXPECT_THROW(detector.DetectScored(image, o, nullptr, &mask), std::invalid_argument);
+}
+
 TEST(CascadeDetectorTest, MirroredCascadeSeesTheMirrorImage) {
   // Every window of an image and its mirror: the mirrored cascade on the mirrored image
   // passes exactly as many stages as the original on the original (Haar upright and 45°
@@ -502,7 +549,9 @@ TEST(CascadeDetectorTest, MirroredCascadeSeesTheMirrorImage) {
       }
     }
     EXPECT_GT(windows, 500);
-    if (name.rfind("half", 0) == 0) EXPECT_GT(accepted, windows / 20);  // both outcomes seen
+    if (name.rfind("half", 0) == 0) {
+      EXPECT_GT(accepted, windows / 20);  // both outcomes seen
+    }
   }
   // A 45° feature at the window's left edge has no mirror inside the window.
   CascadeModel edge = HalfCascade(CascadeFeatureType::kHaar, 20, 20, 11);

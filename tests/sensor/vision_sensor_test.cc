@@ -186,9 +186,9 @@ TEST(VisionSensorTest, DetectsOnEveryNthFrameOfItsOwnRobotsCameraInTheSameTick) 
   EXPECT_EQ(j["detections"].size(), expected.size());
 }
 
-// With the skin check on, the sensor publishes exactly the detections whose box centre is
-// skin-coloured (SkinGate::Passes on the frame) and counts the rest; on a grey frame it
-// drops every face and counts them all.
+// With the skin check on, the sensor publishes exactly the prefiltered detections whose box
+// centre is skin-coloured (SkinGate::Passes on the frame) and counts the rest; the grey
+// face's windows are never scanned, and on a frame with no chroma at all nothing is found.
 TEST(VisionSensorTest, TheSkinCheckDropsDetectionsWhoseBoxIsNotSkinColoured) {
   // Two painted faces on mid grey: the left one in colour, the right one in its own grey
   // levels (a face the cascade sees the same, with no chroma).
@@ -226,20 +226,29 @@ TEST(VisionSensorTest, TheSkinCheckDropsDetectionsWhoseBoxIsNotSkinColoured) {
   ASSERT_EQ(seen.size(), 2u);
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
-  const std::vector<VisionDetection> all = vision.Detect(grey);
-  ASSERT_GE(all.size(), 2u) << all.size();
+  // The prefilter drops windows with less than half the share of candidates (skin, or too
+  // dark or clipped to judge) before the cascade; the check then judges each grouped box.
+  const WindowMask mask = o.skin.Prefilter(rgb);
+  EXPECT_EQ(mask.min_share, 0.15);
+  const std::vector<VisionDetection> all = vision.Detect(grey, &mask);
+  auto on_right = [](const std::vector<VisionDetection>& d) {
+    return std::count_if(d.begin(), d.end(), [](const VisionDetection& v) { return v.box.x >= 200; });
+  };
+  // Unmasked, the cascade finds the grey face too; masked, none of its windows is scanned.
+  EXPECT_GT(on_right(vision.Detect(grey)), 0);
+  EXPECT_EQ(on_right(all), 0);
+  ASSERT_GE(all.size(), 1u);
   std::vector<cv::Rect> kept;
   for (const VisionDetection& d : all) {
     if (o.skin.Passes(rgb, d.cls, d.box)) kept.push_back(d.box);
   }
-  ASSERT_GT(kept.size(), 0u);           // the coloured face's windows
-  ASSERT_LT(kept.size(), all.size());  // the grey face's do not pass
+  ASSERT_GT(kept.size(), 0u);  // the coloured face
   ASSERT_EQ(seen[0].detections.size(), kept.size());
   for (size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(seen[0].detections[i].box, kept[i]);
   EXPECT_EQ(seen[0].skin_gated, static_cast<int>(all.size() - kept.size()));
   EXPECT_TRUE(seen[1].detections.empty());
-  EXPECT_EQ(seen[1].skin_gated, static_cast<int>(all.size()));
-  EXPECT_EQ(ToJson(seen[1])["skin_gated"], static_cast<int>(all.size()));
+  EXPECT_EQ(seen[1].skin_gated, 0);
+  EXPECT_EQ(ToJson(seen[1])["skin_gated"], 0);
 }
 
 // With a resolution the sensor renders its own view of the robot's camera at that size in

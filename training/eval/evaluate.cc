@@ -163,7 +163,15 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
       for (int i = range.start; i < range.end; ++i) {
         cv::Mat image = grey[i];
         if (spec.mirror) cv::flip(grey[i], image, 1);
-        full[i].dets = ToScored(detector.DetectScored(image, rq.detect), spec.mirror, image.cols);
+        // The skin check as the vision sensor runs it: its prefilter on the windows, then
+        // the check on each detection (sensor/skin.h).
+        sensor::WindowMask mask;
+        if (skin) {
+          mask = rq.skin.Prefilter(rgb[i]);
+          if (spec.mirror) cv::flip(mask.candidates, mask.candidates, 1);
+        }
+        full[i].dets = ToScored(detector.DetectScored(image, rq.detect, nullptr, skin ? &mask : nullptr),
+                                spec.mirror, image.cols);
         if (skin) {
           std::erase_if(full[i].dets, [&](const ScoredBox& d) {
             return !rq.skin.Passes(rgb[i], rq.cls, d.box);

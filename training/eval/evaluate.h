@@ -40,9 +40,9 @@ struct EvalRequest {
   std::string cls;             ///< a ClassTable() class
   std::vector<EvalCascade> cascades;
   sensor::DetectOptions detect;
-  /// The colour check after the cascade (sensor/skin.h), applied when it is on and covers
-  /// `cls`: detections whose box centre is not skin-coloured are dropped. The ROC by depth
-  /// stays the cascade's own (windows before any check).
+  /// The colour check (sensor/skin.h), applied as the vision sensor applies it when it is
+  /// on and covers `cls`: its prefilter on the windows, then detections whose box centre is
+  /// not skin-coloured dropped. The ROC by depth stays the cascade's own (no check).
   sensor::SkinGate skin;
   double min_iou = 0.5;
   bool roc = true;      ///< the first-k-stages curve (one more scan per image)
