@@ -3,6 +3,7 @@ add_library(mjrescue_run
   scenario_run.cc
   object_mapping.cc
   map_recorder.cc
+  pose_source.cc
   range_sweep.cc
   range_sweep_report.cc
 )

@@ -12,20 +12,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// a ∘ b: pose b, given in frame a, expressed in a's parent frame.
-PlanarPose Compose(const PlanarPose& a, const PlanarPose& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m,
-          WrapAngle(a.yaw_rad + b.yaw_rad)};
-}
-
-// a⁻¹ ∘ b: pose b expressed in frame a (both in the same parent frame).
-PlanarPose Relative(const PlanarPose& a, const PlanarPose& b) {
-  const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(b.yaw_rad - a.yaw_rad)};
-}
-
 MapRecorderOptions Validated(MapRecorderOptions options) {
   options.Validate();
   return options;
@@ -46,8 +32,7 @@ MapRecorder::MapRecorder(SensorBus& bus, const mjModel* m, const mjData* d,
       robots_(robots),
       options_(Validated(options)),
       grid_(options_.grid),
-      odometry_(robots.size()),
-      laser_in_base_(robots.size()) {
+      poses_(bus, options_.pose, robots) {
   if (configs.size() != robots.size()) {
     throw std::invalid_argument("MapRecorder: " + std::to_string(configs.size()) +
                                 " robot configs for " + std::to_string(robots.size()) +
@@ -66,14 +51,6 @@ MapRecorder::MapRecorder(SensorBus& bus, const mjModel* m, const mjData* d,
   }
   bus.Subscribe<sensor::LaserScan>(
       [this](const SensorStamp& s, const sensor::LaserScan& scan) { OnScan(s, scan); });
-  if (options_.pose == PoseSource::kOdometry) {
-    bus.Subscribe<sensor::OdometryReading>(
-        [this](const SensorStamp& s, const sensor::OdometryReading& r) {
-          for (size_t i = 0; i < configs_.size(); ++i) {
-            if (configs_[i].name == s.robot) odometry_[i] = r.pose;
-          }
-        });
-  }
 }
 
 PlanarPose MapRecorder::TrueLaserPose(size_t i) const {
@@ -90,22 +67,12 @@ void MapRecorder::OnScan(const SensorStamp& stamp, const sensor::LaserScan& scan
     ++skipped_;
     return;
   }
-  // The laser's pose and the base position, by the pose source.
-  PlanarPose laser, base;
-  if (options_.pose == PoseSource::kTrue) {
-    laser = TrueLaserPose(i);
-    base = sensor::Odometry::TruePose(robots_[i].model(), data_);
-  } else {
-    if (!laser_in_base_[i]) {
-      laser_in_base_[i] =
-          Relative(sensor::Odometry::TruePose(robots_[i].model(), data_), TrueLaserPose(i));
-    }
-    if (!odometry_[i]) {
-      ++skipped_;
-      return;
-    }
-    base = *odometry_[i];
-    laser = Compose(base, *laser_in_base_[i]);
+  // The laser's pose and the base position: true, or moved by the odometry error at the
+  // robot's latest reading (run/pose_source.h, the rule ObjectMapping places detections by).
+  PlanarPose laser = TrueLaserPose(i), base = sensor::Odometry::TruePose(robots_[i].model(), data_);
+  if (poses_.source() == PoseSource::kOdometry) {
+    laser = poses_.Apply(i, laser);
+    base = poses_.Apply(i, base);
   }
   grid_.Insert({laser.x_m, laser.y_m}, laser.yaw_rad, scan.angle_min_deg * kDeg,
                scan.angle_step_deg * kDeg, scan.ranges_m, scan.max_range_m);

@@ -7,13 +7,10 @@
 // - kTrue: the laser site's pose in the mjData the scan was cast in (site_xpos, and the
 //   heading of the site's x axis projected on the ground plane); the path is the robot's
 //   true base position.
-// - kOdometry: the robot's latest OdometryReading composed with the fixed base-to-laser
-//   offset, which is measured once, at the robot's first scan, from the true base and
-//   site poses (a calibration constant, not a pose). A robot's sensors update in a tick
-//   in the registry's order (camera, vision, laser, victim_sensor, odometry), so the
-//   latest reading at a scan is from an earlier tick: up to one odometry period old.
-//   Scans of a robot before its first reading (its scan at t = 0 among them) are skipped
-//   and counted in scans_skipped().
+// - kOdometry: the same true poses moved by the robot's odometry error at its latest
+//   reading (run/pose_source.h's PoseEstimator, the rule ObjectMapping places detections
+//   by): odometry's drift is carried, the age of the reading is not. Before a robot's first
+//   reading the error is zero (odometry starts at the true pose).
 // Path points are sampled at the robot's scans (a point equal to the previous one is not
 // repeated), so a robot without a laser has no path.
 
@@ -73,7 +70,7 @@ class MapRecorder {
   const std::map<std::string, std::vector<Eigen::Vector2d>>& paths() const { return paths_; }
   /// Scans inserted so far.
   long scans_inserted() const { return grid_.scans(); }
-  /// Scans skipped: from robots not in `configs`, or (kOdometry) before a first reading.
+  /// Scans skipped: from robots not in `configs` or without a laser site.
   long scans_skipped() const { return skipped_; }
 
   /// The drawing of the map: the paths and the given objects.
@@ -106,8 +103,7 @@ class MapRecorder {
   MapRecorderOptions options_;
   mapping::OccupancyGrid grid_;
   std::map<std::string, std::vector<Eigen::Vector2d>> paths_;
-  std::vector<std::optional<PlanarPose>> odometry_;      // latest reading, by robot index
-  std::vector<std::optional<PlanarPose>> laser_in_base_; // base-to-laser offset, by index
+  PoseEstimator poses_;  // the pose source (run/pose_source.h)
   long skipped_ = 0;
 };
 

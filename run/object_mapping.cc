@@ -107,14 +107,6 @@ std::string ToString(RangeSource s) {
 
 namespace {
 
-// A planar pose as a transform of W.
-Eigen::Isometry3d PlanarTransform(const PlanarPose& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0);
-  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X;
-}
-
 // Median of the positive depths in the middle half of `box` (a face box holds background at
 // its corners); 0 when none.
 double MedianDepth(const cv::Mat& depth_m, const cv::Rect& box) {
@@ -168,7 +160,7 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const mjModel* m, const mjData* d,
       vision_(vision),
       victim_sensor_(victim_sensor),
       options_(options),
-      odometry_error_(configs.size()),
+      poses_(bus, options.pose, robots),
       laser_(configs.size()),
       frames_(configs.size()),
       tracker_([&] {
@@ -183,11 +175,6 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const mjModel* m, const mjData* d,
       }()) {
   options_.Validate();
   for (const std::string& cls : mapping::ClassesWithWidths()) widths_[cls] = mapping::ClassWidthM(cls);
-  bus.Subscribe<sensor::OdometryReading>([this](const SensorStamp& s, const sensor::OdometryReading& r) {
-    const size_t i = RobotIndex(s.robot);
-    if (i == configs_.size()) return;
-    odometry_error_[i] = PlanarTransform(r.pose) * PlanarTransform(robots_[i].state().base).inverse();
-  });
   bus.Subscribe<sensor::LaserScan>([this](const SensorStamp& s, const sensor::LaserScan& scan) {
     const size_t i = RobotIndex(s.robot);
     if (i == configs_.size()) return;
@@ -197,7 +184,7 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const mjModel* m, const mjData* d,
     const Eigen::Vector3d p(data_->site_xpos[3 * site], data_->site_xpos[3 * site + 1],
                             data_->site_xpos[3 * site + 2]);
     const mjtNum* R = data_->site_xmat + 9 * site;
-    const Eigen::Isometry3d C = Correction(i);
+    const Eigen::Isometry3d C = poses_.Correction(i);
     const Eigen::Vector3d o = C * p;
     const double yaw = std::atan2(R[3], R[0]) + std::atan2(C.linear()(1, 0), C.linear()(0, 0));
     LaserView v;
@@ -254,17 +241,6 @@ size_t ObjectMapping::RobotIndex(const std::string& robot) const {
   return i;
 }
 
-Eigen::Isometry3d ObjectMapping::Correction(size_t i) const {
-  if (options_.pose == PoseSource::kTrue || !odometry_error_[i]) return Eigen::Isometry3d::Identity();
-  return *odometry_error_[i];
-}
-
-PlanarPose ObjectMapping::PoseOf(size_t i) const {
-  const PlanarPose& t = robots_[i].state().base;
-  const Eigen::Isometry3d X = Correction(i) * PlanarTransform(t);
-  return {X.translation().x(), X.translation().y(), std::atan2(X.linear()(1, 0), X.linear()(0, 0))};
-}
-
 void ObjectMapping::KeepCrop(const mapping::Tracker& tracker, int id, const std::string& sensor,
                              const cv::Mat& crop) {
   if (!options_.crops || crop.empty()) return;
@@ -278,7 +254,7 @@ void ObjectMapping::KeepCrop(const mapping::Tracker& tracker, int id, const std:
 
 void ObjectMapping::OnVictimReport(const SensorStamp& s, const sensor::VictimReport& r) {
   const size_t i = RobotIndex(s.robot);
-  const Eigen::Isometry3d C = i < configs_.size() ? Correction(i) : Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d C = poses_.Correction(i);
   for (const sensor::VictimPart& part : r.parts) {
     const Eigen::Vector3d p = C * (part.X_WS * part.p_S);
     const Eigen::Vector3d c3 = C * part.X_WS.translation();
@@ -313,7 +289,7 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
   const size_t i = RobotIndex(s.robot);
   if (i == configs_.size()) return;
   const RobotState& state = robots_[i].state();
-  const PlanarPose base = PoseOf(i);
+  const PlanarPose base = poses_.Base(i);
   mapping::CameraGeometry cam;
   cam.width_px = v.width;
   cam.height_px = v.height;

@@ -133,11 +133,6 @@ class ObjectMapping {
   };
 
   size_t RobotIndex(const std::string& robot) const;
-  /// The planar pose of robot i by the pose source.
-  PlanarPose PoseOf(size_t i) const;
-  /// The pose-source correction: odometry's error at its latest reading, as a planar
-  /// transform of W (identity for the true pose).
-  Eigen::Isometry3d Correction(size_t i) const;
   void OnVision(const SensorStamp& s, const sensor::VisionDetections& v);
   void OnVictimReport(const SensorStamp& s, const sensor::VictimReport& r);
   /// Keeps `crop` for track `id` of `tracker` when its latest sighting is now its best, or
@@ -156,7 +151,7 @@ class ObjectMapping {
   const std::vector<Robot>& robots_;
   bool vision_, victim_sensor_;
   MappingOptions options_;
-  std::vector<std::optional<Eigen::Isometry3d>> odometry_error_;  // by robot: X_odom X_true^-1
+  PoseEstimator poses_;  // the pose source (run/pose_source.h)
   std::vector<std::optional<LaserView>> laser_;            // by robot
   std::vector<LastFrame> frames_;                          // by robot
   std::vector<RangeSample> samples_;

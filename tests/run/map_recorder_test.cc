@@ -31,6 +31,8 @@ const char* kBox = R"(
 
 struct BoxRun {
   std::vector<std::pair<double, PlanarPose>> odometry;  // every reading: t, pose
+  std::vector<PlanarPose> true_at_reading;              // the true base at each reading
+  std::vector<PlanarPose> true_at_scan;                 // the true base at each scan
   long scans = 0;
 };
 
@@ -63,12 +65,17 @@ BoxRun RunInBox(const PlanarPose& start, const PathSpec& path, double duration_s
   loop.AddSensor(std::make_unique<sensor::Odometry>(rm, odometry, Rng(2)));
   BoxRun run;
   MapRecorder recorder(loop.bus(), m.get(), d.get(), configs, loop.robots(), options);
+  const std::vector<Robot>& running = loop.robots();
   loop.bus().Subscribe<sensor::OdometryReading>(
-      [&run](const SensorStamp& s, const sensor::OdometryReading& r) {
+      [&run, &running](const SensorStamp& s, const sensor::OdometryReading& r) {
         run.odometry.emplace_back(s.t_s, r.pose);
+        run.true_at_reading.push_back(running[0].state().base);
       });
   loop.bus().Subscribe<sensor::LaserScan>(
-      [&run](const SensorStamp&, const sensor::LaserScan&) { ++run.scans; });
+      [&run, &running](const SensorStamp&, const sensor::LaserScan&) {
+        ++run.scans;
+        run.true_at_scan.push_back(running[0].state().base);
+      });
   loop.Run(nullptr);
   check(recorder);
   return run;
@@ -128,8 +135,9 @@ TEST(MapRecorderTest, NoiselessOdometryGivesTheSameWallsThroughTheLaserOffset) {
   const PlanarPose start{0, 0, M_PI / 2};
   RunInBox(start, PathSpec{}, 1.0, o, Noiseless(), [](const MapRecorder& r) {
     ExpectTheBox(r.grid());
-    EXPECT_EQ(r.scans_skipped(), 1);  // the scan at t = 0 comes before the first reading
-    EXPECT_EQ(r.scans_inserted(), 10);
+    // The scan at t = 0 comes before the first reading: odometry's error is still zero.
+    EXPECT_EQ(r.scans_skipped(), 0);
+    EXPECT_EQ(r.scans_inserted(), 11);
   });
 }
 
@@ -149,7 +157,7 @@ TEST(MapRecorderTest, DrivingWithTruePosesKeepsTheWallsAndTracesThePath) {
            });
 }
 
-TEST(MapRecorderTest, OdometryPathFollowsTheReadings) {
+TEST(MapRecorderTest, OdometryPathCarriesTheErrorOfTheLatestReading) {
   // Strong drift, so that odometry and truth part visibly.
   sensor::OdometryOptions drift;
   drift.trans_sigma_m_per_sqrt_m = 0.2;
@@ -164,16 +172,24 @@ TEST(MapRecorderTest, OdometryPathFollowsTheReadings) {
     got = r.paths().at("r1");
     inserted = r.scans_inserted();
   });
-  // Laser and odometry both at 10 Hz; the laser updates first in a tick, so scan k uses
-  // the reading of tick k - 1: every reading but the last is a path point, in order.
+  // Laser and odometry both at 10 Hz; the laser updates first in a tick, so scan k sees the
+  // error of reading k - 1, E = X_odom · X_true⁻¹ then, applied to the true base at the scan
+  // (scan 0: no reading yet, no error).
   ASSERT_EQ(run.odometry.size(), 16u);
+  ASSERT_EQ(run.true_at_scan.size(), 16u);
   EXPECT_EQ(run.scans, 16);
-  EXPECT_EQ(inserted, 15);
-  ASSERT_EQ(got.size(), 15u);
+  EXPECT_EQ(inserted, 16);
+  ASSERT_EQ(got.size(), 16u);
   double off_truth = 0;
   for (size_t k = 0; k < got.size(); ++k) {
-    const PlanarPose& reading = run.odometry[k].second;
-    EXPECT_EQ(got[k], Eigen::Vector2d(reading.x_m, reading.y_m)) << k;
+    Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
+    if (k > 0) {
+      E = PlanarTransform(run.odometry[k - 1].second) *
+          PlanarTransform(run.true_at_reading[k - 1]).inverse();
+    }
+    const Eigen::Vector3d want = E * PlanarTransform(run.true_at_scan[k]).translation();
+    EXPECT_NEAR(got[k].x(), want.x(), 1e-9) << k;
+    EXPECT_NEAR(got[k].y(), want.y(), 1e-9) << k;
     off_truth = std::max(off_truth, std::abs(got[k].y()));
   }
   EXPECT_GT(off_truth, 1e-3);  // the truth has y = 0 throughout
