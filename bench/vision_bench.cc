@@ -143,8 +143,7 @@ int main(int argc, char** argv) {
     std::printf("  all %zu cascades one after another: %.1f ms per frame\n", vision.cascades.size(),
                 total);
     // As the sensor runs them: side by side.
-    mjr::SensorBus bus;
-    const mjr::sensor::VisionSensor sensor(bus, "bench", 0.1, vision);
+    const mjr::sensor::VisionDetector sensor(vision);
     std::vector<double> ms;
     for (const cv::Mat& rgb : rgbs) {
       const auto t0 = std::chrono::steady_clock::now();

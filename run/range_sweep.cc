@@ -406,7 +406,7 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 
 // Runs one job. Needs a current OpenGL context. `step` is called after each stop.
 JobOutput RunJob(const RangeSweepConfig& c, const SweepJob& job,
-                 const std::vector<double>& distances, const sensor::VisionSensor& vision,
+                 const std::vector<double>& distances, const sensor::VisionDetector& vision,
                  const std::function<void()>& step) {
   JobScene js = BuildJobScene(c, job);
   const mjModel* m = js.model.get();
@@ -506,15 +506,13 @@ JobOutput RunJob(const RangeSweepConfig& c, const SweepJob& job,
           if (o.name == kVictimBody && o.part && *o.part == "head") head = o.bbox_full;
         }
         // The camera's exposure (its own noise draws per stop and resolution), then the
-        // cascades on the grey image, as the vision sensor runs them.
+        // cascades as the vision sensor runs them (with its skin check when it has one).
         cv::Mat exposed = frame.rgb.clone();
         Rng exposure_rng =
             Rng::Derive(c.seed, "range_sweep/exposure/" + key, k * c.resolutions.size() + ri);
         sensor::ApplyExposure(exposed, c.exposure, exposure_rng);
-        cv::Mat grey;
-        cv::cvtColor(exposed, grey, cv::COLOR_RGB2GRAY);
         t0 = std::chrono::steady_clock::now();
-        const std::vector<sensor::VisionDetection> found = vision.Detect(grey);
+        const std::vector<sensor::VisionDetection> found = vision.DetectFrame(exposed);
         timing.detect_ms = MsSince(t0);
         out.frames[ri].push_back(timing);
         SweepVisionCell cell;
@@ -674,9 +672,8 @@ RangeSweepResult RunRangeSweep(const RangeSweepConfig& config, int workers,
   result.config = config;
   result.jobs = SweepJobs(config);
   const std::vector<double> distances = config.distances.Values();
-  // The cascades, loaded once; Detect is const and serves every worker.
-  SensorBus bus;
-  const sensor::VisionSensor vision(bus, "range_sweep", 1.0, config.vision);
+  // The cascades, loaded once; DetectFrame is const and serves every worker.
+  const sensor::VisionDetector vision(config.vision);
 
   const size_t total = result.jobs.size() * distances.size();
   std::vector<JobOutput> outputs(result.jobs.size());

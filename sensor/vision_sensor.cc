@@ -297,39 +297,27 @@ VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_peri
 
 VisionSensor::~VisionSensor() = default;
 
-VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_period_s,
-                           const VisionOptions& options)
-    : robot_(std::move(robot)),
-      period_s_(camera_period_s),
-      options_(options),
-      pending_(std::make_shared<std::optional<Pending>>()) {
+VisionDetector::VisionDetector(const VisionOptions& options) : options_(options) {
   try {
     options_.Validate();
   } catch (const OptionError& e) {
-    throw std::invalid_argument("vision sensor '" + name() + "': " + e.what());
+    throw std::invalid_argument(e.what());
   }
-  if (!(period_s_ > 0) || !std::isfinite(period_s_))
-    throw std::invalid_argument("vision sensor '" + name() + "': bad camera period");
   for (size_t i = 0; i < options_.cascades.size(); ++i) {
     const VisionCascade& c = options_.cascades[i];
     try {
       detectors_.push_back(std::make_unique<CascadeDetector>(LoadCascade(c.file)));
     } catch (const std::exception& e) {
-      throw std::invalid_argument("vision sensor '" + name() + "', class " + c.cls + ": " +
-                                  e.what());
+      throw std::invalid_argument("class " + c.cls + ": " + e.what());
     }
     detect_.push_back(options_.DetectFor(i));
   }
-  // Keep the frame this robot's camera publishes; Update() takes it in the same tick.
-  bus.Subscribe<CameraFrame>(
-      [pending = pending_, robot = robot_](const SensorStamp& s, const CameraFrame& f) {
-        if (s.robot != robot || s.kind != "camera") return;
-        *pending = Pending{s.t_s, f.index, f.frame.rgb};
-      });
 }
 
-std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey,
-                                                  const WindowMask* skin_mask) const {
+VisionDetector::~VisionDetector() = default;
+
+std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
+                                                    const WindowMask* skin_mask) const {
   // The cascades side by side, one task each; each scan's scales and rows are tasks too
   // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
   // Gathered in the options' order.
@@ -345,7 +333,7 @@ std::vector<VisionDetection> VisionSensor::Detect(const cv::Mat& grey,
   return out;
 }
 
-std::vector<VisionDetection> VisionSensor::DetectFrame(const cv::Mat& rgb, int* skin_gated) const {
+std::vector<VisionDetection> VisionDetector::DetectFrame(const cv::Mat& rgb, int* skin_gated) const {
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   if (skin_gated) *skin_gated = 0;
@@ -358,12 +346,32 @@ std::vector<VisionDetection> VisionSensor::DetectFrame(const cv::Mat& rgb, int* 
   return out;
 }
 
+VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_period_s,
+                           const VisionOptions& options)
+    : robot_(std::move(robot)),
+      period_s_(camera_period_s),
+      pending_(std::make_shared<std::optional<Pending>>()) {
+  try {
+    detector_ = std::make_unique<VisionDetector>(options);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("vision sensor '" + name() + "': " + e.what());
+  }
+  if (!(period_s_ > 0) || !std::isfinite(period_s_))
+    throw std::invalid_argument("vision sensor '" + name() + "': bad camera period");
+  // Keep the frame this robot's camera publishes; Update() takes it in the same tick.
+  bus.Subscribe<CameraFrame>(
+      [pending = pending_, robot = robot_](const SensorStamp& s, const CameraFrame& f) {
+        if (s.robot != robot || s.kind != "camera") return;
+        *pending = Pending{s.t_s, f.index, f.frame.rgb};
+      });
+}
+
 void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOutputs& out) {
   if (!pending_->has_value()) return;
   Pending p = std::move(**pending_);
   pending_->reset();
   // Only a frame of this tick, and only every n-th.
-  if (p.t_s != t_s || p.index % options_.every_n != 0) return;
+  if (p.t_s != t_s || p.index % detector_->options().every_n != 0) return;
   if (view_) {
     // The second view, from the same camera in the same state, exposed as the camera is.
     CameraSpec spec;
@@ -379,8 +387,8 @@ void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOut
   v.width = p.rgb.cols;
   v.height = p.rgb.rows;
   int rejected = 0;
-  v.detections = DetectFrame(p.rgb, &rejected);
-  if (options_.skin.enabled()) v.skin_gated = rejected;
+  v.detections = detector_->DetectFrame(p.rgb, &rejected);
+  if (detector_->options().skin.enabled()) v.skin_gated = rejected;
   ++examined_;
   out.Publish(v);
 }

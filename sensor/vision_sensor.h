@@ -137,6 +137,32 @@ struct VisionView {
   uint64_t seed = 0;      ///< frame k's noise: Rng::Derive(seed, "exposure-vision:<robot>", k)
 };
 
+/// The vision sensor's cascades, loaded once, run on a frame as the sensor runs them (side by
+/// side, with the skin check when it is on); for anything that needs the sensor's detections
+/// without its bus (the range sweep, benchmarks). Immutable after construction, so one
+/// detector may serve several threads; the result does not depend on the number of threads.
+class VisionDetector {
+ public:
+  /// Loads every cascade; throws std::invalid_argument naming a bad option, or the class
+  /// and file of a cascade that cannot be loaded.
+  explicit VisionDetector(const VisionOptions& options);
+  ~VisionDetector();
+
+  /// Detections on a grey image, every cascade in order; `skin_mask`, when given, prefilters
+  /// the windows of the skin check's classes (SkinGate::Prefilter).
+  std::vector<VisionDetection> Detect(const cv::Mat& grey, const WindowMask* skin_mask = nullptr) const;
+  /// What the sensor runs on each examined frame (CV_8UC3, RGB): its grey image, the skin
+  /// prefilter and the cascades, then the skin check; `skin_gated` (optional) receives how
+  /// many detections the check dropped.
+  std::vector<VisionDetection> DetectFrame(const cv::Mat& rgb, int* skin_gated = nullptr) const;
+  const VisionOptions& options() const { return options_; }
+
+ private:
+  VisionOptions options_;
+  std::vector<std::unique_ptr<CascadeDetector>> detectors_;
+  std::vector<DetectOptions> detect_;
+};
+
 /// Runs the cascades on the frames of one robot's camera. It subscribes to CameraFrame on
 /// the bus at construction and keeps the frame its camera published in the current tick;
 /// Update(), called by the loop in the same tick right after the camera (same period,
@@ -160,13 +186,8 @@ class VisionSensor : public Sensor {
   double period_s() const override { return period_s_; }
   void Update(const mjModel* m, const mjData* d, double t_s, SensorOutputs& out) override;
 
-  /// Detections on a grey image, every cascade in order; `skin_mask`, when given, prefilters
-  /// the windows of the skin check's classes (SkinGate::Prefilter).
-  std::vector<VisionDetection> Detect(const cv::Mat& grey, const WindowMask* skin_mask = nullptr) const;
-  /// What Update runs on each examined frame (CV_8UC3, RGB): its grey image, the skin
-  /// prefilter and the cascades, then the skin check; `skin_gated` (optional) receives how
-  /// many detections the check dropped.
-  std::vector<VisionDetection> DetectFrame(const cv::Mat& rgb, int* skin_gated = nullptr) const;
+  /// The cascades it runs, as it runs them.
+  const VisionDetector& detector() const { return *detector_; }
   /// Frames examined so far (the loop times the sensor: LoopResult::sensor_wall_s).
   long frames_examined() const { return examined_; }
 
@@ -178,9 +199,7 @@ class VisionSensor : public Sensor {
   };
   std::string robot_;
   double period_s_;
-  VisionOptions options_;
-  std::vector<std::unique_ptr<CascadeDetector>> detectors_;
-  std::vector<DetectOptions> detect_;
+  std::unique_ptr<VisionDetector> detector_;
   std::shared_ptr<std::optional<Pending>> pending_;  // shared with the bus subscription
   long examined_ = 0;
   std::optional<VisionView> view_;

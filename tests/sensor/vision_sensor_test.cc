@@ -230,12 +230,12 @@ TEST(VisionSensorTest, TheSkinCheckDropsDetectionsWhoseBoxIsNotSkinColoured) {
   // dark or clipped to judge) before the cascade; the check then judges each grouped box.
   const WindowMask mask = o.skin.Prefilter(rgb);
   EXPECT_EQ(mask.min_share, 0.15);
-  const std::vector<VisionDetection> all = vision.Detect(grey, &mask);
+  const std::vector<VisionDetection> all = vision.detector().Detect(grey, &mask);
   auto on_right = [](const std::vector<VisionDetection>& d) {
     return std::count_if(d.begin(), d.end(), [](const VisionDetection& v) { return v.box.x >= 200; });
   };
   // Unmasked, the cascade finds the grey face too; masked, none of its windows is scanned.
-  EXPECT_GT(on_right(vision.Detect(grey)), 0);
+  EXPECT_GT(on_right(vision.detector().Detect(grey)), 0);
   EXPECT_EQ(on_right(all), 0);
   ASSERT_GE(all.size(), 1u);
   std::vector<cv::Rect> kept;
@@ -298,11 +298,11 @@ TEST(VisionSensorTest, DetectsOnItsOwnHighResolutionViewOfTheCamera) {
   spec.fovy_deg = view.fovy_deg;
   cv::Mat grey;
   cv::cvtColor(renderer.Render(d.get(), spec, kRenderRgb).rgb, grey, cv::COLOR_RGB2GRAY);
-  const std::vector<VisionDetection> expected = vision.Detect(grey);
+  const std::vector<VisionDetection> expected = vision.detector().Detect(grey);
   ASSERT_EQ(seen[0].detections.size(), expected.size());
   for (size_t j = 0; j < expected.size(); ++j) EXPECT_EQ(seen[0].detections[j].box, expected[j].box);
   cv::Mat black(300, 400, CV_8UC1, cv::Scalar(0));
-  EXPECT_TRUE(vision.Detect(black).empty());
+  EXPECT_TRUE(vision.detector().Detect(black).empty());
 }
 
 }  // namespace
