@@ -424,6 +424,15 @@ TEST(CascadeDetectorTest, DetectionsByStagesEqualCutCascades) {
   EXPECT_GT(by_k.front().size(), by_k.back().size());
 }
 
+// The boxes of `d` that lie wholly between columns x0 and x1.
+std::vector<cv::Rect> BoxesWithin(const std::vector<Detection>& d, int x0, int x1) {
+  std::vector<cv::Rect> out;
+  for (const Detection& e : d) {
+    if (e.box.x >= x0 && e.box.x + e.box.width <= x1) out.push_back(e.box);
+  }
+  return out;
+}
+
 TEST(CascadeDetectorTest, EdgePruningDropsFlatWindowsAndKeepsTexturedOnes) {
   // Left half: pixel noise (edges everywhere). Right half: smooth waves (gradients of
   // at most 2.4 grey levels per pixel, far below the Canny thresholds: no edges). An LBP
@@ -448,17 +457,10 @@ TEST(CascadeDetectorTest, EdgePruningDropsFlatWindowsAndKeepsTexturedOnes) {
   DetectStats plain_stats, pruned_stats;
   const std::vector<Detection> all = detector.DetectScored(image, plain, &plain_stats);
   const std::vector<Detection> kept = detector.DetectScored(image, pruned, &pruned_stats);
-  auto inside = [](const std::vector<Detection>& d, int x0, int x1) {
-    std::vector<cv::Rect> out;
-    for (const Detection& e : d) {
-      if (e.box.x >= x0 && e.box.x + e.box.width <= x1) out.push_back(e.box);
-    }
-    return out;
-  };
-  EXPECT_GT(inside(all, half, W).size(), 10u);  // the cascade does fire on the waves
-  EXPECT_TRUE(inside(kept, half, W).empty());
-  EXPECT_GT(inside(all, 0, half).size(), 10u);
-  EXPECT_EQ(inside(kept, 0, half), inside(all, 0, half));
+  EXPECT_GT(BoxesWithin(all, half, W).size(), 10u);  // the cascade does fire on the waves
+  EXPECT_TRUE(BoxesWithin(kept, half, W).empty());
+  EXPECT_GT(BoxesWithin(all, 0, half).size(), 10u);
+  EXPECT_EQ(BoxesWithin(kept, 0, half), BoxesWithin(all, 0, half));
   EXPECT_EQ(plain_stats.pruned, 0);
   // About the waves' share of the visited positions is pruned.
   EXPECT_GT(pruned_stats.pruned, pruned_stats.windows / 4);
@@ -494,17 +496,10 @@ TEST(CascadeDetectorTest, AWindowMaskDropsWindowsWithTooFewCandidates) {
   EXPECT_EQ(everything.masked, 0);
   mask.candidates(cv::Rect(half, 0, W - half, H)).setTo(0);
   const std::vector<Detection> left = detector.DetectScored(image, o, &left_only, &mask);
-  auto inside = [](const std::vector<Detection>& d, int x0, int x1) {
-    std::vector<cv::Rect> out;
-    for (const Detection& e : d) {
-      if (e.box.x >= x0 && e.box.x + e.box.width <= x1) out.push_back(e.box);
-    }
-    return out;
-  };
-  EXPECT_GT(inside(all, half, W).size(), 10u);  // the cascade does fire on the right
-  EXPECT_TRUE(inside(left, half, W).empty());
-  EXPECT_GT(inside(all, 0, half).size(), 10u);
-  EXPECT_EQ(inside(left, 0, half), inside(all, 0, half));
+  EXPECT_GT(BoxesWithin(all, half, W).size(), 10u);  // the cascade does fire on the right
+  EXPECT_TRUE(BoxesWithin(left, half, W).empty());
+  EXPECT_GT(BoxesWithin(all, 0, half).size(), 10u);
+  EXPECT_EQ(BoxesWithin(left, 0, half), BoxesWithin(all, 0, half));
   EXPECT_GT(left_only.masked, left_only.windows / 4);
 
   mask.min_share = 1.5;
