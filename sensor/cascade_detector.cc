@@ -253,7 +253,8 @@ struct CascadeDetector::Scan {
 };
 
 CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOptions& options,
-                                           bool all_stages, const WindowMask* mask) const {
+                                           bool all_stages, const WindowMask* mask,
+                                           const cv::Mat* edge_integral) const {
   options.Validate();
   Scan out;
   const int stages = evaluator_.stage_count();
@@ -270,10 +271,15 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
   // Edge pruning: the count of Canny edge pixels of the original image in each window, from
   // the integral of the edge map.
   cv::Mat edge_sum;
-  if (options.edges.enabled) {
-    cv::Mat edges;
-    cv::Canny(grey, edges, options.edges.canny_low, options.edges.canny_high);
-    cv::integral(edges / 255, edge_sum, CV_32S);
+  if (options.edges.enabled && edge_integral) {
+    if (edge_integral->type() != CV_32SC1 || edge_integral->rows != grey.rows + 1 ||
+        edge_integral->cols != grey.cols + 1)
+      throw std::invalid_argument("CascadeDetector: the edge integral must be CV_32S of " +
+                                  SizeText({grey.cols + 1, grey.rows + 1}) + ", got " +
+                                  SizeText(edge_integral->size()));
+    edge_sum = *edge_integral;
+  } else if (options.edges.enabled) {
+    edge_sum = EdgeIntegral(grey, options.edges);
   }
   auto too_flat = [&](const cv::Rect& r) {
     const cv::Rect c = r & cv::Rect(0, 0, grey.cols, grey.rows);
@@ -433,11 +439,19 @@ std::vector<Detection> CascadeDetector::Group(const cv::Mat& grey, const DetectO
 std::vector<Detection> CascadeDetector::DetectScored(const cv::Mat& grey,
                                                      const DetectOptions& options,
                                                      DetectStats* stats,
-                                                     const WindowMask* mask) const {
-  const Scan scan = Run(grey, options, false, mask);
+                                                     const WindowMask* mask,
+                                                     const cv::Mat* edge_integral) const {
+  const Scan scan = Run(grey, options, false, mask, edge_integral);
   if (stats) *stats = scan.stats;
   if (scan.boxes.empty()) return {};
   return Group(grey, options, scan.boxes, scan.sums);
+}
+
+cv::Mat CascadeDetector::EdgeIntegral(const cv::Mat& grey, const EdgePruning& edges) {
+  cv::Mat map, sum;
+  cv::Canny(grey, map, edges.canny_low, edges.canny_high);
+  cv::integral(map / 255, sum, CV_32S);
+  return sum;
 }
 
 std::vector<cv::Rect> CascadeDetector::Detect(const cv::Mat& grey, const DetectOptions& options,

@@ -89,9 +89,16 @@ class CascadeDetector {
   /// the window counts. `mask` (optional) drops windows before the cascade; throws
   /// std::invalid_argument when its candidates are not CV_8UC1 of the image's size or its
   /// shares are out of range.
+  /// `edge_integral` (optional) is EdgeIntegral(grey, options.edges), computed once by a
+  /// caller that scans one image with several pruned cascades.
   std::vector<Detection> DetectScored(const cv::Mat& grey, const DetectOptions& options,
                                       DetectStats* stats = nullptr,
-                                      const WindowMask* mask = nullptr) const;
+                                      const WindowMask* mask = nullptr,
+                                      const cv::Mat* edge_integral = nullptr) const;
+
+  /// The integral (CV_32S, one row and column larger than `grey`) of the Canny edge map
+  /// (edges counted 1) that edge pruning counts windows' edges in.
+  static cv::Mat EdgeIntegral(const cv::Mat& grey, const EdgePruning& edges);
 
   /// The detections of the cascade cut to its first k stages, for every k in
   /// 1..stage_count(): element k − 1 equals DetectScored of that k-stage cascade (one scan
@@ -104,7 +111,7 @@ class CascadeDetector {
  private:
   struct Scan;
   Scan Run(const cv::Mat& grey, const DetectOptions& options, bool all_stages,
-           const WindowMask* mask = nullptr) const;
+           const WindowMask* mask = nullptr, const cv::Mat* edge_integral = nullptr) const;
   std::vector<Detection> Group(const cv::Mat& grey, const DetectOptions& options,
                                const std::vector<cv::Rect>& boxes,
                                const std::vector<double>& weights) const;

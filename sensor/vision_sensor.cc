@@ -321,10 +321,22 @@ std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
   // The cascades side by side, one task each; each scan's scales and rows are tasks too
   // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
   // Gathered in the options' order.
+  // The edge maps of the pruned cascades, one per pair of Canny thresholds, made once.
+  std::vector<std::pair<std::pair<double, double>, cv::Mat>> edges;
+  std::vector<int> edge_of(detectors_.size(), -1);
+  for (size_t i = 0; i < detectors_.size(); ++i) {
+    const EdgePruning& e = detect_[i].edges;
+    if (!e.enabled) continue;
+    size_t k = 0;
+    while (k < edges.size() && edges[k].first != std::make_pair(e.canny_low, e.canny_high)) ++k;
+    if (k == edges.size()) edges.push_back({{e.canny_low, e.canny_high}, CascadeDetector::EdgeIntegral(grey, e)});
+    edge_of[i] = static_cast<int>(k);
+  }
   std::vector<std::vector<Detection>> found(detectors_.size());
   tbb::parallel_for(size_t{0}, detectors_.size(), [&](size_t i) {
     const bool masked = skin_mask && options_.skin.AppliesTo(options_.cascades[i].cls);
-    found[i] = detectors_[i]->DetectScored(grey, detect_[i], nullptr, masked ? skin_mask : nullptr);
+    found[i] = detectors_[i]->DetectScored(grey, detect_[i], nullptr, masked ? skin_mask : nullptr,
+                                           edge_of[i] < 0 ? nullptr : &edges[edge_of[i]].second);
   });
   std::vector<VisionDetection> out;
   for (size_t i = 0; i < found.size(); ++i) {

@@ -466,6 +466,17 @@ TEST(CascadeDetectorTest, EdgePruningDropsFlatWindowsAndKeepsTexturedOnes) {
   EXPECT_GT(pruned_stats.pruned, pruned_stats.windows / 4);
   EXPECT_LT(pruned_stats.pruned, pruned_stats.windows * 3 / 4);
 
+  // The edge map made once by the caller gives the same scan.
+  const cv::Mat edges = CascadeDetector::EdgeIntegral(image, pruned.edges);
+  DetectStats shared_stats;
+  const std::vector<Detection> shared =
+      detector.DetectScored(image, pruned, &shared_stats, nullptr, &edges);
+  ASSERT_EQ(shared.size(), kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(shared[i].box, kept[i].box);
+  EXPECT_EQ(shared_stats.pruned, pruned_stats.pruned);
+  const cv::Mat small = CascadeDetector::EdgeIntegral(image(cv::Rect(0, 0, 100, 100)), pruned.edges);
+  EXPECT_THROW(detector.DetectScored(image, pruned, nullptr, nullptr, &small), std::invalid_argument);
+
   DetectOptions bad = pruned;
   bad.edges.min_density = 1.5;
   EXPECT_THROW(detector.DetectScored(image, bad), std::invalid_argument);
