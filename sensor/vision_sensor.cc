@@ -318,9 +318,6 @@ VisionDetector::~VisionDetector() = default;
 
 std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
                                                     const WindowMask* skin_mask) const {
-  // The cascades side by side, one task each; each scan's scales and rows are tasks too
-  // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
-  // Gathered in the options' order.
   // The edge maps of the pruned cascades, one per pair of Canny thresholds, made once.
   std::vector<std::pair<std::pair<double, double>, cv::Mat>> edges;
   std::vector<int> edge_of(detectors_.size(), -1);
@@ -332,6 +329,9 @@ std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
     if (k == edges.size()) edges.push_back({{e.canny_low, e.canny_high}, CascadeDetector::EdgeIntegral(grey, e)});
     edge_of[i] = static_cast<int>(k);
   }
+  // The cascades side by side, one task each; each scan's scales and rows are tasks too
+  // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
+  // Gathered in the options' order.
   std::vector<std::vector<Detection>> found(detectors_.size());
   tbb::parallel_for(size_t{0}, detectors_.size(), [&](size_t i) {
     const bool masked = skin_mask && options_.skin.AppliesTo(options_.cascades[i].cls);
