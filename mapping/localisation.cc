@@ -89,6 +89,7 @@ Location LocateDetection(double cx_px, double cy_px, double range_m, RangeKind k
   l.range_m = los;
   l.ground_range_m = los * horizontal;
   l.bearing_W_rad = pose.yaw_rad + std::atan2(tilted.y(), tilted.x());
+  l.rise_m = los * tilted.z();
   l.p_W = pose.p_W + l.ground_range_m * Eigen::Vector2d(std::cos(l.bearing_W_rad),
                                                         std::sin(l.bearing_W_rad));
   return l;

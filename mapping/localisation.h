@@ -86,6 +86,7 @@ struct Location {
   double range_m = 0;          ///< line of sight from the camera centre, metres
   double ground_range_m = 0;   ///< horizontal distance from the camera centre, metres
   double bearing_W_rad = 0;    ///< world heading of the ray from the camera centre
+  double rise_m = 0;           ///< height of the point above the camera centre, metres
 };
 
 /// Locates a box centre at (cx, cy) pixels seen at range `range_m` of kind `kind`: the

@@ -58,14 +58,20 @@ mapping::TrackerOptions VictimSensorTracking() {
 
 void MappingOptions::Validate() const {
   RequireWithin("size_gate", size_gate, 0, 10);
+  for (const auto& [cls, range] : height_gate) {
+    if (!(range.first < range.second) || !std::isfinite(range.first) || !std::isfinite(range.second))
+      throw OptionError("height_gate." + cls,
+                        "[" + std::to_string(range.first) + ", " + std::to_string(range.second) + "]",
+                        "must be [min, max] with min < max");
+  }
   RequireWithin("confirm_after", confirm_after, 1, 100);
   RequireWithin("cell_m", cell_m, 0.01, 1);
 }
 
 MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
   const YamlMap m = reader.Map(node, "mapping",
-                               {"pose", "range", "width_model", "size_gate", "size_gate_classes", "confirm_after",
-                                "cell_m", "crops"});
+                               {"pose", "range", "width_model", "size_gate", "size_gate_classes",
+                                "height_gate", "confirm_after", "cell_m", "crops"});
   MappingOptions o;
   if (m.Has("pose")) {
     const std::string v = reader.String(m["pose"], "pose");
@@ -89,6 +95,15 @@ MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::No
   }
   o.size_gate = m.Double("size_gate", o.size_gate);
   if (m.Has("size_gate_classes")) o.size_gate_classes = reader.Strings(m["size_gate_classes"], "size_gate_classes");
+  if (m.Has("height_gate")) {
+    const YAML::Node g = m["height_gate"];
+    reader.Require(g.IsMap(), g, "height_gate must map classes to [min, max] heights");
+    for (const auto& e : g) {
+      const std::string cls = reader.String(e.first, "height_gate");
+      const auto range = reader.Range(e.second, "height_gate." + cls);
+      o.height_gate[cls] = range;
+    }
+  }
   o.confirm_after = m.Int("confirm_after", o.confirm_after, 1, 100);
   o.cell_m = m.Double("cell_m", o.cell_m);
   o.crops = m.Bool("crops", o.crops);
@@ -310,9 +325,11 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
     RangeSample sample;
     sample.camera_W = pose.p_W;
     sample.width_m = by_width.ground_range_m;
+    double depth_los = 0;  // the depth image's value (along the optical axis)
     if (same_frame && !frame.depth_m.empty()) {
       const double depth =
           MedianDepth(frame.depth_m, ScaledBox(d.box, v.width, v.height, frame.depth_m));
+      depth_los = depth;
       if (depth > 0) {
         sample.depth_m =
             mapping::LocateDetection(cx, cy, depth, mapping::RangeKind::kDepth, cam, pose).ground_range_m;
@@ -348,6 +365,20 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
         std::abs(sample.width_m - sample.depth_m) > options_.size_gate * sample.depth_m) {
       ++gated_;
       continue;
+    }
+    // The height gate: the point's height above the ground (camera height plus the rise
+    // along the ray to the depth image's range, else the width's) within the class's band.
+    const auto band = options_.height_gate.find(d.cls);
+    if (band != options_.height_gate.end()) {
+      const bool by_depth = sample.depth_m > 0;
+      const mapping::Location at = by_depth ? mapping::LocateDetection(cx, cy, depth_los, mapping::RangeKind::kDepth, cam, pose)
+                                            : by_width;
+      const double camera_z = same_frame ? frame.X_WC.translation().z() : configs_[i].camera.height_m;
+      const double z = camera_z + at.rise_m;
+      if (z < band->second.first || z > band->second.second) {
+        ++height_gated_;
+        continue;
+      }
     }
     const double range = options_.range == RangeSource::kDepth   ? sample.depth_m
                          : options_.range == RangeSource::kLaser ? sample.laser_m
@@ -455,6 +486,7 @@ nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
                                 {"rejected", score.rejected}};
   if (sensor == "vision") {
     out["size_gated"] = gated_;
+    out["height_gated"] = height_gated_;
     out["range_sources"] = RangeSources(score, truth);
   }
   out["tracks"] = std::move(tracks);
@@ -681,6 +713,10 @@ std::string ObjectMapping::ComparisonMarkdown(const nlohmann::ordered_json& resu
     if (result["vision"]["size_gated"].get<long>() > 0) {
       md += "\nThe size gate dropped " + std::to_string(result["vision"]["size_gated"].get<long>()) +
             " detections whose width range disagreed with the depth image.\n";
+    }
+    if (result["vision"].value("height_gated", 0L) > 0) {
+      md += "\nThe height gate dropped " + std::to_string(result["vision"]["height_gated"].get<long>()) +
+            " detections at heights their class is not found at.\n";
     }
   }
   return md;

@@ -48,6 +48,10 @@ enum class RangeSource {
 ///     size_gate_classes: [face_frontal, face_left, face_right, face_lying, hand]
 ///                           # the classes it checks: those of a tight physical width
 ///                           # (plants vary by a factor of 1.7, chairs by design)
+///     height_gate: {}       # class: [min, max]: drop a detection of the class whose point
+///                           #   (by the depth image, else by its width) lies outside these
+///                           #   heights above the ground, metres; e.g. upright faces
+///                           #   {face_frontal: [0.5, 2.2]}: a head is not at a tyre's height
 ///     confirm_after: 3      # sightings that confirm a track
 ///     cell_m: 0.1           # occupancy grid cell, metres (the map)
 ///     crops: true           # keep the image crop of each track's best detection
@@ -58,6 +62,9 @@ struct MappingOptions {
   double size_gate = 0;  ///< share, [0, 10]; 0 = off
   std::vector<std::string> size_gate_classes = {"face_frontal", "face_left", "face_right",
                                                 "face_lying", "hand"};
+  /// Heights above the ground, metres, that a detection of the class may lie at
+  /// (min < max); classes not listed are not checked.
+  std::map<std::string, std::pair<double, double>> height_gate;
   int confirm_after = 3; ///< [1, 100]
   double cell_m = 0.1;   ///< [0.01, 1]
   bool crops = true;
@@ -156,6 +163,7 @@ class ObjectMapping {
   std::vector<LastFrame> frames_;                          // by robot
   std::vector<RangeSample> samples_;
   long gated_ = 0;  // vision detections dropped by the size gate
+  long height_gated_ = 0;  // vision detections dropped by the height gate
   std::map<std::string, cv::Mat> crops_;  // by file name: BGR crops of best detections
   mapping::Tracker tracker_;     // vision
   mapping::Tracker vs_tracker_;  // VictimSensor parts

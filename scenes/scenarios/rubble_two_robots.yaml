@@ -67,8 +67,14 @@ robots:
         - {t_s: 0, pan_deg: 60, tilt_deg: 8}
         - {t_s: 8, pan_deg: -60, tilt_deg: 8}
 # Vision's detections are placed by their box width; one whose width disagrees with the
-# depth image at its centre by more than 30 % is dropped (run/object_mapping.h).
-mapping: {pose: true, range: width, size_gate: 0.3}
+# depth image at its centre by more than 30 % is dropped, and so is an upright face below
+# 0.5 m or above 2.3 m (a head sitting on the ground is about 0.8 m up; a tyre's hub, 0.3 m)
+# (run/object_mapping.h).
+mapping:
+  pose: true
+  range: width
+  size_gate: 0.3
+  height_gate: {face_frontal: [0.5, 2.3], face_left: [0.5, 2.3], face_right: [0.5, 2.3]}
 sensors:
   camera: {rate_hz: 10, labels: true}
   laser: {rate_hz: 10, fov_deg: 180, step_deg: 1, max_range_m: 20, noise_sigma_m: 0.01}

@@ -37,12 +37,16 @@ std::vector<Case> Cases() {
   std::vector<Case> cases;
   cases.push_back({"render_default", "render scenes/builtin/default.xml --camera robot --out OUT"});
   // Every shipped scenario with robots (office_search has none: it only places objects);
-  // the 20-minute outdoor run is cut to 5 simulated minutes.
-  for (const char* s : {"car_park_collision", "office_patrol", "outdoor_two_robots"}) {
+  // the 20-minute outdoor run is cut to 5 simulated minutes. The rubble field at 1024 x 768
+  // differs from the rubble field only in its vision sensor, which runs when rendering.
+  for (const char* s : {"car_park_collision", "office_patrol", "outdoor_two_robots",
+                        "rubble_two_robots", "rubble_two_robots_1024"}) {
     const std::string file = std::string("scenes/scenarios/") + s + ".yaml";
     const std::string length = std::string(s) == "outdoor_two_robots" ? " --duration 300" : "";
-    cases.push_back(
-        {std::string("run_") + s, "run " + file + " --out OUT --no-render --quiet" + length});
+    if (std::string(s) != "rubble_two_robots_1024") {
+      cases.push_back(
+          {std::string("run_") + s, "run " + file + " --out OUT --no-render --quiet" + length});
+    }
     cases.push_back({std::string("run_render_") + s,
                      "run " + file + " --out OUT --duration 1.5 --save-frames 7 --quiet"});
   }

@@ -75,7 +75,8 @@ struct Fixture {
 
   // Camera frame `index` with a uniform depth image, then one face_frontal detection on it,
   // 38 px wide (x 181..218, centre 200), centred on the optical axis.
-  void Detect(double t_s, long index, float depth_m, const std::string& cls = "face_frontal") {
+  void Detect(double t_s, long index, float depth_m, const std::string& cls = "face_frontal",
+              int top_px = 131) {
     sensor::CameraFrame f;
     f.index = index;
     f.frame.rgb = cv::Mat(300, 400, CV_8UC3, cv::Scalar(90, 120, 150));
@@ -85,7 +86,7 @@ struct Fixture {
     v.frame = index;
     v.width = 400;
     v.height = 300;
-    v.detections.push_back({cls, cv::Rect(181, 131, 38, 38), 1.0, 5});
+    v.detections.push_back({cls, cv::Rect(181, top_px, 38, 38), 1.0, 5});
     bus.Publish(Stamp(t_s, "vision"), v);
   }
 
@@ -150,6 +151,30 @@ TEST(ObjectMappingTest, TheSizeGateDropsAFaceTheDepthImageDisowns) {
   }
 }
 
+TEST(ObjectMappingTest, TheHeightGateDropsAFaceAtAHeightNoHeadIsAt) {
+  // The frames' camera pose X_WC is the identity: the camera centre at height 0, tilt 0. A
+  // box centred on row 50 (top 31) lies 100 px above the optical axis: its ray rises 100 / f
+  // per unit of depth, so at the depth image's 2.85 m the point is 2.85 * 100 / 482.843 =
+  // 0.590 m up; centred on row 150, 0 m.
+  MappingOptions o;
+  o.height_gate["face_frontal"] = {0.5, 2.2};
+  {
+    Fixture f(o);
+    for (int k = 0; k < 3; ++k) f.Detect(0.1 * k, k, 2.85f, "face_frontal", 31);  // 0.590 m
+    for (int k = 3; k < 6; ++k) f.Detect(0.1 * k, k, 2.85f);                        // 0 m
+    for (int k = 6; k < 9; ++k) f.Detect(0.1 * k, k, 2.85f, "hand");                // not gated
+    EXPECT_EQ(f.Result()["vision"]["height_gated"], 3);
+    EXPECT_EQ(f.mapping->vision_tracker().tracks().size(), 2u);  // the face up high, the hand
+  }
+  o.height_gate["face_frontal"] = {0.6, 2.2};
+  {
+    Fixture f(o);
+    for (int k = 0; k < 3; ++k) f.Detect(0.1 * k, k, 2.85f, "face_frontal", 31);
+    EXPECT_EQ(f.Result()["vision"]["height_gated"], 3);
+    EXPECT_TRUE(f.mapping->vision_tracker().tracks().empty());
+  }
+}
+
 TEST(ObjectMappingTest, OdometryPosesMoveDetectionsAndVictimSensorPartsByItsError) {
   MappingOptions o;
   o.pose = PoseSource::kOdometry;
@@ -187,7 +212,9 @@ TEST(ObjectMappingTest, OptionsFailAtTheirValue) {
   };
   const MappingOptions o =
       parse("{pose: odometry, range: depth, width_model: stadiometry, size_gate: 0.4, crops: false,"
-            " size_gate_classes: [plant]}");
+            " size_gate_classes: [plant], height_gate: {face_left: [0.5, 2.2]}}");
+  ASSERT_EQ(o.height_gate.count("face_left"), 1u);
+  EXPECT_EQ(o.height_gate.at("face_left"), std::make_pair(0.5, 2.2));
   EXPECT_EQ(o.pose, PoseSource::kOdometry);
   EXPECT_EQ(o.range, RangeSource::kDepth);
   EXPECT_EQ(o.width_model, mapping::RangeModel::kStadiometry);
@@ -207,6 +234,8 @@ TEST(ObjectMappingTest, OptionsFailAtTheirValue) {
   fails("{width_model: guess}", "width_model: must be pinhole, arc or stadiometry");
   fails("{size_gate: -1}", "s.yaml:1:13: size_gate: must be");
   fails("{cell_m: 5}", "cell_m: must be");
+  fails("{height_gate: {face_frontal: [2, 1]}}", "height_gate");
+  fails("{height_gate: [1, 2]}", "height_gate must map classes");
   fails("{confirm_after: 0}", "confirm_after");
   fails("{grid: 1}", "grid");
 }

@@ -1,0 +1,88 @@
+# The rubble field of rubble_two_robots.yaml with the vision sensor on a second,
+# high-resolution view of each robot's camera (1024 x 768, as the dissertation's section
+# 6.7 compared with 400 x 300): the four face cascades on every sixth frame, edge-pruned and
+# skin-checked. Everything else (world, objects, paths, the VictimSensor) is the same, so
+# the two runs compare vision's range at the two resolutions against one VictimSensor.
+description: Two robots, 10 minutes, seven victims on a rubble field (test world), vision at 1024x768
+world: rubble
+seed: 12
+world_options:
+  layout: rubble_field
+  lighting: sun
+  time_of_day_h: 11
+  victims: 0
+  chairs: 0
+  plants: 0
+  clutter: 0
+objects:
+  # South lane (y = -6.5), r1's.
+  - {kind: victim, variant: standing, id: v1, pose: {x: -6, y: -4, yaw_deg: -90}}
+  - {kind: victim, variant: sitting, id: v2, pose: {x: 4, y: -9.3, yaw_deg: 90}}
+  - {kind: victim, variant: lying_back, id: v3, pose: {x: -1.5, y: -9.3, yaw_deg: 0}}
+  - {kind: chair, variant: wooden, id: c1, pose: {x: 7.5, y: -9.3, yaw_deg: 120}}
+  - {kind: plant, variant: ficus, id: p1, pose: {x: -8.5, y: -9.3, yaw_deg: 0}}
+  - {kind: chair, variant: plastic, id: c2, pose: {x: -3, y: -4.2, yaw_deg: -60}}
+  # North lane (y = 6.8), r2's. v4 stands behind the car: only head and shoulders show.
+  - {kind: car, id: wreck, pose: {x: -6.3, y: 5, yaw_deg: 0}}
+  - {kind: victim, variant: standing, id: v4, pose: {x: -6.3, y: 3.3, yaw_deg: 90}}
+  - {kind: victim, variant: kneeling, id: v5, pose: {x: 7, y: 9.6, yaw_deg: -90}}
+  - {kind: victim, variant: lying_side, id: v6, pose: {x: -8.5, y: 9.6, yaw_deg: 0}}
+  - {kind: victim, variant: sitting, id: v7, pose: {x: 2, y: 9.7, yaw_deg: -100}}
+  - {kind: plant, variant: palm, id: p2, pose: {x: 5, y: 5, yaw_deg: 0}}
+  - {kind: chair, variant: office, id: c3, pose: {x: -1, y: 9.7, yaw_deg: -70}}
+  - {kind: plant, variant: bush, id: p3, pose: {x: 9.5, y: 9.6, yaw_deg: 0}}
+  # USARSim's false-alarm volumes (scenes/false_alarm.h): invisible, for the VictimSensor.
+  - {kind: false_alarm, variant: Hand, id: fa1, pose: {x: 8, y: -4.5, z: 0.3}}
+  - {kind: false_alarm, variant: Head, id: fa2, pose: {x: -2, y: 5.8, z: 0.6}}
+duration_s: 600
+robots:
+  - name: r1
+    start: {x: -9, y: -6.5, heading_deg: 0}
+    camera: {height_m: 0.5, width: 400, height: 300, hfov_deg: 45}
+    path:
+      loop: true
+      turn_rate_deg_s: 30
+      waypoints:
+        - {x: 9, y: -6.5, speed_mps: 0.25, dwell_s: 10, heading_deg: 180}
+        - {x: -9, y: -6.5, speed_mps: 0.25, dwell_s: 10, heading_deg: 0}
+    pan_tilt:
+      repeat_s: 16
+      keys:
+        - {t_s: 0, pan_deg: -60, tilt_deg: 8}
+        - {t_s: 8, pan_deg: 60, tilt_deg: 8}
+  - name: r2
+    start: {x: 9, y: 6.8, heading_deg: 180}
+    camera: {height_m: 0.5, width: 400, height: 300, hfov_deg: 45}
+    path:
+      loop: true
+      turn_rate_deg_s: 30
+      waypoints:
+        - {x: -9, y: 6.8, speed_mps: 0.25, dwell_s: 10, heading_deg: 0}
+        - {x: 9, y: 6.8, speed_mps: 0.25, dwell_s: 10, heading_deg: 180}
+    pan_tilt:
+      repeat_s: 16
+      keys:
+        - {t_s: 0, pan_deg: 60, tilt_deg: 8}
+        - {t_s: 8, pan_deg: -60, tilt_deg: 8}
+# Vision's detections are placed by their box width; one whose width disagrees with the
+# depth image at its centre by more than 30 % is dropped, and so is an upright face below
+# 0.5 m or above 2.3 m (a head sitting on the ground is about 0.8 m up; a tyre's hub, 0.3 m)
+# (run/object_mapping.h).
+mapping:
+  pose: true
+  range: width
+  size_gate: 0.3
+  height_gate: {face_frontal: [0.5, 2.3], face_left: [0.5, 2.3], face_right: [0.5, 2.3]}
+sensors:
+  camera: {rate_hz: 10, labels: true}
+  laser: {rate_hz: 10, fov_deg: 180, step_deg: 1, max_range_m: 20, noise_sigma_m: 0.01}
+  victim_sensor: {range_m: 6}
+  odometry: {rate_hz: 10}
+  # The face cascades on a 1024 x 768 view of every 6th camera frame, edge-pruned, with
+  # the skin check (sensor/skin.h).
+  vision:
+    every_n: 6
+    resolution: [1024, 768]
+    edge_pruning: true
+    skin_gate: 0.15
+    cascades: [face_frontal, face_left, face_right, face_lying]
