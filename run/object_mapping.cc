@@ -325,14 +325,13 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
     RangeSample sample;
     sample.camera_W = pose.p_W;
     sample.width_m = by_width.ground_range_m;
-    double depth_los = 0;  // the depth image's value (along the optical axis)
+    std::optional<mapping::Location> by_depth;
     if (same_frame && !frame.depth_m.empty()) {
       const double depth =
           MedianDepth(frame.depth_m, ScaledBox(d.box, v.width, v.height, frame.depth_m));
-      depth_los = depth;
       if (depth > 0) {
-        sample.depth_m =
-            mapping::LocateDetection(cx, cy, depth, mapping::RangeKind::kDepth, cam, pose).ground_range_m;
+        by_depth = mapping::LocateDetection(cx, cy, depth, mapping::RangeKind::kDepth, cam, pose);
+        sample.depth_m = by_depth->ground_range_m;
       }
     }
     if (laser_[i]) {
@@ -370,9 +369,7 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
     // along the ray to the depth image's range, else the width's) within the class's band.
     const auto band = options_.height_gate.find(d.cls);
     if (band != options_.height_gate.end()) {
-      const bool by_depth = sample.depth_m > 0;
-      const mapping::Location at = by_depth ? mapping::LocateDetection(cx, cy, depth_los, mapping::RangeKind::kDepth, cam, pose)
-                                            : by_width;
+      const mapping::Location& at = by_depth ? *by_depth : by_width;
       const double camera_z = same_frame ? frame.X_WC.translation().z() : configs_[i].camera.height_m;
       const double z = camera_z + at.rise_m;
       if (z < band->second.first || z > band->second.second) {

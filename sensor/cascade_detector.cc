@@ -82,6 +82,12 @@ void DetectOptions::Validate() const {
 
 namespace internal {
 
+cv::Rect CentralPart(const cv::Rect& box, double centre) {
+  const int w = std::max(1, static_cast<int>(std::lround(box.width * centre)));
+  const int h = std::max(1, static_cast<int>(std::lround(box.height * centre)));
+  return {box.x + (box.width - w) / 2, box.y + (box.height - h) / 2, w, h};
+}
+
 std::vector<float> DetectionScales(cv::Size image, cv::Size window, const DetectOptions& options) {
   std::vector<float> all, scales;
   // OpenCV returns before anything else when the model's window does not fit.
@@ -291,31 +297,24 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
   };
 
   // The caller's mask: the count of candidate pixels in the central part of each window,
-  // from the integral of the candidates.
-  cv::Mat mask_sum;
+  // from the integral it carries.
   if (mask) {
-    if (mask->candidates.type() != CV_8UC1 || mask->candidates.size() != grey.size())
-      throw std::invalid_argument("CascadeDetector: the window mask must be CV_8UC1 of " +
-                                  SizeText(grey.size()) + ", got type " +
-                                  std::to_string(mask->candidates.type()) + " of " +
-                                  SizeText(mask->candidates.size()));
+    if (mask->integral.type() != CV_32SC1 || mask->integral.rows != grey.rows + 1 ||
+        mask->integral.cols != grey.cols + 1)
+      throw std::invalid_argument("CascadeDetector: the window mask must be made from an image of " +
+                                  SizeText(grey.size()) + ", got an integral of " +
+                                  SizeText(mask->integral.size()));
     if (!(mask->centre > 0 && mask->centre <= 1) || !(mask->min_share >= 0 && mask->min_share <= 1))
       throw std::invalid_argument("CascadeDetector: window mask centre " +
                                   std::to_string(mask->centre) + " or share " +
                                   std::to_string(mask->min_share) + " out of range");
-    cv::Mat ones;
-    cv::threshold(mask->candidates, ones, 0, 1, cv::THRESH_BINARY);
-    cv::integral(ones, mask_sum, CV_32S);
   }
   auto masked_out = [&](const cv::Rect& r) {
-    const int w = std::max(1, static_cast<int>(std::lround(r.width * mask->centre)));
-    const int h = std::max(1, static_cast<int>(std::lround(r.height * mask->centre)));
-    const cv::Rect c = cv::Rect(r.x + (r.width - w) / 2, r.y + (r.height - h) / 2, w, h) &
-                       cv::Rect(0, 0, grey.cols, grey.rows);
+    const cv::Rect c = internal::CentralPart(r, mask->centre) & cv::Rect(0, 0, grey.cols, grey.rows);
     if (c.area() <= 0) return true;
-    const int n = mask_sum.at<int>(c.y, c.x) - mask_sum.at<int>(c.y, c.x + c.width) -
-                  mask_sum.at<int>(c.y + c.height, c.x) +
-                  mask_sum.at<int>(c.y + c.height, c.x + c.width);
+    const cv::Mat& sum = mask->integral;
+    const int n = sum.at<int>(c.y, c.x) - sum.at<int>(c.y, c.x + c.width) -
+                  sum.at<int>(c.y + c.height, c.x) + sum.at<int>(c.y + c.height, c.x + c.width);
     return n < mask->min_share * c.area();
   };
 
@@ -445,6 +444,19 @@ std::vector<Detection> CascadeDetector::DetectScored(const cv::Mat& grey,
   if (stats) *stats = scan.stats;
   if (scan.boxes.empty()) return {};
   return Group(grey, options, scan.boxes, scan.sums);
+}
+
+WindowMask WindowMask::Of(const cv::Mat& candidates, double centre, double min_share) {
+  if (candidates.type() != CV_8UC1)
+    throw std::invalid_argument("WindowMask: candidates must be CV_8UC1, got type " +
+                                std::to_string(candidates.type()));
+  WindowMask m;
+  cv::Mat ones;
+  cv::threshold(candidates, ones, 0, 1, cv::THRESH_BINARY);
+  cv::integral(ones, m.integral, CV_32S);
+  m.centre = centre;
+  m.min_share = min_share;
+  return m;
 }
 
 cv::Mat CascadeDetector::EdgeIntegral(const cv::Mat& grey, const EdgePruning& edges) {

@@ -57,10 +57,14 @@ struct Detection {
 /// candidates are the pixels of skin chroma and those too dark or clipped to judge): a
 /// window whose central part holds too small a share of candidate pixels is dropped before
 /// the cascade runs, as edge pruning drops one with too few edges.
+/// Made once per image (Of), it serves every cascade scanned on that image.
 struct WindowMask {
-  cv::Mat candidates;    ///< CV_8UC1 of the image's size; nonzero = candidate pixel
+  cv::Mat integral;      ///< CV_32S, one row and column larger than the image: candidates
   double centre = 0.6;   ///< middle share of the window's sides that is counted, (0, 1]
   double min_share = 0;  ///< share of the counted pixels that must be candidates, [0, 1]
+
+  /// From `candidates` (CV_8UC1; nonzero = candidate pixel).
+  static WindowMask Of(const cv::Mat& candidates, double centre, double min_share);
 };
 
 /// What a detection scanned.
@@ -87,8 +91,8 @@ class CascadeDetector {
 
   /// The same detections with their scores, in the same order; `stats` (optional) receives
   /// the window counts. `mask` (optional) drops windows before the cascade; throws
-  /// std::invalid_argument when its candidates are not CV_8UC1 of the image's size or its
-  /// shares are out of range.
+  /// std::invalid_argument when it was not made from an image of this size or its shares
+  /// are out of range.
   /// `edge_integral` (optional) is EdgeIntegral(grey, options.edges), computed once by a
   /// caller that scans one image with several pruned cascades.
   std::vector<Detection> DetectScored(const cv::Mat& grey, const DetectOptions& options,
@@ -119,6 +123,9 @@ class CascadeDetector {
 };
 
 namespace internal {
+
+/// The middle `centre` share of each side of `box`, centred (at least 1 × 1), unclipped.
+cv::Rect CentralPart(const cv::Rect& box, double centre);
 
 /// The pyramid scales OpenCV 4.6 scans for an image of `image` pixels and a model window of
 /// `window` pixels, as floats (OpenCV keeps them so; every size derived from them is

@@ -50,11 +50,7 @@ std::optional<double> SkinShare(const cv::Mat& rgb, const cv::Rect& box, double 
   if (!(centre > 0 && centre <= 1))
     throw std::invalid_argument("SkinShare: centre must be in (0, 1], got " + std::to_string(centre));
   if (box.width <= 0 || box.height <= 0) return std::nullopt;
-  const int w = std::max(1, static_cast<int>(std::lround(box.width * centre)));
-  const int h = std::max(1, static_cast<int>(std::lround(box.height * centre)));
-  const cv::Rect middle =
-      cv::Rect(box.x + (box.width - w) / 2, box.y + (box.height - h) / 2, w, h) &
-      cv::Rect(0, 0, rgb.cols, rgb.rows);
+  const cv::Rect middle = internal::CentralPart(box, centre) & cv::Rect(0, 0, rgb.cols, rgb.rows);
   if (middle.area() <= 0) return std::nullopt;
   long judged = 0, skin = 0;
   for (int y = middle.y; y < middle.y + middle.height; ++y) {
@@ -80,7 +76,7 @@ bool SkinGate::Passes(const cv::Mat& rgb, const std::string& cls, const cv::Rect
 }
 
 WindowMask SkinGate::Prefilter(const cv::Mat& rgb) const {
-  return {SkinCandidates(rgb), centre, min_share / 2};
+  return WindowMask::Of(SkinCandidates(rgb), centre, min_share / 2);
 }
 
 void SkinGate::Validate() const {

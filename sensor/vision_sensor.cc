@@ -6,9 +6,8 @@
 #include <set>
 #include <stdexcept>
 
-#include <opencv2/core/utility.hpp>
-#include <tbb/parallel_for.h>
 #include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
 
 #include "common/option_error.h"
 #include "common/yaml_reader.h"
@@ -318,16 +317,10 @@ VisionDetector::~VisionDetector() = default;
 
 std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
                                                     const WindowMask* skin_mask) const {
-  // The edge maps of the pruned cascades, one per pair of Canny thresholds, made once.
-  std::vector<std::pair<std::pair<double, double>, cv::Mat>> edges;
-  std::vector<int> edge_of(detectors_.size(), -1);
-  for (size_t i = 0; i < detectors_.size(); ++i) {
-    const EdgePruning& e = detect_[i].edges;
-    if (!e.enabled) continue;
-    size_t k = 0;
-    while (k < edges.size() && edges[k].first != std::make_pair(e.canny_low, e.canny_high)) ++k;
-    if (k == edges.size()) edges.push_back({{e.canny_low, e.canny_high}, CascadeDetector::EdgeIntegral(grey, e)});
-    edge_of[i] = static_cast<int>(k);
+  // One edge map for every pruned cascade (the Canny thresholds are the section's).
+  cv::Mat edges;
+  for (const DetectOptions& d : detect_) {
+    if (d.edges.enabled && edges.empty()) edges = CascadeDetector::EdgeIntegral(grey, d.edges);
   }
   // The cascades side by side, one task each; each scan's scales and rows are tasks too
   // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
@@ -336,7 +329,7 @@ std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
   tbb::parallel_for(size_t{0}, detectors_.size(), [&](size_t i) {
     const bool masked = skin_mask && options_.skin.AppliesTo(options_.cascades[i].cls);
     found[i] = detectors_[i]->DetectScored(grey, detect_[i], nullptr, masked ? skin_mask : nullptr,
-                                           edge_of[i] < 0 ? nullptr : &edges[edge_of[i]].second);
+                                           detect_[i].edges.enabled ? &edges : nullptr);
   });
   std::vector<VisionDetection> out;
   for (size_t i = 0; i < found.size(); ++i) {

@@ -500,12 +500,14 @@ TEST(CascadeDetectorTest, AWindowMaskDropsWindowsWithTooFewCandidates) {
   const DetectOptions o = Options(1.2, 0);
   DetectStats plain, everything, left_only;
   const std::vector<Detection> all = detector.DetectScored(image, o, &plain);
-  WindowMask mask{cv::Mat(H, W, CV_8UC1, cv::Scalar(1)), 0.6, 0.5};
+  cv::Mat candidates(H, W, CV_8UC1, cv::Scalar(1));
+  WindowMask mask = WindowMask::Of(candidates, 0.6, 0.5);
   const std::vector<Detection> same = detector.DetectScored(image, o, &everything, &mask);
   ASSERT_EQ(same.size(), all.size());
   for (size_t i = 0; i < all.size(); ++i) EXPECT_EQ(same[i].box, all[i].box);
   EXPECT_EQ(everything.masked, 0);
-  mask.candidates(cv::Rect(half, 0, W - half, H)).setTo(0);
+  candidates(cv::Rect(half, 0, W - half, H)).setTo(0);
+  mask = WindowMask::Of(candidates, 0.6, 0.5);
   const std::vector<Detection> left = detector.DetectScored(image, o, &left_only, &mask);
   EXPECT_GT(BoxesWithin(all, half, W).size(), 10u);  // the cascade does fire on the right
   EXPECT_TRUE(BoxesWithin(left, half, W).empty());
@@ -516,7 +518,7 @@ TEST(CascadeDetectorTest, AWindowMaskDropsWindowsWithTooFewCandidates) {
   mask.min_share = 1.5;
   EXPECT_THROW(detector.DetectScored(image, o, nullptr, &mask), std::invalid_argument);
   mask.min_share = 0.5;
-  mask.candidates = cv::Mat(10, 10, CV_8UC1, cv::Scalar(1));
+  mask = WindowMask::Of(cv::Mat(10, 10, CV_8UC1, cv::Scalar(1)), 0.6, 0.5);
   EXPECT_THROW(detector.DetectScored(image, o, nullptr, &mask), std::invalid_argument);
 }
 

@@ -131,11 +131,15 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
   }
   rq.skin.Validate();
   const bool skin = rq.skin.AppliesTo(rq.cls);
+  // With the skin check: each image in colour and its window mask, made once for every
+  // cascade (mirrored cascades make theirs from the mirrored candidates).
   std::vector<cv::Mat> rgb(skin ? files.size() : 0);
+  std::vector<sensor::WindowMask> masks(rgb.size());
   for (size_t i = 0; i < rgb.size(); ++i) {
     rgb[i] = cv::imread(files[i], cv::IMREAD_COLOR);
     if (rgb[i].empty()) throw std::runtime_error(files[i] + ": cannot read the image");
     cv::cvtColor(rgb[i], rgb[i], cv::COLOR_BGR2RGB);
+    masks[i] = rq.skin.Prefilter(rgb[i]);
   }
 
   std::vector<EvalResult> results;
@@ -165,12 +169,14 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
         if (spec.mirror) cv::flip(grey[i], image, 1);
         // The skin check as the vision sensor runs it: its prefilter on the windows, then
         // the check on each detection (sensor/skin.h).
-        sensor::WindowMask mask;
-        if (skin) {
-          mask = rq.skin.Prefilter(rgb[i]);
-          if (spec.mirror) cv::flip(mask.candidates, mask.candidates, 1);
+        sensor::WindowMask mirrored;
+        if (skin && spec.mirror) {
+          cv::Mat flipped;
+          cv::flip(rgb[i], flipped, 1);
+          mirrored = rq.skin.Prefilter(flipped);
         }
-        full[i].dets = ToScored(detector.DetectScored(image, rq.detect, nullptr, skin ? &mask : nullptr),
+        const sensor::WindowMask* mask = !skin ? nullptr : spec.mirror ? &mirrored : &masks[i];
+        full[i].dets = ToScored(detector.DetectScored(image, rq.detect, nullptr, mask),
                                 spec.mirror, image.cols);
         if (skin) {
           std::erase_if(full[i].dets, [&](const ScoredBox& d) {
