@@ -44,8 +44,7 @@ ScoreResult Score(const Tracker& tracker, const std::vector<TrueObject>& truth,
     s.track = track.id;
     s.error_m = d;
     s.confirmed_t_s = track.confirmed_t_s;
-    // The confirming sighting is the confirm_after-th.
-    const Sighting& c = track.sightings.at(static_cast<size_t>(tracker.options().confirm_after) - 1);
+    const Sighting& c = track.sightings.at(track.confirmed_by);
     s.confirmed_robot = c.robot;
     s.confirmed_range_m = truth[o].DistanceTo(c.camera_W);
   }

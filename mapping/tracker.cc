@@ -23,6 +23,8 @@ void TrackerOptions::Validate() const {
   if (!(range_sigma > 0) || !std::isfinite(range_sigma)) bad("range_sigma", range_sigma, "must be > 0");
   if (!(bearing_sigma_rad > 0) || !std::isfinite(bearing_sigma_rad))
     bad("bearing_sigma_rad", bearing_sigma_rad, "must be > 0");
+  if (!(min_hit_ratio >= 0 && min_hit_ratio <= 1)) bad("min_hit_ratio", min_hit_ratio, "must be in [0, 1]");
+  if (min_views < 1) bad("min_views", min_views, "must be >= 1");
   std::set<std::string> seen;
   for (const auto& f : families) {
     if (f.empty()) throw std::invalid_argument("tracker: an empty class family");
@@ -50,6 +52,22 @@ double Track::baseline_angle_rad() const {
   return widest;
 }
 
+namespace {
+
+// One sighting's terms of the normal equations A p = b.
+void AddTerms(const Sighting& s, const TrackerOptions& o, Eigen::Matrix2d& A, Eigen::Vector2d& b) {
+  const Eigen::Vector2d u(std::cos(s.bearing_W_rad), std::sin(s.bearing_W_rad));
+  const Eigen::Vector2d n(-u.y(), u.x());
+  const double r = s.ground_range_m;
+  const double w_across = 1.0 / std::pow(r * o.bearing_sigma_rad, 2);
+  const double w_along = 1.0 / std::pow(r * o.range_sigma, 2);
+  // Across the ray: n . (p - c) = 0; along it: u . (p - c) = r.
+  A += w_across * n * n.transpose() + w_along * u * u.transpose();
+  b += w_across * n * n.dot(s.camera_W) + w_along * u * (u.dot(s.camera_W) + r);
+}
+
+}  // namespace
+
 Eigen::Vector2d Triangulate(const std::vector<Sighting>& sightings, const TrackerOptions& o) {
   if (sightings.empty()) throw std::invalid_argument("triangulate: no sightings");
   Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
@@ -57,14 +75,7 @@ Eigen::Vector2d Triangulate(const std::vector<Sighting>& sightings, const Tracke
   for (const Sighting& s : sightings) {
     if (!(s.ground_range_m > 0) || !std::isfinite(s.ground_range_m))
       throw std::invalid_argument("triangulate: a sighting's range must be positive");
-    const Eigen::Vector2d u(std::cos(s.bearing_W_rad), std::sin(s.bearing_W_rad));
-    const Eigen::Vector2d n(-u.y(), u.x());
-    const double r = s.ground_range_m;
-    const double w_across = 1.0 / std::pow(r * o.bearing_sigma_rad, 2);
-    const double w_along = 1.0 / std::pow(r * o.range_sigma, 2);
-    // Across the ray: n . (p - c) = 0; along it: u . (p - c) = r.
-    A += w_across * n * n.transpose() + w_along * u * u.transpose();
-    b += w_across * n * n.dot(s.camera_W) + w_along * u * (u.dot(s.camera_W) + r);
+    AddTerms(s, o, A, b);
   }
   return A.ldlt().solve(b);
 }
@@ -104,14 +115,39 @@ int Tracker::Add(const Sighting& s) {
     tracks_.push_back(std::move(t));
     best = &tracks_.back();
   }
+  // A new frame unless an earlier sighting of this track came from the same robot at the
+  // same time (sightings arrive in time order to within a report's phases, under a second,
+  // so only the latest second is searched).
+  bool new_frame = true;
+  for (auto it = best->sightings.rbegin();
+       it != best->sightings.rend() && std::abs(it->t_s - s.t_s) <= 1.0; ++it)
+    new_frame = new_frame && !(it->t_s == s.t_s && it->robot == s.robot);
+  best->frames += new_frame;
   best->sightings.push_back(s);
+  // The normal equations grow by this sighting's terms (summed in the order Triangulate
+  // sums them, so the point is the same to the bit).
+  AddTerms(s, options_, best->info, best->info_b);
   if (s.score > best->sightings[best->best].score) best->best = best->sightings.size() - 1;
-  best->p_W = Triangulate(best->sightings, options_);
-  if (!best->confirmed && static_cast<int>(best->sightings.size()) >= options_.confirm_after) {
-    best->confirmed = true;
-    best->confirmed_t_s = s.t_s;
-  }
+  best->p_W = best->info.ldlt().solve(best->info_b);
+  Judge(*best, s.t_s);
   return best->id;
+}
+
+void Tracker::CountView(int id, bool hit, double t_s) {
+  Track& t = tracks_.at(static_cast<size_t>(id - 1));
+  ++t.views;
+  t.hits += hit;
+  Judge(t, t_s);
+}
+
+void Tracker::Judge(Track& t, double t_s) const {
+  const bool ratio_holds = options_.min_hit_ratio <= 0 || t.views < options_.min_views ||
+                           static_cast<double>(t.hits) >= options_.min_hit_ratio * static_cast<double>(t.views);
+  t.confirmed = t.frames >= options_.confirm_after && ratio_holds;
+  if (t.confirmed && t.confirmed_t_s < 0) {
+    t.confirmed_t_s = t_s;
+    t.confirmed_by = t.sightings.size() - 1;
+  }
 }
 
 }  // namespace mjr::mapping

@@ -1,12 +1,18 @@
 #pragma once
 // Tracks of detected objects (the dissertation's sections 6.5 and 6.6, generalised): each
 // located detection either updates the nearest track of its class within a gate or starts
-// a new one; a track is confirmed after k detections (default 3, as the dissertation's
-// "three or more consecutive detections"); its position is the weighted least-squares
+// a new one; a track is confirmed after detections in k frames (default 3, as the
+// dissertation's "three or more consecutive detections"; several cascades firing on one
+// head in one frame are one detection of it); its position is the weighted least-squares
 // point of all its sightings, from every pose and robot: each sighting constrains the
 // point across its ray (bearing, sd = range * bearing_sigma) and along it (range, sd =
 // range * range_sigma), so bearings from different poses triangulate and a single pose
-// falls back to its ranges. Deterministic: tracks are numbered in order of creation and
+// falls back to its ranges. An optional hit ratio keeps false objects out: the owner
+// counts, for each track, the frames that showed its place (views) and those that detected
+// it (hits); a track whose hits fall below min_hit_ratio of its views, once it has
+// min_views, is not (or no longer) confirmed. A real face is detected in most frames that
+// show it; a tyre that looked like one from one spot is not.
+// Deterministic: tracks are numbered in order of creation and
 // ties in gating go to the lower id.
 
 #include <Eigen/Core>
@@ -37,6 +43,10 @@ struct TrackerOptions {
   int confirm_after = 3;         ///< sightings that confirm a track, >= 1
   double range_sigma = 0.12;     ///< range sd as a share of the range (stadiometry)
   double bearing_sigma_rad = 0.01;  ///< bearing sd (box-centre jitter), radians
+  /// > 0: a track with at least min_views views is confirmed only while hits / views is at
+  /// least this; 0 = off (CountView is then bookkeeping only).
+  double min_hit_ratio = 0;
+  int min_views = 10;  ///< >= 1
   /// Classes that gate together (a face seen frontal, then in profile, is one head);
   /// each inner list is one family; classes not listed are their own.
   std::vector<std::vector<std::string>> families = {
@@ -51,8 +61,14 @@ struct Track {
   std::string family;        ///< the first class of its family (or its class)
   std::vector<Sighting> sightings;
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< least-squares position
-  bool confirmed = false;
-  double confirmed_t_s = -1;  ///< time of the confirming sighting, -1 = not yet
+  bool confirmed = false;     ///< now: frames >= k and the hit ratio holds
+  double confirmed_t_s = -1;  ///< when it was first confirmed, -1 = never
+  size_t confirmed_by = 0;    ///< the latest sighting then (the confirming one)
+  int frames = 0;             ///< distinct frames (robot, time) among its sightings
+  long views = 0, hits = 0;   ///< see CountView
+  /// Information matrix and vector of the least-squares point (sums over its sightings).
+  Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d info_b = Eigen::Vector2d::Zero();
   /// Sighting with the highest score (first of equals).
   size_t best = 0;
   /// Distinct robots, and the largest angle between its sightings' rays, radians (how well
@@ -71,6 +87,10 @@ class Tracker {
 
   /// Adds a sighting (ground_range_m > 0, finite); returns the id of the track it joined.
   int Add(const Sighting& s);
+  /// Counts one frame that showed track `id`'s place (a view), and whether that frame
+  /// detected it (a hit; a hit counts as a view too), then re-judges its confirmation at
+  /// time `t_s`. Throws std::out_of_range for an unknown id.
+  void CountView(int id, bool hit, double t_s);
 
   const std::vector<Track>& tracks() const { return tracks_; }
   const TrackerOptions& options() const { return options_; }
@@ -78,6 +98,9 @@ class Tracker {
   std::string FamilyOf(const std::string& cls) const;
 
  private:
+  /// Sets `t.confirmed` from its frames and hit ratio; records the first time at `t_s`.
+  void Judge(Track& t, double t_s) const;
+
   TrackerOptions options_;
   std::vector<Track> tracks_;
 };

@@ -20,6 +20,10 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kMinViewPx = 20;  // the detectors' smallest window
+// A frame shows a track's place to the detector when its box would be at least this wide:
+// the cascades fire on objects a little smaller than their 20-pixel window (the classes'
+// widths are medians), so a tenth less.
+constexpr double kViewPx = 18;
 
 // Median of `v` (the mean of the middle two for an even count); 0 for none.
 double Median(std::vector<double> v) {
@@ -65,13 +69,15 @@ void MappingOptions::Validate() const {
                         "must be [min, max] with min < max");
   }
   RequireWithin("confirm_after", confirm_after, 1, 100);
+  RequireWithin("hit_ratio", hit_ratio, 0, 1);
   RequireWithin("cell_m", cell_m, 0.01, 1);
 }
 
 MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::Node& node) {
   const YamlMap m = reader.Map(node, "mapping",
                                {"pose", "range", "width_model", "size_gate", "size_gate_classes",
-                                "height_gate", "confirm_after", "cell_m", "crops"});
+                                "height_gate", "confirm_after", "hit_ratio",
+                                "cell_m", "crops"});
   MappingOptions o;
   if (m.Has("pose")) {
     const std::string v = reader.String(m["pose"], "pose");
@@ -105,6 +111,7 @@ MappingOptions MappingOptions::FromYaml(const YamlReader& reader, const YAML::No
     }
   }
   o.confirm_after = m.Int("confirm_after", o.confirm_after, 1, 100);
+  o.hit_ratio = m.Double("hit_ratio", o.hit_ratio);
   o.cell_m = m.Double("cell_m", o.cell_m);
   o.crops = m.Bool("crops", o.crops);
   m.Validate([&] { o.Validate(); });
@@ -181,6 +188,7 @@ ObjectMapping::ObjectMapping(SensorBus& bus, const mjModel* m, const mjData* d,
       tracker_([&] {
         mapping::TrackerOptions o;
         o.confirm_after = options.confirm_after;
+        o.min_hit_ratio = options.hit_ratio;
         return o;
       }()),
       vs_tracker_([&] {
@@ -313,6 +321,7 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
       base.x_m, base.y_m, base.yaw_rad, state.pan_deg * kDeg, state.tilt_deg * kDeg);
   const LastFrame& frame = frames_[i];
   const bool same_frame = frame.index == v.frame;
+  std::set<int> hit;  // tracks this frame's detections joined
   for (const sensor::VisionDetection& d : v.detections) {
     const auto width = widths_.find(d.cls);
     if (width == widths_.end()) continue;  // a class without a physical width
@@ -367,15 +376,13 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
     }
     // The height gate: the point's height above the ground (camera height plus the rise
     // along the ray to the depth image's range, else the width's) within the class's band.
+    const mapping::Location& at = by_depth ? *by_depth : by_width;
+    const double camera_z = same_frame ? frame.X_WC.translation().z() : configs_[i].camera.height_m;
+    const double z = camera_z + at.rise_m;
     const auto band = options_.height_gate.find(d.cls);
-    if (band != options_.height_gate.end()) {
-      const mapping::Location& at = by_depth ? *by_depth : by_width;
-      const double camera_z = same_frame ? frame.X_WC.translation().z() : configs_[i].camera.height_m;
-      const double z = camera_z + at.rise_m;
-      if (z < band->second.first || z > band->second.second) {
-        ++height_gated_;
-        continue;
-      }
+    if (band != options_.height_gate.end() && (z < band->second.first || z > band->second.second)) {
+      ++height_gated_;
+      continue;
     }
     const double range = options_.range == RangeSource::kDepth   ? sample.depth_m
                          : options_.range == RangeSource::kLaser ? sample.laser_m
@@ -391,10 +398,48 @@ void ObjectMapping::OnVision(const SensorStamp& s, const sensor::VisionDetection
     sg.score = d.score;
     sample.track = tracker_.Add(sg);
     samples_.push_back(sample);
+    hit.insert(sample.track);
+    track_z_.resize(tracker_.tracks().size());
+    track_z_[static_cast<size_t>(sample.track - 1)].first += z;
+    ++track_z_[static_cast<size_t>(sample.track - 1)].second;
     if (same_frame) {
       KeepCrop(tracker_, sample.track, "vision",
                CropOf(frame.rgb, ScaledBox(d.box, v.width, v.height, frame.rgb)));
     }
+  }
+  CountViews(i, v, hit, s.t_s);
+}
+
+void ObjectMapping::CountViews(size_t i, const sensor::VisionDetections& v, const std::set<int>& hit,
+                               double t_s) {
+  const LastFrame& f = frames_[i];
+  if (f.index != v.frame || f.rgb.empty()) {
+    for (int id : hit) tracker_.CountView(id, true, t_s);  // no camera to judge the rest by
+    return;
+  }
+  // The camera in the pose source's world (the tracks' frame), and the vision image's scale.
+  const Eigen::Isometry3d X_CW = (poses_.Correction(i) * f.X_WC).inverse();
+  const double scale = static_cast<double>(v.width) / f.rgb.cols;
+  for (const mapping::Track& t : tracker_.tracks()) {
+    const bool is_hit = hit.count(t.id) > 0;
+    const auto width = widths_.find(t.family);
+    const std::pair<double, int>& zs = track_z_[static_cast<size_t>(t.id - 1)];
+    if (width == widths_.end() || zs.second == 0) continue;
+    const Eigen::Vector3d p_C = X_CW * Eigen::Vector3d(t.p_W.x(), t.p_W.y(), zs.first / zs.second);
+    bool shown = p_C.z() > 0.5;
+    if (shown) {
+      // Where its box would be, and whether it would fill the detector's smallest window.
+      const double u = f.cx + f.fx * p_C.x() / p_C.z(), vv = f.cy + f.fy * p_C.y() / p_C.z();
+      const double half = 0.5 * f.fx * width->second / p_C.z();
+      shown = 2 * half * scale >= kViewPx && u - half >= 0 && u + half <= f.rgb.cols &&
+              vv - half >= 0 && vv + half <= f.rgb.rows;
+      // Not hidden: the depth image at its centre is not much nearer than it.
+      if (shown && !f.depth_m.empty()) {
+        const float d = f.depth_m.at<float>(static_cast<int>(vv), static_cast<int>(u));
+        shown = !(d > 0 && d < p_C.z() - std::max(0.5, 0.1 * p_C.z()));
+      }
+    }
+    if (shown || is_hit) tracker_.CountView(t.id, is_hit, t_s);
   }
 }
 
@@ -445,6 +490,9 @@ nlohmann::ordered_json ObjectMapping::Section(const mapping::Tracker& tracker,
                       {"p_W", Point(t.p_W)},
                       {"sightings", t.sightings.size()},
                       {"robots", t.robots()},
+                      {"frames", t.frames},
+                      {"views", t.views},
+                      {"hits", t.hits},
                       {"first_t", RoundTo(t.sightings.front().t_s, 1e-6)},
                       {"confirmed_t", RoundTo(t.confirmed_t_s, 1e-6)},
                       {"best", {{"t", RoundTo(best.t_s, 1e-6)},

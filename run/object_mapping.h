@@ -15,6 +15,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,11 @@ enum class RangeSource {
 ///                           #   (by the depth image, else by its width) lies outside these
 ///                           #   heights above the ground, metres; e.g. upright faces
 ///                           #   {face_frontal: [0.5, 2.2]}: a head is not at a tyre's height
-///     confirm_after: 3      # sightings that confirm a track
+///     confirm_after: 3      # frames with a detection that confirm a track
+///     hit_ratio: 0          # > 0: a vision track is an object only while it was detected
+///                           #   in at least this share of the examined frames that showed
+///                           #   its place (in the image, big enough for the detector's
+///                           #   window, not hidden in the depth image), once 10 did
 ///     cell_m: 0.1           # occupancy grid cell, metres (the map)
 ///     crops: true           # keep the image crop of each track's best detection
 struct MappingOptions {
@@ -66,6 +71,7 @@ struct MappingOptions {
   /// (min < max); classes not listed are not checked.
   std::map<std::string, std::pair<double, double>> height_gate;
   int confirm_after = 3; ///< [1, 100]
+  double hit_ratio = 0;    ///< [0, 1]; 0 = off
   double cell_m = 0.1;   ///< [0.01, 1]
   bool crops = true;
 
@@ -141,6 +147,9 @@ class ObjectMapping {
 
   size_t RobotIndex(const std::string& robot) const;
   void OnVision(const SensorStamp& s, const sensor::VisionDetections& v);
+  /// Counts this examined frame of robot `i` as a view of every vision track whose place it
+  /// showed, and a hit of those in `hit` (the hit ratio).
+  void CountViews(size_t i, const sensor::VisionDetections& v, const std::set<int>& hit, double t_s);
   void OnVictimReport(const SensorStamp& s, const sensor::VictimReport& r);
   /// Keeps `crop` for track `id` of `tracker` when its latest sighting is now its best, or
   /// when the track has no crop yet.
@@ -165,6 +174,7 @@ class ObjectMapping {
   long gated_ = 0;  // vision detections dropped by the size gate
   long height_gated_ = 0;  // vision detections dropped by the height gate
   std::map<std::string, cv::Mat> crops_;  // by file name: BGR crops of best detections
+  std::vector<std::pair<double, int>> track_z_;  // by vision track id - 1: sum of heights, count
   mapping::Tracker tracker_;     // vision
   mapping::Tracker vs_tracker_;  // VictimSensor parts
   std::map<std::string, double> widths_;  // physical box width by vision class

@@ -73,6 +73,10 @@ mapping:
   range: width
   size_gate: 0.3
   height_gate: {face_frontal: [0.5, 2.3], face_left: [0.5, 2.3], face_right: [0.5, 2.3]}
+  # A vision track stays an object while it was detected in at least a fifth of the
+  # examined frames that showed its place (run/object_mapping.h); false faces on tyres and
+  # car bodies were detected in 2-15 % of them, the victims' best tracks in 13-98 %.
+  hit_ratio: 0.2
 sensors:
   camera: {rate_hz: 10, labels: true}
   laser: {rate_hz: 10, fov_deg: 180, step_deg: 1, max_range_m: 20, noise_sigma_m: 0.01}

@@ -1,5 +1,5 @@
 // Tracks: least-squares triangulation against hand-built geometry and seeded noise; gating
-// by class family and distance; confirmation after k sightings.
+// by class family and distance; confirmation after k frames; the hit ratio.
 
 #include "mapping/tracker.h"
 
@@ -91,12 +91,79 @@ TEST(TrackerTest, GatesByFamilyAndDistanceAndConfirmsAfterK) {
   EXPECT_EQ(distant.Add(At("plant", 2, {0, 0}, {30, 0})), 2);
 }
 
+TEST(TrackerTest, ConfirmsAfterKFramesNotKSightingsOfOneFrame) {
+  // Three cascades fire on one head in one frame: one detection of it, not three.
+  Tracker tracker;
+  const Eigen::Vector2d head(4, 0);
+  for (const char* cls : {"face_frontal", "face_left", "face_lying"})
+    EXPECT_EQ(tracker.Add(At(cls, 0.3, {0, 0}, head)), 1);
+  EXPECT_EQ(tracker.tracks()[0].frames, 1);
+  EXPECT_FALSE(tracker.tracks()[0].confirmed);
+  // The other robot's frame of the same instant is a second frame.
+  Sighting other = At("face_frontal", 0.3, {0, 1}, head);
+  other.robot = "r2";
+  tracker.Add(other);
+  EXPECT_EQ(tracker.tracks()[0].frames, 2);
+  EXPECT_FALSE(tracker.tracks()[0].confirmed);
+  tracker.Add(At("face_frontal", 0.6, {0.3, 0}, head));
+  EXPECT_EQ(tracker.tracks()[0].frames, 3);
+  EXPECT_TRUE(tracker.tracks()[0].confirmed);
+  EXPECT_DOUBLE_EQ(tracker.tracks()[0].confirmed_t_s, 0.6);
+  EXPECT_EQ(tracker.tracks()[0].confirmed_by, 4u);  // the fifth sighting confirmed it
+  // The point is the batch least-squares point of all five sightings, to the bit.
+  const Eigen::Vector2d batch = Triangulate(tracker.tracks()[0].sightings, tracker.options());
+  EXPECT_EQ(tracker.tracks()[0].p_W, batch);
+}
+
+TEST(TrackerTest, HitRatioWithdrawsAndRestoresConfirmation) {
+  TrackerOptions o;
+  o.min_hit_ratio = 0.25;
+  o.min_views = 10;
+  Tracker tracker(o);
+  const Eigen::Vector2d tyre(3, 0);
+  double t = 0;
+  for (int k = 0; k < 3; ++k) {  // three frames in a row see it: confirmed
+    t += 0.3;
+    const int id = tracker.Add(At("face_lying", t, {0, 0}, tyre));
+    tracker.CountView(id, true, t);
+  }
+  const Track& track = tracker.tracks()[0];
+  EXPECT_TRUE(track.confirmed);
+  EXPECT_DOUBLE_EQ(track.confirmed_t_s, 0.9);
+  // Then frames that show its place and miss it: 3 hits hold 25 % of up to 12 views.
+  for (int k = 0; k < 9; ++k) tracker.CountView(1, false, t += 0.3);
+  EXPECT_EQ(track.views, 12);
+  EXPECT_TRUE(track.confirmed);
+  tracker.CountView(1, false, t += 0.3);  // 3 of 13 < 25 %
+  EXPECT_FALSE(track.confirmed);
+  EXPECT_DOUBLE_EQ(track.confirmed_t_s, 0.9);  // the first confirmation is kept
+  EXPECT_EQ(track.confirmed_by, 2u);
+  // Seen again in one more frame: 4 of 14 >= 25 %.
+  t += 0.3;
+  tracker.Add(At("face_lying", t, {0, 0}, tyre));
+  tracker.CountView(1, true, t);
+  EXPECT_EQ(track.hits, 4);
+  EXPECT_TRUE(track.confirmed);
+  // Off (the default), views are bookkeeping only.
+  Tracker plain;
+  for (int k = 1; k <= 3; ++k) plain.Add(At("hand", 0.3 * k, {0, 0}, tyre));
+  for (int k = 0; k < 50; ++k) plain.CountView(1, false, 1.0 + k);
+  EXPECT_TRUE(plain.tracks()[0].confirmed);
+  EXPECT_THROW(plain.CountView(2, true, 0), std::out_of_range);
+}
+
 TEST(TrackerTest, BadOptionsAndSightingsThrow) {
   TrackerOptions o;
   o.confirm_after = 0;
   EXPECT_THROW(Tracker{o}, std::invalid_argument);
   o = {};
   o.families = {{"face_frontal"}, {"face_frontal", "hand"}};
+  EXPECT_THROW(Tracker{o}, std::invalid_argument);
+  o = {};
+  o.min_hit_ratio = 1.5;
+  EXPECT_THROW(Tracker{o}, std::invalid_argument);
+  o = {};
+  o.min_views = 0;
   EXPECT_THROW(Tracker{o}, std::invalid_argument);
   Tracker t;
   Sighting s = At("hand", 0, {0, 0}, {1, 0});

@@ -75,18 +75,27 @@ struct Fixture {
 
   // Camera frame `index` with a uniform depth image, then one face_frontal detection on it,
   // 38 px wide (x 181..218, centre 200), centred on the optical axis.
+  // The frame's camera is the robot's, at (0.2, 0, 0) looking along +x (OpenCV axes: x
+  // right = world -y, y down = world -z). An empty `cls` publishes no detection.
   void Detect(double t_s, long index, float depth_m, const std::string& cls = "face_frontal",
               int top_px = 131) {
     sensor::CameraFrame f;
     f.index = index;
     f.frame.rgb = cv::Mat(300, 400, CV_8UC3, cv::Scalar(90, 120, 150));
     f.frame.depth_m = cv::Mat(300, 400, CV_32FC1, cv::Scalar(depth_m));
+    f.frame.intrinsics.fx = f.frame.intrinsics.fy = kFocalPx;
+    f.frame.intrinsics.cx = 200;
+    f.frame.intrinsics.cy = 150;
+    Eigen::Matrix3d R;
+    R << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // columns: the camera's x, y, z in the world
+    f.frame.X_WC.linear() = R;
+    f.frame.X_WC.translation() = Eigen::Vector3d(0.2, 0, 0);
     bus.Publish(Stamp(t_s, "camera"), f);
     sensor::VisionDetections v;
     v.frame = index;
     v.width = 400;
     v.height = 300;
-    v.detections.push_back({cls, cv::Rect(181, top_px, 38, 38), 1.0, 5});
+    if (!cls.empty()) v.detections.push_back({cls, cv::Rect(181, top_px, 38, 38), 1.0, 5});
     bus.Publish(Stamp(t_s, "vision"), v);
   }
 
@@ -175,6 +184,43 @@ TEST(ObjectMappingTest, TheHeightGateDropsAFaceAtAHeightNoHeadIsAt) {
   }
 }
 
+TEST(ObjectMappingTest, TheHitRatioCountsFramesThatShowedThePlaceAndWithdrawsAMiss) {
+  // The face's track lies at (3.008, 0), height 0: 2.808 m ahead on the optical axis, its
+  // box 482.843 * 0.221 / 2.808 = 38 px wide (>= 18), centred in the image. 3 hits
+  // confirm it; frames whose depth image says 1 m (< 2.808 - 0.5: something in front) do
+  // not show it; frames whose depth says 2.85 m do. At a ratio of 0.25 the 3 hits hold
+  // up to 12 views, so the tenth visible miss (13 views) withdraws it.
+  MappingOptions o;
+  o.hit_ratio = 0.25;
+  Fixture f(o);
+  long frame = 0;
+  double t = 0;
+  for (int k = 0; k < 3; ++k) f.Detect(t += 0.3, frame++, 2.85f);
+  const mapping::Track& track = f.mapping->vision_tracker().tracks().at(0);
+  EXPECT_EQ(track.views, 3);
+  EXPECT_EQ(track.hits, 3);
+  EXPECT_TRUE(track.confirmed);
+  for (int k = 0; k < 20; ++k) f.Detect(t += 0.3, frame++, 1.0f, "");  // hidden
+  EXPECT_EQ(track.views, 3);
+  EXPECT_TRUE(track.confirmed);
+  for (int k = 0; k < 9; ++k) f.Detect(t += 0.3, frame++, 2.85f, "");
+  EXPECT_EQ(track.views, 12);
+  EXPECT_TRUE(track.confirmed);
+  f.Detect(t += 0.3, frame++, 2.85f, "");
+  EXPECT_FALSE(track.confirmed);
+  nlohmann::ordered_json r = f.Result();
+  EXPECT_FALSE(r["vision"]["objects"][0]["found"].get<bool>());
+  EXPECT_EQ(r["vision"]["rejected"], 1);
+  EXPECT_EQ(r["vision"]["tracks"][0]["views"], 13);
+  EXPECT_EQ(r["vision"]["tracks"][0]["hits"], 3);
+  EXPECT_EQ(f.mapping->CropPngs().count("vision_1.png"), 0u);  // no crop for a non-object
+  // Seen again: 4 of 14 holds; its first confirmation time is kept (0.9 s).
+  f.Detect(t += 0.3, frame++, 2.85f);
+  r = f.Result();
+  EXPECT_TRUE(r["vision"]["objects"][0]["found"].get<bool>());
+  EXPECT_NEAR(r["vision"]["objects"][0]["confirmed_t"].get<double>(), 0.9, 1e-9);
+}
+
 TEST(ObjectMappingTest, OdometryPosesMoveDetectionsAndVictimSensorPartsByItsError) {
   MappingOptions o;
   o.pose = PoseSource::kOdometry;
@@ -237,6 +283,8 @@ TEST(ObjectMappingTest, OptionsFailAtTheirValue) {
   fails("{height_gate: {face_frontal: [2, 1]}}", "height_gate");
   fails("{height_gate: [1, 2]}", "height_gate must map classes");
   fails("{confirm_after: 0}", "confirm_after");
+  fails("{hit_ratio: 2}", "s.yaml:1:13: hit_ratio: must be");
+  EXPECT_DOUBLE_EQ(parse("{hit_ratio: 0.2}").hit_ratio, 0.2);
   fails("{grid: 1}", "grid");
 }
 
