@@ -142,6 +142,33 @@ int main(int argc, char** argv) {
     }
     std::printf("  all %zu cascades one after another: %.1f ms per frame\n", vision.cascades.size(),
                 total);
+    // The pyramid levels: each cascade's own, against the one pyramid the sensor shares.
+    {
+      std::vector<mjr::sensor::CascadeDetector> detectors;
+      std::vector<mjr::sensor::DetectOptions> options;
+      for (size_t i = 0; i < vision.cascades.size(); ++i) {
+        detectors.emplace_back(mjr::sensor::LoadCascade(vision.cascades[i].file));
+        options.push_back(vision.DetectFor(i));
+      }
+      std::vector<double> own, shared;
+      size_t own_levels = 0, shared_levels = 0;
+      for (const cv::Mat& grey : greys) {
+        auto t0 = std::chrono::steady_clock::now();
+        own_levels = 0;
+        for (size_t i = 0; i < detectors.size(); ++i)
+          own_levels += mjr::sensor::ImagePyramid::Of(grey, {{&detectors[i], &options[i]}}).levels();
+        own.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        t0 = std::chrono::steady_clock::now();
+        std::vector<mjr::sensor::ImagePyramid::Use> uses;
+        for (size_t i = 0; i < detectors.size(); ++i) uses.push_back({&detectors[i], &options[i]});
+        shared_levels = mjr::sensor::ImagePyramid::Of(grey, uses).levels();
+        shared.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      }
+      std::printf("  pyramid levels: each cascade its own, %zu levels, %.1f ms per frame; shared, %zu "
+                  "levels, %.1f ms (%.2f x less)\n",
+                  own_levels, Median(own), shared_levels, Median(shared),
+                  Median(own) / std::max(Median(shared), 1e-9));
+    }
     // As the sensor runs them: side by side.
     const mjr::sensor::VisionDetector sensor(vision);
     std::vector<double> ms;

@@ -420,8 +420,12 @@ void ObjectMapping::CountViews(size_t i, const sensor::VisionDetections& v, cons
   // The camera in the pose source's world (the tracks' frame), and the vision image's scale.
   const Eigen::Isometry3d X_CW = (poses_.Correction(i) * f.X_WC).inverse();
   const double scale = static_cast<double>(v.width) / f.rgb.cols;
+  // Families a cascade of which did not scan this frame: no view of theirs (a hit still counts).
+  std::set<std::string> skipped;
+  for (const std::string& cls : v.skipped) skipped.insert(tracker_.FamilyOf(cls));
   for (const mapping::Track& t : tracker_.tracks()) {
     const bool is_hit = hit.count(t.id) > 0;
+    if (skipped.count(t.family) && !is_hit) continue;
     const auto width = widths_.find(t.family);
     const std::pair<double, int>& zs = track_z_[static_cast<size_t>(t.id - 1)];
     if (width == widths_.end() || zs.second == 0) continue;

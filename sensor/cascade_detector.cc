@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -86,6 +87,20 @@ cv::Rect CentralPart(const cv::Rect& box, double centre) {
   const int w = std::max(1, static_cast<int>(std::lround(box.width * centre)));
   const int h = std::max(1, static_cast<int>(std::lround(box.height * centre)));
   return {box.x + (box.width - w) / 2, box.y + (box.height - h) / 2, w, h};
+}
+
+cv::Size LevelSize(cv::Size image, float s) {
+  return cv::Size(Round(image.width / s), Round(image.height / s));  // int / float: float
+}
+
+IntegralImages PyramidLevel(const cv::Mat& grey, cv::Size size, bool tilted) {
+  // OpenCV 4.6 resizes the whole image to the rounded size with the bit-exact bilinear
+  // filter (plain INTER_LINEAR differs by a grey level here and there, which moves
+  // detections) and integrates it; its per-scale integrals, packed in one buffer, equal
+  // IntegralImages of the resized image.
+  cv::Mat level;
+  cv::resize(grey, level, size, 0, 0, cv::INTER_LINEAR_EXACT);
+  return IntegralImages::Of(level, tilted);
 }
 
 std::vector<float> DetectionScales(cv::Size image, cv::Size window, const DetectOptions& options) {
@@ -260,7 +275,8 @@ struct CascadeDetector::Scan {
 
 CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOptions& options,
                                            bool all_stages, const WindowMask* mask,
-                                           const cv::Mat* edge_integral) const {
+                                           const cv::Mat* edge_integral,
+                                           const ImagePyramid* pyramid) const {
   options.Validate();
   Scan out;
   const int stages = evaluator_.stage_count();
@@ -321,9 +337,10 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
   // OpenCV splits each scale's rows into the same number of stripes, one per 32 window
   // positions of the first scale's row, each a whole number of steps high; rows past the
   // last stripe are never scanned (it can drop the bottom row of windows).
-  auto resized_size = [&](float s) {
-    return cv::Size(Round(grey.cols / s), Round(grey.rows / s));  // int / float: float
-  };
+  auto resized_size = [&](float s) { return internal::LevelSize(grey.size(), s); };
+  if (pyramid && pyramid->image_size() != grey.size())
+    throw std::invalid_argument("CascadeDetector: the pyramid is of an image of " +
+                                SizeText(pyramid->image_size()) + ", not " + SizeText(grey.size()));
   auto working_size = [&](cv::Size resized) {  // window positions per row and column
     return cv::Size(std::max(resized.width + 1 - window.width, 0),
                     std::max(resized.height + 1 - window.height, 0));
@@ -352,14 +369,12 @@ CascadeDetector::Scan CascadeDetector::Run(const cv::Mat& grey, const DetectOpti
     const int y_end = std::min(stripes * stripe, positions.height);
     if (y_end <= 0) return;
 
-    // The pyramid level: OpenCV 4.6 resizes the whole image to the rounded size with the
-    // bit-exact bilinear filter (plain INTER_LINEAR differs by a grey level here and there,
-    // which moves detections) and integrates it; its per-scale integrals, packed in one
-    // buffer, equal IntegralImages of the resized image.
-    cv::Mat level;
-    cv::resize(grey, level, resized, 0, 0, cv::INTER_LINEAR_EXACT);
-    const IntegralImages ii = IntegralImages::Of(level, evaluator_.needs_tilted());
-    const WindowScanner scanner(evaluator_, ii);
+    // The pyramid level: the caller's (made once for several cascades) or its own.
+    const IntegralImages* shared = pyramid ? pyramid->Level(resized) : nullptr;
+    if (shared && evaluator_.needs_tilted() && shared->tilted.empty()) shared = nullptr;
+    IntegralImages own;
+    if (!shared) own = internal::PyramidLevel(grey, resized, evaluator_.needs_tilted());
+    const WindowScanner scanner(evaluator_, shared ? *shared : own);
     const cv::Size box(Round(window.width * s), Round(window.height * s));
 
     const int rows = (y_end + step - 1) / step;
@@ -439,11 +454,45 @@ std::vector<Detection> CascadeDetector::DetectScored(const cv::Mat& grey,
                                                      const DetectOptions& options,
                                                      DetectStats* stats,
                                                      const WindowMask* mask,
-                                                     const cv::Mat* edge_integral) const {
-  const Scan scan = Run(grey, options, false, mask, edge_integral);
+                                                     const cv::Mat* edge_integral,
+                                                     const ImagePyramid* pyramid) const {
+  const Scan scan = Run(grey, options, false, mask, edge_integral, pyramid);
   if (stats) *stats = scan.stats;
   if (scan.boxes.empty()) return {};
   return Group(grey, options, scan.boxes, scan.sums);
+}
+
+ImagePyramid ImagePyramid::Of(const cv::Mat& grey, const std::vector<Use>& uses) {
+  if (grey.type() != CV_8UC1)
+    throw std::invalid_argument("ImagePyramid: expected a CV_8UC1 image, got type " +
+                                std::to_string(grey.type()));
+  // Each level size any use scans, and whether one of them needs the tilted integral.
+  std::map<std::pair<int, int>, bool> wanted;
+  for (const Use& u : uses) {
+    if (!u.detector || !u.options) throw std::invalid_argument("ImagePyramid: a use without a detector or options");
+    const CascadeModel& model = u.detector->evaluator().model();
+    const bool tilted = u.detector->evaluator().needs_tilted();
+    for (float s : internal::DetectionScales(grey.size(), {model.width, model.height}, *u.options)) {
+      const cv::Size z = internal::LevelSize(grey.size(), s);
+      bool& t = wanted[{z.width, z.height}];
+      t = t || tilted;
+    }
+  }
+  ImagePyramid p;
+  p.image_ = grey.size();
+  for (const auto& [z, tilted] : wanted) p.levels_.push_back({cv::Size(z.first, z.second), {}});
+  tbb::parallel_for(size_t{0}, p.levels_.size(), [&](size_t i) {
+    const cv::Size z = p.levels_[i].first;
+    p.levels_[i].second = internal::PyramidLevel(grey, z, wanted.at({z.width, z.height}));
+  });
+  return p;
+}
+
+const IntegralImages* ImagePyramid::Level(cv::Size size) const {
+  const auto it = std::lower_bound(levels_.begin(), levels_.end(), size, [](const auto& l, cv::Size z) {
+    return std::make_pair(l.first.width, l.first.height) < std::make_pair(z.width, z.height);
+  });
+  return it != levels_.end() && it->first == size ? &it->second : nullptr;
 }
 
 WindowMask WindowMask::Of(const cv::Mat& candidates, double centre, double min_share) {

@@ -76,6 +76,35 @@ struct DetectStats {
   long masked = 0;  ///< dropped by the WindowMask (each also skips the next position)
 };
 
+class CascadeDetector;
+
+/// The pyramid levels of one grey image, made once for several cascades that scan it: each
+/// would otherwise resize and integrate the image at every one of its scales itself (seven
+/// cascades on a 400 x 300 frame: seven pyramids). A level is the image resized to the
+/// level's size with the filter the detector uses and its integral images, exactly as the
+/// detector makes them, so a scan gives the same detections with or without it.
+class ImagePyramid {
+ public:
+  /// One scan the pyramid serves: a detector and the options it will scan with.
+  struct Use {
+    const CascadeDetector* detector = nullptr;
+    const DetectOptions* options = nullptr;
+  };
+  /// Every level the scans in `uses` would make of `grey` (CV_8UC1), each size once, with
+  /// the tilted integral where one of them needs it; the levels are made side by side.
+  /// Throws std::invalid_argument for a non-grey image or a null use.
+  static ImagePyramid Of(const cv::Mat& grey, const std::vector<Use>& uses);
+
+  /// The level of `size`, or nullptr when none was made.
+  const IntegralImages* Level(cv::Size size) const;
+  cv::Size image_size() const { return image_; }
+  size_t levels() const { return levels_.size(); }
+
+ private:
+  cv::Size image_;
+  std::vector<std::pair<cv::Size, IntegralImages>> levels_;  // by (width, height)
+};
+
 /// Detects a cascade's objects at all scales. Immutable after construction, so one detector
 /// may serve several threads; the result does not depend on the number of threads.
 class CascadeDetector {
@@ -93,12 +122,15 @@ class CascadeDetector {
   /// the window counts. `mask` (optional) drops windows before the cascade; throws
   /// std::invalid_argument when it was not made from an image of this size or its shares
   /// are out of range.
-  /// `edge_integral` (optional) is EdgeIntegral(grey, options.edges), computed once by a
-  /// caller that scans one image with several pruned cascades.
+  /// `edge_integral` (optional) is EdgeIntegral(grey, options.edges), and `pyramid`
+  /// (optional) ImagePyramid::Of(grey, ...) with this scan among its uses, each computed
+  /// once by a caller that scans one image with several cascades; a level the pyramid lacks
+  /// is made here. Throws std::invalid_argument when the pyramid is of another image size.
   std::vector<Detection> DetectScored(const cv::Mat& grey, const DetectOptions& options,
                                       DetectStats* stats = nullptr,
                                       const WindowMask* mask = nullptr,
-                                      const cv::Mat* edge_integral = nullptr) const;
+                                      const cv::Mat* edge_integral = nullptr,
+                                      const ImagePyramid* pyramid = nullptr) const;
 
   /// The integral (CV_32S, one row and column larger than `grey`) of the Canny edge map
   /// (edges counted 1) that edge pruning counts windows' edges in.
@@ -115,7 +147,8 @@ class CascadeDetector {
  private:
   struct Scan;
   Scan Run(const cv::Mat& grey, const DetectOptions& options, bool all_stages,
-           const WindowMask* mask = nullptr, const cv::Mat* edge_integral = nullptr) const;
+           const WindowMask* mask = nullptr, const cv::Mat* edge_integral = nullptr,
+           const ImagePyramid* pyramid = nullptr) const;
   std::vector<Detection> Group(const cv::Mat& grey, const DetectOptions& options,
                                const std::vector<cv::Rect>& boxes,
                                const std::vector<double>& weights) const;
@@ -131,6 +164,11 @@ cv::Rect CentralPart(const cv::Rect& box, double centre);
 /// `window` pixels, as floats (OpenCV keeps them so; every size derived from them is
 /// rounded from float arithmetic). Empty when the window does not fit in the image.
 std::vector<float> DetectionScales(cv::Size image, cv::Size window, const DetectOptions& options);
+
+/// The size of the pyramid level of scale `s` (OpenCV's rounding of int / float).
+cv::Size LevelSize(cv::Size image, float s);
+/// The integral images of `grey` resized to `size`, as the detector scans them.
+IntegralImages PyramidLevel(const cv::Mat& grey, cv::Size size, bool tilted);
 
 /// cv::groupRectangles(rects, weights, group_threshold, eps) of OpenCV 4.6: clusters of
 /// similar rectangles averaged, clusters with <= group_threshold members dropped, and so are

@@ -97,6 +97,8 @@ void VisionOptions::Validate() const {
       throw OptionError(at + ".class", "'" + cascades[i].cls + "'",
                         "must be a class name of a-z, 0-9 and _");
     if (cascades[i].file.empty()) throw OptionError(at + ".file", "''", "must name a file");
+    if (cascades[i].every < 1 || cascades[i].every > 100)
+      throw OptionError(at + ".every", std::to_string(cascades[i].every), "must be in [1, 100]");
     try {
       DetectFor(i).Validate();
     } catch (const std::invalid_argument& e) {
@@ -183,7 +185,7 @@ VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node
       } else {
         const YamlMap em =
             reader.Map(e, "cascades entry",
-                       {"class", "file", "scale_factor", "min_neighbors", "edge_pruning"});
+                       {"class", "file", "scale_factor", "min_neighbors", "edge_pruning", "every"});
         reader.Require(em.Has("class"), e, "a cascades entry needs a class");
         c.cls = reader.String(em["class"], "class");
         reader.Require(IsClassName(c.cls), em["class"], "class must be of a-z, 0-9 and _");
@@ -199,6 +201,7 @@ VisionOptions VisionOptions::FromYaml(const YamlReader& reader, const YAML::Node
         }
         if (em.Has("min_neighbors")) c.min_neighbors = em.Int("min_neighbors", 3, 0, 1000);
         if (em.Has("edge_pruning")) c.edge_pruning = em.Bool("edge_pruning", false);
+        c.every = em.Int("every", 1, 1, 100);
       }
       // A missing or corrupt cascade fails here, at its entry, before the run starts.
       try {
@@ -225,6 +228,7 @@ nlohmann::ordered_json ToJson(const VisionDetections& d) {
   nlohmann::ordered_json j = {
       {"frame", d.frame}, {"width", d.width}, {"height", d.height}, {"detections", list}};
   if (d.skin_gated) j["skin_gated"] = *d.skin_gated;
+  if (!d.skipped.empty()) j["skipped"] = d.skipped;
   return j;
 }
 
@@ -271,6 +275,7 @@ SensorType VisionSensorType() {
       cascades.push_back({{"class", c.cls},
                           {"file", file},
                           {"detect", o.DetectFor(i).ToJson()}});
+      if (c.every > 1) cascades.back()["every"] = c.every;
     }
     nlohmann::ordered_json header = {{"every_n", o.every_n}, {"cascades", cascades}};
     if (o.resolution) header["resolution"] = {o.resolution->first, o.resolution->second};
@@ -316,20 +321,29 @@ VisionDetector::VisionDetector(const VisionOptions& options) : options_(options)
 VisionDetector::~VisionDetector() = default;
 
 std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
-                                                    const WindowMask* skin_mask) const {
-  // One edge map for every pruned cascade (the Canny thresholds are the section's).
+                                                    const WindowMask* skin_mask,
+                                                    long examined) const {
+  // One edge map for every pruned cascade that scans (the Canny thresholds are the
+  // section's), and one pyramid for all of them: cascades of one scale factor scan the
+  // same levels.
   cv::Mat edges;
-  for (const DetectOptions& d : detect_) {
-    if (d.edges.enabled && edges.empty()) edges = CascadeDetector::EdgeIntegral(grey, d.edges);
+  std::vector<ImagePyramid::Use> uses;
+  for (size_t i = 0; i < detectors_.size(); ++i) {
+    if (!Scans(i, examined)) continue;
+    if (detect_[i].edges.enabled && edges.empty())
+      edges = CascadeDetector::EdgeIntegral(grey, detect_[i].edges);
+    uses.push_back({detectors_[i].get(), &detect_[i]});
   }
+  const ImagePyramid pyramid = ImagePyramid::Of(grey, uses);
   // The cascades side by side, one task each; each scan's scales and rows are tasks too
   // (sensor/cascade_detector.cc), so the cores stay busy to the end of the longest scan.
   // Gathered in the options' order.
   std::vector<std::vector<Detection>> found(detectors_.size());
   tbb::parallel_for(size_t{0}, detectors_.size(), [&](size_t i) {
+    if (!Scans(i, examined)) return;
     const bool masked = skin_mask && options_.skin.AppliesTo(options_.cascades[i].cls);
     found[i] = detectors_[i]->DetectScored(grey, detect_[i], nullptr, masked ? skin_mask : nullptr,
-                                           detect_[i].edges.enabled ? &edges : nullptr);
+                                           detect_[i].edges.enabled ? &edges : nullptr, &pyramid);
   });
   std::vector<VisionDetection> out;
   for (size_t i = 0; i < found.size(); ++i) {
@@ -338,13 +352,14 @@ std::vector<VisionDetection> VisionDetector::Detect(const cv::Mat& grey,
   return out;
 }
 
-std::vector<VisionDetection> VisionDetector::DetectFrame(const cv::Mat& rgb, int* skin_gated) const {
+std::vector<VisionDetection> VisionDetector::DetectFrame(const cv::Mat& rgb, int* skin_gated,
+                                                         long examined) const {
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   if (skin_gated) *skin_gated = 0;
-  if (!options_.skin.enabled()) return Detect(grey);
+  if (!options_.skin.enabled()) return Detect(grey, nullptr, examined);
   const WindowMask mask = options_.skin.Prefilter(rgb);
-  std::vector<VisionDetection> out = Detect(grey, &mask);
+  std::vector<VisionDetection> out = Detect(grey, &mask, examined);
   const size_t before = out.size();
   std::erase_if(out, [&](const VisionDetection& v) { return !options_.skin.Passes(rgb, v.cls, v.box); });
   if (skin_gated) *skin_gated = static_cast<int>(before - out.size());
@@ -392,8 +407,11 @@ void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOut
   v.width = p.rgb.cols;
   v.height = p.rgb.rows;
   int rejected = 0;
-  v.detections = detector_->DetectFrame(p.rgb, &rejected);
+  v.detections = detector_->DetectFrame(p.rgb, &rejected, examined_);
   if (detector_->options().skin.enabled()) v.skin_gated = rejected;
+  for (size_t i = 0; i < detector_->options().cascades.size(); ++i) {
+    if (!detector_->Scans(i, examined_)) v.skipped.push_back(detector_->options().cascades[i].cls);
+  }
   ++examined_;
   out.Publish(v);
 }

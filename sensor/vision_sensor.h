@@ -12,7 +12,8 @@
 //     cascades:                  # default: every shipped cascade (ShippedCascades())
 //       - face_frontal           # a shipped class: training/models/face_frontal.xml
 //       - {class: plant, file: my_plant.xml, scale_factor: 1.1, min_neighbors: 5,
-//          edge_pruning: true}
+//          edge_pruning: true, every: 2}   # every: on every 2nd examined frame only
+//                                         #   (furniture need not be looked for as often)
 //     scale_factor: 1.2          # detect's parameters, for cascades that set none
 //     min_neighbors: 3
 //     min_size: 20               # pixels, square; 0 = none
@@ -71,6 +72,7 @@ struct VisionCascade {
   std::optional<double> scale_factor;  ///< unset: the section's
   std::optional<int> min_neighbors;    ///< unset: the section's
   std::optional<bool> edge_pruning;    ///< unset: the section's
+  int every = 1;  ///< scans examined frames 0, k, 2k, ... of the sensor's; [1, 100]
 };
 
 /// Options of the vision sensor.
@@ -115,10 +117,13 @@ struct VisionDetections {
   std::vector<VisionDetection> detections;
   /// Detections the skin check dropped in this frame; unset when the check is off.
   std::optional<int> skin_gated;
+  /// Classes whose cascades did not scan this frame (VisionCascade::every), in order.
+  std::vector<std::string> skipped;
 };
 
 /// Log record of a VisionDetections: {frame, width, height, detections: [{class, box
-/// [x, y, w, h], score (4 decimals), neighbors}]}, then skin_gated when it is set.
+/// [x, y, w, h], score (4 decimals), neighbors}]}, then skin_gated when it is set and
+/// skipped when not empty.
 nlohmann::ordered_json ToJson(const VisionDetections& d);
 
 /// The registry entry "vision": one vision sensor per robot that has a camera, mounted only
@@ -149,12 +154,18 @@ class VisionDetector {
   ~VisionDetector();
 
   /// Detections on a grey image, every cascade in order; `skin_mask`, when given, prefilters
-  /// the windows of the skin check's classes (SkinGate::Prefilter).
-  std::vector<VisionDetection> Detect(const cv::Mat& grey, const WindowMask* skin_mask = nullptr) const;
+  /// the windows of the skin check's classes (SkinGate::Prefilter). `examined` is the
+  /// frame's number among those the sensor examined: a cascade runs when it is a multiple
+  /// of its `every` (frame 0: all of them).
+  std::vector<VisionDetection> Detect(const cv::Mat& grey, const WindowMask* skin_mask = nullptr,
+                                      long examined = 0) const;
   /// What the sensor runs on each examined frame (CV_8UC3, RGB): its grey image, the skin
   /// prefilter and the cascades, then the skin check; `skin_gated` (optional) receives how
   /// many detections the check dropped.
-  std::vector<VisionDetection> DetectFrame(const cv::Mat& rgb, int* skin_gated = nullptr) const;
+  std::vector<VisionDetection> DetectFrame(const cv::Mat& rgb, int* skin_gated = nullptr,
+                                           long examined = 0) const;
+  /// Whether cascade `i` scans examined frame `examined`.
+  bool Scans(size_t i, long examined) const { return examined % options_.cascades.at(i).every == 0; }
   const VisionOptions& options() const { return options_; }
 
  private:

@@ -74,10 +74,12 @@ sensors:
   odometry: {rate_hz: 10}
   # Every shipped cascade on every 3rd camera frame, edge-pruned (docs/robots.md) but for
   # hands, which lose recall pruned; a face or hand detection is kept only when at least
-  # 15 % of its box centre is skin-coloured (sensor/skin.h).
+  # 15 % of its box centre is skin-coloured (sensor/skin.h). Chairs and plants, which
+  # stand still, are looked for on every 6th frame only.
   vision:
     every_n: 3
     edge_pruning: true
     skin_gate: 0.15
     cascades: [face_frontal, face_left, face_right, face_lying,
-               {class: hand, edge_pruning: false}, chair, plant]
+               {class: hand, edge_pruning: false},
+               {class: chair, every: 2}, {class: plant, every: 2}]

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -366,6 +367,50 @@ TEST(CascadeDetectorTest, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_TRUE(std::is_sorted(one.begin(), one.end(), [](const cv::Rect& a, const cv::Rect& b) {
     return std::tie(a.x, a.y, a.width, a.height) < std::tie(b.x, b.y, b.width, b.height);
   }));
+}
+
+TEST(CascadeDetectorTest, ASharedPyramidGivesTheSameDetections) {
+  // Three cascades scan one image through one pyramid: alt2 (upright Haar) and the full
+  // body (tilted Haar) at scale factor 1.1 share their levels, the LBP face at 1.2 adds its
+  // own; each finds what it finds with its own pyramid.
+  const CascadeDetector alt2(LoadCascade(kOpenCvData + kAlt2));
+  const CascadeDetector body(LoadCascade(kOpenCvData + kFullBody));
+  const CascadeDetector lbp(LoadCascade(kOpenCvData + kLbpFace));
+  ASSERT_FALSE(alt2.evaluator().needs_tilted());
+  ASSERT_TRUE(body.evaluator().needs_tilted());
+  const cv::Mat image = FaceScene("house", {200, 150}, {{7, 100, 40, 20}});
+  const DetectOptions at11 = Options(1.1, 0), at12 = Options(1.2, 0);
+  const ImagePyramid pyramid =
+      ImagePyramid::Of(image, {{&alt2, &at11}, {&body, &at11}, {&lbp, &at12}});
+  // The levels: one per size over the three scale lists (the 1.1 and 1.2 lists meet at 1).
+  std::set<std::pair<int, int>> sizes;
+  for (const auto& [d, o] : {std::pair{&alt2, &at11}, std::pair{&body, &at11}, std::pair{&lbp, &at12}}) {
+    const CascadeModel& m = d->evaluator().model();
+    for (float f : internal::DetectionScales(image.size(), {m.width, m.height}, *o)) {
+      const cv::Size z = internal::LevelSize(image.size(), f);
+      sizes.insert({z.width, z.height});
+    }
+  }
+  EXPECT_EQ(pyramid.levels(), sizes.size());
+  ASSERT_NE(pyramid.Level({200, 150}), nullptr);
+  EXPECT_FALSE(pyramid.Level({200, 150})->tilted.empty());  // the body scans it
+  EXPECT_EQ(pyramid.Level({199, 150}), nullptr);
+  for (const auto& [d, o] : {std::pair{&alt2, &at11}, std::pair{&body, &at11}, std::pair{&lbp, &at12}}) {
+    DetectStats own, shared;
+    const std::vector<Detection> a = d->DetectScored(image, *o, &own);
+    const std::vector<Detection> b = d->DetectScored(image, *o, &shared, nullptr, nullptr, &pyramid);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].box, b[i].box);
+      EXPECT_EQ(a[i].neighbors, b[i].neighbors);
+      EXPECT_EQ(a[i].score, b[i].score);
+    }
+    EXPECT_EQ(own.windows, shared.windows);
+  }
+  EXPECT_FALSE(lbp.DetectScored(image, at12, nullptr, nullptr, nullptr, &pyramid).empty());
+  // A pyramid of another image is refused.
+  const cv::Mat other(100, 120, CV_8UC1, cv::Scalar(128));
+  EXPECT_THROW(alt2.DetectScored(other, at11, nullptr, nullptr, nullptr, &pyramid), std::invalid_argument);
 }
 
 TEST(CascadeDetectorTest, ScoresAreOpenCvsLevelWeights) {

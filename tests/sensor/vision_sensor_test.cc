@@ -39,6 +39,17 @@ std::string ErrorOf(const std::string& yaml, const std::string& file = "dir/s.ya
   return "";
 }
 
+// A painted face (RGB, 90 x 90) the frontal cascade finds.
+cv::Mat PaintedFace() {
+  Rng rng = Rng::Derive(3, "face", 0);
+  const cv::Mat tex = scenes::PaintFaceTexture(scenes::RandomFaceStyle(rng), 128);
+  cv::Mat face;
+  cv::resize(tex(cv::Rect(tex.cols / 3, tex.rows / 6, tex.cols / 3, tex.rows * 2 / 3)), face,
+             cv::Size(90, 90), 0, 0, cv::INTER_AREA);
+  cv::cvtColor(face, face, cv::COLOR_BGR2RGB);
+  return face;
+}
+
 TEST(VisionSensorTest, DefaultsRunEveryShippedCascadeWithItsOwnParameters) {
   const VisionOptions o = Parse("{}");
   EXPECT_EQ(o.every_n, 3);
@@ -186,6 +197,48 @@ TEST(VisionSensorTest, DetectsOnEveryNthFrameOfItsOwnRobotsCameraInTheSameTick) 
   EXPECT_EQ(j["detections"].size(), expected.size());
 }
 
+// A cascade with `every: 2` scans examined frames 0, 2, 4, ... only; the others carry its
+// class in `skipped`, and the cascades that ran find there what they find every frame.
+TEST(VisionSensorTest, ACascadeWithEveryKScansEveryKthExaminedFrame) {
+  cv::Mat rgb(300, 400, CV_8UC3, cv::Scalar(120, 120, 120));
+  const cv::Mat face = PaintedFace();
+  face.copyTo(rgb(cv::Rect(40, 100, 90, 90)));
+  VisionOptions o;
+  o.every_n = 1;
+  o.cascades = {{"face_frontal", ShippedCascadeFile("face_frontal"), {}, 0, {}},
+                {"again", ShippedCascadeFile("face_frontal"), {}, 0, {}, 2}};
+  SensorBus bus;
+  VisionSensor vision(bus, "r1", 0.1, o);
+  std::vector<VisionDetections> seen;
+  bus.Subscribe<VisionDetections>([&](const SensorStamp&, const VisionDetections& d) { seen.push_back(d); });
+  for (long k = 0; k < 4; ++k) {
+    CameraFrame f;
+    f.index = k;
+    f.frame.rgb = rgb;
+    bus.Publish(SensorStamp{0.1 * k, "r1/camera", "camera", "r1"}, f);
+    SensorOutputs out(bus, {0.1 * k, vision.name(), vision.kind(), vision.robot()});
+    vision.Update(nullptr, nullptr, 0.1 * k, out);
+  }
+  ASSERT_EQ(seen.size(), 4u);
+  auto count = [](const VisionDetections& d, const std::string& cls) {
+    return std::count_if(d.detections.begin(), d.detections.end(),
+                         [&](const VisionDetection& v) { return v.cls == cls; });
+  };
+  const long each = count(seen[0], "face_frontal");
+  ASSERT_GT(each, 0);
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(count(seen[k], "face_frontal"), each) << k;
+    EXPECT_EQ(count(seen[k], "again"), k % 2 == 0 ? each : 0) << k;
+    EXPECT_EQ(seen[k].skipped, k % 2 == 0 ? std::vector<std::string>{} : std::vector<std::string>{"again"});
+  }
+  EXPECT_EQ(ToJson(seen[1])["skipped"], nlohmann::ordered_json::array({"again"}));
+  EXPECT_FALSE(ToJson(seen[0]).contains("skipped"));
+  // Read from a scenario, and refused out of its range at the value.
+  EXPECT_EQ(Parse("{cascades: [{class: chair, every: 3}]}").cascades[0].every, 3);
+  EXPECT_EQ(ErrorOf("{cascades: [{class: chair, every: 0}]}").rfind("dir/s.yaml:1:", 0), 0u)
+      << ErrorOf("{cascades: [{class: chair, every: 0}]}");
+}
+
 // With the skin check on, the sensor publishes exactly the prefiltered detections whose box
 // centre is skin-coloured (SkinGate::Passes on the frame) and counts the rest; the grey
 // face's windows are never scanned, and on a frame with no chroma at all nothing is found.
@@ -193,12 +246,7 @@ TEST(VisionSensorTest, TheSkinCheckDropsDetectionsWhoseBoxIsNotSkinColoured) {
   // Two painted faces on mid grey: the left one in colour, the right one in its own grey
   // levels (a face the cascade sees the same, with no chroma).
   cv::Mat rgb(300, 400, CV_8UC3, cv::Scalar(120, 120, 120));
-  Rng rng = Rng::Derive(3, "face", 0);
-  const cv::Mat tex = scenes::PaintFaceTexture(scenes::RandomFaceStyle(rng), 128);
-  cv::Mat face;
-  cv::resize(tex(cv::Rect(tex.cols / 3, tex.rows / 6, tex.cols / 3, tex.rows * 2 / 3)), face,
-             cv::Size(90, 90), 0, 0, cv::INTER_AREA);
-  cv::cvtColor(face, face, cv::COLOR_BGR2RGB);
+  const cv::Mat face = PaintedFace();
   face.copyTo(rgb(cv::Rect(40, 100, 90, 90)));
   cv::Mat face_grey;
   cv::cvtColor(face, face_grey, cv::COLOR_RGB2GRAY);
