@@ -72,9 +72,11 @@ void ParseFilters(const YamlReader& c, const YAML::Node& n, FilterOptions* f) {
     for (const auto& kv : x) {
       const std::string k = kv.first.as<std::string>();
       const int ci = ClassIndex(k);
-      c.Require(ci >= 0 && ClassTable()[ci].source == ClassSource::kHeadUpright, kv.first,
+      c.Require(ci >= 0 && (ClassTable()[ci].source == ClassSource::kHeadUpright ||
+                            ClassTable()[ci].source == ClassSource::kHeadLying),
+                kv.first,
                 "filters.yaw_bins: '" + k +
-                    "' is not a face class with a yaw bin (face_frontal, face_left, face_right)");
+                    "' is not a face class (face_frontal, face_left, face_right, face_lying)");
       const auto r = c.Range(kv.second, "filters.yaw_bins." + k);
       c.Require(r.first >= -180 && r.second <= 180, kv.second,
                 "filters.yaw_bins." + k + ": bounds must lie in [-180, 180] degrees");
@@ -139,7 +141,10 @@ nlohmann::ordered_json DatasetConfig::ToJson() const {
                     {"max_attempts", viewpoint.max_attempts}};
   nlohmann::ordered_json bins = nlohmann::ordered_json::object();
   for (const auto& c : classes) {
-    if (ClassTable()[ClassIndex(c.name)].source == ClassSource::kHeadUpright) {
+    const ClassSource source = ClassTable()[ClassIndex(c.name)].source;
+    // Lying faces take any yaw unless a bin was set; only a set one is written.
+    if (source == ClassSource::kHeadUpright ||
+        (source == ClassSource::kHeadLying && filters.yaw_bins.count(c.name))) {
       const auto b = YawBin(c.name);
       bins[c.name] = {b.first, b.second};
     }

@@ -40,7 +40,11 @@ bool IsMemberOf(const ObjectLabel& o, const ClassSpec& spec, std::pair<double, d
       return head_tilt_deg <= kLyingTiltDeg && o.face_yaw_deg.has_value() &&
              *o.face_yaw_deg >= yaw_bin.first && *o.face_yaw_deg <= yaw_bin.second;
     case ClassSource::kHeadLying:
-      return head_tilt_deg > kLyingTiltDeg;
+      // Any yaw unless a bin narrows it (say to faces that show: filters.yaw_bins).
+      if (head_tilt_deg <= kLyingTiltDeg) return false;
+      if (yaw_bin.first <= -180 && yaw_bin.second >= 180) return true;
+      return o.face_yaw_deg.has_value() && *o.face_yaw_deg >= yaw_bin.first &&
+             *o.face_yaw_deg <= yaw_bin.second;
     default:
       return true;
   }

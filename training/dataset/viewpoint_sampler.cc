@@ -46,6 +46,7 @@ Target MakeTarget(const mjModel* m, const mjData* d, const LabelIndex& index,
   t.min_size_m = std::max((hi - lo).minCoeff(), 0.05 * t.size_m);
   const int b = m->geom_bodyid[geoms.front()];
   t.heading_rad = std::atan2(d->xmat[9 * b + 3], d->xmat[9 * b + 0]);
+  t.face_z = d->xmat[9 * b + 6];
   return t;
 }
 
@@ -97,8 +98,15 @@ std::optional<CameraSpec> SampleTargetView(const mjModel* m, const mjData* d,
   const double dist = std::max(fy * t.size_m / want_px, v.min_distance_m + 0.5 * t.size_m);
   // Bearing of the camera seen from the object.
   double bearing;
-  if (spec.source == ClassSource::kHeadUpright) {
-    const double margin = std::min(3.0, 0.25 * (yaw_bin.second - yaw_bin.first));
+  const double margin = std::min(3.0, 0.25 * (yaw_bin.second - yaw_bin.first));
+  const bool lying_bin = spec.source == ClassSource::kHeadLying &&
+                         (yaw_bin.first > -180 || yaw_bin.second < 180);
+  if (lying_bin && t.face_z < -0.5) {
+    // A face turned to the ground is seen from behind by any camera above the floor.
+    return std::nullopt;
+  }
+  if (spec.source == ClassSource::kHeadUpright || (lying_bin && std::abs(t.face_z) < 0.7)) {
+    // Upright faces, and lying faces that look sideways: the bearing decides the yaw.
     bearing = t.heading_rad + rng.Uniform(yaw_bin.first + margin, yaw_bin.second - margin) * kDeg;
   } else {
     bearing = rng.Uniform(-M_PI, M_PI);

@@ -29,6 +29,7 @@ struct Target {
   double size_m = 0;                       ///< largest side of its bounds, metres
   double min_size_m = 0;                   ///< smallest side (at least 5% of size_m), metres
   double heading_rad = 0;                  ///< heads: heading of the face (+x of the head body)
+  double face_z = 0;                       ///< heads: world z of the face's direction (+x)
 };
 
 /// The objects of class `spec` in the scene (positions from `d`).

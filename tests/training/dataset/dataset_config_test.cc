@@ -63,9 +63,28 @@ TEST(DatasetConfigTest, DefaultsAndOverrides) {
   EXPECT_EQ(c.YawBin("face_left"), std::make_pair(50.0, 130.0));
   EXPECT_EQ(c.YawBin("face_frontal"), std::make_pair(-20.0, 20.0));
   EXPECT_EQ(c.YawBin("face_right"), std::make_pair(-120.0, -60.0));
+  EXPECT_EQ(c.YawBin("face_lying"), std::make_pair(-180.0, 180.0));
   // ToJson/FromJson round trip gives the same bytes.
   const DatasetConfig d = DatasetConfig::FromJson(nlohmann::json::parse(c.ToJson().dump()), "j");
   EXPECT_EQ(d.ToJson().dump(), c.ToJson().dump());
+}
+
+TEST(DatasetConfigTest, LyingFacesTakeAYawBinWrittenOnlyWhenSet) {
+  const DatasetConfig any =
+      ParseDatasetConfig("worlds: [office]\nclasses:\n  face_lying: {positives: 3}\n", "x.yaml", ".");
+  EXPECT_FALSE(any.ToJson()["filters"]["yaw_bins"].contains("face_lying"));
+  const DatasetConfig c = ParseDatasetConfig(
+      "worlds: [office]\nclasses:\n  face_lying: {positives: 3}\nfilters:\n  yaw_bins:\n    "
+      "face_lying: [-90, 90]\n",
+      "x.yaml", ".");
+  EXPECT_EQ(c.YawBin("face_lying"), std::make_pair(-90.0, 90.0));
+  const DatasetConfig d = DatasetConfig::FromJson(nlohmann::json::parse(c.ToJson().dump()), "j");
+  EXPECT_EQ(d.YawBin("face_lying"), std::make_pair(-90.0, 90.0));
+  EXPECT_EQ(d.ToJson().dump(), c.ToJson().dump());
+  // Classes that are not faces still take no bin.
+  EXPECT_THAT(ErrorOf("worlds: [office]\nclasses: {chair: {positives: 1}}\nfilters:\n  yaw_bins:\n"
+                      "    hand: [0, 10]\n"),
+              HasSubstr("bad.yaml:5:5: filters.yaw_bins: 'hand' is not a face class"));
 }
 
 TEST(DatasetConfigTest, ErrorsNameFileLineColumnAndValue) {

@@ -35,6 +35,17 @@ TEST(SampleFiltersTest, YawBinsAndLying) {
   EXPECT_FALSE(member(40, "face_frontal", 0));
   EXPECT_TRUE(member(40, "face_lying", 46));
   EXPECT_FALSE(member(40, "face_lying", 44));
+  EXPECT_TRUE(member(175, "face_lying", 90));  // any yaw by default: the back of the head too
+  // A bin narrows lying faces to those that show; a head with no yaw is then outside it.
+  cfg.filters.yaw_bins["face_lying"] = {-90, 90};
+  EXPECT_TRUE(member(90, "face_lying", 90));
+  EXPECT_FALSE(member(90.5, "face_lying", 90));
+  EXPECT_FALSE(member(-175, "face_lying", 90));
+  EXPECT_FALSE(member(0, "face_lying", 45));
+  ObjectLabel no_yaw = Head(0);
+  no_yaw.face_yaw_deg.reset();
+  EXPECT_FALSE(IsMemberOf(no_yaw, Spec("face_lying"), cfg.YawBin("face_lying"), 90));
+  EXPECT_TRUE(IsMemberOf(no_yaw, Spec("face_lying"), {-180, 180}, 90));
   // Parts and instances.
   ObjectLabel hand = Head(0);
   hand.part = "hand_left";

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "sim/labels.h"
 #include "sim/model.h"
 #include "tests/training/dataset/training_test_scene.h"
@@ -41,6 +44,50 @@ TEST(ViewpointSamplerTest, FaceClassesAimOnlyAtHeadsOfTheirPosture) {
   ASSERT_EQ(chair.size(), 1u);
   EXPECT_NEAR(chair[0].size_m, 1.02, 0.01);
   EXPECT_NEAR(chair[0].hi_W.z() - chair[0].lo_W.z(), 1.02, 0.01);
+}
+
+TEST(ViewpointSamplerTest, ALyingFaceBinSkipsFacesToTheGroundAndAimsAtSidewaysOnes) {
+  Room r;
+  const auto lying = r.TargetsOf("face_lying");
+  ASSERT_EQ(lying.size(), 1u);
+  // victim:2's head is pitched by -90 degrees about y: its face (+x) looks straight up.
+  EXPECT_NEAR(lying[0].face_z, 1.0, 1e-9);
+  SceneInstance scene;
+  scene.is_free = [](double, double, double) { return true; };
+  DatasetConfig cfg;
+  const ClassSpec& spec = ClassTable()[ClassIndex("face_lying")];
+  auto views = [&](const Target& t, std::pair<double, double> bin, std::vector<double>* bearings) {
+    Rng rng(5);
+    int n = 0;
+    for (int i = 0; i < 200; ++i) {
+      const auto cam = SampleTargetView(r.m.get(), r.d.get(), scene, t, spec, bin, cfg, rng);
+      if (!cam) continue;
+      ++n;
+      if (bearings) {
+        const Eigen::Vector3d v = cam->p_WC - t.centre_W;
+        bearings->push_back(std::atan2(v.y(), v.x()) * 180 / M_PI);
+      }
+    }
+    return n;
+  };
+  // A face turned to the ground: never drawn with a bin, drawn without one.
+  Target down = lying[0];
+  down.face_z = -0.9;
+  EXPECT_EQ(views(down, {-90, 90}, nullptr), 0);
+  EXPECT_GT(views(down, {-180, 180}, nullptr), 0);
+  // A face looking sideways (heading 0, along +x): the camera stands inside the bin.
+  Target side = lying[0];
+  side.face_z = 0;
+  side.heading_rad = 0;
+  std::vector<double> bearings;
+  ASSERT_GT(views(side, {-20, 20}, &bearings), 0);
+  for (double b : bearings) EXPECT_LE(std::abs(b), 20.0) << b;
+  // Without a bin the bearing is anywhere.
+  bearings.clear();
+  views(side, {-180, 180}, &bearings);
+  double widest = 0;
+  for (double b : bearings) widest = std::max(widest, std::abs(b));
+  EXPECT_GT(widest, 90.0);
 }
 
 TEST(ViewpointSamplerTest, NegativesThatShowTheirClassAreRefusedBeforeRendering) {
