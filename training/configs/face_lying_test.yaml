@@ -1,5 +1,5 @@
 # A face_lying classifier (test set), which the dissertation did not have (its cascades
-# missed every lying victim): heads tilted more than 45 deg from upright, any yaw; sizes as
+# missed every lying victim): heads tilted more than 45 deg from upright whose face shows (|yaw| <= 90 deg); sizes as
 # the frontal set's (300 positives, 800 negatives). 400x300 images from the test worlds.
 # Generate: mjrescue generate training/configs/face_lying_test.yaml --out data/face_lying_test
 name: face_lying_test
@@ -21,3 +21,5 @@ filters:
   min_box_px: 20
   min_visible_fraction: 0.9
   max_truncation: 0.0
+  # Lying faces that show (as the train set): not the back of the head.
+  yaw_bins: {face_lying: [-90, 90]}

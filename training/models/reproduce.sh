@@ -49,9 +49,11 @@ case "$cls" in
   face_right) count=2000 pos=4000 neg=4000 ship=18 tcls=face_left
     opts="--mirrored-data $work/face_right_train --mirrored-class face_right $profile"
     refs="$stock/haarcascades/haarcascade_profileface.xml:mirror $stock/haarcascades/haarcascade_profileface.xml" ;;
-  # Lying heads: body negatives and cameras up to 1.6 m as for the upright faces, depth-2
-  # trees (stumps stall after 14 stages).
-  face_lying) count=2000 pos=4000 neg=4000
+  # Lying heads whose face shows (the config's yaw bin: lying on the back or the side, not
+  # the back of the head): body negatives and cameras up to 1.6 m as for the upright faces,
+  # depth-2 trees (stumps stall after 14 stages), a train set of 3000 positive images at
+  # four a scene (1526 distinct lying faces).
+  face_lying) count=3000 pos=4000 neg=4000
     opts="--mode ALL $jitter --negatives-from-positives --max-depth 2" refs="" ;;
   # Hands: depth-2 trees, body negatives, and part negatives (windows on the hand whose IoU
   # with its box is below 0.4: the forearm it ends); 22 stages, the depth of highest AP50 on
