@@ -11,6 +11,7 @@ add_executable(mjrescue
   eval_command.cc
   cascade_command.cc
   range_sweep_command.cc
+  corrupt_command.cc
 )
 target_compile_options(mjrescue PRIVATE ${MJRESCUE_WARNINGS})
 mjrescue_module_headers(mjrescue apps)

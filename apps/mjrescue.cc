@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apps/cascade_command.h"
+#include "apps/corrupt_command.h"
 #include "apps/dataset_command.h"
 #include "apps/detect_command.h"
 #include "apps/eval_command.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
       mjr::app::AddRunCommand(app),     mjr::app::AddTrainCommand(app),
       mjr::app::AddDetectCommand(app),  mjr::app::AddEvalCommand(app),
       mjr::app::AddCascadeCommand(app), mjr::app::AddRangeSweepCommand(app),
+      mjr::app::AddCorruptCommand(app),
   };
   try {
     app.parse(argc, argv);

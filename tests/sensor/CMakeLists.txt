@@ -6,3 +6,5 @@ mjrescue_test(sensor cascade_test LIBS mjrescue_sensor opencv_objdetect opencv_i
 mjrescue_test(sensor cascade_detector_test LIBS mjrescue_sensor opencv_objdetect opencv_imgcodecs opencv_imgproc TBB::tbb)
 mjrescue_test(sensor vision_sensor_test LIBS mjrescue_sensor opencv_imgproc)
 mjrescue_test(sensor skin_test LIBS mjrescue_sensor opencv_imgproc)
+mjrescue_test(sensor corruption_test LIBS mjrescue_sensor opencv_imgproc opencv_imgcodecs)
+mjrescue_test(sensor corruption_pipeline_test LIBS mjrescue_sensor)
