@@ -86,6 +86,7 @@ ScenarioRun::ScenarioRun(scenes::MjcfDocument doc, RunSetup setup, RunOptions op
     context.frames_dir = options_.frames_dir;
     context.bus = &loop_->bus();
     context.settings = &setup_.sensors;
+    context.corruptions = &setup_.corruptions;
     for (const std::string& type : sensor::MountedSensors(rc, setup_.sensors)) {
       std::unique_ptr<Sensor> s =
           sensor::FindSensorType(type)->mount(context, setup_.sensors.Options(type));
@@ -172,15 +173,18 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
         robots.back()[entry->first] = entry->second;
     }
   }
-  log.Write({{"type", "header"},
-             {"format", "mjrescue-run-log/1"},
-             {"scenario", setup_.scenario_file},
-             {"world", setup_.world},
-             {"seed", setup_.seed},
-             {"time_step_s", options_.time_step_s},
-             {"duration_s", setup_.duration_s},
-             {"render", options_.render},
-             {"robots", robots}});
+  nlohmann::ordered_json header = {{"type", "header"},
+                                   {"format", "mjrescue-run-log/1"},
+                                   {"scenario", setup_.scenario_file},
+                                   {"world", setup_.world},
+                                   {"seed", setup_.seed},
+                                   {"time_step_s", options_.time_step_s},
+                                   {"duration_s", setup_.duration_s},
+                                   {"render", options_.render},
+                                   {"robots", robots}};
+  // The camera corruptions, when a scenario has any (logs of the others stay as they were).
+  if (!setup_.corruptions.stages().empty()) header["corruptions"] = setup_.corruptions.ToJson();
+  log.Write(header);
 
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome;
@@ -286,6 +290,7 @@ RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* s
   {
     const YamlReader reader = YamlReader::Throwing<scenes::ScenarioError>(scenario.file);
     setup.mapping = MappingOptions::FromYaml(reader, scenario.mapping);
+    setup.corruptions = sensor::CorruptionPipeline::FromYaml(reader, scenario.corruptions);
     setup.mapping_where = scenario.mapping ? reader.Where(scenario.mapping) : scenario.file;
   }
   if (request.camera_labels && setup.sensors.Has("camera")) {

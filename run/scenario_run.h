@@ -37,6 +37,7 @@ struct RunSetup {
   double duration_s = 60;     ///< simulated seconds
   std::vector<scenes::RobotConfig> robots;
   sensor::SensorSettings sensors;
+  sensor::CorruptionPipeline corruptions;  ///< the scenario's `corruptions:` (camera images)
   MappingOptions mapping;     ///< the scenario's `mapping:` section
   std::string mapping_where;  ///< "file:line:column" of that section, for messages
 };

@@ -56,6 +56,10 @@ CameraOptions CameraOptions::FromYaml(const YamlReader& reader, const YAML::Node
   return o;
 }
 
+uint64_t CameraCorruptionSeed(uint64_t run_seed, const std::string& robot, bool view) {
+  return Rng::Derive(run_seed, (view ? "corruption-vision:" : "corruption:") + robot).NextU64();
+}
+
 SensorType CameraSensorType() {
   SensorType t = SensorTypeFor<CameraOptions>(
       "camera", [](const MountContext& c, const CameraOptions& o) -> std::unique_ptr<Sensor> {
@@ -67,6 +71,7 @@ SensorType CameraSensorType() {
         }
         out.save_dir = c.frames_dir / c.config->name;
         out.seed = c.seed;
+        if (c.corruptions) out.corruptions = *c.corruptions;
         const scenes::RobotCameraConfig& cam = c.config->camera;
         return std::make_unique<CameraSensor>(
             c.model, RobotNames::Camera(c.config->name), c.config->name, cam, o,
@@ -118,13 +123,22 @@ void CameraSensor::Update(const mjModel* m, const mjData* d, double t_s, SensorO
   spec.name = camera_;
   spec.fovy_deg = fovy_deg_;
   mjData* dm = const_cast<mjData*>(d);
-  const unsigned channels = labeller_ ? kRenderAll : kRenderRgb;
+  const bool corrupt = !output_.corruptions.empty();
+  unsigned channels = labeller_ ? kRenderAll : kRenderRgb;
+  if (corrupt && output_.corruptions.needs_depth()) channels |= kRenderDepth;
   CameraFrame f;
   f.index = frames_++;
   f.frame = renderer_->Render(dm, spec, channels);
   Rng noise = Rng::Derive(output_.seed, "exposure:" + robot_, static_cast<uint64_t>(f.index));
   f.frame.rgb = f.frame.rgb.clone();  // the renderer may reuse its buffer
   f.exposure = ApplyExposure(f.frame.rgb, config_.exposure, noise);
+  if (corrupt) {
+    // Dust, noise and the rest as the lens and the sensor see them: every consumer of the
+    // frame (vision, saved frames) gets the corrupted image; labels stay exact.
+    f.frame.rgb = output_.corruptions.ApplyRgb(f.frame.rgb, &f.frame.depth_m,
+                                               CameraCorruptionSeed(output_.seed, robot_),
+                                               static_cast<uint64_t>(f.index));
+  }
   if (labeller_) {
     f.labels = labeller_->Label(d, f.frame, *renderer_);
     if (output_.save_every > 0 && f.index % output_.save_every == 0) {

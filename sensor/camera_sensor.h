@@ -11,6 +11,7 @@
 #include <string>
 
 #include "scenes/robots_config.h"
+#include "sensor/corruption_pipeline.h"
 #include "sensor/exposure.h"
 #include "sensor/sensor_registry.h"
 #include "sim/labels.h"
@@ -52,7 +53,14 @@ struct CameraOutputOptions {
   int save_every = 0;              ///< save every Nth frame (0 = none); needs labels
   std::filesystem::path save_dir;  ///< frames go to save_dir/<frame index, 6 digits>/
   uint64_t seed = 0;  ///< run seed: frame k's sensor noise is Rng::Derive(seed, "exposure:<robot>", k)
+  /// Applied to each frame's RGB image after exposure, with the frame's depth; frame k of
+  /// robot r draws from the pipeline's streams for seed CameraCorruptionSeed(seed, r), index k.
+  CorruptionPipeline corruptions;
 };
+
+/// The seed a robot camera's corruption streams derive from (the second view of the vision
+/// sensor uses `view` = true, so its draws differ from the camera's).
+uint64_t CameraCorruptionSeed(uint64_t run_seed, const std::string& robot, bool view = false);
 
 /// Renders one robot camera. Needs a current OpenGL context (EglContext) for its whole
 /// life. Non-copyable (owns its Renderer).

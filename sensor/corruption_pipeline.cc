@@ -4,6 +4,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "common/yaml_reader.h"
 
 namespace mjr::sensor {
@@ -168,6 +170,21 @@ cv::Mat CorruptionPipeline::Apply(const cv::Mat& image, const cv::Mat* depth_m, 
       throw std::invalid_argument(StageLabel(s, i) + ": " + e.what());
     }
   }
+  return out;
+}
+
+bool CorruptionPipeline::empty() const {
+  return std::all_of(stages_.begin(), stages_.end(),
+                     [](const CorruptionStage& s) { return s.off(); });
+}
+
+cv::Mat CorruptionPipeline::ApplyRgb(const cv::Mat& rgb, const cv::Mat* depth_m, uint64_t seed,
+                                     uint64_t index) const {
+  if (rgb.type() != CV_8UC3) return Apply(rgb, depth_m, seed, index);  // Apply() names it
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::Mat out = Apply(bgr, depth_m, seed, index);
+  cv::cvtColor(out, out, cv::COLOR_BGR2RGB);
   return out;
 }
 

@@ -72,6 +72,8 @@ class CorruptionPipeline {
   static CorruptionPipeline Load(const std::filesystem::path& file);
 
   const std::vector<CorruptionStage>& stages() const { return stages_; }
+  /// True when no stage is on: Apply() would only copy.
+  bool empty() const;
   /// True when some stage that is on needs the metric depth image.
   bool needs_depth() const;
 
@@ -82,6 +84,9 @@ class CorruptionPipeline {
   /// metres, the image's size) is needed when needs_depth(). Throws std::invalid_argument
   /// naming the stage (its file:line:column when read from YAML) and the problem.
   cv::Mat Apply(const cv::Mat& image, const cv::Mat* depth_m, uint64_t seed, uint64_t index) const;
+  /// Apply() on an image whose channels are R, G, B (the renderer's order): the same
+  /// result as Apply() on its BGR copy, returned as R, G, B.
+  cv::Mat ApplyRgb(const cv::Mat& rgb, const cv::Mat* depth_m, uint64_t seed, uint64_t index) const;
 
   /// [{name, severity (when given), the parameters it runs with}, ...]
   nlohmann::ordered_json ToJson() const;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "scenes/robots_config.h"
+#include "sensor/corruption_pipeline.h"
 #include "sim/robot.h"
 #include "sim/sensor.h"
 
@@ -50,6 +51,9 @@ struct MountContext {
   /// vision sensor on camera frames); subscribe at mount.
   SensorBus* bus = nullptr;
   const SensorSettings* settings = nullptr;  ///< the run's `sensors:` section
+  /// The scenario's `corruptions:`: what every camera image goes through after exposure
+  /// (null or empty = none). The VictimSensor's and the laser's rays never see it.
+  const CorruptionPipeline* corruptions = nullptr;
 };
 
 /// Receives one log record of a published value: its payload and native text ("" = none).

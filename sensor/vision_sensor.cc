@@ -256,6 +256,7 @@ SensorType VisionSensorType() {
         view.shadows = camera_options.shadows;
         view.exposure = camera_options.exposure;
         view.seed = c.seed;
+        if (c.corruptions) view.corruptions = *c.corruptions;
         return std::make_unique<VisionSensor>(*c.bus, c.config->name, period, o, view);
       });
   t.subscribe_log = [](SensorBus& bus, const SensorLogSink& sink) {
@@ -397,10 +398,18 @@ void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOut
     CameraSpec spec;
     spec.name = view_->camera;
     spec.fovy_deg = view_->fovy_deg;
-    Frame f = renderer_->Render(const_cast<mjData*>(d), spec, kRenderRgb);
+    const bool corrupt = !view_->corruptions.empty();
+    const bool depth = corrupt && view_->corruptions.needs_depth();
+    Frame f = renderer_->Render(const_cast<mjData*>(d), spec,
+                                depth ? (kRenderRgb | kRenderDepth) : kRenderRgb);
     p.rgb = f.rgb.clone();
     Rng noise = Rng::Derive(view_->seed, "exposure-vision:" + robot_, static_cast<uint64_t>(p.index));
     ApplyExposure(p.rgb, view_->exposure, noise);
+    if (corrupt) {
+      p.rgb = view_->corruptions.ApplyRgb(p.rgb, &f.depth_m,
+                                          CameraCorruptionSeed(view_->seed, robot_, true),
+                                          static_cast<uint64_t>(p.index));
+    }
   }
   VisionDetections v;
   v.frame = p.index;

@@ -43,6 +43,7 @@
 #include <opencv2/core.hpp>
 
 #include "sensor/cascade_detector.h"
+#include "sensor/corruption_pipeline.h"
 #include "sensor/exposure.h"
 #include "sensor/skin.h"
 #include "sensor/sensor_registry.h"
@@ -140,6 +141,9 @@ struct VisionView {
   bool shadows = false;
   ExposureOptions exposure;
   uint64_t seed = 0;      ///< frame k's noise: Rng::Derive(seed, "exposure-vision:<robot>", k)
+  /// The camera's corruptions, applied after exposure (CameraCorruptionSeed(seed, robot,
+  /// true) and the frame index seed their streams).
+  CorruptionPipeline corruptions;
 };
 
 /// The vision sensor's cascades, loaded once, run on a frame as the sensor runs them (side by

@@ -77,6 +77,22 @@ TEST(RunCommandTest, MalformedRobotsFailWithFileAndLineAndNoOutput) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+TEST(RunCommandTest, AnUnknownCorruptionFailsWithFileAndLineAndNoOutput) {
+  testing::TempDir dir;
+  const auto yaml = dir / "dusty.yaml";
+  {
+    std::ofstream f(yaml);
+    f << "world: office\nseed: 1\nrobots:\n  - name: r1\n    start: {x: 0, y: 0}\n"
+         "corruptions:\n  - {name: depth_haze, visibility_m: 15}\n  - {name: dust_storm, "
+         "severity: 2}\n";
+  }
+  const auto r = testing::RunMjrescue("run " + yaml.string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find(yaml.string() + ":8:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dust_storm"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(RunCommandTest, InterruptStopsCleanlyWithAValidLog) {
   testing::TempDir dir;
   const std::string out = (dir / "out").string();

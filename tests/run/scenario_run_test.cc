@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <sstream>
@@ -305,6 +306,53 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
             testing::ReadFile(dir / "run0" / "objects.json"));
 }
 
+// The same victim in dust so thick that the camera shows only the airlight: the vision
+// sensor sees the dust and finds nothing, the VictimSensor's rays do not and report it.
+TEST(ScenarioRunTest, DustBlindsTheVisionSensorAndNotTheVictimSensor) {
+  auto& gl = testing::Gl();
+  (void)gl;
+  scenes::MjcfDocument doc = Floor();
+  Rng rng = Rng::Derive(3, "vision_run_test");
+  scenes::AssetOptions vo;
+  vo.variant = "sitting";
+  Body victim = scenes::MakeVictim(doc, "1", rng, vo);
+  victim.Place({2.2, 0, 0}, M_PI);
+  doc.worldbody.children.push_back(victim);
+  RunSetup s = OneRobotSetup(4, 2.0);
+  s.robots[0].pan_tilt.keys = {{0, 0, 12}};
+  s.sensors.Set("camera", sensor::CameraOptions{});
+  sensor::VisionOptions vision;
+  vision.every_n = 2;
+  vision.cascades = {{"face_frontal", sensor::ShippedCascadeFile("face_frontal"), {}, {}, {}}};
+  s.sensors.Set("vision", vision);
+  s.sensors.Set("victim_sensor", sensor::VictimSensorOptions{});
+  RunOptions o;
+  o.render = true;
+  testing::TempDir dir;
+  for (const bool dust : {false, true}) {
+    RunSetup run_setup = s;
+    if (dust) {
+      run_setup.corruptions =
+          sensor::CorruptionPipeline::Parse("- {name: depth_haze, visibility_m: 0.01}\n", "x.yaml");
+    }
+    const auto out = dir / (dust ? "dust" : "clear");
+    ScenarioRun run(doc, run_setup, o);
+    run.Run(out);
+    int detections = 0, parts = 0;
+    for (const auto& j : Lines(testing::ReadFile(out / "log.jsonl"))) {
+      if (j["type"] != "sensor") continue;
+      if (j["kind"] == "vision") detections += static_cast<int>(j["data"]["detections"].size());
+      if (j["kind"] == "victim_sensor") parts += static_cast<int>(j["data"].value("parts", nlohmann::json::array()).size());
+    }
+    if (dust) {
+      EXPECT_EQ(detections, 0);
+    } else {
+      EXPECT_GT(detections, 0);
+    }
+    EXPECT_GT(parts, 0) << (dust ? "dust" : "clear");
+  }
+}
+
 // A USARSim false-alarm volume 3 m ahead of a robot that stands still: the VictimSensor
 // reports it (at d = 3 m, R = 6 m a hit is reported when |d t| > sigma R / 3, t ~ N(0, sigma):
 // P(|z| > R / 3d) = P(|z| > 0.67) = 0.50 per phase, so about 15 of 30 phases in 6 s) and
@@ -361,6 +409,54 @@ TEST(ScenarioRunTest, FalseAlarmVolumesAreForTheVictimSensorOnly) {
     EXPECT_TRUE(std::filesystem::exists(dir / "run" / t["crop"].get<std::string>()));
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "run" / "map.png"));
+}
+
+// The scenario's corruptions reach every camera image after exposure, and only the image:
+// haze with a visibility of 1 cm leaves nothing but the airlight (the frame's depth is at
+// least the 5 cm near plane, so the transmission is below e^-19), while the labels, which
+// come from the geometry, still show the victim.
+TEST(ScenarioRunTest, CorruptionsReachTheCameraImageAndNotTheLabels) {
+  auto& gl = testing::Gl();
+  (void)gl;
+  RunOptions o;
+  o.render = true;
+  o.save_every = 1;
+  testing::TempDir dir;
+  o.frames_dir = dir / "out" / "frames";
+  RunSetup s = TwoRobotSetup(0.2);
+  s.corruptions = sensor::CorruptionPipeline::Parse(
+      "- {name: depth_haze, visibility_m: 0.01, airlight: [40, 90, 200]}\n", "inline.yaml");
+  ScenarioRun run(Doc(), s, o);
+  run.Run(dir / "out");
+  int frames = 0;
+  for (const char* robot : {"a", "b"}) {
+    for (const char* f : {"000000", "000001", "000002"}) {
+      const cv::Mat rgb = cv::imread((dir / "out" / "frames" / robot / f / "rgb.png").string());
+      ASSERT_EQ(rgb.type(), CV_8UC3);
+      double lo[3], hi[3];
+      std::vector<cv::Mat> ch;
+      cv::split(rgb, ch);
+      for (int c = 0; c < 3; ++c) cv::minMaxLoc(ch[c], &lo[c], &hi[c]);
+      // Read back as B, G, R: the airlight [40, 90, 200] everywhere.
+      EXPECT_EQ(lo[0], 40);
+      EXPECT_EQ(hi[0], 40);
+      EXPECT_EQ(lo[1], 90);
+      EXPECT_EQ(hi[1], 90);
+      EXPECT_EQ(lo[2], 200);
+      EXPECT_EQ(hi[2], 200);
+      ++frames;
+    }
+  }
+  EXPECT_EQ(frames, 6);
+  const auto lines = Lines(testing::ReadFile(dir / "out" / "log.jsonl"));
+  ASSERT_TRUE(lines.front().contains("corruptions"));
+  EXPECT_EQ(lines.front()["corruptions"][0]["name"], "depth_haze");
+  bool head = false;
+  for (const auto& j : lines) {
+    if (j["type"] != "sensor" || j["kind"] != "camera" || j["robot"] != "a") continue;
+    for (const auto& obj : j["data"]["objects"]) head = head || obj.value("part", "") == "head";
+  }
+  EXPECT_TRUE(head);
 }
 
 TEST(ScenarioRunTest, BadPathThrowsBeforeAnyOutput) {
