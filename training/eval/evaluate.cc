@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "sensor/cascade.h"
+#include "sensor/corruption.h"
 #include "training/dataset/classes.h"
 #include "training/dataset/image_record.h"
 #include "training/dataset/training_box.h"
@@ -309,6 +310,102 @@ std::string SummaryTable(const std::vector<EvalResult>& results) {
                   r.report.name.c_str(), s.images, s.positives, 100 * s.recall,
                   100 * s.false_share, s.fppi, s.precision, s.ap50, r.report.ms_per_image);
     out += line;
+  }
+  return out;
+}
+
+std::pair<double, double> PerformanceUnderCorruption(const std::vector<RobustnessCell>& cells,
+                                                     double clean_ap50) {
+  if (cells.empty()) return {0.0, 0.0};
+  double sum = 0;
+  for (const RobustnessCell& c : cells) sum += c.summary.ap50;
+  const double mpc = sum / static_cast<double>(cells.size());
+  return {mpc, clean_ap50 > 0 ? mpc / clean_ap50 : 0.0};
+}
+
+std::vector<RobustnessReport> EvaluateRobustness(const RobustnessRequest& rq,
+                                                 const std::function<void(long, long)>& progress) {
+  const EvalRequest& e = rq.eval;
+  e.detect.Validate();
+  if (e.cascades.empty()) throw std::invalid_argument("eval: give at least one --cascade");
+  if (rq.corruptions.empty()) throw std::invalid_argument("eval: no corruption to score");
+  for (const std::string& c : rq.corruptions) {
+    if (sensor::FindCorruption(c).needs_depth) {
+      throw std::invalid_argument("eval: corruption '" + c +
+                                  "' needs the depth image, which a dataset does not hold");
+    }
+  }
+  for (int s : rq.severities) {
+    if (s < 1 || s > sensor::kMaxSeverity) {
+      throw std::invalid_argument("eval: severity " + std::to_string(s) + " outside 1..5");
+    }
+  }
+  std::vector<std::string> files;
+  const std::vector<ImageResult> truth = LoadTruth(e.data, e.cls, &files);
+  std::vector<cv::Mat> bgr(files.size());
+  for (size_t i = 0; i < files.size(); ++i) {
+    bgr[i] = cv::imread(files[i], cv::IMREAD_COLOR);
+    if (bgr[i].empty()) throw std::runtime_error(files[i] + ": cannot read the image");
+  }
+  e.skin.Validate();
+  const bool skin = e.skin.AppliesTo(e.cls);
+  // Jobs: the clean images, then each corruption at each severity.
+  std::vector<std::pair<std::string, int>> jobs = {{"clean", 0}};
+  for (const std::string& c : rq.corruptions)
+    for (int s : rq.severities) jobs.emplace_back(c, s);
+  const long total = static_cast<long>(jobs.size() * e.cascades.size() * files.size());
+  std::atomic<long> done{0};
+  std::mutex progress_mutex;
+  std::vector<RobustnessReport> out;
+  for (const EvalCascade& spec : e.cascades) {
+    const sensor::CascadeModel model = sensor::LoadCascade(spec.file);
+    const sensor::CascadeDetector detector(model);
+    RobustnessReport rep;
+    rep.cascade = spec.name;
+    rep.cls = e.cls;
+    for (const auto& [name, severity] : jobs) {
+      std::vector<ImageResult> results = truth;
+      cv::parallel_for_(cv::Range(0, static_cast<int>(files.size())), [&](const cv::Range& range) {
+        for (int i = range.start; i < range.end; ++i) {
+          cv::Mat image = bgr[i];
+          if (severity > 0) {
+            Rng rng = Rng::Derive(rq.seed, "eval/" + name + "/" + std::to_string(severity),
+                                  static_cast<uint64_t>(i));
+            image = sensor::Corrupt(name, image, severity, rng);
+          }
+          if (spec.mirror) cv::flip(image, image, 1);
+          cv::Mat grey, rgb;
+          cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+          sensor::WindowMask mask;
+          if (skin) {
+            cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
+            mask = e.skin.Prefilter(rgb);
+          }
+          std::vector<sensor::Detection> dets =
+              detector.DetectScored(grey, e.detect, nullptr, skin ? &mask : nullptr);
+          if (skin) {
+            std::erase_if(dets, [&](const sensor::Detection& d) {
+              return !e.skin.Passes(rgb, e.cls, d.box);
+            });
+          }
+          results[i].dets = ToScored(dets, spec.mirror, grey.cols);
+          results[i].match = MatchImage(results[i].truth, results[i].dets, e.min_iou);
+          const long n = ++done;
+          if (progress) {
+            std::lock_guard<std::mutex> lock(progress_mutex);
+            progress(n, total);
+          }
+        }
+      });
+      const Summary s = Summarise(results);
+      if (severity == 0) {
+        rep.clean = s;
+      } else {
+        rep.cells.push_back({name, severity, s});
+      }
+    }
+    std::tie(rep.mpc, rep.rpc) = PerformanceUnderCorruption(rep.cells, rep.clean.ap50);
+    out.push_back(std::move(rep));
   }
   return out;
 }

@@ -66,6 +66,28 @@ std::vector<ImageResult> LoadTruth(const std::filesystem::path& data, const std:
 std::vector<EvalResult> Evaluate(const EvalRequest& request,
                                  const std::function<void(int, int, int)>& progress = {});
 
+/// Robustness to image corruptions (sensor/corruption.h), as Michaelis et al. measure it
+/// for detectors (COCO-C): every cascade scored on every image corrupted by each
+/// corruption at each severity, the mean of AP50 over them (mPC) and its ratio to the clean
+/// AP50 (rPC). Image i of corruption c at severity s is corrupted from the stream
+/// Rng::Derive(seed, "eval/<c>/<s>", i), so a report is reproducible to the byte.
+struct RobustnessRequest {
+  EvalRequest eval;                      ///< data, class, cascades, detection, skin check
+  std::vector<std::string> corruptions;  ///< names of sensor::CorruptionNames() (no depth_haze)
+  std::vector<int> severities = {1, 2, 3, 4, 5};
+  uint64_t seed = 1;
+};
+
+/// mPC and rPC from the cells and the clean AP50: the mean of the cells' AP50 and its
+/// ratio to the clean one (0 when that is 0).
+std::pair<double, double> PerformanceUnderCorruption(const std::vector<RobustnessCell>& cells,
+                                                     double clean_ap50);
+
+/// Scores the request. Throws std::invalid_argument naming an unknown corruption, one that
+/// needs depth (datasets hold no depth image) or a severity outside 1..5.
+std::vector<RobustnessReport> EvaluateRobustness(
+    const RobustnessRequest& request, const std::function<void(long, long)>& progress = {});
+
 /// The one-line summary table (Markdown) of several results, as `mjrescue eval` prints.
 std::string SummaryTable(const std::vector<EvalResult>& results);
 

@@ -529,8 +529,102 @@ nlohmann::ordered_json MetricsJson(const CascadeReport& r) {
   return j;
 }
 
+std::vector<std::pair<std::string, std::string>> RobustnessFiles(
+    const std::vector<RobustnessReport>& robustness) {
+  std::vector<std::pair<std::string, std::string>> files;
+  if (robustness.empty()) return files;
+  std::string md = "# Robustness to image corruptions: " + MdCell(robustness.front().cls) + "\n\n";
+  md += "AP50 on the dataset's images corrupted by each corruption at each severity "
+        "(docs/corruptions.md); mPC is their mean, rPC = mPC / clean AP50 (Michaelis et al., "
+        "2019).\n\n";
+  md += "| cascade | clean AP50 | mPC | rPC % |\n|---|---:|---:|---:|\n";
+  for (const RobustnessReport& r : robustness) {
+    md += "| " + MdCell(r.cascade) + " | " + Fmt("%.3f", r.clean.ap50) + " | " + Fmt("%.3f", r.mpc) +
+          " | " + Fmt("%.1f", 100 * r.rpc) + " |\n";
+  }
+  std::string csv = "cascade,class,corruption,severity,images,positives,true_positives,"
+                    "false_positives,recall,false_share,fppi,ap50\n";
+  nlohmann::ordered_json json = nlohmann::ordered_json::array();
+  for (const RobustnessReport& r : robustness) {
+    // Severities as columns, corruptions as rows (AP50; recall and share false below).
+    std::vector<int> severities;
+    for (const RobustnessCell& c : r.cells) {
+      if (std::find(severities.begin(), severities.end(), c.severity) == severities.end())
+        severities.push_back(c.severity);
+    }
+    md += "\n## " + MdCell(r.cascade) + "\n\nAP50 / recall % / share false % (clean: " +
+          Fmt("%.3f", r.clean.ap50) + " / " + Fmt("%.1f", 100 * r.clean.recall) + " / " +
+          Fmt("%.1f", 100 * r.clean.false_share) + ").\n\n| corruption |";
+    for (int s : severities) md += Fmt(" %.0f |", s);
+    md += "\n|---|";
+    for (size_t k = 0; k < severities.size(); ++k) md += "---:|";
+    md += "\n";
+    std::string current;
+    auto row = [&](const Summary& s, const std::string& name, int severity) {
+      csv += MdCell(r.cascade) + "," + r.cls + "," + name + "," + std::to_string(severity) + "," +
+             std::to_string(s.images) + "," + std::to_string(s.positives) + "," +
+             std::to_string(s.true_positives) + "," + std::to_string(s.false_positives) + "," +
+             CsvNum(s.recall) + "," + CsvNum(s.false_share) + "," + CsvNum(s.fppi) + "," +
+             CsvNum(s.ap50) + "\n";
+    };
+    row(r.clean, "clean", 0);
+    nlohmann::ordered_json cells = nlohmann::ordered_json::array();
+    for (const RobustnessCell& c : r.cells) {
+      if (c.corruption != current) {
+        if (!current.empty()) md += "\n";
+        current = c.corruption;
+        md += "| " + MdCell(c.corruption) + " |";
+      }
+      md += ' ';
+      md += Fmt("%.3f", c.summary.ap50) + " / " + Fmt("%.1f", 100 * c.summary.recall) + " / " +
+            Fmt("%.1f", 100 * c.summary.false_share) + " |";
+      row(c.summary, c.corruption, c.severity);
+      cells.push_back({{"corruption", c.corruption},
+                       {"severity", c.severity},
+                       {"recall", c.summary.recall},
+                       {"false_share", c.summary.false_share},
+                       {"fppi", c.summary.fppi},
+                       {"ap50", c.summary.ap50}});
+    }
+    if (!current.empty()) md += "\n";
+    json.push_back({{"cascade", r.cascade},
+                    {"class", r.cls},
+                    {"clean", {{"recall", r.clean.recall},
+                               {"false_share", r.clean.false_share},
+                               {"fppi", r.clean.fppi},
+                               {"ap50", r.clean.ap50}}},
+                    {"mpc", r.mpc},
+                    {"rpc", r.rpc},
+                    {"cells", cells}});
+  }
+  // AP50 against severity, one curve per corruption, from the clean AP50 at severity 0.
+  const RobustnessReport& first = robustness.front();
+  std::vector<Series> series;
+  for (const RobustnessCell& c : first.cells) {
+    if (series.empty() || series.back().name != c.corruption) {
+      series.push_back({c.corruption, {0.0}, {first.clean.ap50}, {}});
+    }
+    series.back().x.push_back(c.severity);
+    series.back().y.push_back(c.summary.ap50);
+  }
+  PlotFrame f;
+  f.title = first.cls + ": " + first.cascade + " under corruptions";
+  f.x_label = "severity";
+  f.y_label = "AP50";
+  f.x_min = -0.2;
+  f.x_max = 5.2;
+  f.legend = true;
+  f.legend_position = PL_POSITION_LEFT | PL_POSITION_BOTTOM;
+  files.emplace_back("robustness.md", md);
+  files.emplace_back("robustness.csv", csv);
+  files.emplace_back("robustness.json", json.dump(1) + "\n");
+  files.emplace_back("robustness.png", EncodePng(DrawPlot(f, series)));
+  return files;
+}
+
 void WriteReport(const fs::path& dir, const std::vector<CascadeReport>& reports,
-                 const std::vector<cv::Mat>& contact_sheets) {
+                 const std::vector<cv::Mat>& contact_sheets,
+                 const std::vector<RobustnessReport>& robustness) {
   if (reports.empty()) throw std::invalid_argument("WriteReport: no report to write");
   if (!contact_sheets.empty() && contact_sheets.size() != reports.size()) {
     throw std::invalid_argument("WriteReport: " + std::to_string(contact_sheets.size()) +
@@ -558,6 +652,9 @@ void WriteReport(const fs::path& dir, const std::vector<CascadeReport>& reports,
     for (size_t i = 0; i < reports.size(); ++i) {
       folders.emplace_back(dir / reports[i].name, ReportFiles(reports[i], sheet(i)));
     }
+  }
+  for (auto& [name, bytes] : RobustnessFiles(robustness)) {
+    folders.front().second.push_back({name, std::move(bytes)});
   }
 
   // Stage them under temporary names (folders made as needed), then rename them all. On

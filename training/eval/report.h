@@ -73,6 +73,23 @@ std::string DetectOptionsText(const sensor::DetectOptions& options, double skin_
 /// by_size, by_world, by_lighting ([{label, lo, hi, positives, found, recall}]).
 nlohmann::ordered_json MetricsJson(const CascadeReport& report);
 
+/// One cascade under one corruption at one severity (severity 0: the clean images).
+struct RobustnessCell {
+  std::string corruption;  ///< "clean" for severity 0
+  int severity = 0;
+  Summary summary;
+};
+
+/// One cascade's robustness.
+struct RobustnessReport {
+  std::string cascade;               ///< report name of the cascade
+  std::string cls;
+  Summary clean;
+  std::vector<RobustnessCell> cells;  ///< corruption-major, severities in request order
+  double mpc = 0;                     ///< mean AP50 over the cells
+  double rpc = 0;                     ///< mpc / clean AP50 (0 when the clean AP50 is 0)
+};
+
 /// Writes the files listed at the top of this header into `dir` (created when missing);
 /// `contact_sheets` is empty or holds one image per report (an empty Mat for none). Plots are
 /// 800 × 600 PNGs titled with the class. Each file is written to a temporary name and
@@ -82,6 +99,15 @@ nlohmann::ordered_json MetricsJson(const CascadeReport& report);
 /// reports whose names are empty, repeated or not a plain folder name) and
 /// std::runtime_error (OutputError) naming the path that could not be written.
 void WriteReport(const std::filesystem::path& dir, const std::vector<CascadeReport>& reports,
-                 const std::vector<cv::Mat>& contact_sheets);
+                 const std::vector<cv::Mat>& contact_sheets,
+                 const std::vector<RobustnessReport>& robustness = {});
+
+/// The robustness files `WriteReport` adds to `dir` when given robustness reports:
+/// robustness.md (per cascade: clean AP50, mPC, rPC, and AP50 by corruption and
+/// severity), robustness.csv (one row per cascade, corruption and severity: recall,
+/// false share, FPPI, AP50), robustness.json and robustness.png (AP50 against severity,
+/// one curve per corruption, of the first cascade), as (name, bytes).
+std::vector<std::pair<std::string, std::string>> RobustnessFiles(
+    const std::vector<RobustnessReport>& robustness);
 
 }  // namespace mjr::training

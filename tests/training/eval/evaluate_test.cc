@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -168,6 +169,61 @@ TEST_F(EvaluateTest, CountsTrueFalseAndIgnoredDetectionsByHand) {
   EXPECT_TRUE(RocIsMonotone(roc));
   EXPECT_DOUBLE_EQ(roc.back().recall, s.recall);
   EXPECT_FALSE(results[0].contact_sheet.empty());  // one miss and one false detection
+}
+
+TEST(RobustnessTest, MpcIsTheMeanAp50AndRpcItsShareOfTheClean) {
+  std::vector<RobustnessCell> cells(4);
+  const double ap[] = {0.8, 0.6, 0.4, 0.2};
+  for (int i = 0; i < 4; ++i) cells[i].summary.ap50 = ap[i];
+  const auto [mpc, rpc] = PerformanceUnderCorruption(cells, 0.8);
+  EXPECT_DOUBLE_EQ(mpc, 0.5);    // (0.8 + 0.6 + 0.4 + 0.2) / 4
+  EXPECT_DOUBLE_EQ(rpc, 0.625);  // 0.5 / 0.8
+  EXPECT_EQ(PerformanceUnderCorruption(cells, 0).second, 0);
+  EXPECT_EQ(PerformanceUnderCorruption({}, 0.8).first, 0);
+}
+
+TEST_F(EvaluateTest, CorruptionsAreScoredPerSeverityAndLowContrastHidesTheSquares) {
+  // Two counted squares in two images. The cascade's feature is normalised by the window's
+  // sigma, so contrast scaling leaves it as it was, but OpenCV's gate rejects windows of
+  // sigma <= 10 grey levels. Contrast factor 0.4 (severity 1) maps white to 103 and black
+  // to 1 (the image mean is 100 / 19200 of white): the square's window has sigma
+  // 102 * sqrt(0.25 * 0.75) = 44, found; factor 0.05 (severity 5) gives 14 and 1, sigma
+  // 5.6, rejected: recall 1, then 0.
+  AddImage(0, {{20, 20, 20, 20}}, {Sample("face_frontal", {20, 20, 20, 20}, false, 1.5)});
+  AddImage(1, {{60, 40, 20, 20}}, {Sample("face_frontal", {60, 40, 20, 20}, false, 2.5)});
+  RobustnessRequest rq;
+  rq.eval.data = dir_;
+  rq.eval.cls = "face_frontal";
+  rq.eval.cascades = {EvalCascade::Parse((dir_ / "square.xml").string())};
+  rq.eval.detect.scale_factor = 1.2;
+  rq.eval.detect.min_neighbors = 0;
+  rq.eval.detect.max_size = {20, 20};
+  rq.corruptions = {"contrast"};
+  rq.severities = {1, 5};
+  const std::vector<RobustnessReport> r = EvaluateRobustness(rq);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_DOUBLE_EQ(r[0].clean.recall, 1.0);
+  ASSERT_EQ(r[0].cells.size(), 2u);
+  EXPECT_EQ(r[0].cells[0].corruption, "contrast");
+  EXPECT_EQ(r[0].cells[0].severity, 1);
+  EXPECT_DOUBLE_EQ(r[0].cells[0].summary.recall, 1.0);
+  EXPECT_EQ(r[0].cells[1].severity, 5);
+  EXPECT_DOUBLE_EQ(r[0].cells[1].summary.recall, 0.0);
+  EXPECT_DOUBLE_EQ(r[0].mpc, (r[0].cells[0].summary.ap50 + r[0].cells[1].summary.ap50) / 2);
+  EXPECT_DOUBLE_EQ(r[0].rpc, r[0].mpc / r[0].clean.ap50);
+  // The report files: one CSV row per cell after the clean one.
+  const auto files = RobustnessFiles(r);
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(files[1].first, "robustness.csv");
+  EXPECT_EQ(std::count(files[1].second.begin(), files[1].second.end(), '\n'), 4);  // header + 3
+  // Corruptions a dataset cannot take, unknown names and bad severities fail clearly.
+  rq.corruptions = {"depth_haze"};
+  EXPECT_THROW(EvaluateRobustness(rq), std::invalid_argument);
+  rq.corruptions = {"dust_storm"};
+  EXPECT_THROW(EvaluateRobustness(rq), std::invalid_argument);
+  rq.corruptions = {"jpeg"};
+  rq.severities = {6};
+  EXPECT_THROW(EvaluateRobustness(rq), std::invalid_argument);
 }
 
 TEST_F(EvaluateTest, CountedObjectsAreMatchedByTheirFixedAspectTrainingBox) {
