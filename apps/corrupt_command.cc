@@ -19,6 +19,7 @@
 #include "common/png.h"
 #include "sensor/corruption.h"
 #include "sensor/corruption_pipeline.h"
+#include "training/eval/report.h"
 
 namespace mjr::app {
 namespace {
@@ -31,6 +32,7 @@ struct CorruptArgs {
   std::string out;
   std::string depth;
   uint64_t seed = 1;
+  bool sheet = false;  // every corruption at every severity on one image, one PNG
 };
 
 // One image to corrupt: where it comes from and where its result goes.
@@ -210,7 +212,41 @@ class Outputs {
   bool committed_ = false;
 };
 
+// The contact sheet: one row per corruption (depth_haze only with a depth image), one
+// column per severity 0..5, each tile captioned "name s".
+int RunSheet(const CorruptArgs& a, const std::vector<Item>& items) {
+  if (items.size() != 1) {
+    throw std::invalid_argument(a.input + ": --sheet takes one image or frame folder, found " +
+                                std::to_string(items.size()));
+  }
+  const Item& it = items.front();
+  const cv::Mat bgr = cv::imread(it.image.string(), cv::IMREAD_COLOR);
+  if (bgr.empty()) throw std::runtime_error(it.image.string() + ": cannot read the image");
+  cv::Mat depth_m;
+  if (it.depth) depth_m = ReadDepth(*it.depth, bgr.size());
+  std::vector<training::Tile> tiles;
+  int rows = 0;
+  for (const std::string& name : sensor::CorruptionNames()) {
+    if (sensor::FindCorruption(name).needs_depth && !it.depth) continue;
+    ++rows;
+    for (int s = 0; s <= sensor::kMaxSeverity; ++s) {
+      Rng rng = Rng::Derive(a.seed, "sheet/" + name, static_cast<uint64_t>(s));
+      tiles.push_back({sensor::Corrupt(name, bgr, s, rng, it.depth ? &depth_m : nullptr),
+                       name + " " + std::to_string(s)});
+    }
+  }
+  const cv::Mat sheet = training::ContactSheet(tiles, sensor::kMaxSeverity + 1, 160);
+  Outputs outputs(a.out);
+  outputs.Add("corruption_sheet.png", EncodePng(sheet));
+  outputs.Commit();
+  std::printf("%d corruptions at severities 0-%d on %s: %s/corruption_sheet.png\n", rows,
+              sensor::kMaxSeverity, it.image.string().c_str(), a.out.c_str());
+  return 0;
+}
+
 int RunCorrupt(const CorruptArgs& a) {
+  if (a.sheet) return RunSheet(a, ListItems(a));
+  if (a.pipeline.empty()) throw std::invalid_argument("corrupt: give --pipeline P.yaml (or --sheet)");
   const sensor::CorruptionPipeline pipeline = sensor::CorruptionPipeline::Load(a.pipeline);
   const std::vector<Item> items = ListItems(a);
   // Depth is needed before anything is read: say so for the first image without it.
@@ -275,8 +311,10 @@ std::function<int()> AddCorruptCommand(CLI::App& app) {
   cmd->add_option("input", args->input,
                   "Image file, frame folder (rgb.png + depth.png) or folder of either")
       ->required();
-  cmd->add_option("--pipeline", args->pipeline, "Corruption pipeline YAML (docs/corruptions.md)")
-      ->required();
+  cmd->add_option("--pipeline", args->pipeline, "Corruption pipeline YAML (docs/corruptions.md)");
+  cmd->add_flag("--sheet", args->sheet,
+                "Instead: every corruption at every severity 0-5 on one image or frame folder, "
+                "as OUT/corruption_sheet.png");
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--seed", args->seed, "Run seed; image k draws from (seed, stage, k)")
       ->capture_default_str();

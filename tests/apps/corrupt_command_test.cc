@@ -35,6 +35,27 @@ bool Same(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
 }
 
+TEST(CorruptCommandTest, SheetShowsEveryCorruptionAtEverySeverity) {
+  TempDir tmp;
+  fs::create_directories(tmp / "in");
+  cv::imwrite((tmp / "in" / "a.png").string(), Image());
+  const auto r = RunMjrescue("corrupt " + (tmp / "in" / "a.png").string() + " --sheet --out " +
+                             (tmp / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // No depth image: every corruption but depth_haze, at severities 0-5.
+  EXPECT_THAT(r.output, HasSubstr("12 corruptions at severities 0-5"));
+  const cv::Mat sheet = cv::imread((tmp / "out" / "corruption_sheet.png").string());
+  ASSERT_FALSE(sheet.empty());
+  EXPECT_GT(sheet.rows, 2 * sheet.cols);  // 12 rows of 6 tiles
+  // More than one image is refused, and nothing is written.
+  cv::imwrite((tmp / "in" / "b.png").string(), Image());
+  const auto two = RunMjrescue("corrupt " + (tmp / "in").string() + " --sheet --out " +
+                               (tmp / "out2").string());
+  EXPECT_NE(two.exit_code, 0);
+  EXPECT_THAT(two.output, HasSubstr("--sheet takes one image"));
+  EXPECT_FALSE(fs::exists(tmp / "out2"));
+}
+
 TEST(CorruptCommandTest, WritesWhatThePipelineGivesForEachImage) {
   TempDir tmp;
   fs::create_directories(tmp / "in");
