@@ -211,27 +211,37 @@ TEST(ScenarioRunTest, CamerasRenderAtTenHertzWithLabels) {
   EXPECT_TRUE(head);  // the victim 4 m ahead is in view of robot a
 }
 
-// A procedural victim sitting 2.2 m ahead of robot a, facing it; the shipped frontal-face
-// cascade runs on every second frame of a's camera.
-TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
-  auto& gl = testing::Gl();
-  (void)gl;
+// A procedural victim sitting 2.2 m ahead of the origin, facing -x (towards robot a).
+scenes::MjcfDocument SittingVictimDoc() {
   scenes::MjcfDocument doc = Floor();
   Rng rng = Rng::Derive(3, "vision_run_test");
   scenes::AssetOptions vo;
   vo.variant = "sitting";
   Body victim = scenes::MakeVictim(doc, "1", rng, vo);
-  victim.Place({2.2, 0, 0}, M_PI);  // facing -x, towards the robot
+  victim.Place({2.2, 0, 0}, M_PI);
   doc.worldbody.children.push_back(victim);
+  return doc;
+}
 
-  RunSetup s = OneRobotSetup(4, 0.6);
-  s.robots[0].path.waypoints = {{0.3, 0, {}, 0.05, 0}};
+// Robot a, its camera tilted 12 degrees up, with the shipped frontal-face cascade on every
+// second frame.
+RunSetup FaceVisionSetup(double duration_s) {
+  RunSetup s = OneRobotSetup(4, duration_s);
   s.robots[0].pan_tilt.keys = {{0, 0, 12}};
   s.sensors.Set("camera", sensor::CameraOptions{});
   sensor::VisionOptions vision;
   vision.every_n = 2;
   vision.cascades = {{"face_frontal", sensor::ShippedCascadeFile("face_frontal"), {}, {}, {}}};
   s.sensors.Set("vision", vision);
+  return s;
+}
+
+TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
+  auto& gl = testing::Gl();
+  (void)gl;
+  const scenes::MjcfDocument doc = SittingVictimDoc();
+  RunSetup s = FaceVisionSetup(0.6);
+  s.robots[0].path.waypoints = {{0.3, 0, {}, 0.05, 0}};
   RunOptions o;
   o.render = true;
   testing::TempDir dir;
@@ -311,20 +321,8 @@ TEST(ScenarioRunTest, VisionSensorFindsTheFaceInTheFramesItsCameraRendered) {
 TEST(ScenarioRunTest, DustBlindsTheVisionSensorAndNotTheVictimSensor) {
   auto& gl = testing::Gl();
   (void)gl;
-  scenes::MjcfDocument doc = Floor();
-  Rng rng = Rng::Derive(3, "vision_run_test");
-  scenes::AssetOptions vo;
-  vo.variant = "sitting";
-  Body victim = scenes::MakeVictim(doc, "1", rng, vo);
-  victim.Place({2.2, 0, 0}, M_PI);
-  doc.worldbody.children.push_back(victim);
-  RunSetup s = OneRobotSetup(4, 2.0);
-  s.robots[0].pan_tilt.keys = {{0, 0, 12}};
-  s.sensors.Set("camera", sensor::CameraOptions{});
-  sensor::VisionOptions vision;
-  vision.every_n = 2;
-  vision.cascades = {{"face_frontal", sensor::ShippedCascadeFile("face_frontal"), {}, {}, {}}};
-  s.sensors.Set("vision", vision);
+  const scenes::MjcfDocument doc = SittingVictimDoc();
+  RunSetup s = FaceVisionSetup(2.0);
   s.sensors.Set("victim_sensor", sensor::VictimSensorOptions{});
   RunOptions o;
   o.render = true;
