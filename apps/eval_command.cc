@@ -90,12 +90,7 @@ int RunEval(const EvalArgs& a) {
     robust.corruptions = CorruptionList(a.corruptions);
     robust.severities = SeverityList(a.severities);
     robust.seed = a.corruption_seed;
-    for (const std::string& c : robust.corruptions) {
-      if (sensor::FindCorruption(c).needs_depth) {
-        throw std::invalid_argument("--corruptions: '" + c +
-                                    "' needs the depth image, which a dataset does not hold");
-      }
-    }
+    training::CheckRobustnessRequest(robust);  // before the clean scoring, not after it
   }
   std::vector<std::string> files;
   training::LoadTruth(rq.data, rq.cls, &files);  // fail fast on a bad dataset or class

@@ -45,6 +45,16 @@ std::vector<double> ReadParameter(const YamlReader& reader, const YAML::Node& v,
   return out;
 }
 
+// A pipeline file's root: a list of stages.
+CorruptionPipeline FromRoot(const YamlReader& reader, const YAML::Node& root) {
+  if (!root.IsSequence()) {
+    reader.Fail(root,
+                "a corruption pipeline file must be a list of stages, e.g. "
+                "- {name: gaussian_noise, severity: 2}");
+  }
+  return CorruptionPipeline::FromYaml(reader, root);
+}
+
 }  // namespace
 
 CorruptionPipeline::CorruptionPipeline(std::vector<CorruptionStage> stages)
@@ -121,24 +131,12 @@ CorruptionPipeline CorruptionPipeline::FromYaml(const YamlReader& reader, const 
 CorruptionPipeline CorruptionPipeline::Parse(const std::string& yaml_text,
                                              const std::string& file) {
   const YamlReader reader(file);
-  const YAML::Node root = reader.Parse(yaml_text);
-  if (!root.IsSequence()) {
-    reader.Fail(root,
-                "a corruption pipeline file must be a list of stages, e.g. "
-                "- {name: gaussian_noise, severity: 2}");
-  }
-  return FromYaml(reader, root);
+  return FromRoot(reader, reader.Parse(yaml_text));
 }
 
 CorruptionPipeline CorruptionPipeline::Load(const std::filesystem::path& file) {
   const YamlReader reader(file.string());
-  const YAML::Node root = reader.Load("corruption pipeline");
-  if (!root.IsSequence()) {
-    reader.Fail(root,
-                "a corruption pipeline file must be a list of stages, e.g. "
-                "- {name: gaussian_noise, severity: 2}");
-  }
-  return FromYaml(reader, root);
+  return FromRoot(reader, reader.Load("corruption pipeline"));
 }
 
 bool CorruptionPipeline::needs_depth() const {

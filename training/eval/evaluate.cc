@@ -323,11 +323,7 @@ std::pair<double, double> PerformanceUnderCorruption(const std::vector<Robustnes
   return {mpc, clean_ap50 > 0 ? mpc / clean_ap50 : 0.0};
 }
 
-std::vector<RobustnessReport> EvaluateRobustness(const RobustnessRequest& rq,
-                                                 const std::function<void(long, long)>& progress) {
-  const EvalRequest& e = rq.eval;
-  e.detect.Validate();
-  if (e.cascades.empty()) throw std::invalid_argument("eval: give at least one --cascade");
+void CheckRobustnessRequest(const RobustnessRequest& rq) {
   if (rq.corruptions.empty()) throw std::invalid_argument("eval: no corruption to score");
   for (const std::string& c : rq.corruptions) {
     if (sensor::FindCorruption(c).needs_depth) {
@@ -340,6 +336,14 @@ std::vector<RobustnessReport> EvaluateRobustness(const RobustnessRequest& rq,
       throw std::invalid_argument("eval: severity " + std::to_string(s) + " outside 1..5");
     }
   }
+}
+
+std::vector<RobustnessReport> EvaluateRobustness(const RobustnessRequest& rq,
+                                                 const std::function<void(long, long)>& progress) {
+  const EvalRequest& e = rq.eval;
+  e.detect.Validate();
+  if (e.cascades.empty()) throw std::invalid_argument("eval: give at least one --cascade");
+  CheckRobustnessRequest(rq);
   std::vector<std::string> files;
   const std::vector<ImageResult> truth = LoadTruth(e.data, e.cls, &files);
   std::vector<cv::Mat> bgr(files.size());

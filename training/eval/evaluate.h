@@ -83,8 +83,11 @@ struct RobustnessRequest {
 std::pair<double, double> PerformanceUnderCorruption(const std::vector<RobustnessCell>& cells,
                                                      double clean_ap50);
 
-/// Scores the request. Throws std::invalid_argument naming an unknown corruption, one that
-/// needs depth (datasets hold no depth image) or a severity outside 1..5.
+/// Throws std::invalid_argument naming an unknown corruption, one that needs depth
+/// (datasets hold no depth image), no corruption, or a severity outside 1..5.
+void CheckRobustnessRequest(const RobustnessRequest& request);
+
+/// Scores the request (checked as above first).
 std::vector<RobustnessReport> EvaluateRobustness(
     const RobustnessRequest& request, const std::function<void(long, long)>& progress = {});
 

@@ -561,7 +561,7 @@ std::vector<std::pair<std::string, std::string>> RobustnessFiles(
     md += "\n";
     std::string current;
     auto row = [&](const Summary& s, const std::string& name, int severity) {
-      csv += MdCell(r.cascade) + "," + r.cls + "," + name + "," + std::to_string(severity) + "," +
+      csv += CsvField(r.cascade) + "," + CsvField(r.cls) + "," + name + "," + std::to_string(severity) + "," +
              std::to_string(s.images) + "," + std::to_string(s.positives) + "," +
              std::to_string(s.true_positives) + "," + std::to_string(s.false_positives) + "," +
              CsvNum(s.recall) + "," + CsvNum(s.false_share) + "," + CsvNum(s.fppi) + "," +
