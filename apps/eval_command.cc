@@ -24,6 +24,7 @@ struct EvalArgs {
   std::string corruptions;        // "" = none, "all", or names separated by commas
   std::string severities = "1-5";  // "A-B" or values separated by commas
   uint64_t corruption_seed = 1;
+  int images = 0;  // 0: every image of the class
 };
 
 // "all" (every corruption a dataset can take: those without depth), "benchmark" (ImageNet-C's
@@ -86,6 +87,7 @@ int RunEval(const EvalArgs& a) {
   rq.skin.Validate();
   if (a.sheet < 0) throw std::invalid_argument("--sheet " + std::to_string(a.sheet) + " must be >= 0");
   rq.sheet_tiles = a.sheet;
+  rq.max_images = a.images;
   for (const std::string& c : a.cascades) rq.cascades.push_back(training::EvalCascade::Parse(c));
   training::RobustnessRequest robust;
   if (!a.corruptions.empty()) {
@@ -95,7 +97,7 @@ int RunEval(const EvalArgs& a) {
     training::CheckRobustnessRequest(robust);  // before the clean scoring, not after it
   }
   std::vector<std::string> files;
-  training::LoadTruth(rq.data, rq.cls, &files);  // fail fast on a bad dataset or class
+  training::LoadTruth(rq.data, rq.cls, &files, rq.max_images);  // fail fast on a bad dataset or class
 
   ProgressStyle style;
   style.unit = "images";
@@ -160,6 +162,9 @@ std::function<int()> AddEvalCommand(CLI::App& app) {
   cmd->add_option("--severities", args->severities, "Severities of --corruptions: A-B or A,B,...")
       ->capture_default_str();
   cmd->add_option("--corruption-seed", args->corruption_seed, "Seed of the corruptions' draws")
+      ->capture_default_str();
+  cmd->add_option("--images", args->images,
+                  "Score only N of the class's images, evenly spaced in record order (0: all)")
       ->capture_default_str();
   return [cmd, args]() -> int { return cmd->parsed() ? RunEval(*args) : -1; };
 }

@@ -40,7 +40,9 @@ EvalCascade EvalCascade::Parse(const std::string& spec) {
 }
 
 std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
-                                   std::vector<std::string>* image_files) {
+                                   std::vector<std::string>* image_files, int max_images) {
+  if (max_images < 0)
+    throw std::invalid_argument("--images " + std::to_string(max_images) + " must be >= 0");
   if (ClassIndex(cls) < 0)
     throw std::runtime_error("unknown class '" + cls + "' (known: " + ClassNames() + ")");
   const ClassSpec& spec = ClassTable()[ClassIndex(cls)];
@@ -88,6 +90,19 @@ std::vector<ImageResult> LoadTruth(const fs::path& data, const std::string& cls,
                                             : "it has " + seen) +
                              ")");
   }
+  const size_t total = out.size();
+  const size_t n = static_cast<size_t>(max_images);
+  if (n > 0 && n < total) {
+    std::vector<ImageResult> kept;
+    std::vector<std::string> kept_files;
+    for (size_t k = 0; k < n; ++k) {
+      const size_t i = k * total / n;
+      kept.push_back(std::move(out[i]));
+      kept_files.push_back(std::move((*image_files)[i]));
+    }
+    out = std::move(kept);
+    *image_files = std::move(kept_files);
+  }
   return out;
 }
 
@@ -123,7 +138,7 @@ std::vector<EvalResult> Evaluate(const EvalRequest& rq,
   rq.detect.Validate();
   if (rq.cascades.empty()) throw std::invalid_argument("eval: give at least one --cascade");
   std::vector<std::string> files;
-  const std::vector<ImageResult> truth = LoadTruth(rq.data, rq.cls, &files);
+  const std::vector<ImageResult> truth = LoadTruth(rq.data, rq.cls, &files, rq.max_images);
   // Read every image once (grey for detection; colour only for the contact sheet later).
   std::vector<cv::Mat> grey(files.size());
   for (size_t i = 0; i < files.size(); ++i) {
@@ -352,7 +367,7 @@ std::vector<RobustnessReport> EvaluateRobustness(const RobustnessRequest& rq,
   if (e.cascades.empty()) throw std::invalid_argument("eval: give at least one --cascade");
   CheckRobustnessRequest(rq);
   std::vector<std::string> files;
-  const std::vector<ImageResult> truth = LoadTruth(e.data, e.cls, &files);
+  const std::vector<ImageResult> truth = LoadTruth(e.data, e.cls, &files, e.max_images);
   std::vector<cv::Mat> bgr(files.size());
   for (size_t i = 0; i < files.size(); ++i) {
     bgr[i] = cv::imread(files[i], cv::IMREAD_COLOR);

@@ -47,6 +47,10 @@ struct EvalRequest {
   double min_iou = 0.5;
   bool roc = true;      ///< the first-k-stages curve (one more scan per image)
   int sheet_tiles = 24; ///< contact sheet: half worst misses, half highest-scored false ones
+  /// Score only this many of the class's images, evenly spaced in record order (image k of
+  /// n is the floor(k * total / n)-th), so that a subset keeps the set's mix of positive and
+  /// negative images and of worlds; 0 scores them all.
+  int max_images = 0;
 };
 
 /// One cascade's result: the report and its contact sheet.
@@ -57,9 +61,10 @@ struct EvalResult {
 
 /// Loads the truth of the request's class from `data`'s records. Throws std::runtime_error
 /// with one line for an unknown class (naming the known ones), a folder that is not a
-/// dataset, or a dataset with no image made for the class.
+/// dataset, or a dataset with no image made for the class. `max_images` > 0 keeps that many,
+/// evenly spaced (EvalRequest::max_images); a negative value throws std::invalid_argument.
 std::vector<ImageResult> LoadTruth(const std::filesystem::path& data, const std::string& cls,
-                                   std::vector<std::string>* image_files);
+                                   std::vector<std::string>* image_files, int max_images = 0);
 
 /// Scores every cascade. `progress` (optional) is called after each image of each cascade
 /// with (cascade index, images done, images in all).

@@ -269,6 +269,24 @@ std::string Failure(const std::function<void()>& f) {
   return "no error";
 }
 
+TEST_F(EvaluateTest, ASubsetIsEvenlySpacedOverTheClassImages) {
+  // Seven face images (records 0-6) and a chair image (7). Three of the seven: floor(k * 7 / 3)
+  // for k = 0, 1, 2 gives the class's images 0, 2 and 4; asking for more than there are
+  // keeps them all, and the chair image is never among them.
+  for (int i = 0; i < 7; ++i) AddImage(i, {}, {});
+  AddImage(7, {}, {}, "chair");
+  std::vector<std::string> files;
+  EXPECT_EQ(LoadTruth(dir_, "face_frontal", &files, 3).size(), 3u);
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(fs::path(files[0]).filename(), "000000.png");
+  EXPECT_EQ(fs::path(files[1]).filename(), "000002.png");
+  EXPECT_EQ(fs::path(files[2]).filename(), "000004.png");
+  EXPECT_EQ(LoadTruth(dir_, "face_frontal", &files, 10).size(), 7u);
+  EXPECT_EQ(files.size(), 7u);
+  EXPECT_EQ(Failure([&] { LoadTruth(dir_, "face_frontal", &files, -1); }),
+            "--images -1 must be >= 0");
+}
+
 TEST_F(EvaluateTest, BadInputFailsWithOneClearLine) {
   std::vector<std::string> files;
   EXPECT_EQ(Failure([&] { LoadTruth(dir_, "face_frontal", &files); }),
