@@ -137,9 +137,11 @@ void CameraSensor::Update(const mjModel* m, const mjData* d, double t_s, SensorO
   if (corrupt) {
     // Dust, noise and the rest as the lens and the sensor see them: every consumer of the
     // frame (vision, saved frames) gets the corrupted image; labels stay exact.
-    f.frame.rgb = output_.corruptions.ApplyRgb(f.frame.rgb, &f.frame.depth_m,
-                                               CameraCorruptionSeed(output_.seed, robot_),
-                                               static_cast<uint64_t>(f.index));
+    // dust_particles sizes its motes by this camera's focal length.
+    f.frame.rgb = output_.corruptions.ForCamera(f.frame.intrinsics.fovy_deg)
+                      .ApplyRgb(f.frame.rgb, &f.frame.depth_m,
+                                CameraCorruptionSeed(output_.seed, robot_),
+                                static_cast<uint64_t>(f.index));
   }
   if (labeller_) {
     f.labels = labeller_->Label(d, f.frame, *renderer_);

@@ -146,6 +146,27 @@ bool CorruptionPipeline::needs_depth() const {
   });
 }
 
+void CorruptionPipeline::AddCameraFov(const std::string& name, double fovy_deg,
+                                      CorruptionParams* params) {
+  if (!(fovy_deg >= 1 && fovy_deg <= 170)) {
+    throw std::invalid_argument("camera field of view " + std::to_string(fovy_deg) +
+                                " deg is outside [1, 170]");
+  }
+  const std::vector<CorruptionParameter>& keys = FindCorruption(name).parameters;
+  const bool takes_fov = std::any_of(keys.begin(), keys.end(), [](const CorruptionParameter& k) {
+    return k.key == "fovy_deg";
+  });
+  if (takes_fov && params->count("fovy_deg") == 0) (*params)["fovy_deg"] = {fovy_deg};
+}
+
+CorruptionPipeline CorruptionPipeline::ForCamera(double fovy_deg) const {
+  CorruptionPipeline out = *this;
+  for (CorruptionStage& s : out.stages_) {
+    if (!s.off()) AddCameraFov(s.name, fovy_deg, &s.params);
+  }
+  return out;
+}
+
 Rng CorruptionPipeline::StageRng(uint64_t seed, size_t stage, const std::string& name,
                                  uint64_t index) {
   return Rng::Derive(seed, "corruption/" + std::to_string(stage) + "/" + name, index);

@@ -77,6 +77,14 @@ class CorruptionPipeline {
   /// True when some stage that is on needs the metric depth image.
   bool needs_depth() const;
 
+  /// This pipeline for a camera of vertical field of view `fovy_deg` (degrees, in [1, 170]):
+  /// every stage that is on and takes a `fovy_deg` parameter (dust_particles: a mote's size
+  /// in pixels follows the focal length) and was not given one gets the camera's. Throws
+  /// std::invalid_argument for a field of view out of range.
+  CorruptionPipeline ForCamera(double fovy_deg) const;
+  /// The same for one corruption's parameters.
+  static void AddCameraFov(const std::string& name, double fovy_deg, CorruptionParams* params);
+
   /// The generator of stage `stage` (from 0) called `name` for frame `index`.
   static Rng StageRng(uint64_t seed, size_t stage, const std::string& name, uint64_t index);
 

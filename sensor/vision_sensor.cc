@@ -408,9 +408,9 @@ void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOut
     Rng noise = Rng::Derive(view_->seed, "exposure-vision:" + robot_, static_cast<uint64_t>(p.index));
     ApplyExposure(p.rgb, view_->exposure, noise);
     if (corrupt) {
-      p.rgb = view_->corruptions.ApplyRgb(p.rgb, &f.depth_m,
-                                          CameraCorruptionSeed(view_->seed, robot_, true),
-                                          static_cast<uint64_t>(p.index));
+      p.rgb = view_->corruptions.ForCamera(f.intrinsics.fovy_deg)
+                  .ApplyRgb(p.rgb, &f.depth_m, CameraCorruptionSeed(view_->seed, robot_, true),
+                            static_cast<uint64_t>(p.index));
     }
   }
   VisionDetections v;

@@ -100,6 +100,39 @@ TEST(CorruptionPipelineTest, AppliesTheStagesInOrderEachWithItsOwnStream) {
   EXPECT_NE(none.Apply(in, nullptr, 1, 0).data, in.data);
 }
 
+TEST(CorruptionPipelineTest, ForCameraGivesDustMotesTheCamerasFieldOfView) {
+  // dust_particles takes fovy_deg (its motes' size in pixels follows the focal length): a
+  // stage without one gets the camera's, a stage that gives one keeps it, and stages that
+  // take none (or are off) are left as they were.
+  const CorruptionPipeline p = CorruptionPipeline::Parse(
+      "- {name: dust_particles, severity: 3}\n"
+      "- {name: dust_particles, severity: 2, fovy_deg: 60}\n"
+      "- {name: gaussian_noise, severity: 1}\n"
+      "- {name: dust_particles, severity: 0}\n",
+      "p.yaml");
+  const CorruptionPipeline cam = p.ForCamera(34.5);
+  ASSERT_EQ(cam.stages().size(), 4u);
+  EXPECT_EQ(cam.stages()[0].params.at("fovy_deg"), std::vector<double>{34.5});
+  EXPECT_EQ(cam.stages()[1].params.at("fovy_deg"), std::vector<double>{60});
+  EXPECT_EQ(cam.stages()[2].params, p.stages()[2].params);
+  EXPECT_EQ(cam.stages()[3].params.count("fovy_deg"), 0u);
+  EXPECT_EQ(p.stages()[0].params.count("fovy_deg"), 0u) << "the original is unchanged";
+  // A narrower view has a longer focal length, so the same motes cover more pixels: the
+  // frames differ, and equal a pipeline given the value by hand.
+  const cv::Mat in = Textured(160, 120);
+  const cv::Mat depth(in.size(), CV_32FC1, cv::Scalar(10));
+  const CorruptionPipeline by_hand = CorruptionPipeline::Parse(
+      "- {name: dust_particles, severity: 3, fovy_deg: 34.5}\n", "p.yaml");
+  const CorruptionPipeline first = CorruptionPipeline::Parse(
+      "- {name: dust_particles, severity: 3}\n", "p.yaml");
+  EXPECT_TRUE(Same(first.ForCamera(34.5).Apply(in, &depth, 3, 1), by_hand.Apply(in, &depth, 3, 1)));
+  EXPECT_FALSE(Same(first.ForCamera(34.5).Apply(in, &depth, 3, 1), first.Apply(in, &depth, 3, 1)));
+  EXPECT_TRUE(Same(first.ForCamera(45).Apply(in, &depth, 3, 1), first.Apply(in, &depth, 3, 1)))
+      << "45 degrees is the default";
+  EXPECT_THROW(p.ForCamera(0.5), std::invalid_argument);
+  EXPECT_THROW(p.ForCamera(175), std::invalid_argument);
+}
+
 TEST(CorruptionPipelineTest, ApplyNamesTheStageThatLacksDepth) {
   const CorruptionPipeline p = CorruptionPipeline::Parse(kExample, "p.yaml");
   try {

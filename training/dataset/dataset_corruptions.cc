@@ -100,14 +100,15 @@ bool DatasetCorruptions::needs_depth() const {
 }
 
 cv::Mat DatasetCorruptions::Apply(const cv::Mat& bgr, const cv::Mat* depth_m, uint64_t run_seed,
-                                  uint64_t index, std::vector<AppliedCorruption>* applied) const {
+                                  uint64_t index, std::vector<AppliedCorruption>* applied,
+                                  double fovy_deg) const {
   applied->clear();
   if (one_of_.empty()) {
     for (const sensor::CorruptionStage& s : pipeline_.stages()) {
       if (!s.off()) applied->push_back({s.name, s.severity});
     }
     const uint64_t seed = Rng::Derive(run_seed, "corruptions").NextU64();
-    return pipeline_.Apply(bgr, depth_m, seed, index);
+    return (fovy_deg > 0 ? pipeline_.ForCamera(fovy_deg) : pipeline_).Apply(bgr, depth_m, seed, index);
   }
   Rng pick = Rng::Derive(run_seed, "corruptions/pick", index);
   // Always three draws, so the choice of one image never depends on the options' outcome.
@@ -118,7 +119,10 @@ cv::Mat DatasetCorruptions::Apply(const cv::Mat& bgr, const cv::Mat* depth_m, ui
   if (!corrupt) return bgr.clone();
   Rng rng = Rng::Derive(run_seed, "corruptions/" + name, index);
   applied->push_back({name, severity});
-  return sensor::Corrupt(name, bgr, severity, rng, depth_m);
+  if (fovy_deg <= 0) return sensor::Corrupt(name, bgr, severity, rng, depth_m);
+  sensor::CorruptionParams params = sensor::SeverityParams(name, severity);
+  sensor::CorruptionPipeline::AddCameraFov(name, fovy_deg, &params);
+  return sensor::Corrupt(name, bgr, params, rng, depth_m);
 }
 
 }  // namespace mjr::training

@@ -73,8 +73,10 @@ class DatasetCorruptions {
 
   /// Corrupts image `index` (CV_8UC3 BGR); `depth_m` (CV_32FC1, metres) is required when
   /// needs_depth(). `applied` receives what was done (empty when the image was left clean).
+  /// `fovy_deg` > 0 is the camera's vertical field of view, given to the corruptions that
+  /// take one and were not given it (CorruptionPipeline::ForCamera); 0 leaves their default.
   cv::Mat Apply(const cv::Mat& bgr, const cv::Mat* depth_m, uint64_t run_seed, uint64_t index,
-                std::vector<AppliedCorruption>* applied) const;
+                std::vector<AppliedCorruption>* applied, double fovy_deg = 0) const;
 
  private:
   sensor::CorruptionPipeline pipeline_;

@@ -275,7 +275,8 @@ ImageMaker::Made ImageMaker::Make(const Job& job) {
     // Then the configured corruptions, over the view's depth; the labels stay the render's.
     if (corrupt) {
       out.bgr = cfg_.corruptions.Apply(out.bgr, rgb.depth_m.empty() ? nullptr : &rgb.depth_m, run_seed_,
-                                       static_cast<uint64_t>(job.index), &r.corruptions);
+                                       static_cast<uint64_t>(job.index), &r.corruptions,
+                                       cfg_.fovy_deg);
     }
     cv::Mat grey_raw, grey;
     cv::cvtColor(rgb.rgb, grey_raw, cv::COLOR_RGB2GRAY);

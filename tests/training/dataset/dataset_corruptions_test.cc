@@ -128,6 +128,27 @@ TEST(DatasetCorruptionsTest, SameSeedSameBytesOtherSeedOtherDraws) {
   EXPECT_FALSE(Same(x, aug.Apply(Ramp(), nullptr, 1, 6, &b)));
 }
 
+TEST(DatasetCorruptionsTest, TheCamerasFieldOfViewReachesTheDustMotes) {
+  // Both forms hand the generator's camera FOV to dust_particles (its motes' pixel size);
+  // 0 leaves the corruption's default of 45 degrees.
+  const cv::Mat clean = Ramp();
+  const cv::Mat depth(clean.size(), CV_32FC1, cv::Scalar(5.0f));
+  const DatasetCorruptions aug({"dust_particles"}, 1.0, 5, 5);
+  std::vector<AppliedCorruption> a;
+  const cv::Mat narrow = aug.Apply(clean, &depth, 1, 2, &a, 30);
+  sensor::CorruptionParams params = sensor::SeverityParams("dust_particles", 5);
+  params["fovy_deg"] = {30};
+  Rng rng = Rng::Derive(1, "corruptions/dust_particles", 2);
+  EXPECT_TRUE(Same(narrow, sensor::Corrupt("dust_particles", clean, params, rng, &depth)));
+  EXPECT_FALSE(Same(narrow, aug.Apply(clean, &depth, 1, 2, &a)));
+  EXPECT_TRUE(Same(aug.Apply(clean, &depth, 1, 2, &a, 45), aug.Apply(clean, &depth, 1, 2, &a)));
+  const DatasetCorruptions pipe(
+      sensor::CorruptionPipeline::Parse("- {name: dust_particles, severity: 5}\n", "p.yaml"));
+  const DatasetCorruptions pipe30(sensor::CorruptionPipeline::Parse(
+      "- {name: dust_particles, severity: 5, fovy_deg: 30}\n", "p.yaml"));
+  EXPECT_TRUE(Same(pipe.Apply(clean, &depth, 1, 2, &a, 30), pipe30.Apply(clean, &depth, 1, 2, &a)));
+}
+
 TEST(DatasetCorruptionsTest, PipelineFormRunsEveryStageOnEveryImage) {
   const DatasetCorruptions pipe(sensor::CorruptionPipeline::Parse(
       "- {name: depth_haze, visibility_m: 2}\n- {name: jpeg, severity: 0}\n", "p.yaml"));
