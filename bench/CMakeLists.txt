@@ -51,3 +51,7 @@ add_executable(fog_compare fog_compare.cc)
 target_compile_options(fog_compare PRIVATE ${MJRESCUE_WARNINGS})
 target_compile_definitions(fog_compare PRIVATE MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fog_compare PRIVATE mjrescue_bench_support mjrescue_eval mjrescue_sensor mjrescue_sim opencv_imgproc PkgConfig::PLPLOT)
+
+add_executable(particle_compare particle_compare.cc)
+target_compile_options(particle_compare PRIVATE ${MJRESCUE_WARNINGS})
+target_link_libraries(particle_compare PRIVATE mjrescue_eval mjrescue_sensor mjrescue_sim opencv_imgproc PkgConfig::PLPLOT)

@@ -714,7 +714,8 @@ const std::vector<Entry>& Registry() {
                 .lo = 1,
                 .hi = 170,
                 .required = false,
-                .doc = "the camera's vertical field of view, degrees (absent: 45)"},
+                .doc = "the camera's vertical field of view, degrees (absent: the camera's "
+                       "in a run or generate, else 45)"},
                {.key = "colour",
                 .lo = 0,
                 .hi = 255,
