@@ -54,4 +54,4 @@ target_link_libraries(fog_compare PRIVATE mjrescue_bench_support mjrescue_eval m
 
 add_executable(particle_compare particle_compare.cc)
 target_compile_options(particle_compare PRIVATE ${MJRESCUE_WARNINGS})
-target_link_libraries(particle_compare PRIVATE mjrescue_eval mjrescue_sensor mjrescue_sim opencv_imgproc PkgConfig::PLPLOT)
+target_link_libraries(particle_compare PRIVATE mjrescue_eval mjrescue_run mjrescue_sensor mjrescue_sim opencv_imgproc PkgConfig::PLPLOT)

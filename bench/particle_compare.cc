@@ -19,8 +19,6 @@
 // placements (default 16): near motes cover much of the image each, so one placement's
 // transmission of a near panel is far from its expectation.
 
-#include <plplot/plplot.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -39,6 +37,7 @@
 #include "sim/egl_context.h"
 #include "sim/model.h"
 #include "sim/renderer.h"
+#include "run/plot_panel.h"
 #include "training/eval/mem_plot.h"
 
 namespace {
@@ -306,67 +305,33 @@ int main(int argc, char** argv) {
                   density * DustVolume(o, radius, kZ0, 20));
     }
 
-    // The plot: depth_haze's curves as lines; motes measured and Beer-Lambert as markers.
-    const double x_max = PanelDepth(kPanels - 1) + 0.5;
+    // The plot: per visibility, depth_haze, Beer-Lambert and the motes at the panels' depths.
+    std::vector<mjr::run::Series> series;
+    for (size_t s = 0; s < visibilities.size(); ++s) {
+      const std::string vs = "V = " + std::to_string(static_cast<int>(std::lround(visibilities[s]))) + " m: ";
+      mjr::run::Series haze{vs + "depth_haze exp(-3.912 d/V)", {0}, {1.0}};
+      mjr::run::Series beer{vs + "Beer-Lambert along the rays", {0}, {1.0}};
+      mjr::run::Series motes{vs + std::to_string(counts[s]) + " motes, measured", {}, {}};
+      for (const PanelResult& p : all[s]) {
+        haze.x.push_back(p.depth);
+        haze.y.push_back(p.haze);
+        beer.x.push_back(p.depth);
+        beer.y.push_back(p.beer);
+        motes.x.push_back(p.depth);
+        motes.y.push_back(p.measured);
+      }
+      series.push_back(haze);
+      series.push_back(beer);
+      series.push_back(motes);
+    }
     cv::Mat plot_bgr;
     {
       mjr::training::MemPlot plot(900, 600);
       pladv(0);
-      plschr(0, 0.8);
-      plvpor(0.1, 0.95, 0.12, 0.9);
-      plwind(0, x_max, 0, 1.05);
-      plcol0(mjr::training::kPlotGrid);
-      plbox("g", 0, 0, "g", 0, 0);
-      plcol0(mjr::training::kPlotInk);
-      plbox("bcnst", 0, 0, "bcnstv", 0, 0);
-      pllab("planar depth d, m", "transmission t", "Particle geoms against depth_haze");
-      std::vector<std::string> labels;
-      std::vector<PLINT> opt, colours, styles, numbers, text_colours;
-      std::vector<PLFLT> widths, scales;
-      std::vector<const char*> symbols;
-      for (size_t s = 0; s < visibilities.size(); ++s) {
-        const double v = visibilities[s];
-        const PLINT c = mjr::training::kPlotFirstSeries +
-                        static_cast<PLINT>(s % mjr::training::kPlotSeriesColours);
-        std::vector<PLFLT> xs, ex, pd, pm, pb;
-        for (int i = 0; i <= 200; ++i) {
-          xs.push_back(x_max * i / 200);
-          ex.push_back(std::exp(-mjr::sensor::kKoschmieder * xs.back() / v));
-        }
-        for (const PanelResult& p : all[s]) {
-          pd.push_back(p.depth);
-          pm.push_back(p.measured);
-          pb.push_back(p.beer);
-        }
-        plcol0(c);
-        plline(static_cast<PLINT>(xs.size()), xs.data(), ex.data());
-        plstring(static_cast<PLINT>(pd.size()), pd.data(), pm.data(), mjr::training::PlotMarker(0));
-        plstring(static_cast<PLINT>(pd.size()), pd.data(), pb.data(), mjr::training::PlotMarker(2));
-        const std::string vs = std::to_string(static_cast<int>(std::lround(v)));
-        labels.push_back("V = " + vs + " m: depth_haze exp(-3.912 d/V)");
-        labels.push_back("V = " + vs + " m: " + std::to_string(counts[s]) + " motes, measured");
-        labels.push_back("V = " + vs + " m: Beer-Lambert along the rays");
-        for (int j = 0; j < 3; ++j) {
-          opt.push_back(j == 0 ? PL_LEGEND_LINE : PL_LEGEND_SYMBOL);
-          colours.push_back(c);
-          styles.push_back(1);
-          numbers.push_back(1);
-          text_colours.push_back(mjr::training::kPlotInk);
-          widths.push_back(1);
-          scales.push_back(1);
-          symbols.push_back(j == 0 ? "" : mjr::training::PlotMarker(j == 1 ? 0 : 2));
-        }
-      }
-      std::vector<const char*> text;
-      for (const std::string& l : labels) text.push_back(l.c_str());
-      PLFLT lw = 0, lh = 0;
-      plschr(0, 0.7);
-      pllegend(&lw, &lh, PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE,
-               0.02, 0.02, 0.08, mjr::training::kPlotBackground, mjr::training::kPlotInk, 1, 0, 0,
-               static_cast<PLINT>(text.size()), opt.data(), 1.0, 1.0, 2.0, 0.0,
-               text_colours.data(), text.data(), nullptr, nullptr, nullptr, nullptr,
-               colours.data(), styles.data(), widths.data(), colours.data(), scales.data(),
-               numbers.data(), symbols.data());
+      mjr::run::Panel panel{0.1, 0.95, 0.12, 0.9, "Particle geoms against depth_haze",
+                            "planar depth d, m", "transmission t", 0,
+                            PanelDepth(kPanels - 1) + 0.5, 0, 1.05};
+      mjr::run::DrawPanel(panel, series);
       plot_bgr = plot.Bgr();
     }
     mjr::WriteFileAtomic(plot_path, mjr::EncodePng(plot_bgr));

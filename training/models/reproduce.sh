@@ -32,14 +32,17 @@ detect=""
 tcls=$cls  # the class the cascade is trained as (face_right: face_left, then mirrored)
 data=$cls  # the train set's folder under WORK_DIR (face_right trains on face_left's)
 eclass=$cls  # the class it is scored as, on training/configs/${eclass}_test.yaml
-robust=""  # eval options for a robustness report beside the clean one
+# The robustness report beside the clean one (issue 13): ImageNet-C's ten benchmark
+# corruptions at severities 1-5 (docs/corruptions.md); the frontal cascades on the whole test
+# set (about 20 minutes), the others on 400 of its images, evenly spaced (about 7).
+robust="--no-roc --sheet 0 --corruptions benchmark --severities 1-5 --images 400"
 mirror=0  # 1: the trained cascade is mirrored into the shipped one (face_right)
 case "$cls" in
   # Negatives from the positive images too (victims' bodies) and depth-2 trees (stumps stall
   # at stage 17 on this train set's balls and round signs); 18 stages, chosen on the
   # validation set (training/configs/face_frontal_val.yaml) as the depth of highest recall
   # whose share of false detections there is at most 16 %.
-  face_frontal) count=4000 pos=4000 neg=4000 ship=18
+  face_frontal) count=4000 pos=4000 neg=4000 ship=18 robust="${robust% --images 400}"
     opts="--mode ALL $jitter --negatives-from-positives --max-depth 2"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
   # Frontal faces trained with corruptions (issue 13): face_frontal's options on
@@ -48,8 +51,7 @@ case "$cls" in
   # validation set by face_frontal's rule, scored clean and under ImageNet-C's benchmark
   # corruptions (disjoint from the three; about 20 more minutes).
   face_frontal_aug) count=4000 pos=4000 neg=4000 ship=19 tcls=face_frontal eclass=face_frontal
-    opts="--mode ALL $jitter --negatives-from-positives --max-depth 2"
-    robust="--no-roc --sheet 0 --corruptions benchmark --severities 1-5"
+    opts="--mode ALL $jitter --negatives-from-positives --max-depth 2" robust="${robust% --images 400}"
     refs="training/models/face_frontal.xml" ;;
   # Left profiles: the profile options; 18 stages, chosen on
   # training/configs/face_left_val.yaml as for frontal faces.
@@ -131,5 +133,5 @@ gen "training/configs/${eclass}_test.yaml" "$work/${eclass}_test"
 cascades=(--cascade "training/models/${cls}.xml")
 for r in $refs; do cascades+=(--cascade "$r"); done
 "$bin" eval "${cascades[@]}" --data "$work/${eclass}_test" --class "$eclass" --out "training/models/${cls}" $detect
-[ -z "$robust" ] || "$bin" eval --cascade "training/models/${cls}.xml" --data "$work/${eclass}_test" \
+"$bin" eval --cascade "training/models/${cls}.xml" --data "$work/${eclass}_test" \
   --class "$eclass" --out "training/models/${cls}/robustness" $detect $robust
