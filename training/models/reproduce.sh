@@ -34,7 +34,8 @@ data=$cls  # the train set's folder under WORK_DIR (face_right trains on face_le
 eclass=$cls  # the class it is scored as, on training/configs/${eclass}_test.yaml
 # The robustness report beside the clean one (issue 13): ImageNet-C's ten benchmark
 # corruptions at severities 1-5 (docs/corruptions.md); the frontal cascades on the whole test
-# set (about 20 minutes), the others on 400 of its images, evenly spaced (about 7).
+# set (about 20 minutes; face_frontal's with the two held-out ones too), the others on 400 of
+# its images, evenly spaced (about 7).
 robust="--no-roc --sheet 0 --corruptions benchmark --severities 1-5 --images 400"
 mirror=0  # 1: the trained cascade is mirrored into the shipped one (face_right)
 case "$cls" in
@@ -42,7 +43,10 @@ case "$cls" in
   # at stage 17 on this train set's balls and round signs); 18 stages, chosen on the
   # validation set (training/configs/face_frontal_val.yaml) as the depth of highest recall
   # whose share of false detections there is at most 16 %.
-  face_frontal) count=4000 pos=4000 neg=4000 ship=18 robust="${robust% --images 400}"
+  # Its robustness report: ImageNet-C's twelve that we have (the benchmark ten and the two
+  # held out, speckle noise and Gaussian blur), the whole test set.
+  face_frontal) count=4000 pos=4000 neg=4000 ship=18
+    robust="--no-roc --sheet 0 --severities 1-5 --corruptions gaussian_noise,shot_noise,impulse_noise,speckle_noise,defocus_blur,motion_blur,gaussian_blur,jpeg,contrast,brightness,pixelate,fog"
     opts="--mode ALL $jitter --negatives-from-positives --max-depth 2"
     refs="$stock/haarcascades/haarcascade_frontalface_alt2.xml $stock/lbpcascades/lbpcascade_frontalface_improved.xml" ;;
   # Frontal faces trained with corruptions (issue 13): face_frontal's options on
