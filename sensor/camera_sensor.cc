@@ -102,6 +102,8 @@ CameraSensor::CameraSensor(const mjModel* m, std::string camera, std::string rob
   if (output_.save_every > 0 && !config_.labels) {
     throw std::invalid_argument("camera: saving frames needs labels: true");
   }
+  // dust_particles sizes its motes by this camera's focal length: resolved once, here.
+  if (!output_.corruptions.empty()) output_.corruptions = output_.corruptions.ForCamera(fovy_deg_);
   RendererOptions ro;
   ro.width = camera_config.width;
   ro.height = camera_config.height;
@@ -137,11 +139,9 @@ void CameraSensor::Update(const mjModel* m, const mjData* d, double t_s, SensorO
   if (corrupt) {
     // Dust, noise and the rest as the lens and the sensor see them: every consumer of the
     // frame (vision, saved frames) gets the corrupted image; labels stay exact.
-    // dust_particles sizes its motes by this camera's focal length.
-    f.frame.rgb = output_.corruptions.ForCamera(f.frame.intrinsics.fovy_deg)
-                      .ApplyRgb(f.frame.rgb, &f.frame.depth_m,
-                                CameraCorruptionSeed(output_.seed, robot_),
-                                static_cast<uint64_t>(f.index));
+    f.frame.rgb = output_.corruptions.ApplyRgb(f.frame.rgb, &f.frame.depth_m,
+                                               CameraCorruptionSeed(output_.seed, robot_),
+                                               static_cast<uint64_t>(f.index));
   }
   if (labeller_) {
     f.labels = labeller_->Label(d, f.frame, *renderer_);

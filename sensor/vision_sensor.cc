@@ -293,6 +293,8 @@ VisionSensor::VisionSensor(SensorBus& bus, std::string robot, double camera_peri
     : VisionSensor(bus, std::move(robot), camera_period_s, options) {
   if (!view.model) throw std::invalid_argument("vision sensor '" + name() + "': view without a model");
   view_ = view;
+  // dust_particles sizes its motes by the view's focal length: resolved once, here.
+  if (!view_->corruptions.empty()) view_->corruptions = view.corruptions.ForCamera(view.fovy_deg);
   RendererOptions ro;
   ro.width = view.width;
   ro.height = view.height;
@@ -408,9 +410,9 @@ void VisionSensor::Update(const mjModel*, const mjData* d, double t_s, SensorOut
     Rng noise = Rng::Derive(view_->seed, "exposure-vision:" + robot_, static_cast<uint64_t>(p.index));
     ApplyExposure(p.rgb, view_->exposure, noise);
     if (corrupt) {
-      p.rgb = view_->corruptions.ForCamera(f.intrinsics.fovy_deg)
-                  .ApplyRgb(p.rgb, &f.depth_m, CameraCorruptionSeed(view_->seed, robot_, true),
-                            static_cast<uint64_t>(p.index));
+      p.rgb = view_->corruptions.ApplyRgb(p.rgb, &f.depth_m,
+                                          CameraCorruptionSeed(view_->seed, robot_, true),
+                                          static_cast<uint64_t>(p.index));
     }
   }
   VisionDetections v;
