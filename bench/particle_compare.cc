@@ -208,7 +208,6 @@ int main(int argc, char** argv) {
     std::printf("  render RGB + depth + ids without motes, median of 5: %.1f ms\n", clean_ms);
 
     std::vector<std::vector<PanelResult>> all;
-    std::vector<Timing> timings;
     std::vector<size_t> counts;
     cv::Mat first_motes, first_haze;
     for (const double v : visibilities) {
@@ -267,28 +266,25 @@ int main(int argc, char** argv) {
       for (int i = 0; i < kPanels; ++i) {
         PanelResult& p = panels[i];
         if (p.pixels == 0) throw std::runtime_error("a panel shows no pixel");
+        const double np = static_cast<double>(p.pixels);
         double sum = 0, sq = 0;
         for (double c : seen[i]) {
-          sum += c / p.pixels;
-          sq += (c / p.pixels) * (c / p.pixels);
+          sum += c / np;
+          sq += (c / np) * (c / np);
         }
         p.measured = sum / draws;
-        p.measured_sd = draws > 1 ? std::sqrt(std::max(0.0, (sq - draws * p.measured * p.measured) / (draws - 1))) : 0;
-        p.rms_grey /= draws;
-        p.mean_motes /= draws;
-      }
-      for (PanelResult& p : panels) {
-        if (p.pixels == 0) throw std::runtime_error("a panel shows no pixel");
-        const double np = static_cast<double>(p.pixels);
+        p.measured_sd =
+            draws > 1 ? std::sqrt(std::max(0.0, (sq - draws * p.measured * p.measured) / (draws - 1)))
+                      : 0;
+        // Sums over the pixels (and, for the mote images, the draws) to means.
         p.depth /= np;
         p.beer /= np;
         p.haze = std::exp(-mjr::sensor::kKoschmieder * p.depth / v);
-        p.rms_grey = std::sqrt(p.rms_grey / np);
-        p.mean_motes /= np;
+        p.rms_grey = std::sqrt(p.rms_grey / (np * draws));
+        p.mean_motes /= np * draws;
         p.mean_haze /= np;
       }
       all.push_back(panels);
-      timings.push_back(tm);
       counts.push_back(n);
       std::printf("\nvisibility %.3g m: beta %.4f /m, n %.2f motes/m^3, N %zu motes; compile %.0f "
                   "ms, render RGB + depth + ids %.1f ms (%.1fx without)\n",
