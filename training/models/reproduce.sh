@@ -35,7 +35,8 @@ eclass=$cls  # the class it is scored as, on training/configs/${eclass}_test.yam
 # The robustness report beside the clean one (issue 13): ImageNet-C's ten benchmark
 # corruptions at severities 1-5 (docs/corruptions.md); the frontal cascades on the whole test
 # set (about 20 minutes; face_frontal's with the two held-out ones too), the others on 400 of
-# its images, evenly spaced (about 7).
+# its images, evenly spaced (about 7 for a face cascade on idle cores; chairs and plants, at
+# scale factor 1.1, take longer).
 robust="--no-roc --sheet 0 --corruptions benchmark --severities 1-5 --images 400"
 mirror=0  # 1: the trained cascade is mirrored into the shipped one (face_right)
 case "$cls" in
