@@ -3,10 +3,13 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
+#include "common/file_io.h"
 #include "common/progress_bar.h"
+#include "run/expectations.h"
 #include "run/scenario_run.h"
 
 namespace mjr::app {
@@ -20,6 +23,7 @@ struct RunArgs {
   double duration = 0;
   int save_every = 0;
   std::string corruptions;
+  std::string junit;
   bool quiet = false;
 };
 
@@ -57,7 +61,29 @@ int RunRun(const RunArgs& a) {
       out.loop.interrupted ? "interrupted after" : "ran", out.loop.simulated_s, out.wall_s,
       out.real_time_factor, out.log_lines, out.loop.collisions.size(), a.out.c_str(),
       a.out.c_str());
-  return out.loop.interrupted ? 130 : 0;
+  std::printf("report: %s\n", (std::filesystem::path(a.out) / "report.html").c_str());
+  if (out.loop.interrupted) {
+    std::printf("interrupted: expectations not checked\n");
+    return kExitInterrupted;
+  }
+  for (const run::ExpectationResult& r : out.expectations) {
+    std::printf("%s %s: %s\n", r.passed ? "pass" : "FAIL", r.expectation.Label().c_str(),
+                r.detail.c_str());
+  }
+  if (!a.junit.empty()) {
+    WriteFileAtomic(a.junit, run::JunitXml(out.summary.value("scenario", a.scenario),
+                                           out.expectations, out.wall_s));
+    std::printf("junit: %s\n", a.junit.c_str());
+  }
+  if (run::AllPassed(out.expectations)) {
+    if (!out.expectations.empty())
+      std::printf("all %zu expectations hold\n", out.expectations.size());
+    return 0;
+  }
+  size_t failed = 0;
+  for (const run::ExpectationResult& r : out.expectations) failed += !r.passed;
+  std::printf("%zu of %zu expectations fail\n", failed, out.expectations.size());
+  return run::kExitExpectationsFailed;
 }
 
 }  // namespace
@@ -80,7 +106,11 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--corruptions", args->corruptions,
                   "Corruption pipeline YAML that replaces the scenario's corruptions: "
                   "(docs/corruptions.md)");
+  cmd->add_option("--junit", args->junit,
+                  "Write the expectations as JUnit XML to FILE (one testcase each)");
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
+  cmd->footer("Exit status: 0 every expectation holds, 3 some expectation fails, 1 bad input "
+              "or error, 2 bad arguments, 130 interrupted (docs/ci.md).");
   return [cmd, args]() -> int { return cmd->parsed() ? RunRun(*args) : -1; };
 }
 

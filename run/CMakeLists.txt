@@ -1,6 +1,8 @@
 # run: one scenario run from file to log and summary, above sensors and mapping.
 add_library(mjrescue_run
   scenario_run.cc
+  expectations.cc
+  report.cc
   visibility_sweep.cc
   object_mapping.cc
   map_recorder.cc

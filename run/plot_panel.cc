@@ -30,7 +30,7 @@ void DrawPanel(const Panel& p, const std::vector<Series>& series) {
     // Runs of consecutive defined points: a line each, and the markers.
     std::vector<PLFLT> xs, ys;
     auto flush = [&] {
-      if (xs.size() >= 2) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+      if (s.line && xs.size() >= 2) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
       if (!xs.empty())
         plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), PlotMarker(i));
       xs.clear();
@@ -48,11 +48,12 @@ void DrawPanel(const Panel& p, const std::vector<Series>& series) {
   }
   // Legend.
   const int n = static_cast<int>(series.size());
-  std::vector<PLINT> opt(n, PL_LEGEND_LINE | PL_LEGEND_SYMBOL), text_colours(n, kPlotInk), colours(n),
+  std::vector<PLINT> opt(n), text_colours(n, kPlotInk), colours(n),
       styles(n, 1), symbol_numbers(n, 3);
   std::vector<PLFLT> widths(n, 1.0), symbol_scales(n, 1.0);
   std::vector<const char*> text(n), symbols(n);
   for (int i = 0; i < n; ++i) {
+    opt[i] = series[i].line ? PL_LEGEND_LINE | PL_LEGEND_SYMBOL : PL_LEGEND_SYMBOL;
     colours[i] = kPlotFirstSeries + i % kPlotSeriesColours;
     text[i] = series[i].name.c_str();
     symbols[i] = PlotMarker(i);

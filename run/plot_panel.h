@@ -19,6 +19,7 @@ struct Series {
   std::string name;
   std::vector<double> x;
   std::vector<std::optional<double>> y;
+  bool line = true;  ///< false: markers only (values of separate things, not a curve)
 };
 
 /// A panel in the viewport [vx0, vx1] × [vy0, vy1] (normalised page coordinates).

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "common/file_io.h"
+#include "run/report.h"
 #include "scenes/robot_asset.h"
 #include "scenes/scenario.h"
 #include "sensor/camera_sensor.h"
@@ -195,16 +197,27 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   log.Write(header);
 
   const auto t0 = std::chrono::steady_clock::now();
+  auto wall_now = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  // Wall clock at every simulated second, for the report's timing plot.
+  std::vector<std::pair<double, double>> wall_by_sim = {{0.0, 0.0}};
+  const auto sample = [&](double t) {
+    if (t >= wall_by_sim.back().first + 1.0) wall_by_sim.emplace_back(t, wall_now());
+    if (progress) progress(t);
+  };
   RunOutcome outcome;
   log_ = &log;
   try {
-    outcome.loop = loop_->Run(&log, stop, progress);
+    outcome.loop = loop_->Run(&log, stop, sample);
   } catch (...) {
     log_ = nullptr;
     throw;
   }
   log_ = nullptr;
-  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  outcome.wall_s = wall_now();
+  if (outcome.loop.simulated_s > wall_by_sim.back().first)
+    wall_by_sim.emplace_back(outcome.loop.simulated_s, outcome.wall_s);
   outcome.real_time_factor = outcome.wall_s > 0 ? outcome.loop.simulated_s / outcome.wall_s : 0;
   outcome.log_lines = log.lines();
 
@@ -255,6 +268,7 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
                      {"sensors", counts},
                      {"log_lines", outcome.log_lines}};
   AtomicFileSet files(out_dir);
+  ReportInputs report;
   // Tracks scored against the objects the scene placed (static: their final positions).
   const std::vector<mapping::TrueObject> truth = ObjectMapping::TrueObjects(model_.get(), data_.get());
   // Scored once: objects.json and the map's markers come from the same result.
@@ -263,7 +277,8 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
     const auto true_marks = MapRecorder::TruthOf(truth);
     const auto estimates = mapping_ ? MapRecorder::EstimatesOf(objects, true_marks)
                                     : std::vector<mapping::MapDrawing::Estimate>{};
-    files.AddText("map.png", map_->MapPng(estimates, true_marks));
+    report.map_png = map_->MapPng(estimates, true_marks);
+    files.AddText("map.png", report.map_png);
   }
   if (mapping_) {
     outcome.summary["objects"] = ObjectMapping::Totals(objects);
@@ -277,7 +292,22 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
       if (ec) throw OutputError((out_dir / "crops").string() + ": cannot create folder: " + ec.message());
     }
     for (const auto& [name, png] : crops) files.AddText("crops/" + name, png);
+    report.objects = objects;
+    report.crops = crops;
   }
+  // The expectations, on the finished summary (a run interrupted is not judged).
+  if (!outcome.loop.interrupted && !setup_.expectations.empty()) {
+    outcome.expectations = setup_.expectations.Check(outcome.summary);
+    outcome.summary["expectations"] = ExpectationsJson(outcome.expectations);
+  }
+  report.description = setup_.description;
+  report.summary = outcome.summary;
+  report.wall_by_sim = std::move(wall_by_sim);
+  const ReportFiles pages = MakeReport(report);
+  files.AddText("report.html", pages.html);
+  files.AddText("report.md", pages.markdown);
+  if (!pages.range_png.empty()) files.AddText("report_range.png", pages.range_png);
+  files.AddText("report_timing.png", pages.timing_png);
   files.AddText("summary.json", outcome.summary.dump(2) + "\n");
   files.Commit();
   return outcome;
@@ -303,7 +333,14 @@ RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* s
                             ? sensor::CorruptionPipeline::FromYaml(reader, scenario.corruptions)
                             : sensor::CorruptionPipeline::Load(request.corruptions);
     setup.mapping_where = scenario.mapping ? reader.Where(scenario.mapping) : scenario.file;
+    setup.expectations = Expectations::FromYaml(reader, scenario.expectations);
+    std::set<std::string> mounted;
+    for (const scenes::RobotConfig& r : setup.robots) {
+      for (const std::string& type : sensor::MountedSensors(r, setup.sensors)) mounted.insert(type);
+    }
+    setup.expectations.ResolveSensors(reader, mounted);
   }
+  setup.description = scenario.description;
   if (request.camera_labels && setup.sensors.Has("camera")) {
     auto camera = setup.sensors.Get<sensor::CameraOptions>("camera");
     camera.labels = *request.camera_labels;

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run/expectations.h"
 #include "run/map_recorder.h"
 #include "run/object_mapping.h"
 #include "scenes/mjcf.h"
@@ -43,6 +44,8 @@ struct RunSetup {
   std::optional<SimFogOptions> sim_fog;
   MappingOptions mapping;     ///< the scenario's `mapping:` section
   std::string mapping_where;  ///< "file:line:column" of that section, for messages
+  std::string description;    ///< the scenario's description, for the report
+  Expectations expectations;  ///< checked when the run ends (not when interrupted)
 };
 
 /// How to run it.
@@ -60,6 +63,8 @@ struct RunOutcome {
   double real_time_factor = 0;  ///< simulated seconds per wall second
   size_t log_lines = 0;
   nlohmann::ordered_json summary;
+  /// The expectations checked (empty when the scenario has none or the run was interrupted).
+  std::vector<ExpectationResult> expectations;
 };
 
 /// A prepared run: model loaded, robots and sensors built. Construction validates
@@ -78,7 +83,8 @@ class ScenarioRun {
   SensorBus& bus() { return loop_->bus(); }
 
   /// Runs to the end (or until *stop), writing out_dir/log.jsonl as it goes and
-  /// out_dir/summary.json at the end. `progress(t_sim_s)` is called after each step.
+  /// out_dir/summary.json, the scored outputs and the report (report.html, report.md,
+  /// run/report.h) at the end; checks the expectations unless interrupted. `progress(t_sim_s)` is called after each step.
   /// Call once.
   RunOutcome Run(const std::filesystem::path& out_dir, const std::atomic<bool>* stop = nullptr,
                  const std::function<void(double)>& progress = {});

@@ -16,6 +16,7 @@
 
 #include "common/file_io.h"
 #include "common/png.h"
+#include "run/expectations.h"
 #include "run/plot_panel.h"
 #include "sensor/corruption.h"
 #include "training/eval/mem_plot.h"
@@ -270,8 +271,9 @@ std::vector<VisibilityPoint> RunVisibilitySweep(
       cmd += " > " + Quote(log.string()) + " 2>&1";
       const int status = std::system(cmd.c_str());
       std::lock_guard<std::mutex> lock(mutex);
-      if (status != 0 && failure.empty()) {
-        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      // A run whose expectations failed finished its outputs: it counts.
+      if (code != 0 && code != kExitExpectationsFailed && failure.empty()) {
         failure = "visibility " + VisibilityName(v) + ": mjrescue run exited with " +
                   std::to_string(code) + "; see " + log.string();
       }

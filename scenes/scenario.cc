@@ -89,7 +89,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
     r.Fail(root["world"], "unknown world (known: " + Join(names) + ")");
   }
   s.seed = r.Uint64(root["seed"]);
-  if (root["description"]) r.String(root["description"]);
+  if (root["description"]) s.description = r.String(root["description"]);
   WorldOptions& o = s.world_options;
   if (const YAML::Node wo = root["world_options"]) {
     r.CheckMap(wo,
@@ -156,8 +156,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   }
   if (root["expectations"]) {
     s.expectations = root["expectations"];
-    if (!s.expectations.IsMap() && !s.expectations.IsSequence()) {
-      r.Fail(s.expectations, "expectations must be a map or a list");
+    if (!s.expectations.IsMap() && !s.expectations.IsNull()) {
+      r.Fail(s.expectations, "expectations must be a map of name: bound (docs/ci.md)");
     }
   }
   if (root["mapping"]) {

@@ -16,7 +16,7 @@
 //   sim_fog: {visibility_m: 15, rgb: [185, 170, 150]}  # MuJoCo's fog in the robot
 //                            # cameras' RGB images (sim/fog.h); rgb optional
 //   duration_s: 60
-//   expectations: {...}      # raw
+//   expectations: {...}      # raw (run/expectations.h)
 //   mapping: {...}           # raw (run/object_mapping.h: pose and range sources, the grid)
 //
 // Unknown keys and bad values throw ScenarioError "file:line:column: message (value 'x')".
@@ -45,6 +45,7 @@ class ScenarioError : public std::runtime_error {
 struct Scenario {
   std::string file;            ///< path it was read from
   std::string world;           ///< world template name
+  std::string description;     ///< one line for people ("" = none)
   uint64_t seed = 0;           ///< world seed
   WorldOptions world_options;  ///< overrides, and `fixed` = the objects list with poses
   double duration_s = 60;      ///< simulated duration, seconds (> 0)

@@ -11,7 +11,12 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev
   libplplot-dev
+  python3 chromium
 )
+
+# kubectl checks the sweep's Kubernetes manifest: Debian's kubernetes-client, unless some
+# other kubectl is installed already (its package would conflict).
+if ! command -v kubectl >/dev/null 2>&1; then PACKAGES+=(kubernetes-client); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -40,7 +40,7 @@ std::vector<Case> Cases() {
   // the 20-minute outdoor run is cut to 5 simulated minutes. The rubble field at 1024 x 768
   // differs from the rubble field only in its vision sensor, which runs when rendering.
   for (const char* s : {"car_park_collision", "office_patrol", "outdoor_two_robots",
-                        "rubble_two_robots", "rubble_two_robots_1024"}) {
+                        "rubble_ci", "rubble_two_robots", "rubble_two_robots_1024"}) {
     const std::string file = std::string("scenes/scenarios/") + s + ".yaml";
     const std::string length = std::string(s) == "outdoor_two_robots" ? " --duration 300" : "";
     if (std::string(s) != "rubble_two_robots_1024") {
@@ -61,10 +61,12 @@ std::vector<Case> Cases() {
   return cases;
 }
 
-// "file sha256" of every file under dir but summary.json (wall-clock figures), sorted.
+// "file sha256" of every file under dir but those with wall-clock figures (summary.json and
+// the report's page and timing plot), sorted.
 std::map<std::string, std::string> Digests(const std::filesystem::path& dir) {
   const auto r = testing::RunShell("cd '" + dir.string() +
-                                   "' && find . -type f ! -name summary.json | LC_ALL=C sort | "
+                                   "' && find . -type f ! -name summary.json ! -name report.html ! -name report.md "
+                                   "! -name report_timing.png | LC_ALL=C sort | "
                                    "xargs -r sha256sum");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   std::map<std::string, std::string> out;
@@ -102,7 +104,9 @@ TEST(ByteIdentityTest, EveryShippedOutputKeepsItsBytes) {
     const auto out = dir / "out";
     const auto r = testing::RunShell("cd '" + kSource + "' && '" + MJRESCUE_BIN + "' " +
                                      Replace(c.args, "OUT", out.string()));
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // 3: the run finished and some expectation failed (runs cut short, or without cameras
+    // and so without vision, fail theirs); its outputs are whole.
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
     const auto digests = Digests(out);
     ASSERT_FALSE(digests.empty());
     for (const auto& [file, digest] : digests)

@@ -113,5 +113,70 @@ TEST(RunCommandTest, InterruptStopsCleanlyWithAValidLog) {
   EXPECT_LT(summary["simulated_s"].get<double>(), 1200);
 }
 
+// The office patrol with its `expectations` (the file's last section) replaced, run without
+// cameras for 20 s.
+std::filesystem::path PatrolWith(const std::filesystem::path& dir, const std::string& expectations) {
+  const auto yaml = dir / "patrol.yaml";
+  std::string text = testing::ReadFile(kScenarios + "office_patrol.yaml");
+  text = text.substr(0, text.find("\nexpectations:") + 1);
+  std::ofstream f(yaml);
+  f << text << "expectations:\n" << expectations;
+  return yaml;
+}
+
+testing::CommandResult RunPatrol(const std::filesystem::path& dir, const std::string& expectations) {
+  return testing::RunMjrescue("run " + PatrolWith(dir, expectations).string() + " --out " +
+                              (dir / "out").string() + " --no-render --duration 20 --quiet --junit " +
+                              (dir / "junit.xml").string());
+}
+
+TEST(RunCommandTest, ExpectationsThatHoldExitZeroAndWriteJunit) {
+  testing::TempDir dir;
+  const auto r = RunPatrol(dir.path(), "  victims_found: {victim_sensor: 0}\n  collisions: 0\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("pass victims_found (victim_sensor) >= 0: measured "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("pass collisions <= 0: measured 0, expected at most 0"), std::string::npos);
+  EXPECT_NE(r.output.find("all 2 expectations hold"), std::string::npos);
+  EXPECT_NE(r.output.find("report: " + (dir / "out" / "report.html").string()), std::string::npos);
+  const std::string junit = testing::ReadFile(dir / "junit.xml");
+  EXPECT_NE(junit.find("tests=\"2\" failures=\"0\""), std::string::npos) << junit;
+  const auto summary = nlohmann::json::parse(testing::ReadFile(dir / "out" / "summary.json"));
+  ASSERT_EQ(summary["expectations"].size(), 2u);
+  EXPECT_TRUE(summary["expectations"][1]["passed"].get<bool>());
+  EXPECT_NE(testing::ReadFile(dir / "out" / "report.html").find("PASS: all 2 expectations hold"),
+            std::string::npos);
+}
+
+TEST(RunCommandTest, AFailedExpectationExitsThreeWithTheMeasuredValue) {
+  testing::TempDir dir;
+  // 3 victims in the office: the VictimSensor cannot find 50; vision does not run unrendered.
+  const auto r = RunPatrol(dir.path(), "  victims_found: {victim_sensor: 50, vision: 1}\n  collisions: 0\n");
+  ASSERT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("FAIL victims_found (victim_sensor) >= 50: measured "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(", expected at least 50"), std::string::npos);
+  EXPECT_NE(r.output.find("FAIL victims_found (vision) >= 1: not measured: vision not mounted"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 of 3 expectations fail"), std::string::npos);
+  const std::string junit = testing::ReadFile(dir / "junit.xml");
+  EXPECT_NE(junit.find("tests=\"3\" failures=\"2\""), std::string::npos) << junit;
+  EXPECT_NE(junit.find("<failure type=\"expectation\" message=\"measured "), std::string::npos);
+  EXPECT_NE(testing::ReadFile(dir / "out" / "report.md").find("**FAIL: 2 of 3 expectations fail**"),
+            std::string::npos);
+}
+
+TEST(RunCommandTest, AnUnknownExpectationFailsBeforeTheRun) {
+  testing::TempDir dir;
+  const auto r = RunPatrol(dir.path(), "  victims_find: 2\n");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string where = (dir / "patrol.yaml").string() + ":";
+  EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("victims_find"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "junit.xml"));
+}
+
 }  // namespace
 }  // namespace mjr

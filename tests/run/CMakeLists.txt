@@ -3,3 +3,14 @@ mjrescue_test(run map_recorder_test LIBS mjrescue_run)
 mjrescue_test(run object_mapping_test LIBS mjrescue_run)
 mjrescue_test(run range_sweep_test LIBS mjrescue_run)
 mjrescue_test(run visibility_sweep_test LIBS mjrescue_run nlohmann_json::nlohmann_json)
+mjrescue_test(run expectations_test LIBS mjrescue_run)
+mjrescue_test(run run_report_test LIBS mjrescue_run opencv_imgcodecs opencv_imgproc)
+# The report in headless Chromium: loads with no console error and no network request, and
+# the map shows (skipped, exit 77, where chromium is not installed).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME run/report_browser_test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+          --mjrescue $<TARGET_FILE:mjrescue>
+          --scenario ${PROJECT_SOURCE_DIR}/scenes/scenarios/rubble_ci.yaml --duration 12)
+set_tests_properties(run/report_browser_test PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "EGL_PLATFORM=surfaceless;LP_NUM_THREADS=2")

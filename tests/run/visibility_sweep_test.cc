@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -89,10 +90,14 @@ TEST(VisibilitySweepTest, HazeBlindsTheCamerasOnlyAndFinishedRunsAreKept) {
   testing::TempDir tmp;
   // The office patrol for 3 s with the frontal-face cascade: clear air, and haze of 0.5 m
   // visibility, through which no face farther than a metre keeps 0.04 % of its contrast.
-  std::ifstream in(fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "scenarios" / "office_patrol.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::ofstream(tmp / "patrol.yaml") << ss.str() << "  vision: {cascades: [face_frontal]}\n";
+  // Its vision sensor looks for frontal faces only; its expectations, set for 180 s, stay
+  // (a run they fail still counts).
+  YAML::Node patrol =
+      YAML::LoadFile((fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "scenarios" / "office_patrol.yaml").string());
+  patrol["sensors"]["vision"] = YAML::Load("{cascades: [face_frontal]}");
+  YAML::Emitter yaml;
+  yaml << patrol;
+  std::ofstream(tmp / "patrol.yaml") << yaml.c_str() << "\n";
   const std::string cmd = "visibility-sweep '" + (tmp / "patrol.yaml").string() + "' --out '" +
                           (tmp / "sweep").string() +
                           "' --visibilities inf,0.5 --duration 3 --workers 2 --quiet";
