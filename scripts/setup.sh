@@ -1,7 +1,16 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian 12 packages mjrescue builds and runs with.
 # Idempotent: when everything is present it prints nothing and exits 0.
+# --with-slurm also installs Slurm and munge, for scripts/slurm_local.sh (docs/slurm.md).
 set -euo pipefail
+
+WITH_SLURM=0
+for arg in "$@"; do
+  case "$arg" in
+    --with-slurm) WITH_SLURM=1 ;;
+    *) echo "usage: scripts/setup.sh [--with-slurm]" >&2; exit 2 ;;
+  esac
+done
 
 PACKAGES=(
   build-essential cmake pkg-config
@@ -12,6 +21,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libplplot-dev
 )
+if [ "$WITH_SLURM" -eq 1 ]; then PACKAGES+=(slurm-wlm munge); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
