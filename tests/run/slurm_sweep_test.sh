@@ -13,7 +13,7 @@
 #
 # Exits 77 (CTest's SKIP_RETURN_CODE) when slurmctld, slurmd, munged or sbatch is missing
 # (scripts/setup.sh --with-slurm installs them) or when not run as root.
-# Environment: SLURM_SWEEP_TEST_TIMEOUT (seconds sbatch --wait may take, default 1200),
+# Environment: SLURM_SWEEP_TEST_TIMEOUT (seconds sbatch --wait may take, default 600),
 # SLURM_SWEEP_TEST_KEEP=1 keeps T (it is always kept when the test fails).
 set -euo pipefail
 PATH="$PATH:/usr/sbin:/sbin"
@@ -31,7 +31,7 @@ fail() {
 MJRESCUE=$(realpath "$1")
 SWEEP=$(realpath "$2")
 SLURM_LOCAL=$(cd "$(dirname "$0")/../.." && pwd)/scripts/slurm_local.sh
-WAIT_S=${SLURM_SWEEP_TEST_TIMEOUT:-1200}
+WAIT_S=${SLURM_SWEEP_TEST_TIMEOUT:-600}
 
 missing=()
 for b in slurmctld slurmd munged sbatch; do
