@@ -1,10 +1,11 @@
 # common: the base below every module: seeded RNG, checks, atomic file writing, PNG
-# encoding, the strict YAML reader, the progress bar. No MuJoCo.
+# encoding, the strict YAML reader, the progress bar, shell quoting. No MuJoCo.
 add_library(mjrescue_common
   file_io.cc
   option_error.cc
   png.cc
   progress_bar.cc
+  shell_quote.cc
   yaml_reader.cc
 )
 mjrescue_module_headers(mjrescue_common common)

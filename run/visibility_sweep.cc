@@ -16,6 +16,7 @@
 
 #include "common/file_io.h"
 #include "common/png.h"
+#include "common/shell_quote.h"
 #include "run/plot_panel.h"
 #include "sensor/corruption.h"
 #include "training/eval/mem_plot.h"
@@ -34,19 +35,6 @@ std::string Fmt(const char* format, double v) {
 // A value of the tables: the number, or "" / "—" when there is none.
 std::string Opt(const std::optional<double>& v, const char* none) {
   return v ? Fmt("%.3f", *v) : none;
-}
-
-// Single-quoted for /bin/sh.
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
 }
 
 std::string RunName(double v) { return "vis_" + VisibilityName(v); }
@@ -263,11 +251,12 @@ std::vector<VisibilityPoint> RunVisibilitySweep(
       const fs::path pipeline = rq.out / (RunName(v) + ".yaml");
       const fs::path log = rq.out / (RunName(v) + ".log");
       WriteFileAtomic(pipeline, PipelineYaml(v));
-      std::string cmd = Quote(rq.exe.string()) + " run " + Quote(rq.scenario.string()) +
-                        " --out " + Quote((rq.out / RunName(v)).string()) + " --corruptions " +
-                        Quote(pipeline.string()) + " --quiet";
+      std::string cmd = ShellQuote(rq.exe.string()) + " run " +
+                        ShellQuote(rq.scenario.string()) + " --out " +
+                        ShellQuote((rq.out / RunName(v)).string()) + " --corruptions " +
+                        ShellQuote(pipeline.string()) + " --quiet";
       if (rq.duration_s) cmd += " --duration " + Fmt("%.17g", *rq.duration_s);
-      cmd += " > " + Quote(log.string()) + " 2>&1";
+      cmd += " > " + ShellQuote(log.string()) + " 2>&1";
       const int status = std::system(cmd.c_str());
       std::lock_guard<std::mutex> lock(mutex);
       if (status != 0 && failure.empty()) {
