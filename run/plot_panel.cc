@@ -19,10 +19,17 @@ void DrawPanel(const Panel& p, const std::vector<Series>& series) {
   plvpor(p.vx0, p.vx1, p.vy0, p.vy1);
   plwind(p.log_x ? std::log10(p.x_min) : p.x_min, p.log_x ? std::log10(p.x_max) : p.x_max,
          p.y_min, p.y_max);
+  const bool categories = !p.x_categories.empty();
   plcol0(kPlotGrid);
-  plbox(p.log_x ? "gl" : "g", 0, 0, p.log_y ? "gl" : "g", 0, 0);
+  plbox(categories ? "" : p.log_x ? "gl" : "g", 0, 0, p.log_y ? "gl" : "g", 0, 0);
   plcol0(kPlotInk);
-  plbox(p.log_x ? "bcnstl" : "bcnst", 0, 0, p.log_y ? "bcnstlv" : "bcnstv", 0, 0);
+  plbox(categories ? "bc" : p.log_x ? "bcnstl" : "bcnst", 0, 0, p.log_y ? "bcnstlv" : "bcnstv", 0,
+        0);
+  // A category axis: each name under its position.
+  for (size_t i = 0; i < p.x_categories.size(); ++i) {
+    const double at = (static_cast<double>(i) - p.x_min) / (p.x_max - p.x_min);
+    plmtex("b", 1.5, at, 0.5, p.x_categories[i].c_str());
+  }
   pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
   for (size_t i = 0; i < series.size(); ++i) {
     const Series& s = series[i];

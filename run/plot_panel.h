@@ -1,7 +1,7 @@
 #pragma once
 // One panel of a PLplot chart drawn into a training::MemPlot: axes, grid, labels, a line
 // and markers per series, and a legend. Shared by the run module's charts (the range
-// sweep's, the visibility sweep's).
+// sweep's, the visibility sweep's, the sweep's).
 
 #include <plplot/plplot.h>
 
@@ -29,6 +29,8 @@ struct Panel {
   bool log_y = false;  ///< y values and range are log10 of the data
   PLINT legend_position = PL_POSITION_RIGHT | PL_POSITION_TOP;
   bool log_x = false;  ///< x drawn on a log10 axis (x and its range in data units)
+  /// When given, a category axis: x = 0, 1, ... are named by these instead of numbers.
+  std::vector<std::string> x_categories = {};
 };
 
 /// Draws `series` in the panel `p` on the current PLplot stream (a MemPlot's).
