@@ -8,6 +8,10 @@ add_library(mjrescue_run
   pose_source.cc
   range_sweep.cc
   range_sweep_report.cc
+  sweep.cc
+  sweep_cluster.cc
+  sweep_report.cc
+  sweep_workers.cc
 )
 mjrescue_module_headers(mjrescue_run run)
 target_compile_options(mjrescue_run PRIVATE ${MJRESCUE_WARNINGS})
