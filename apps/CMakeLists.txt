@@ -13,6 +13,7 @@ add_executable(mjrescue
   range_sweep_command.cc
   corrupt_command.cc
   visibility_sweep_command.cc
+  sweep_command.cc
 )
 target_compile_options(mjrescue PRIVATE ${MJRESCUE_WARNINGS})
 mjrescue_module_headers(mjrescue apps)

@@ -20,6 +20,7 @@
 #include "apps/render_command.h"
 #include "apps/run_command.h"
 #include "apps/scenes_command.h"
+#include "apps/sweep_command.h"
 #include "apps/train_command.h"
 #include "apps/visibility_sweep_command.h"
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
       mjr::app::AddDetectCommand(app),  mjr::app::AddEvalCommand(app),
       mjr::app::AddCascadeCommand(app), mjr::app::AddRangeSweepCommand(app),
       mjr::app::AddCorruptCommand(app), mjr::app::AddVisibilitySweepCommand(app),
+      mjr::app::AddSweepCommand(app),
   };
   try {
     app.parse(argc, argv);
