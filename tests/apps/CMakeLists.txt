@@ -2,3 +2,4 @@ mjrescue_test(apps render_command_test LIBS mjrescue_sim nlohmann_json::nlohmann
 mjrescue_test(apps run_command_test LIBS mjrescue_sim nlohmann_json::nlohmann_json)
 mjrescue_test(apps byte_identity_test)
 mjrescue_test(apps corrupt_command_test LIBS mjrescue_sensor nlohmann_json::nlohmann_json opencv_imgcodecs)
+mjrescue_test(apps sweep_command_test LIBS nlohmann_json::nlohmann_json yaml-cpp)
