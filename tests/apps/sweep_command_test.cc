@@ -38,6 +38,25 @@ void Write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
+// `mjrescue sweep` of the small sweep into `out` with `args`, `env` (VAR=value) before it.
+testing::CommandResult SweepTiny(const fs::path& out, const std::string& args,
+                                 const std::string& env = "") {
+  return testing::RunShell(env + " '" + MJRESCUE_BIN + "' sweep " + kTiny + " --out " + Q(out) +
+                           " " + args);
+}
+
+// Starts the small sweep in the background (`prefix` before it, `args` after), waits until
+// job 0 has finished, runs `signal` ($p is the sweep's process id), waits for the sweep and
+// prints "rc=<its exit code>".
+testing::CommandResult SignalTiny(const fs::path& out, const std::string& prefix,
+                                  const std::string& args, const std::string& signal) {
+  return testing::RunShell(prefix + " '" + MJRESCUE_BIN + "' sweep " + kTiny + " --out " + Q(out) +
+                           " " + args + " & p=$!; i=0; while [ ! -e " +
+                           Q(out / "jobs/0000/result.json") +
+                           " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; " + signal +
+                           "; wait $p; echo rc=$?");
+}
+
 // The outputs that must not depend on the workers or the order jobs finished in.
 std::map<std::string, std::string> Combined(const fs::path& dir) {
   std::map<std::string, std::string> out;
@@ -53,7 +72,7 @@ class SweepCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     reference_dir_ = new testing::TempDir();
-    const auto r = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(Ref()) + " --quiet");
+    const auto r = SweepTiny(Ref(), "--quiet");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     reference_ = new std::map<std::string, std::string>(Combined(Ref()));
   }
@@ -107,8 +126,7 @@ TEST_F(SweepCommandTest, TheReferenceHoldsEveryJobAndItsTables) {
 
 TEST_F(SweepCommandTest, TwoWorkersGiveTheSameCombinedBytesAsOne) {
   testing::TempDir dir;
-  const auto r = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(dir / "w2") +
-                                      " --workers 2 --quiet");
+  const auto r = SweepTiny(dir / "w2", "--workers 2 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("0 jobs kept from before, 4 run now with 2 worker(s)"));
   ExpectReference(dir / "w2");
@@ -134,17 +152,13 @@ TEST_F(SweepCommandTest, AKilledSweepResumesWithoutRerunningFinishedJobs) {
   const fs::path out = dir / "k";
   // Kill the whole process group (the sweep and its workers) once job 0 has finished; setsid
   // gives the sweep a group of its own.
-  const auto killed = testing::RunShell(
-      "setsid '" + std::string(MJRESCUE_BIN) + "' sweep " + kTiny + " --out " + Q(out) +
-      " --quiet > /dev/null 2>&1 & p=$!; i=0; while [ ! -e " + Q(out / "jobs/0000/result.json") +
-      " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; kill -s KILL -- -$p; wait $p; "
-      "echo rc=$?");
+  const auto killed = SignalTiny(out, "setsid", "--quiet > /dev/null 2>&1", "kill -s KILL -- -$p");
   ASSERT_THAT(killed.output, HasSubstr("rc=137"));
   ASSERT_TRUE(fs::exists(out / "jobs" / "0000" / "result.json"));
   ASSERT_FALSE(fs::exists(out / "jobs" / "0003" / "result.json"));
   const auto result_time = fs::last_write_time(out / "jobs" / "0000" / "result.json");
   const auto log_time = fs::last_write_time(out / "jobs" / "0000" / "job.log");
-  const auto r = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(out) + " --quiet");
+  const auto r = SweepTiny(out, "--quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Job 0 was kept as it was: neither its worker's log nor its result was written again.
   EXPECT_EQ(fs::last_write_time(out / "jobs" / "0000" / "result.json"), result_time);
@@ -156,15 +170,12 @@ TEST_F(SweepCommandTest, AKilledSweepResumesWithoutRerunningFinishedJobs) {
 TEST_F(SweepCommandTest, SigtermStopsTheWorkersAndTheSameCommandGoesOn) {
   testing::TempDir dir;
   const fs::path out = dir / "t";
-  const auto stopped = testing::RunShell(
-      "'" + std::string(MJRESCUE_BIN) + "' sweep " + kTiny + " --out " + Q(out) +
-      " --workers 2 --quiet & p=$!; i=0; while [ ! -e " + Q(out / "jobs/0000/result.json") +
-      " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; kill -TERM $p; wait $p; "
-      "echo rc=$?; pgrep -f -- '--out " + out.string() + " --job-inde[x]' || echo no-workers-left");
+  const auto stopped = SignalTiny(out, "", "--workers 2 --quiet", "kill -TERM $p");
   EXPECT_THAT(stopped.output, HasSubstr("rc=130"));
   EXPECT_THAT(stopped.output, HasSubstr("interrupted: "));
-  EXPECT_THAT(stopped.output, HasSubstr("no-workers-left"));
-  const auto r = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(out) + " --quiet");
+  // No worker is left behind ("[x]": the pattern does not match pgrep's own shell).
+  EXPECT_EQ(testing::RunShell("pgrep -f -- '--out " + out.string() + " --job-inde[x]'").exit_code, 1);
+  const auto r = SweepTiny(out, "--quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ExpectReference(out);
 }
@@ -173,9 +184,7 @@ TEST_F(SweepCommandTest, CrashedWorkersAreRunAgain) {
   testing::TempDir dir;
   const fs::path out = dir / "x";
   // Job 1's worker aborts once, job 2's exits with 7 once: both are retried.
-  const auto r = testing::RunShell("MJRESCUE_SWEEP_CRASH_ONCE=1,2:7 '" + std::string(MJRESCUE_BIN) +
-                                   "' sweep " + kTiny + " --out " + Q(out) +
-                                   " --workers 2 --quiet");
+  const auto r = SweepTiny(out, "--workers 2 --quiet", "MJRESCUE_SWEEP_CRASH_ONCE=1,2:7");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string log1 = testing::ReadFile(out / "jobs" / "0001" / "job.log");
   EXPECT_THAT(log1, HasSubstr("MJRESCUE_SWEEP_CRASH_ONCE: job 0001 aborts (test hook)"));
@@ -189,9 +198,7 @@ TEST_F(SweepCommandTest, CrashedWorkersAreRunAgain) {
 TEST_F(SweepCommandTest, AWorkerOutOfRetriesLeavesItsJobUnfinished) {
   testing::TempDir dir;
   const fs::path out = dir / "n";
-  const auto r = testing::RunShell("MJRESCUE_SWEEP_CRASH_ONCE=1 '" + std::string(MJRESCUE_BIN) +
-                                   "' sweep " + kTiny + " --out " + Q(out) +
-                                   " --retries 0 --quiet");
+  const auto r = SweepTiny(out, "--retries 0 --quiet", "MJRESCUE_SWEEP_CRASH_ONCE=1");
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_THAT(r.output, HasSubstr("job 1 (seeds 1, dust 8, sensors laser+victim_sensor+odometry): "
                                   "the worker died by signal 6 (Aborted) on 1 attempt(s); see "));
@@ -202,7 +209,7 @@ TEST_F(SweepCommandTest, AWorkerOutOfRetriesLeavesItsJobUnfinished) {
   EXPECT_EQ(c.exit_code, 4) << c.output;
   EXPECT_THAT(c.output, HasSubstr("unfinished jobs (no result.json): 0001"));
   // The next invocation runs it (the hook fires once per folder) and keeps the others.
-  const auto again = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(out) + " --quiet");
+  const auto again = SweepTiny(out, "--quiet");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("3 jobs kept from before, 1 run now"));
   ExpectReference(out);
@@ -211,9 +218,7 @@ TEST_F(SweepCommandTest, AWorkerOutOfRetriesLeavesItsJobUnfinished) {
 TEST_F(SweepCommandTest, ExitsOneAndThreeAreRecordedAndNotRetried) {
   testing::TempDir dir;
   const fs::path out = dir / "e";
-  const auto r = testing::RunShell("MJRESCUE_SWEEP_CRASH_ONCE=2:3,3:1 '" +
-                                   std::string(MJRESCUE_BIN) + "' sweep " + kTiny + " --out " +
-                                   Q(out) + " --quiet");
+  const auto r = SweepTiny(out, "--quiet", "MJRESCUE_SWEEP_CRASH_ONCE=2:3,3:1");
   EXPECT_EQ(r.exit_code, 4) << r.output;  // a job failed
   EXPECT_THAT(r.output, HasSubstr("4 jobs: 2 ok, 1 expectations failed, 1 error"));
   const auto two = nlohmann::json::parse(testing::ReadFile(out / "jobs" / "0002" / "result.json"));
@@ -225,12 +230,12 @@ TEST_F(SweepCommandTest, ExitsOneAndThreeAreRecordedAndNotRetried) {
   EXPECT_THAT(testing::ReadFile(out / "results.csv"),
               HasSubstr("\n3,0003,2,8,laser+victim_sensor+odometry,error,"));
   // Finished jobs, failed or not, are kept.
-  const auto kept = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(out) + " --quiet");
+  const auto kept = SweepTiny(out, "--quiet");
   EXPECT_EQ(kept.exit_code, 4);
   EXPECT_THAT(kept.output, HasSubstr("4 jobs kept from before, 0 run now"));
   // With the failed job's folder removed it runs again; expectations failed alone exit 3.
   fs::remove_all(out / "jobs" / "0003");
-  const auto three_left = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(out) + " --quiet");
+  const auto three_left = SweepTiny(out, "--quiet");
   EXPECT_EQ(three_left.exit_code, 3) << three_left.output;
 }
 
@@ -252,7 +257,7 @@ TEST_F(SweepCommandTest, BadInputFailsWithFileAndLineAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "o"));
   // No sweep file, or a job that is not there.
   EXPECT_EQ(testing::RunMjrescue("sweep --out " + Q(dir / "o")).exit_code, 2);
-  const auto range = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(dir / "o") + " --job-index 4");
+  const auto range = SweepTiny(dir / "o", "--job-index 4");
   EXPECT_EQ(range.exit_code, 1);
   EXPECT_THAT(range.output, HasSubstr("--job-index 4 is out of range: the sweep has 4 jobs (0 to 3)"));
   // Another sweep's folder.
@@ -265,7 +270,7 @@ TEST_F(SweepCommandTest, BadInputFailsWithFileAndLineAndWritesNothing) {
 TEST_F(SweepCommandTest, EmitSlurmWritesAnArrayWhoseTasksRunOneJobEach) {
   testing::TempDir dir;
   const fs::path out = dir / "slurm";
-  const auto r = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(out) + " --emit slurm");
+  const auto r = SweepTiny(out, "--emit slurm");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("submit:  sbatch " + out.string() + "/sweep.sbatch"));
   EXPECT_THAT(r.output, HasSubstr("mjrescue sweep collect " + out.string()));
@@ -389,7 +394,7 @@ TEST_F(SweepCommandTest, EmitK8sWritesAnIndexedJobThatKubectlAccepts) {
   EXPECT_THAT(command, HasSubstr("--job-index \"$JOB_COMPLETION_INDEX\""));
   EXPECT_EQ(pod["volumes"][0]["persistentVolumeClaim"]["claimName"].as<std::string>(), "rescue-data");
   // Paths outside the shared folder are refused.
-  const auto abs = testing::RunMjrescue("sweep " + kTiny + " --out " + Q(dir / "o") + " --emit k8s");
+  const auto abs = SweepTiny(dir / "o", "--emit k8s");
   EXPECT_EQ(abs.exit_code, 1);
   EXPECT_THAT(abs.output, HasSubstr("give it relative to the shared folder's root"));
 
