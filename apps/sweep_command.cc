@@ -62,9 +62,11 @@ int Report(const fs::path& dir, const run::SweepCollection& c) {
       c.jobs, c.ok, c.expectations_failed, c.errors, c.unfinished.size() + c.missing.size(),
       dir.c_str(), dir.c_str(), dir.c_str());
   if (!c.unfinished.empty())
-    std::fprintf(stderr, "mjrescue: sweep: unfinished jobs (no result.json): %s\n", Names(c.unfinished).c_str());
+    std::fprintf(stderr, "mjrescue: sweep: unfinished jobs (no result.json): %s\n",
+                 Names(c.unfinished).c_str());
   if (!c.missing.empty())
-    std::fprintf(stderr, "mjrescue: sweep: jobs never started (no folder): %s\n", Names(c.missing).c_str());
+    std::fprintf(stderr, "mjrescue: sweep: jobs never started (no folder): %s\n",
+                 Names(c.missing).c_str());
   return c.exit_code();
 }
 
@@ -104,8 +106,8 @@ int EmitKubernetes(const SweepArgs& a, const run::Sweep& sweep,
       "%zu jobs: %s/sweep-job.yaml, %s/sweep.json\nsubmit:  kubectl apply -f %s/sweep-job.yaml"
       "   (%s must be the root of the claim %s, mounted at %s)\n"
       "watch:   kubectl get job %s\nthen:    mjrescue sweep collect %s\n",
-      jobs.size(), out.c_str(), out.c_str(), out.c_str(), fs::current_path().c_str(),
-      a.pvc.c_str(), a.mount.c_str(), k.name.c_str(), out.c_str());
+      jobs.size(), out.c_str(), out.c_str(), out.c_str(), fs::current_path().c_str(), a.pvc.c_str(),
+      a.mount.c_str(), k.name.c_str(), out.c_str());
   return run::kSweepOk;
 }
 
@@ -155,11 +157,13 @@ int RunSweepCommand(const SweepArgs& a) {
   };
   const run::LocalSweepOutcome outcome = run::RunSweepLocally(sweep, jobs, o);
   if (bar) bar->Finish();
-  for (const std::string& p : outcome.problems) std::fprintf(stderr, "mjrescue: sweep: %s\n", p.c_str());
+  for (const std::string& p : outcome.problems)
+    std::fprintf(stderr, "mjrescue: sweep: %s\n", p.c_str());
   if (outcome.interrupted) {
-    std::printf("interrupted: %zu of %zu jobs finished (%zu kept, %zu run now); the same "
-                "command goes on from there\n",
-                outcome.kept + outcome.ran, jobs.size(), outcome.kept, outcome.ran);
+    std::printf(
+        "interrupted: %zu of %zu jobs finished (%zu kept, %zu run now); the same "
+        "command goes on from there\n",
+        outcome.kept + outcome.ran, jobs.size(), outcome.kept, outcome.ran);
     return run::kSweepInterrupted;
   }
   std::printf("%zu jobs kept from before, %zu run now with %d worker(s)\n", outcome.kept,
@@ -172,8 +176,9 @@ int RunSweepCommand(const SweepArgs& a) {
 std::function<int()> AddSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "sweep", "Run a scenario over a grid of seeds, worlds, dust, resolutions, cascades and "
-               "sensors (docs/sweeps.md)");
+      "sweep",
+      "Run a scenario over a grid of seeds, worlds, dust, resolutions, cascades and "
+      "sensors (docs/sweeps.md)");
   cmd->add_option("sweep", args->sweep, "Sweep YAML file");
   cmd->add_option("--out", args->out,
                   "Sweep folder (sweep.json, jobs/NNNN/, results.{csv,md}, plots/, timing.csv)");
@@ -200,9 +205,10 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
   cmd->add_option("--mount", args->mount, "--emit k8s: where the claim is mounted")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
-  CLI::App* collect = cmd->add_subcommand(
-      "collect", "Write a sweep folder's results.{csv,md}, plots/ and timing.csv from its "
-                 "sweep.json and the jobs' result.json files");
+  CLI::App* collect =
+      cmd->add_subcommand("collect",
+                          "Write a sweep folder's results.{csv,md}, plots/ and timing.csv from its "
+                          "sweep.json and the jobs' result.json files");
   collect->add_option("dir", args->collect_dir, "Sweep folder")->required();
   cmd->require_subcommand(0, 1);
   return [cmd, collect, args]() -> int {

@@ -65,8 +65,8 @@ std::string CascadeLabel(const YAML::Node& entry) {
   for (auto it = entry.begin(); it != entry.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (key == "class") continue;
-    const std::string value = key == "file" ? fs::path(NodeText(it->second)).filename().string()
-                                            : NodeText(it->second);
+    const std::string value =
+        key == "file" ? fs::path(NodeText(it->second)).filename().string() : NodeText(it->second);
     label += ":" + key + "=" + value;
   }
   return label;
@@ -153,11 +153,10 @@ SweepAxis ParseAxis(const YamlReader& r, const std::string& name, const YAML::No
         const std::string& s = kept[i];
         r.Require(sensor::FindSensorType(s) != nullptr, v[i],
                   "sensors: unknown sensor type (known: " + sensor::SensorTypeNames() + ")");
-        r.Require(std::find(base.sensors.begin(), base.sensors.end(), s) != base.sensors.end(),
-                  v[i],
-                  "sensors: not in the scenario's sensors: (it has " +
-                      (base.sensors.empty() ? std::string("none") : Join(base.sensors, ", ")) +
-                      ")");
+        r.Require(
+            std::find(base.sensors.begin(), base.sensors.end(), s) != base.sensors.end(), v[i],
+            "sensors: not in the scenario's sensors: (it has " +
+                (base.sensors.empty() ? std::string("none") : Join(base.sensors, ", ")) + ")");
         r.Require(unique.insert(s).second, v[i], "sensors: given twice");
       }
       label = Join(kept, "+");
@@ -204,7 +203,8 @@ void MaybeCrashOnce(const fs::path& dir, const std::string& job_name, size_t ind
     WriteFileAtomic(marker, "");
     const int code = colon == std::string::npos ? -1 : std::atoi(item.c_str() + colon + 1);
     std::fprintf(stderr, "mjrescue: error: MJRESCUE_SWEEP_CRASH_ONCE: job %s %s (test hook)\n",
-                 job_name.c_str(), code < 0 ? "aborts" : ("exits with " + std::to_string(code)).c_str());
+                 job_name.c_str(),
+                 code < 0 ? "aborts" : ("exits with " + std::to_string(code)).c_str());
     std::fflush(stderr);
     if (code < 0) std::abort();
     std::_Exit(code);
@@ -228,7 +228,8 @@ size_t Sweep::job_count() const {
 Sweep LoadSweep(const fs::path& file) {
   const YamlReader r = YamlReader::Throwing<SweepError>(file.string());
   const YAML::Node root = r.Load("sweep file");
-  if (!root.IsDefined() || root.IsNull()) throw SweepError(file.string() + ":1:1: empty sweep file");
+  if (!root.IsDefined() || root.IsNull())
+    throw SweepError(file.string() + ":1:1: empty sweep file");
   r.CheckMap(root, {"scenario", "description", "duration_s", "render", "grid"},
              {"scenario", "grid"}, "sweep");
   Sweep s;
@@ -264,7 +265,8 @@ Sweep LoadSweep(const fs::path& file) {
   const YAML::Node grid = root["grid"];
   const std::set<std::string> names(SweepAxisNames().begin(), SweepAxisNames().end());
   r.CheckMap(grid, names, {}, "grid");
-  if (grid.size() == 0) r.Fail(grid, "grid: needs at least one axis (" + Join(SweepAxisNames(), ", ") + ")");
+  if (grid.size() == 0)
+    r.Fail(grid, "grid: needs at least one axis (" + Join(SweepAxisNames(), ", ") + ")");
   for (const std::string& name : SweepAxisNames()) {
     if (grid[name]) s.axes.push_back(ParseAxis(r, name, grid[name], facts));
   }
@@ -289,7 +291,8 @@ std::vector<GridJob> ExpandSweep(const Sweep& sweep) {
 }
 
 std::string JobName(size_t index, size_t job_count) {
-  const size_t width = std::max<size_t>(4, std::to_string(job_count > 0 ? job_count - 1 : 0).size());
+  const size_t width =
+      std::max<size_t>(4, std::to_string(job_count > 0 ? job_count - 1 : 0).size());
   std::string s = std::to_string(index);
   return std::string(width > s.size() ? width - s.size() : 0, '0') + s;
 }
@@ -320,7 +323,8 @@ std::string JobScenarioYaml(const Sweep& sweep, const GridJob& job, bool with_du
       doc["world"] = value.get<std::string>();
     } else if (axis.name == "dust") {
       if (!with_dust || value.get<double>() == 0) continue;  // clear air: no stage
-      if (!doc["corruptions"].IsSequence()) doc["corruptions"] = YAML::Node(YAML::NodeType::Sequence);
+      if (!doc["corruptions"].IsSequence())
+        doc["corruptions"] = YAML::Node(YAML::NodeType::Sequence);
       YAML::Node stage(YAML::NodeType::Map);
       stage.SetStyle(YAML::EmitterStyle::Flow);
       stage["name"] = "depth_haze";
@@ -364,7 +368,8 @@ std::string JobScenarioYaml(const Sweep& sweep, const GridJob& job, bool with_du
   if (sweep.duration_s) doc["duration_s"] = Shortest(*sweep.duration_s);
   YAML::Emitter out;
   out << doc;
-  if (!out.good()) throw SweepError(sweep.file + ": " + JobLabel(sweep, job) + ": " + out.GetLastError());
+  if (!out.good())
+    throw SweepError(sweep.file + ": " + JobLabel(sweep, job) + ": " + out.GetLastError());
   return "# mjrescue sweep " + fs::path(sweep.file).filename().string() + ", " +
          JobLabel(sweep, job) + " of " + std::to_string(sweep.job_count()) + ":\n# " +
          sweep.scenario_as_written + " with the job's edits.\n" + out.c_str() + "\n";
@@ -372,9 +377,9 @@ std::string JobScenarioYaml(const Sweep& sweep, const GridJob& job, bool with_du
 
 void ValidateSweep(const Sweep& sweep, const std::vector<GridJob>& jobs) {
   static int counter = 0;
-  const fs::path tmp = fs::temp_directory_path() / ("mjrescue_sweep_check_" +
-                                                    std::to_string(::getpid()) + "_" +
-                                                    std::to_string(counter++));
+  const fs::path tmp =
+      fs::temp_directory_path() /
+      ("mjrescue_sweep_check_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   struct Cleanup {
@@ -399,8 +404,7 @@ void ValidateSweep(const Sweep& sweep, const std::vector<GridJob>& jobs) {
     try {
       RunScenarioFile(request, &stop);
     } catch (const std::exception& e) {
-      const std::string where =
-          "jobs/" + JobName(job.index, jobs.size()) + "/scenario.yaml";
+      const std::string where = "jobs/" + JobName(job.index, jobs.size()) + "/scenario.yaml";
       throw SweepError(sweep.file + ": " + JobLabel(sweep, job) + ": " +
                        ReplaceAll(OneLine(e.what()), scenario.string(), where));
     }

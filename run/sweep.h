@@ -75,13 +75,13 @@ struct SweepAxis {
 
 /// A parsed, checked sweep file.
 struct Sweep {
-  std::string file;                 ///< the sweep file as given (messages)
-  std::string scenario_as_written;  ///< its `scenario:` value
-  std::filesystem::path scenario;   ///< that file, relative to the sweep file's folder
-  std::string description;          ///< optional free text
-  std::optional<double> duration_s; ///< each job's simulated seconds (default: the scenario's)
-  bool render = true;               ///< false: no cameras (`mjrescue run --no-render`)
-  std::vector<SweepAxis> axes;      ///< those the grid gives, in expansion order
+  std::string file;                  ///< the sweep file as given (messages)
+  std::string scenario_as_written;   ///< its `scenario:` value
+  std::filesystem::path scenario;    ///< that file, relative to the sweep file's folder
+  std::string description;           ///< optional free text
+  std::optional<double> duration_s;  ///< each job's simulated seconds (default: the scenario's)
+  bool render = true;                ///< false: no cameras (`mjrescue run --no-render`)
+  std::vector<SweepAxis> axes;       ///< those the grid gives, in expansion order
   /// The base scenario's document, relative cascade files made absolute.
   YAML::Node base;
 
@@ -165,18 +165,18 @@ int RunSweepJob(const Sweep& sweep, const std::vector<GridJob>& jobs, size_t ind
 // ---- Local workers (run/sweep_workers.cc) ----
 
 struct LocalSweepOptions {
-  std::filesystem::path dir;         ///< the sweep folder
-  std::filesystem::path sweep_file;  ///< the sweep file, as the workers are given it
-  int workers = 1;                   ///< child processes at once, >= 1
-  int retries = 2;                   ///< reruns of a job whose worker crashed, >= 0
+  std::filesystem::path dir;                ///< the sweep folder
+  std::filesystem::path sweep_file;         ///< the sweep file, as the workers are given it
+  int workers = 1;                          ///< child processes at once, >= 1
+  int retries = 2;                          ///< reruns of a job whose worker crashed, >= 0
   const std::atomic<bool>* stop = nullptr;  ///< set: stop the workers and return
   /// Called with (finished jobs, all jobs) at the start and after each job.
   std::function<void(size_t, size_t)> progress;
 };
 
 struct LocalSweepOutcome {
-  size_t kept = 0;      ///< jobs finished before this call
-  size_t ran = 0;       ///< jobs finished by this call
+  size_t kept = 0;  ///< jobs finished before this call
+  size_t ran = 0;   ///< jobs finished by this call
   bool interrupted = false;
   std::vector<std::string> problems;  ///< jobs left unfinished, with why and their job.log
 };
@@ -221,13 +221,13 @@ std::string SlurmScript(const std::string& job_name, size_t job_count,
                         const std::filesystem::path& dir);
 
 struct KubernetesJobOptions {
-  std::string name;              ///< metadata.name (a DNS label)
+  std::string name;  ///< metadata.name (a DNS label)
   std::string image = "mjrescue:latest";
-  std::string pvc = "mjrescue-data";   ///< PersistentVolumeClaim of the shared folder
-  std::string mount = "/data";          ///< where it is mounted in the container
-  std::filesystem::path sweep_file;     ///< relative to the shared folder's root
-  std::filesystem::path dir;            ///< relative to the shared folder's root
-  size_t completions = 1;               ///< the number of jobs
+  std::string pvc = "mjrescue-data";  ///< PersistentVolumeClaim of the shared folder
+  std::string mount = "/data";        ///< where it is mounted in the container
+  std::filesystem::path sweep_file;   ///< relative to the shared folder's root
+  std::filesystem::path dir;          ///< relative to the shared folder's root
+  size_t completions = 1;             ///< the number of jobs
   int parallelism = 1;
   int backoff_limit = 2;
 };

@@ -40,17 +40,17 @@ std::string SlurmScript(const std::string& job_name, size_t job_count, const fs:
     throw SweepError("--out '" + dir.string() +
                      "': Slurm's #SBATCH --output line cannot hold spaces or quotes");
   }
-  return "#!/bin/bash\n"
-         "# mjrescue sweep: " + std::to_string(job_count) + " jobs as a Slurm array, one task a "
-         "job (docs/sweeps.md).\n"
-         "# Submit: sbatch " + ShellQuote((dir / "sweep.sbatch").string()) + "\n"
-         "# Then:   mjrescue sweep collect " + ShellQuote(dir.string()) + "\n"
-         "#SBATCH --job-name=" + job_name + "\n"
-         "#SBATCH --array=0-" + std::to_string(job_count - 1) + "\n"
-         "#SBATCH --output=" + output + "\n"
-         "export EGL_PLATFORM=surfaceless\n"
-         "exec " + TaskCommand(ShellQuote(exe.string()), sweep_file, dir, "SLURM_ARRAY_TASK_ID") +
-         "\n";
+  std::string s = "#!/bin/bash\n";
+  s += "# mjrescue sweep: " + std::to_string(job_count) +
+       " jobs as a Slurm array, one task a job (docs/sweeps.md).\n";
+  s += "# Submit: sbatch " + ShellQuote((dir / "sweep.sbatch").string()) + "\n";
+  s += "# Then:   mjrescue sweep collect " + ShellQuote(dir.string()) + "\n";
+  s += "#SBATCH --job-name=" + job_name + "\n";
+  s += "#SBATCH --array=0-" + std::to_string(job_count - 1) + "\n";
+  s += "#SBATCH --output=" + output + "\n";
+  s += "export EGL_PLATFORM=surfaceless\n";
+  s += "exec " + TaskCommand(ShellQuote(exe.string()), sweep_file, dir, "SLURM_ARRAY_TASK_ID");
+  return s + "\n";
 }
 
 std::string KubernetesName(const std::string& text) {
@@ -77,49 +77,51 @@ std::string KubernetesJob(const KubernetesJobOptions& o) {
   const std::string script = TaskCommand("mjrescue", sweep, dir, "JOB_COMPLETION_INDEX") +
                              "; rc=$?; if [ \"$rc\" -eq 1 ] || [ \"$rc\" -eq 3 ]; then exit 0; "
                              "fi; exit \"$rc\"";
+  YAML::Node container;
+  container["name"] = "sweep";
+  container["image"] = o.image;
+  container["workingDir"] = o.mount;
+  for (const std::string& part : {std::string("sh"), std::string("-c"), script})
+    container["command"].push_back(part);
+  container["command"].SetStyle(YAML::EmitterStyle::Flow);
+  YAML::Node env;
+  env["name"] = "EGL_PLATFORM";
+  env["value"] = "surfaceless";
+  env.SetStyle(YAML::EmitterStyle::Flow);
+  container["env"].push_back(env);
+  YAML::Node mount;
+  mount["name"] = "data";
+  mount["mountPath"] = o.mount;
+  mount.SetStyle(YAML::EmitterStyle::Flow);
+  container["volumeMounts"].push_back(mount);
+
+  YAML::Node pod;
+  pod["restartPolicy"] = "Never";
+  pod["containers"].push_back(container);
+  YAML::Node volume;
+  volume["name"] = "data";
+  volume["persistentVolumeClaim"]["claimName"] = o.pvc;
+  pod["volumes"].push_back(volume);
+
+  YAML::Node job;
+  job["apiVersion"] = "batch/v1";
+  job["kind"] = "Job";
+  job["metadata"]["name"] = o.name;
+  job["metadata"]["labels"]["app"] = "mjrescue-sweep";
+  job["spec"]["completionMode"] = "Indexed";
+  job["spec"]["completions"] = o.completions;
+  job["spec"]["parallelism"] = o.parallelism;
+  job["spec"]["backoffLimit"] = o.backoff_limit;
+  job["spec"]["template"]["metadata"]["labels"]["app"] = "mjrescue-sweep";
+  job["spec"]["template"]["spec"] = pod;
   YAML::Emitter y;
-  y << YAML::BeginMap;
-  y << YAML::Key << "apiVersion" << YAML::Value << "batch/v1";
-  y << YAML::Key << "kind" << YAML::Value << "Job";
-  y << YAML::Key << "metadata" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "name" << YAML::Value << o.name;
-  y << YAML::Key << "labels" << YAML::Value << YAML::BeginMap << YAML::Key << "app"
-    << YAML::Value << "mjrescue-sweep" << YAML::EndMap;
-  y << YAML::EndMap;
-  y << YAML::Key << "spec" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "completionMode" << YAML::Value << "Indexed";
-  y << YAML::Key << "completions" << YAML::Value << o.completions;
-  y << YAML::Key << "parallelism" << YAML::Value << o.parallelism;
-  y << YAML::Key << "backoffLimit" << YAML::Value << o.backoff_limit;
-  y << YAML::Key << "template" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "metadata" << YAML::Value << YAML::BeginMap << YAML::Key << "labels"
-    << YAML::Value << YAML::BeginMap << YAML::Key << "app" << YAML::Value << "mjrescue-sweep"
-    << YAML::EndMap << YAML::EndMap;
-  y << YAML::Key << "spec" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "restartPolicy" << YAML::Value << "Never";
-  y << YAML::Key << "containers" << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
-  y << YAML::Key << "name" << YAML::Value << "sweep";
-  y << YAML::Key << "image" << YAML::Value << o.image;
-  y << YAML::Key << "workingDir" << YAML::Value << o.mount;
-  y << YAML::Key << "command" << YAML::Value << YAML::Flow << YAML::BeginSeq << "sh" << "-c"
-    << YAML::DoubleQuoted << script << YAML::EndSeq;
-  y << YAML::Key << "env" << YAML::Value << YAML::BeginSeq << YAML::Flow << YAML::BeginMap
-    << YAML::Key << "name" << YAML::Value << "EGL_PLATFORM" << YAML::Key << "value"
-    << YAML::Value << "surfaceless" << YAML::EndMap << YAML::EndSeq;
-  y << YAML::Key << "volumeMounts" << YAML::Value << YAML::BeginSeq << YAML::Flow
-    << YAML::BeginMap << YAML::Key << "name" << YAML::Value << "data" << YAML::Key
-    << "mountPath" << YAML::Value << o.mount << YAML::EndMap << YAML::EndSeq;
-  y << YAML::EndMap << YAML::EndSeq;  // the container, the containers
-  y << YAML::Key << "volumes" << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
-  y << YAML::Key << "name" << YAML::Value << "data";
-  y << YAML::Key << "persistentVolumeClaim" << YAML::Value << YAML::BeginMap << YAML::Key
-    << "claimName" << YAML::Value << o.pvc << YAML::EndMap;
-  y << YAML::EndMap << YAML::EndSeq;  // the volume, the volumes
-  y << YAML::EndMap << YAML::EndMap << YAML::EndMap << YAML::EndMap;  // pod spec .. document
+  y << job;
   if (!y.good()) throw SweepError(std::string("the Kubernetes Job: ") + y.GetLastError());
   return "# mjrescue sweep: " + std::to_string(o.completions) +
-         " jobs as a Kubernetes Indexed Job (docs/sweeps.md).\n# kubectl apply -f sweep-job.yaml; "
-         "when it completes: mjrescue sweep collect " + dir + "\n" + y.c_str() + "\n";
+         " jobs as a Kubernetes Indexed Job (docs/sweeps.md). Submit: kubectl apply -f this "
+         "file.\n# Then: mjrescue sweep collect " +
+         ShellQuote(o.dir.lexically_normal().string()) + " (in the shared folder; " + dir +
+         " in the pods)\n" + y.c_str() + "\n";
 }
 
 }  // namespace mjr::run

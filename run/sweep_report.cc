@@ -123,7 +123,8 @@ std::vector<std::string> MetricKeys(const std::vector<JobRow>& rows) {
 }
 
 // The sensors with a victims family in some job, known ones first.
-std::vector<std::pair<std::string, std::string>> TableSensors(const std::vector<std::string>& keys) {
+std::vector<std::pair<std::string, std::string>> TableSensors(
+    const std::vector<std::string>& keys) {
   std::vector<std::pair<std::string, std::string>> out;
   auto has = [&](const std::string& s) {
     return std::find(keys.begin(), keys.end(), s + ".victims.found") != keys.end();
@@ -178,7 +179,8 @@ std::string ResultsMarkdown(const Json& sweep, const std::vector<AxisInfo>& axes
     grid += n;
   }
   std::string counts = std::to_string(c.ok) + " ok";
-  if (c.expectations_failed) counts += ", " + std::to_string(c.expectations_failed) + " expectations failed";
+  if (c.expectations_failed)
+    counts += ", " + std::to_string(c.expectations_failed) + " expectations failed";
   if (c.errors) counts += ", " + std::to_string(c.errors) + " error";
   const size_t missing = c.missing.size() + c.unfinished.size();
   if (missing) counts += ", " + std::to_string(missing) + " missing";
@@ -215,7 +217,8 @@ std::string ResultsMarkdown(const Json& sweep, const std::vector<AxisInfo>& axes
     for (const auto& [key, name] : sensors) {
       const std::string p = key + ".victims.";
       const Json found = Metric(r, p + "found");
-      cells.push_back(found.is_null() ? "—" : Cell(found, "—") + " of " + Cell(Metric(r, p + "total"), "—"));
+      cells.push_back(
+          found.is_null() ? "—" : Cell(found, "—") + " of " + Cell(Metric(r, p + "total"), "—"));
       for (const char* field : {"in_view", "false_reports", "median_range_m", "median_error_m"})
         cells.push_back(Cell(Metric(r, p + field), "—"));
     }
@@ -223,7 +226,8 @@ std::string ResultsMarkdown(const Json& sweep, const std::vector<AxisInfo>& axes
   }
   std::string notes;
   for (size_t i = 0; i < rows.size(); ++i) {
-    if (!rows[i].message.empty()) notes += "- job " + std::to_string(i) + ": " + rows[i].message + "\n";
+    if (!rows[i].message.empty())
+      notes += "- job " + std::to_string(i) + ": " + rows[i].message + "\n";
   }
   if (!notes.empty()) md += "\n" + notes;
   return md;
@@ -233,11 +237,11 @@ std::string TimingCsv(const std::vector<JobRow>& rows) {
   std::string csv = "index,job,status,wall_s,real_time_factor\n";
   for (size_t i = 0; i < rows.size(); ++i) {
     const JobRow& r = rows[i];
-    csv += CsvLine({std::to_string(i), r.job, r.status,
-                    Cell(r.timing.contains("wall_s") ? r.timing["wall_s"] : Json(nullptr), ""),
-                    Cell(r.timing.contains("real_time_factor") ? r.timing["real_time_factor"]
-                                                               : Json(nullptr),
-                         "")});
+    csv += CsvLine(
+        {std::to_string(i), r.job, r.status,
+         Cell(r.timing.contains("wall_s") ? r.timing["wall_s"] : Json(nullptr), ""),
+         Cell(r.timing.contains("real_time_factor") ? r.timing["real_time_factor"] : Json(nullptr),
+              "")});
   }
   return csv;
 }
@@ -271,11 +275,11 @@ std::string PlotPng(const std::vector<AxisInfo>& axes, size_t a, const std::vect
   }
   training::MemPlot plot(kPlotWidth, kPlotHeight);
   pladv(0);
-  DrawPanel({0.12, 0.96, 0.16, 0.88, std::string(metric.title) + ", mean over the other axes",
-             axis.name, metric.unit, -0.5, static_cast<double>(k) - 0.5, 0,
-             std::max(1.0, 1.3 * y_max), false, PL_POSITION_RIGHT | PL_POSITION_TOP, false,
-             axis.labels},
-            series);
+  DrawPanel(
+      {0.12, 0.96, 0.16, 0.88, std::string(metric.title) + ", mean over the other axes", axis.name,
+       metric.unit, -0.5, static_cast<double>(k) - 0.5, 0, std::max(1.0, 1.3 * y_max), false,
+       PL_POSITION_RIGHT | PL_POSITION_TOP, false, axis.labels},
+      series);
   return EncodePng(plot.Bgr());
 }
 
@@ -297,7 +301,8 @@ SweepCollection CollectSweep(const fs::path& dir) {
   std::vector<JobRow> rows;
   SweepCollection c;
   try {
-    if (sweep.at("format") != "mjrescue-sweep/1") throw SweepError(sweep_file.string() + ": unknown format");
+    if (sweep.at("format") != "mjrescue-sweep/1")
+      throw SweepError(sweep_file.string() + ": unknown format");
     for (const Json& a : sweep.at("axes")) {
       axes.push_back({a.at("name").get<std::string>(), a.at("values"),
                       a.at("labels").get<std::vector<std::string>>()});
@@ -308,7 +313,9 @@ SweepCollection CollectSweep(const fs::path& dir) {
       for (const AxisInfo& a : axes) {
         const Json& value = j.at("axes").at(a.name);
         const auto at = std::find(a.values.begin(), a.values.end(), value);
-        if (at == a.values.end()) throw SweepError(sweep_file.string() + ": job " + r.job + ": unknown " + a.name + " value");
+        if (at == a.values.end())
+          throw SweepError(sweep_file.string() + ": job " + r.job + ": unknown " + a.name +
+                           " value");
         r.choice.push_back(static_cast<size_t>(at - a.values.begin()));
       }
       const fs::path job_dir = dir / "jobs" / r.job;
@@ -321,8 +328,8 @@ SweepCollection CollectSweep(const fs::path& dir) {
       }
       const Json result = ReadJson(result_file);
       if (result.value("axes", Json()) != j.at("axes")) {
-        throw SweepError(result_file.string() + ": the result of another job (its axes differ "
-                                                "from sweep.json's)");
+        throw SweepError(result_file.string() +
+                         ": the result of another job (its axes differ from sweep.json's)");
       }
       r.status = result.at("status").get<std::string>();
       r.message = result.value("message", std::string());

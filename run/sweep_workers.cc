@@ -67,21 +67,20 @@ pid_t Spawn(const LocalSweepOptions& o, const fs::path& job_dir, size_t index, i
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_APPEND | (attempt == 1 ? O_TRUNC : 0),
-                                   0644);
+  posix_spawn_file_actions_addopen(
+      &actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND | (attempt == 1 ? O_TRUNC : 0), 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
   const std::string sweep = o.sweep_file.string(), dir = o.dir.string(),
                     job = std::to_string(index);
-  std::vector<const char*> argv = {exe.c_str(), "sweep",          sweep.c_str(), "--out",
-                                   dir.c_str(), "--job-index",    job.c_str(),   "--quiet",
-                                   nullptr};
+  std::vector<const char*> argv = {exe.c_str(),   "sweep",     sweep.c_str(), "--out", dir.c_str(),
+                                   "--job-index", job.c_str(), "--quiet",     nullptr};
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr,
                              const_cast<char* const*>(argv.data()), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw OutputError(job_dir.string() + ": cannot start a worker: " + std::strerror(rc));
+  if (rc != 0)
+    throw OutputError(job_dir.string() + ": cannot start a worker: " + std::strerror(rc));
   return pid;
 }
 
@@ -185,7 +184,8 @@ LocalSweepOutcome RunSweepLocally(const Sweep& sweep, const std::vector<GridJob>
         continue;
       }
       if (stopping()) continue;  // stopped with the sweep: stays unfinished
-      const std::string ending = code == 0 ? "exited with 0 but wrote no result.json" : Ending(status);
+      const std::string ending =
+          code == 0 ? "exited with 0 but wrote no result.json" : Ending(status);
       if (w.attempt <= o.retries) {
         Note(job_dir / "job.log", "attempt " + std::to_string(w.attempt) + " " + ending +
                                       "; running the job again (attempt " +
@@ -193,8 +193,8 @@ LocalSweepOutcome RunSweepLocally(const Sweep& sweep, const std::vector<GridJob>
                                       std::to_string(o.retries + 1) + ")");
         queue.push_back({-1, w.index, w.attempt + 1});
       } else {
-        Note(job_dir / "job.log", "attempt " + std::to_string(w.attempt) + " " + ending +
-                                      "; no retries left");
+        Note(job_dir / "job.log",
+             "attempt " + std::to_string(w.attempt) + " " + ending + "; no retries left");
         outcome.problems.push_back(JobLabel(sweep, job) + ": the worker " + ending + " on " +
                                    std::to_string(w.attempt) + " attempt(s); see " +
                                    (job_dir / "job.log").string());

@@ -9,8 +9,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <fstream>
@@ -50,11 +50,10 @@ testing::CommandResult SweepTiny(const fs::path& out, const std::string& args,
 // prints "rc=<its exit code>".
 testing::CommandResult SignalTiny(const fs::path& out, const std::string& prefix,
                                   const std::string& args, const std::string& signal) {
-  return testing::RunShell(prefix + " '" + MJRESCUE_BIN + "' sweep " + kTiny + " --out " + Q(out) +
-                           " " + args + " & p=$!; i=0; while [ ! -e " +
-                           Q(out / "jobs/0000/result.json") +
-                           " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; " + signal +
-                           "; wait $p; echo rc=$?");
+  return testing::RunShell(
+      prefix + " '" + MJRESCUE_BIN + "' sweep " + kTiny + " --out " + Q(out) + " " + args +
+      " & p=$!; i=0; while [ ! -e " + Q(out / "jobs/0000/result.json") +
+      " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; " + signal + "; wait $p; echo rc=$?");
 }
 
 // The outputs that must not depend on the workers or the order jobs finished in.
@@ -105,7 +104,8 @@ TEST_F(SweepCommandTest, TheReferenceHoldsEveryJobAndItsTables) {
     for (const char* f : {"scenario.yaml", "job.log", "summary.json", "log.jsonl", "result.json"})
       EXPECT_TRUE(fs::exists(Ref() / "jobs" / job / f)) << job << "/" << f;
   }
-  const auto result = nlohmann::json::parse(testing::ReadFile(Ref() / "jobs" / "0001" / "result.json"));
+  const auto result =
+      nlohmann::json::parse(testing::ReadFile(Ref() / "jobs" / "0001" / "result.json"));
   EXPECT_EQ(result["status"], "ok");
   EXPECT_EQ(result["axes"]["seeds"], 1);
   EXPECT_EQ(result["axes"]["dust"], 8.0);
@@ -121,7 +121,8 @@ TEST_F(SweepCommandTest, TheReferenceHoldsEveryJobAndItsTables) {
   EXPECT_THAT(Reference().at("results.md"), HasSubstr("4 jobs (4 ok), without rendering"));
   EXPECT_TRUE(Reference().count("plots/victims_found_vs_seeds.png"));
   EXPECT_TRUE(Reference().count("plots/median_error_m_vs_dust.png"));
-  EXPECT_THAT(testing::ReadFile(Ref() / "timing.csv"), HasSubstr("index,job,status,wall_s,real_time_factor\n0,0000,ok,"));
+  EXPECT_THAT(testing::ReadFile(Ref() / "timing.csv"),
+              HasSubstr("index,job,status,wall_s,real_time_factor\n0,0000,ok,"));
 }
 
 TEST_F(SweepCommandTest, TwoWorkersGiveTheSameCombinedBytesAsOne) {
@@ -139,7 +140,8 @@ TEST_F(SweepCommandTest, CollectWritesTheSameTablesFromTheResults) {
   fs::remove_all(dir / "c" / "plots");
   const auto r = testing::RunMjrescue("sweep collect " + Q(dir / "c"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("4 jobs: 4 ok, 0 expectations failed, 0 error, 0 without result.json"));
+  EXPECT_THAT(r.output,
+              HasSubstr("4 jobs: 4 ok, 0 expectations failed, 0 error, 0 without result.json"));
   ExpectReference(dir / "c");
   // A folder that is no sweep's.
   const auto bad = testing::RunMjrescue("sweep collect " + Q(dir.path()));
@@ -174,7 +176,8 @@ TEST_F(SweepCommandTest, SigtermStopsTheWorkersAndTheSameCommandGoesOn) {
   EXPECT_THAT(stopped.output, HasSubstr("rc=130"));
   EXPECT_THAT(stopped.output, HasSubstr("interrupted: "));
   // No worker is left behind ("[x]": the pattern does not match pgrep's own shell).
-  EXPECT_EQ(testing::RunShell("pgrep -f -- '--out " + out.string() + " --job-inde[x]'").exit_code, 1);
+  EXPECT_EQ(testing::RunShell("pgrep -f -- '--out " + out.string() + " --job-inde[x]'").exit_code,
+            1);
   const auto r = SweepTiny(out, "--quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ExpectReference(out);
@@ -223,7 +226,8 @@ TEST_F(SweepCommandTest, ExitsOneAndThreeAreRecordedAndNotRetried) {
   EXPECT_THAT(r.output, HasSubstr("4 jobs: 2 ok, 1 expectations failed, 1 error"));
   const auto two = nlohmann::json::parse(testing::ReadFile(out / "jobs" / "0002" / "result.json"));
   EXPECT_EQ(two["status"], "expectations_failed");
-  const auto three = nlohmann::json::parse(testing::ReadFile(out / "jobs" / "0003" / "result.json"));
+  const auto three =
+      nlohmann::json::parse(testing::ReadFile(out / "jobs" / "0003" / "result.json"));
   EXPECT_EQ(three["status"], "error");
   EXPECT_EQ(three["message"], "MJRESCUE_SWEEP_CRASH_ONCE: job 0003 exits with 1 (test hook)");
   EXPECT_THAT(testing::ReadFile(out / "jobs" / "0003" / "job.log"), Not(HasSubstr("again")));
@@ -248,9 +252,11 @@ TEST_F(SweepCommandTest, BadInputFailsWithFileAndLineAndWritesNothing) {
                             ":3:13: dust: must be within [0, 1e+06] (value '-4')\n");
   // A combination that cannot run: odometry poses without the odometry sensor.
   Write(dir / "base.yaml", testing::ReadFile(kPatrol) + "mapping: {pose: odometry}\n");
-  Write(dir / "combo.yaml", "scenario: base.yaml\nrender: false\ngrid:\n"
-                            "  sensors: [[laser, victim_sensor, odometry], [laser, victim_sensor]]\n");
-  const auto combo = testing::RunMjrescue("sweep " + Q(dir / "combo.yaml") + " --out " + Q(dir / "o"));
+  Write(dir / "combo.yaml",
+        "scenario: base.yaml\nrender: false\ngrid:\n"
+        "  sensors: [[laser, victim_sensor, odometry], [laser, victim_sensor]]\n");
+  const auto combo =
+      testing::RunMjrescue("sweep " + Q(dir / "combo.yaml") + " --out " + Q(dir / "o"));
   EXPECT_EQ(combo.exit_code, 1);
   EXPECT_THAT(combo.output, HasSubstr("combo.yaml: job 1 (sensors laser+victim_sensor): "
                                       "jobs/0001/scenario.yaml:"));
@@ -259,9 +265,11 @@ TEST_F(SweepCommandTest, BadInputFailsWithFileAndLineAndWritesNothing) {
   EXPECT_EQ(testing::RunMjrescue("sweep --out " + Q(dir / "o")).exit_code, 2);
   const auto range = SweepTiny(dir / "o", "--job-index 4");
   EXPECT_EQ(range.exit_code, 1);
-  EXPECT_THAT(range.output, HasSubstr("--job-index 4 is out of range: the sweep has 4 jobs (0 to 3)"));
+  EXPECT_THAT(range.output,
+              HasSubstr("--job-index 4 is out of range: the sweep has 4 jobs (0 to 3)"));
   // Another sweep's folder.
-  Write(dir / "other.yaml", "scenario: " + kPatrol + "\nrender: false\nduration_s: 1\ngrid: {seeds: [5]}\n");
+  Write(dir / "other.yaml",
+        "scenario: " + kPatrol + "\nrender: false\nduration_s: 1\ngrid: {seeds: [5]}\n");
   const auto other = testing::RunMjrescue("sweep " + Q(dir / "other.yaml") + " --out " + Q(Ref()));
   EXPECT_EQ(other.exit_code, 1);
   EXPECT_THAT(other.output, HasSubstr("this folder holds another sweep"));
@@ -328,8 +336,8 @@ class FakeKubernetesApi {
     for (int c; (c = ::accept(fd_, nullptr, nullptr)) >= 0; ::close(c)) {
       std::string request;
       char buf[4096];
-      for (ssize_t n; request.find("\r\n\r\n") == std::string::npos &&
-                      (n = ::read(c, buf, sizeof buf)) > 0;)
+      for (ssize_t n;
+           request.find("\r\n\r\n") == std::string::npos && (n = ::read(c, buf, sizeof buf)) > 0;)
         request.append(buf, static_cast<size_t>(n));
       const size_t start = request.find(' ') + 1;
       const std::string path = request.substr(start, request.find_first_of(" ?", start) - start);
@@ -351,10 +359,10 @@ class FakeKubernetesApi {
         body = R"({"kind":"Status","apiVersion":"v1","status":"Failure","reason":"NotFound",)"
                R"("code":404})";
       }
-      const std::string response = "HTTP/1.1 " + status +
-                                   "\r\nContent-Type: application/json\r\nContent-Length: " +
-                                   std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" +
-                                   body;
+      const std::string response =
+          "HTTP/1.1 " + status +
+          "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) +
+          "\r\nConnection: close\r\n\r\n" + body;
       if (::write(c, response.data(), response.size()) < 0) continue;
     }
   }
@@ -390,9 +398,11 @@ TEST_F(SweepCommandTest, EmitK8sWritesAnIndexedJobThatKubectlAccepts) {
   const YAML::Node container = pod["containers"][0];
   EXPECT_EQ(container["image"].as<std::string>(), "reg.example/mjrescue:2");
   const std::string command = container["command"][2].as<std::string>();
-  EXPECT_THAT(command, HasSubstr("mjrescue sweep '/data/sweeps/tiny.yaml' --out '/data/runs/tiny'"));
+  EXPECT_THAT(command,
+              HasSubstr("mjrescue sweep '/data/sweeps/tiny.yaml' --out '/data/runs/tiny'"));
   EXPECT_THAT(command, HasSubstr("--job-index \"$JOB_COMPLETION_INDEX\""));
-  EXPECT_EQ(pod["volumes"][0]["persistentVolumeClaim"]["claimName"].as<std::string>(), "rescue-data");
+  EXPECT_EQ(pod["volumes"][0]["persistentVolumeClaim"]["claimName"].as<std::string>(),
+            "rescue-data");
   // Paths outside the shared folder are refused.
   const auto abs = SweepTiny(dir / "o", "--emit k8s");
   EXPECT_EQ(abs.exit_code, 1);
@@ -404,10 +414,10 @@ TEST_F(SweepCommandTest, EmitK8sWritesAnIndexedJobThatKubectlAccepts) {
   }
   // kubectl's client dry run still asks a server what a batch/v1 Job is: a fake one answers.
   FakeKubernetesApi api;
-  const auto k = testing::RunShell("KUBECONFIG=" + Q(dir / "no-kubeconfig") +
-                                   " kubectl apply --dry-run=client --validate=false --server=" +
-                                   api.url() + " --cache-dir=" + Q(dir / "kube-cache") + " -f " +
-                                   Q(manifest));
+  const auto k =
+      testing::RunShell("KUBECONFIG=" + Q(dir / "no-kubeconfig") +
+                        " kubectl apply --dry-run=client --validate=false --server=" + api.url() +
+                        " --cache-dir=" + Q(dir / "kube-cache") + " -f " + Q(manifest));
   EXPECT_EQ(k.exit_code, 0) << k.output;
   EXPECT_THAT(k.output, HasSubstr("job.batch/mjrescue-sweep-tiny created (dry run)"));
 }

@@ -143,7 +143,8 @@ TEST(SweepTest, JobScenariosCarryTheEdits) {
     return LoadSweep(dir / "b.yaml");
   }();
   const std::string base_text = JobScenarioYaml(base_only, ExpandSweep(base_only)[0]);
-  EXPECT_THAT(base_text, HasSubstr(fs::absolute(dir / "base_face.xml").lexically_normal().string()));
+  EXPECT_THAT(base_text,
+              HasSubstr(fs::absolute(dir / "base_face.xml").lexically_normal().string()));
   // The same job gives the same text.
   EXPECT_EQ(JobScenarioYaml(s, jobs[1]), dusty);
 }
@@ -187,9 +188,10 @@ TEST(SweepTest, BadSweepFilesNameFileLineAndTheValue) {
     EXPECT_THAT(m, HasSubstr(c.message)) << c.text;
   }
   // A cascade the vision sensor cannot load fails at its entry in the sweep file.
-  Write(dir / "base.yaml", "world: office\nseed: 7\nworld_options: {layout: open_plan}\n"
-                           "robots: [{name: p1, start: {x: -9, y: -1.5}}]\n"
-                           "sensors: {camera: {}, vision: {}}\n");
+  Write(dir / "base.yaml",
+        "world: office\nseed: 7\nworld_options: {layout: open_plan}\n"
+        "robots: [{name: p1, start: {x: -9, y: -1.5}}]\n"
+        "sensors: {camera: {}, vision: {}}\n");
   Write(dir / "bad.yaml", "scenario: base.yaml\ngrid:\n  cascades: [[face_frontal], [cat]]\n");
   EXPECT_THAT(Message(dir / "bad.yaml"),
               HasSubstr((dir / "bad.yaml").string() + ":3:31: 'cat' is not a shipped cascade"));
@@ -245,7 +247,8 @@ TEST(SweepTest, MetricsComeFromTheSummaryWithoutWallClock) {
 
 // A finished job's result with the VictimSensor's victims `found` of 3.
 nlohmann::ordered_json FakeMetrics(int found, double range) {
-  nlohmann::ordered_json m = {{"simulated_s", 30.0}, {"collisions", 0},
+  nlohmann::ordered_json m = {{"simulated_s", 30.0},
+                              {"collisions", 0},
                               {"victim_sensor.victims.total", 3},
                               {"victim_sensor.victims.found", found},
                               {"victim_sensor.victims.in_view", 0},
@@ -257,8 +260,9 @@ nlohmann::ordered_json FakeMetrics(int found, double range) {
 
 TEST(SweepTest, CollectWritesOneRowPerJobInIndexOrder) {
   testing::TempDir dir;
-  const Sweep s = LoadSweep(PatrolSweep(dir, "  seeds: [1, 2]\n  dust: [0, 8]\n"
-                                             "  sensors: [[laser, victim_sensor]]\n"));
+  const Sweep s = LoadSweep(PatrolSweep(dir,
+                                        "  seeds: [1, 2]\n  dust: [0, 8]\n"
+                                        "  sensors: [[laser, victim_sensor]]\n"));
   const std::vector<GridJob> jobs = ExpandSweep(s);
   const fs::path out = dir / "out";
   WriteSweepJson(out, SweepJsonText(s, jobs));
@@ -279,16 +283,17 @@ TEST(SweepTest, CollectWritesOneRowPerJobInIndexOrder) {
   const std::string vs = "victim_sensor.victims.";
   EXPECT_EQ(testing::ReadFile(out / "results.csv"),
             "index,job,seeds,dust,sensors,status,simulated_s,collisions," + vs + "total," + vs +
-                "found," + vs + "in_view," + vs + "false_reports," + vs + "median_range_m," +
-                vs + "median_error_m,message\n"
+                "found," + vs + "in_view," + vs + "false_reports," + vs + "median_range_m," + vs +
+                "median_error_m,message\n"
                 "0,0000,1,clear,laser+victim_sensor,ok,30,0,3,1,0,0,4.25,0.125,\n"
                 "1,0001,1,8,laser+victim_sensor,missing,,,,,,,,,\n"
                 "2,0002,2,clear,laser+victim_sensor,ok,30,0,3,0,0,0,,,\n"
                 "3,0003,2,8,laser+victim_sensor,error,,,,,,,,,\"a, \"\"bad\"\" thing\"\n");
   const std::string md = testing::ReadFile(out / "results.md");
   EXPECT_THAT(md, HasSubstr("4 jobs (2 ok, 1 error, 1 missing)"));
-  EXPECT_THAT(md, HasSubstr("| 0 | 1 | clear | laser+victim_sensor | ok | 30 | 0 | 1 of 3 | 0 | "
-                            "0 | 4.25 | 0.125 |\n| 1 | 1 | 8 | laser+victim_sensor | missing | — |"));
+  EXPECT_THAT(md,
+              HasSubstr("| 0 | 1 | clear | laser+victim_sensor | ok | 30 | 0 | 1 of 3 | 0 | "
+                        "0 | 4.25 | 0.125 |\n| 1 | 1 | 8 | laser+victim_sensor | missing | — |"));
   EXPECT_THAT(md, HasSubstr("- job 3: a, \"bad\" thing\n"));
   EXPECT_EQ(testing::ReadFile(out / "timing.csv"),
             "index,job,status,wall_s,real_time_factor\n0,0000,ok,2,15\n1,0001,missing,,\n"
@@ -358,8 +363,10 @@ TEST(SweepTest, KubernetesJobIsAnIndexedJobOverTheSharedFolder) {
                                  "'/data/runs/office' --job-index \"$JOB_COMPLETION_INDEX\""));
   EXPECT_EQ(c["volumeMounts"][0]["mountPath"].as<std::string>(), "/data");
   EXPECT_EQ(c["env"][0]["name"].as<std::string>(), "EGL_PLATFORM");
-  EXPECT_EQ(pod["volumes"][0]["name"].as<std::string>(), c["volumeMounts"][0]["name"].as<std::string>());
-  EXPECT_EQ(pod["volumes"][0]["persistentVolumeClaim"]["claimName"].as<std::string>(), "rescue-data");
+  EXPECT_EQ(pod["volumes"][0]["name"].as<std::string>(),
+            c["volumeMounts"][0]["name"].as<std::string>());
+  EXPECT_EQ(pod["volumes"][0]["persistentVolumeClaim"]["claimName"].as<std::string>(),
+            "rescue-data");
   // Paths that are not inside the shared folder are refused.
   o.dir = "/abs/runs";
   EXPECT_THROW(KubernetesJob(o), SweepError);
