@@ -181,7 +181,8 @@ struct LocalSweepOutcome {
   std::vector<std::string> problems;  ///< jobs left unfinished, with why and their job.log
 };
 
-/// Writes DIR/sweep.json (or checks it), keeps finished jobs (their scenario.yaml must be
+/// Locks DIR (DIR/.sweep.lock; SweepError when another sweep holds it), writes
+/// DIR/sweep.json (or checks it), keeps finished jobs (their scenario.yaml must be
 /// the one the sweep generates now), removes unfinished job folders, and runs the others
 /// in `workers` child processes: `/proc/self/exe sweep SWEEP --out DIR --job-index I
 /// --quiet`, output to the job's job.log. A worker that dies by a signal or exits with a

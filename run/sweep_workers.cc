@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -84,6 +85,26 @@ pid_t Spawn(const LocalSweepOptions& o, const fs::path& job_dir, size_t index, i
   return pid;
 }
 
+// Holds DIR/.sweep.lock (flock) for its life, so that two sweeps never run in one folder.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    const fs::path file = dir / ".sweep.lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError(file.string() + ": cannot open: " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw SweepError(dir.string() + ": another mjrescue sweep is running in this folder");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // Stops the workers: SIGTERM (each finishes its step and its log), SIGKILL after 20 s.
 void StopAll(std::vector<Worker>& running) {
   for (const Worker& w : running) ::kill(w.pid, SIGTERM);
@@ -121,6 +142,7 @@ LocalSweepOutcome RunSweepLocally(const Sweep& sweep, const std::vector<GridJob>
   std::error_code ec;
   fs::create_directories(o.dir / "jobs", ec);
   if (ec) throw OutputError((o.dir / "jobs").string() + ": cannot create folder: " + ec.message());
+  const FolderLock lock(o.dir);
   WriteSweepJson(o.dir, SweepJsonText(sweep, jobs));
 
   // Finished jobs are kept (when they are the jobs this sweep makes); unfinished ones go.

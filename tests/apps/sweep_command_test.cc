@@ -267,6 +267,14 @@ TEST_F(SweepCommandTest, BadInputFailsWithFileAndLineAndWritesNothing) {
   EXPECT_EQ(range.exit_code, 1);
   EXPECT_THAT(range.output,
               HasSubstr("--job-index 4 is out of range: the sweep has 4 jobs (0 to 3)"));
+  // A folder another sweep is running in (flock(1) holds its lock).
+  fs::create_directories(dir / "busy");
+  const auto busy =
+      testing::RunShell("flock " + Q(dir / "busy" / ".sweep.lock") + " '" + MJRESCUE_BIN +
+                        "' sweep " + kTiny + " --out " + Q(dir / "busy") + " --quiet");
+  EXPECT_EQ(busy.exit_code, 1);
+  EXPECT_THAT(busy.output, HasSubstr("another mjrescue sweep is running in this folder"));
+  EXPECT_FALSE(fs::exists(dir / "busy" / "jobs" / "0000"));
   // Another sweep's folder.
   Write(dir / "other.yaml",
         "scenario: " + kPatrol + "\nrender: false\nduration_s: 1\ngrid: {seeds: [5]}\n");
