@@ -3,6 +3,7 @@ mjrescue_test(run map_recorder_test LIBS mjrescue_run)
 mjrescue_test(run object_mapping_test LIBS mjrescue_run)
 mjrescue_test(run range_sweep_test LIBS mjrescue_run)
 mjrescue_test(run visibility_sweep_test LIBS mjrescue_run nlohmann_json::nlohmann_json)
+mjrescue_test(run sweep_test LIBS mjrescue_run mjrescue_scenes mjrescue_sensor nlohmann_json::nlohmann_json)
 mjrescue_test(run expectations_test LIBS mjrescue_run)
 mjrescue_test(run run_report_test LIBS mjrescue_run opencv_imgcodecs opencv_imgproc)
 # The report in headless Chromium: loads with no console error and no network request, and
@@ -14,3 +15,11 @@ add_test(NAME run/report_browser_test
           --scenario ${PROJECT_SOURCE_DIR}/scenes/scenarios/rubble_ci.yaml --duration 12)
 set_tests_properties(run/report_browser_test PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "EGL_PLATFORM=surfaceless;LP_NUM_THREADS=2")
+# A four-job sweep through sbatch on a one-node Slurm started on localhost, collected and
+# compared with local workers (skipped, exit 77, where Slurm is not installed or not root:
+# scripts/setup.sh --with-slurm; docs/slurm.md).
+add_test(NAME run/slurm_sweep_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:mjrescue>
+          ${PROJECT_SOURCE_DIR}/scenes/sweeps/tiny_no_render.yaml)
+set_tests_properties(run/slurm_sweep_test PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=2")
