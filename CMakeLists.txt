@@ -10,6 +10,28 @@ endif()
 
 option(MJRESCUE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MJRESCUE_BUILD_BENCH "Build the benchmarks" ON)
+# Sanitizers for every target of the project (docs/hardening.md): "address,undefined" or
+# "thread"; empty (the default) for none. Any report stops the process with an error.
+set(MJRESCUE_SANITIZE "" CACHE STRING "Sanitizers: address,undefined | thread | empty")
+if(MJRESCUE_SANITIZE)
+  if(NOT MJRESCUE_SANITIZE MATCHES "^(address,undefined|undefined,address|address|undefined|thread)$")
+    message(FATAL_ERROR "MJRESCUE_SANITIZE: '${MJRESCUE_SANITIZE}' is not one of "
+                        "address,undefined | address | undefined | thread")
+  endif()
+  # -O1 and line tables only: the sanitizers' usual build, twice as quick to compile as -O3.
+  add_compile_options(-fsanitize=${MJRESCUE_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=${MJRESCUE_SANITIZE})
+endif()
+# libFuzzer builds of the fuzz targets (tests/fuzz/, docs/hardening.md): clang only; every
+# target is instrumented for coverage. Use with MJRESCUE_SANITIZE=address,undefined.
+option(MJRESCUE_FUZZ "Build tests/fuzz/ as libFuzzer binaries (clang)" OFF)
+if(MJRESCUE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MJRESCUE_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Dependencies: Debian 12 packages only (scripts/setup.sh installs them).
 find_package(mujoco 2.2.2 REQUIRED)

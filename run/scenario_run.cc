@@ -313,10 +313,7 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   return outcome;
 }
 
-RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* stop,
-                           const std::function<void(double, double)>& progress) {
-  // Validate everything before touching the output folder.
-  const scenes::Scenario scenario = scenes::LoadScenario(request.scenario);
+RunSetup ReadRunSetup(const scenes::Scenario& scenario, const RunRequest& request) {
   RunSetup setup;
   setup.scenario_file = scenario.file;
   setup.world = scenario.world;
@@ -349,6 +346,14 @@ RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* s
   if (setup.robots.empty()) {
     throw scenes::ScenarioError(scenario.file + ": no robots: the scenario needs a robots: list");
   }
+  return setup;
+}
+
+RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* stop,
+                           const std::function<void(double, double)>& progress) {
+  // Validate everything before touching the output folder.
+  const scenes::Scenario scenario = scenes::LoadScenario(request.scenario);
+  RunSetup setup = ReadRunSetup(scenario, request);
   scenes::BuiltScene scene = scenes::BuildScenario(scenario);
   for (const scenes::RobotConfig& r : setup.robots) {
     if (!scene.floor.IsFree(r.start.x_m, r.start.y_m, 0.3)) {

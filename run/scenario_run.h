@@ -23,6 +23,7 @@
 #include "run/object_mapping.h"
 #include "scenes/mjcf.h"
 #include "scenes/robots_config.h"
+#include "scenes/scenario.h"
 #include "sensor/sensor_registry.h"
 #include "sim/fog.h"
 #include "sim/model.h"
@@ -118,6 +119,11 @@ struct RunRequest {
   /// A corruption pipeline file that replaces the scenario's `corruptions:` ("" = keep it).
   std::filesystem::path corruptions;
 };
+
+/// The run setup a parsed scenario gives, every section read and checked (robots and their
+/// paths, sensors, mapping, corruptions, expectations) with the request's overrides; builds
+/// nothing. Throws ScenarioError / OptionError at the bad value.
+RunSetup ReadRunSetup(const scenes::Scenario& scenario, const RunRequest& request);
 
 /// Reads and validates the scenario (robots on free floor, sensor names, options), builds
 /// the scene, makes an EGL context when rendering, runs, and writes the outputs. Nothing is

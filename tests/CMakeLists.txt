@@ -1,3 +1,15 @@
+# The environment of every test: llvmpipe on both cores, and under a sanitizer build
+# (MJRESCUE_SANITIZE) the sanitizers' options, which make any report fail the test.
+set(MJRESCUE_TEST_ENV "LP_NUM_THREADS=2")
+if(MJRESCUE_SANITIZE)
+  set(supp ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers)
+  list(APPEND MJRESCUE_TEST_ENV
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+    "LSAN_OPTIONS=suppressions=${supp}/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${supp}/tsan.supp")
+endif()
+
 # One GoogleTest executable per test file, registered with CTest.
 # mjrescue_test(<dir> <name> [LIBS ...]) builds tests/<dir>/<name>.cc.
 function(mjrescue_test dir name)
@@ -10,7 +22,7 @@ function(mjrescue_test dir name)
     MJRESCUE_BIN="$<TARGET_FILE:mjrescue>")
   add_dependencies(${name} mjrescue)
   add_test(NAME ${dir}/${name} COMMAND ${name})
-  set_tests_properties(${dir}/${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2" TIMEOUT 900)
+  set_tests_properties(${dir}/${name} PROPERTIES ENVIRONMENT "${MJRESCUE_TEST_ENV}" TIMEOUT 900)
 endfunction()
 
 add_library(mjrescue_test_support STATIC test_support.cc)
@@ -27,6 +39,7 @@ add_subdirectory(run)
 add_subdirectory(scenes)
 add_subdirectory(sensor)
 add_subdirectory(training)
+add_subdirectory(fuzz)
 
 # Layering: the include graph of the sources points down the house only, and the build
 # refuses an upward include (sim's include roots cannot see scenes/).

@@ -14,7 +14,7 @@ add_test(NAME run/report_browser_test
           --mjrescue $<TARGET_FILE:mjrescue>
           --scenario ${PROJECT_SOURCE_DIR}/scenes/scenarios/rubble_ci.yaml --duration 12)
 set_tests_properties(run/report_browser_test PROPERTIES
-  SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "EGL_PLATFORM=surfaceless;LP_NUM_THREADS=2")
+  SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "EGL_PLATFORM=surfaceless;${MJRESCUE_TEST_ENV}")
 # A four-job sweep through sbatch on a one-node Slurm started on localhost, collected and
 # compared with local workers (skipped, exit 77, where Slurm is not installed or not root:
 # scripts/setup.sh --with-slurm; docs/slurm.md).
@@ -22,4 +22,4 @@ add_test(NAME run/slurm_sweep_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:mjrescue>
           ${PROJECT_SOURCE_DIR}/scenes/sweeps/tiny_no_render.yaml)
 set_tests_properties(run/slurm_sweep_test PROPERTIES
-  SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "LP_NUM_THREADS=2")
+  SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT "${MJRESCUE_TEST_ENV}")

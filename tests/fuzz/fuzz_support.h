@@ -1,0 +1,29 @@
+#pragma once
+// What the fuzz targets share: the input as text, and the rule that a parser may only fail
+// with the project's own errors, which carry a file:line message (docs/hardening.md). Any
+// other exception escapes LLVMFuzzerTestOneInput, and libFuzzer reports it as a crash.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+namespace mjr::fuzz {
+
+inline std::string Text(const uint8_t* data, size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+/// A clean error names the input it is about: aborts (a finding) when `e`'s message does
+/// not contain `name`, or is empty.
+inline void RequireNamed(const std::exception& e, const std::string& name) {
+  const std::string what = e.what();
+  if (what.empty() || what.find(name) == std::string::npos) {
+    std::fprintf(stderr, "fuzz: an error that does not name %s: %s\n", name.c_str(), what.c_str());
+    std::abort();
+  }
+}
+
+}  // namespace mjr::fuzz

@@ -1,0 +1,45 @@
+// Fuzz target: a sweep file (run/sweep.h) with its base scenario, expanded into jobs. The
+// input is written beside a link to the shipped sweeps' scenarios/ folder, so that the
+// seeds' `scenario: scenarios/...` resolve.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/option_error.h"
+#include "common/yaml_reader.h"
+#include "run/sweep.h"
+#include "scenes/scenario.h"
+#include "tests/fuzz/fuzz_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace mjr;
+  namespace fs = std::filesystem;
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("mjrescue_fuzz_sweep_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    std::error_code ec;
+    fs::create_directory_symlink(fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "sweeps" / "scenarios",
+                                 d / "scenarios", ec);
+    return d;
+  }();
+  const fs::path file = dir / "fuzz.yaml";
+  {
+    std::ofstream out(file, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  try {
+    const run::Sweep s = run::LoadSweep(file);
+    (void)run::ExpandSweep(s);
+  } catch (const run::SweepError& e) {
+    fuzz::RequireNamed(e, ".yaml");
+  } catch (const scenes::ScenarioError& e) {
+    fuzz::RequireNamed(e, ".yaml");
+  } catch (const YamlError& e) {
+    fuzz::RequireNamed(e, ".yaml");
+  } catch (const OptionError& e) {
+    fuzz::RequireNamed(e, ".yaml");
+  }
+  return 0;
+}
