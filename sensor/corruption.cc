@@ -899,7 +899,7 @@ void ValidateCorruptionParams(const std::string& name, const CorruptionParams& p
   for (const CorruptionParameter& q : info.parameters) keys += (keys.empty() ? "" : ", ") + q.key;
   for (const auto& [key, values] : params) {
     const auto q = std::find_if(info.parameters.begin(), info.parameters.end(),
-                                [&](const CorruptionParameter& p) { return p.key == key; });
+                                [&k = key](const CorruptionParameter& p) { return p.key == k; });
     if (q == info.parameters.end())
       throw OptionError(key, ValueText(values),
                         "is not a parameter of " + name + " (" + keys + ")");

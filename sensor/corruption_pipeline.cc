@@ -218,7 +218,7 @@ nlohmann::ordered_json CorruptionPipeline::ToJson() const {
       for (const auto& [key, values] : s.params) {
         // Whole-number parameters as integers, so that the JSON reads back as YAML.
         const auto q = std::find_if(info.parameters.begin(), info.parameters.end(),
-                                    [&](const CorruptionParameter& p) { return p.key == key; });
+                                    [&k = key](const CorruptionParameter& p) { return p.key == k; });
         auto value = [&](double v) {
           return q != info.parameters.end() && q->integer
                      ? nlohmann::ordered_json(static_cast<long long>(std::llround(v)))

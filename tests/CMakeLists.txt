@@ -3,8 +3,17 @@
 set(MJRESCUE_TEST_ENV "LP_NUM_THREADS=2")
 if(MJRESCUE_SANITIZE)
   set(supp ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers)
+  if(MJRESCUE_SANITIZE MATCHES "address")
+    # Mesa's DRI driver stays loaded, so that LeakSanitizer sees what its globals hold
+    # (sanitizers/keep_dri_loaded.c); uninstrumented, it loads before the ASan runtime.
+    add_library(keep_dri_loaded SHARED sanitizers/keep_dri_loaded.c)
+    target_compile_options(keep_dri_loaded PRIVATE -fno-sanitize=all)
+    target_link_options(keep_dri_loaded PRIVATE -fno-sanitize=all)
+    target_link_libraries(keep_dri_loaded PRIVATE ${CMAKE_DL_LIBS})
+    list(APPEND MJRESCUE_TEST_ENV "LD_PRELOAD=$<TARGET_FILE:keep_dri_loaded>")
+  endif()
   list(APPEND MJRESCUE_TEST_ENV
-    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+    "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:verify_asan_link_order=0"
     "LSAN_OPTIONS=suppressions=${supp}/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
     "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${supp}/tsan.supp")

@@ -218,7 +218,8 @@ TEST(LabelsTest, FaceYawConvention) {
     EXPECT_NEAR(*head->face_yaw_deg, c.expected_face_yaw_deg, 0.5) << "body yaw " << c.body_yaw_deg;
   }
   Scene back = Load(Victim(0));
-  const ObjectLabel* head = Find(LabelScene(back), "victim:7", "head");
+  const FrameLabels back_labels = LabelScene(back);  // Find points into it
+  const ObjectLabel* head = Find(back_labels, "victim:7", "head");
   ASSERT_NE(head, nullptr);
   EXPECT_NEAR(std::abs(*head->face_yaw_deg), 180.0, 0.5);
 }

@@ -70,7 +70,8 @@ void ParseFilters(const YamlReader& c, const YAML::Node& n, FilterOptions* f) {
   if (const auto x = n["yaw_bins"]) {
     if (!x.IsMap()) c.Fail(x, std::string("filters.yaw_bins") + " must be a map");
     for (const auto& kv : x) {
-      const std::string k = kv.first.as<std::string>();
+      c.Require(kv.first.IsScalar(), kv.first, "filters.yaw_bins: keys must be class names");
+      const std::string k = kv.first.Scalar();
       const int ci = ClassIndex(k);
       c.Require(ci >= 0 && (ClassTable()[ci].source == ClassSource::kHeadUpright ||
                             ClassTable()[ci].source == ClassSource::kHeadLying),
@@ -258,7 +259,8 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
   if (!cl.IsMap() || cl.size() == 0) c.Fail(cl, "classes: expected a non-empty map");
   for (const auto& kv : cl) {
     ClassCounts cc;
-    cc.name = kv.first.as<std::string>();
+    c.Require(kv.first.IsScalar(), kv.first, "classes: keys must be class names");
+    cc.name = kv.first.Scalar();
     c.Require(ClassIndex(cc.name) >= 0, kv.first,
               "classes: unknown class '" + cc.name + "' (known: " + ClassNames() + ")");
     c.CheckMap(kv.second, {"positives", "negatives"}, {}, "classes." + cc.name);

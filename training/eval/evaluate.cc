@@ -389,7 +389,11 @@ std::vector<RobustnessReport> EvaluateRobustness(const RobustnessRequest& rq,
     RobustnessReport rep;
     rep.cascade = spec.name;
     rep.cls = e.cls;
-    for (const auto& [name, severity] : jobs) {
+    for (const auto& job : jobs) {
+      // Named copies, not structured bindings: lambdas capture these (clang 14 cannot
+      // capture a binding).
+      const std::string& name = job.first;
+      const int severity = job.second;
       std::vector<ImageResult> results = truth;
       cv::parallel_for_(cv::Range(0, static_cast<int>(files.size())), [&](const cv::Range& range) {
         for (int i = range.start; i < range.end; ++i) {

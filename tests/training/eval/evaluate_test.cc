@@ -239,7 +239,7 @@ TEST_F(EvaluateTest, CountedObjectsAreMatchedByTheirFixedAspectTrainingBox) {
   rq.cascades = {EvalCascade::Parse((dir_ / "square.xml").string())};
   rq.detect.min_neighbors = 0;
   rq.detect.max_size = {20, 20};
-  const Summary& s = Evaluate(rq).at(0).report.summary;
+  const Summary s = Evaluate(rq).at(0).report.summary;  // a copy: the result is a temporary
   EXPECT_EQ(s.true_positives, 1);
   EXPECT_EQ(s.false_positives, 0);
 }
