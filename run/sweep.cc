@@ -246,7 +246,8 @@ Sweep LoadSweep(const fs::path& file) {
   if (root["render"]) s.render = r.Bool(root["render"], "render");
 
   // The base scenario must load on its own; its errors name its own file and line.
-  r.Require(fs::is_regular_file(s.scenario), root["scenario"],
+  std::error_code ec;  // a name too long, say: not a file we can read, no exception
+  r.Require(fs::is_regular_file(s.scenario, ec), root["scenario"],
             "scenario: cannot read " + s.scenario.string());
   const scenes::Scenario base = scenes::LoadScenario(s.scenario);
   s.base = YAML::Clone(base.root);

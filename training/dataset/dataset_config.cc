@@ -1,5 +1,7 @@
 #include "training/dataset/dataset_config.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -203,7 +205,11 @@ DatasetConfig DatasetConfig::FromJson(const nlohmann::json& j, const std::string
     if (const auto x = j.find("corruptions"); x != j.end()) {
       c.corruptions = DatasetCorruptions::FromJson(*x, source);
     }
-    c.Validate();
+    try {
+      c.Validate();
+    } catch (const ConfigError& e) {
+      throw ConfigError(source + ": " + e.what());
+    }
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(source + ": bad configuration (" + e.what() + ")");
@@ -247,7 +253,8 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     if (std::filesystem::path(s).extension() == ".xml") {
       std::filesystem::path p =
           std::filesystem::path(s).is_absolute() ? std::filesystem::path(s) : base_dir / s;
-      c.Require(std::filesystem::is_regular_file(p), x,
+      std::error_code ec;  // a name too long, say: not found, no exception
+      c.Require(std::filesystem::is_regular_file(p, ec), x,
                 "worlds: MJCF file not found: '" + p.string() + "'");
       cfg.world_files[s] = std::filesystem::absolute(p).lexically_normal();
     }
@@ -261,6 +268,9 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     ClassCounts cc;
     c.Require(kv.first.IsScalar(), kv.first, "classes: keys must be class names");
     cc.name = kv.first.Scalar();
+    c.Require(std::none_of(cfg.classes.begin(), cfg.classes.end(),
+                           [&](const ClassCounts& o) { return o.name == cc.name; }),
+              kv.first, "classes: '" + cc.name + "' listed twice");
     c.Require(ClassIndex(cc.name) >= 0, kv.first,
               "classes: unknown class '" + cc.name + "' (known: " + ClassNames() + ")");
     c.CheckMap(kv.second, {"positives", "negatives"}, {}, "classes." + cc.name);
@@ -289,11 +299,17 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
     cfg.negatives_dir = c.String(x, "negatives_dir");
     std::filesystem::path p = cfg.negatives_dir;
     if (p.is_relative()) p = base_dir / p;
-    c.Require(std::filesystem::is_directory(p), x,
+    std::error_code ec;
+    c.Require(std::filesystem::is_directory(p, ec), x,
               "negatives_dir: not a folder: '" + p.string() + "'");
     cfg.negatives_dir = std::filesystem::absolute(p).lexically_normal().string();
   }
-  cfg.Validate();
+  // The checks across sections, which know no line: their message names the file.
+  try {
+    cfg.Validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(name + ": " + e.what());
+  }
   return cfg;
 }
 
