@@ -8,15 +8,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace mjr;
-  try {
+  fuzz::ExpectOnly<training::ConfigError, YamlError, OptionError>("fuzz.yaml", [&] {
     (void)training::ParseDatasetConfig(fuzz::Text(data, size), "fuzz.yaml",
                                        std::string(MJRESCUE_SOURCE_DIR) + "/training/configs");
-  } catch (const training::ConfigError& e) {
-    fuzz::RequireNamed(e, "fuzz.yaml");
-  } catch (const YamlError& e) {
-    fuzz::RequireNamed(e, "fuzz.yaml");
-  } catch (const OptionError& e) {
-    fuzz::RequireNamed(e, "fuzz.yaml");
-  }
+  });
   return 0;
 }

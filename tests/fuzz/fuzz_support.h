@@ -26,4 +26,20 @@ inline void RequireNamed(const std::exception& e, const std::string& name) {
   }
 }
 
+/// Runs `parse`; an exception of one of `Errors` is a clean error when it names `name`
+/// (RequireNamed), and any other exception escapes.
+template <typename F>
+void ExpectOnly(const std::string& name, F&& parse) {
+  (void)name;
+  parse();
+}
+template <typename E, typename... Rest, typename F>
+void ExpectOnly(const std::string& name, F&& parse) {
+  try {
+    ExpectOnly<Rest...>(name, parse);
+  } catch (const E& e) {
+    RequireNamed(e, name);
+  }
+}
+
 }  // namespace mjr::fuzz

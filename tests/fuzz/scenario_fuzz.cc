@@ -12,16 +12,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace mjr;
-  try {
+  fuzz::ExpectOnly<scenes::ScenarioError, YamlError, OptionError>("fuzz.yaml", [&] {
     const scenes::Scenario s = scenes::ParseScenario(fuzz::Text(data, size), "fuzz.yaml");
     run::RunRequest request;
     (void)run::ReadRunSetup(s, request);
-  } catch (const scenes::ScenarioError& e) {
-    fuzz::RequireNamed(e, "fuzz.yaml");
-  } catch (const YamlError& e) {
-    fuzz::RequireNamed(e, "fuzz.yaml");
-  } catch (const OptionError& e) {
-    fuzz::RequireNamed(e, "fuzz.yaml");
-  }
+  });
   return 0;
 }

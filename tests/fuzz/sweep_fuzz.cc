@@ -29,17 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::ofstream out(file, std::ios::binary);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  try {
+  fuzz::ExpectOnly<run::SweepError, scenes::ScenarioError, YamlError, OptionError>(".yaml", [&] {
     const run::Sweep s = run::LoadSweep(file);
     (void)run::ExpandSweep(s);
-  } catch (const run::SweepError& e) {
-    fuzz::RequireNamed(e, ".yaml");
-  } catch (const scenes::ScenarioError& e) {
-    fuzz::RequireNamed(e, ".yaml");
-  } catch (const YamlError& e) {
-    fuzz::RequireNamed(e, ".yaml");
-  } catch (const OptionError& e) {
-    fuzz::RequireNamed(e, ".yaml");
-  }
+  });
   return 0;
 }
