@@ -286,14 +286,14 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
     files.AddText("comparison.md", ObjectMapping::ComparisonMarkdown(objects));
     files.AddText("comparison.csv", ObjectMapping::ComparisonCsv(objects));
     files.AddText("comparison.json", ObjectMapping::ComparisonJson(objects).dump(1) + "\n");
-    const std::map<std::string, std::string> crops = mapping_->CropPngs();
+    std::map<std::string, std::string> crops = mapping_->CropPngs();
     if (!crops.empty()) {
       std::filesystem::create_directories(out_dir / "crops", ec);
       if (ec) throw OutputError((out_dir / "crops").string() + ": cannot create folder: " + ec.message());
     }
     for (const auto& [name, png] : crops) files.AddText("crops/" + name, png);
     report.objects = objects;
-    report.crops = crops;
+    report.crops = std::move(crops);  // staged above; the report embeds them
   }
   // The expectations, on the finished summary (a run interrupted is not judged).
   if (!outcome.loop.interrupted && !setup_.expectations.empty()) {
@@ -349,9 +349,17 @@ RunSetup ReadRunSetup(const scenes::Scenario& scenario, const RunRequest& reques
   return setup;
 }
 
-RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* stop,
-                           const std::function<void(double, double)>& progress) {
-  // Validate everything before touching the output folder.
+namespace {
+
+/// A scenario file read, built and mounted, ready to run: the EGL context (when rendering)
+/// and the run that needs it.
+struct PreparedRun {
+  std::unique_ptr<EglContext> egl;
+  std::unique_ptr<ScenarioRun> run;
+  double duration_s = 0;
+};
+
+PreparedRun PrepareRun(const RunRequest& request) {
   const scenes::Scenario scenario = scenes::LoadScenario(request.scenario);
   RunSetup setup = ReadRunSetup(scenario, request);
   scenes::BuiltScene scene = scenes::BuildScenario(scenario);
@@ -367,12 +375,24 @@ RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* s
   options.time_step_s = request.time_step_s;
   options.save_every = request.save_every;
   options.frames_dir = request.out / "frames";
-  std::unique_ptr<EglContext> egl;
-  if (options.render) egl = EglContext::Create();
-  const double duration_s = setup.duration_s;
-  ScenarioRun run(std::move(scene.doc), std::move(setup), options);
-  if (!progress) return run.Run(request.out, stop);
-  return run.Run(request.out, stop, [&](double t) { progress(t, duration_s); });
+  PreparedRun p;
+  if (options.render) p.egl = EglContext::Create();
+  p.duration_s = setup.duration_s;
+  p.run = std::make_unique<ScenarioRun>(std::move(scene.doc), std::move(setup), options);
+  return p;
+}
+
+}  // namespace
+
+void CheckScenarioFile(const RunRequest& request) { (void)PrepareRun(request); }
+
+RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* stop,
+                           const std::function<void(double, double)>& progress) {
+  // Validate everything before touching the output folder.
+  PreparedRun p = PrepareRun(request);
+  if (!progress) return p.run->Run(request.out, stop);
+  const double duration_s = p.duration_s;
+  return p.run->Run(request.out, stop, [&](double t) { progress(t, duration_s); });
 }
 
 }  // namespace mjr::run

@@ -132,4 +132,8 @@ RunSetup ReadRunSetup(const scenes::Scenario& scenario, const RunRequest& reques
 RunOutcome RunScenarioFile(const RunRequest& request, const std::atomic<bool>* stop = nullptr,
                            const std::function<void(double, double)>& progress = {});
 
+/// Everything RunScenarioFile does before the first step (read, validate, build, mount the
+/// sensors), and nothing after: no step runs and nothing is written. Throws as it does.
+void CheckScenarioFile(const RunRequest& request);
+
 }  // namespace mjr::run

@@ -400,16 +400,14 @@ void ValidateSweep(const Sweep& sweep, const std::vector<GridJob>& jobs) {
     request.scenario = scenario;
     request.out = tmp / "out";
     request.render = sweep.render;
-    // Read, build and mount as `mjrescue run` does, then stop before the first step.
-    std::atomic<bool> stop{true};
+    // Read, build and mount as `mjrescue run` does; nothing runs and nothing is written.
     try {
-      RunScenarioFile(request, &stop);
+      CheckScenarioFile(request);
     } catch (const std::exception& e) {
       const std::string where = "jobs/" + JobName(job.index, jobs.size()) + "/scenario.yaml";
       throw SweepError(sweep.file + ": " + JobLabel(sweep, job) + ": " +
                        ReplaceAll(OneLine(e.what()), scenario.string(), where));
     }
-    fs::remove_all(tmp / "out");
   }
 }
 
@@ -523,7 +521,7 @@ int RunSweepJob(const Sweep& sweep, const std::vector<GridJob>& jobs, size_t ind
     throw;
   }
   if (outcome.loop.interrupted) return kSweepInterrupted;
-  const Json summary = Json::parse(ReadFileBytes(job_dir / "summary.json"));
+  const Json& summary = outcome.summary;  // what the run wrote to summary.json
   const Json timing = {{"wall_s", summary.at("wall_s")},
                        {"real_time_factor", summary.at("real_time_factor")}};
   // The scenario's expectations (run/expectations.h): a job that fails one is finished.
