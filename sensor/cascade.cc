@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -65,6 +66,26 @@ std::string XmlError(const std::string& name, const cv::Exception& e) {
            " (OpenCV " + e.err + ")";
   }
   return name + ": malformed XML (OpenCV " + e.err + (f.empty() ? "" : ", " + f) + ")";
+}
+
+// OpenCV 4.6's XML parser reads past the end of its buffer when an attribute's '=' is
+// followed by nothing but white space and the end of the text, and it takes a NUL byte for
+// that end (found by tests/fuzz/cascade_fuzz; `<?xml n=` is enough). A well-formed XML
+// document has no NUL and ends with '>', so such text is refused here, before OpenCV sees it.
+void RefuseTextOpenCvMisreads(const std::string& xml, const std::string& name) {
+  const size_t nul = xml.find('\0');
+  if (nul != std::string::npos) {
+    const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(nul), '\n');
+    throw CascadeError(name + ":" + std::to_string(line) +
+                       ": malformed XML: a NUL byte (XML text has none)");
+  }
+  const size_t last = xml.find_last_not_of(" \t\r\n");
+  if (last == std::string::npos) throw CascadeError(name + ": empty file");
+  if (xml[last] != '>') {
+    const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(last), '\n');
+    throw CascadeError(name + ":" + std::to_string(line) +
+                       ": malformed XML: the text ends inside a tag or before the closing tag");
+  }
 }
 
 std::string Item(const std::string& path, size_t i) {
@@ -197,6 +218,7 @@ void CascadeModel::Validate(const std::string& name) const {
 
 CascadeModel ParseCascade(const std::string& xml, const std::string& name) {
   const NodeReader r(name);
+  RefuseTextOpenCvMisreads(xml, name);
   cv::FileStorage fs;
   try {
     fs.open(xml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_XML);

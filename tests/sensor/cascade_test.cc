@@ -398,5 +398,25 @@ TEST(CascadeTest, MalformedFilesNameTheFileAndTheElement) {
   EXPECT_THROW(LoadCascade("/nonexistent/cascade.xml"), CascadeError);
 }
 
+// OpenCV 4.6's XML parser reads past its buffer on these (tests/fuzz/corpus/cascade/crash-*);
+// ParseCascade refuses them first, naming the line.
+TEST(CascadeTest, TextThatOpenCvsParserMisreadsIsRefusedWithItsLine) {
+  auto error_of = [](const std::string& text) {
+    try {
+      ParseCascade(text, "bad.xml");
+    } catch (const CascadeError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error_of("<?xml n="),
+            "bad.xml:1: malformed XML: the text ends inside a tag or before the closing tag");
+  EXPECT_EQ(error_of("<?xml version=\"1.0\"?>\n<opencv_storage>\n<cascade n=  \n"),
+            "bad.xml:3: malformed XML: the text ends inside a tag or before the closing tag");
+  EXPECT_EQ(error_of(std::string("<?xml version=\"1.0\"?>\n<a n=\0\"1\"></a>", 36)),
+            "bad.xml:2: malformed XML: a NUL byte (XML text has none)");
+  EXPECT_EQ(error_of(" \n\t"), "bad.xml: empty file");
+}
+
 }  // namespace
 }  // namespace mjr::sensor
