@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -25,6 +26,9 @@
 #include "apps/visibility_sweep_command.h"
 
 int main(int argc, char** argv) {
+  // A file over the size limit (ulimit -f) then fails its write with EFBIG, reported like a
+  // full disk, instead of killing the process with a core dump (the default of SIGXFSZ).
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"mjrescue: search-and-rescue robot vision testbed on MuJoCo"};
   app.require_subcommand(1);
   // Each Add*Command registers a subcommand and returns a runner that returns -1 when its

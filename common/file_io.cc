@@ -1,5 +1,6 @@
 #include "common/file_io.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -27,8 +28,12 @@ std::string WriteBytes(const std::filesystem::path& file, std::string_view bytes
 }  // namespace
 
 std::filesystem::path TemporaryNameFor(const std::filesystem::path& file) {
-  return file.parent_path() /
-         ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + std::string&&.
+  std::string name = ".";
+  name += file.filename().string();
+  name += ".tmp.";
+  name += std::to_string(::getpid());
+  return file.parent_path() / name;
 }
 
 AtomicFileSet::AtomicFileSet(std::filesystem::path dir) : dir_(std::move(dir)) {
@@ -106,11 +111,70 @@ void WriteFileAtomic(const std::filesystem::path& file, std::string_view bytes) 
   }
 }
 
+namespace {
+
+// The pid of a temporary's name ".<name>.tmp.<pid>", or -1 when `name` is not one.
+long TemporaryPid(const std::string& name) {
+  const size_t at = name.rfind(".tmp.");
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at == 0) return -1;
+  const std::string digits = name.substr(at + 5);
+  if (digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    return -1;
+  }
+  return std::stol(digits);
+}
+
+}  // namespace
+
+int RemoveStaleTemporaries(const std::filesystem::path& dir, bool recursive) {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  auto consider = [&](const fs::directory_entry& e) {
+    std::error_code ec;
+    if (!e.is_regular_file(ec)) return;
+    const long pid = TemporaryPid(e.path().filename().string());
+    if (pid <= 0 || pid == ::getpid()) return;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) return;  // still running
+    if (fs::remove(e.path(), ec)) ++removed;
+  };
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  const auto options = fs::directory_options::skip_permission_denied;
+  if (recursive) {
+    for (fs::recursive_directory_iterator it(dir, options, ec), end; !ec && it != end;
+         it.increment(ec)) {
+      consider(*it);
+    }
+  } else {
+    for (fs::directory_iterator it(dir, options, ec), end; !ec && it != end; it.increment(ec)) {
+      consider(*it);
+    }
+  }
+  return removed;
+}
+
+std::string UnreadableReason(const std::filesystem::path& file) {
+  const int err = errno;
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) return "no such file";
+  if (std::filesystem::is_directory(status)) return "is a folder, not a file";
+  return err != 0 ? std::strerror(err) : "unreadable";
+}
+
 std::string ReadFileBytes(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw std::runtime_error(file.string() + ": cannot read: is a folder, not a file");
+  }
   std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file.string() + ": cannot read");
+  if (!f) throw std::runtime_error(file.string() + ": cannot read: " + UnreadableReason(file));
   std::stringstream ss;
   ss << f.rdbuf();
+  if (f.bad()) {
+    throw std::runtime_error(file.string() + ": cannot read: " + std::strerror(errno));
+  }
   return ss.str();
 }
 

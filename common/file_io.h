@@ -53,7 +53,18 @@ class AtomicFileSet {
 /// Throws OutputError naming the file.
 void WriteFileAtomic(const std::filesystem::path& file, std::string_view bytes);
 
-/// Reads a whole file. Throws std::runtime_error naming it.
+/// Removes the temporaries (TemporaryNameFor) that processes no longer running left in
+/// `dir` (and its subfolders when `recursive`): what a kill -9 left between a write and its
+/// rename. A temporary of a live process on this machine is kept. Errors are ignored.
+/// Returns the number removed.
+int RemoveStaleTemporaries(const std::filesystem::path& dir, bool recursive);
+
+/// Why `file` could not be opened for reading, just after the open failed: "no such
+/// file", "is a folder, not a file", or the system's reason ("Permission denied").
+std::string UnreadableReason(const std::filesystem::path& file);
+
+/// Reads a whole file. Throws std::runtime_error naming it and the reason (missing, a
+/// folder, unreadable).
 std::string ReadFileBytes(const std::filesystem::path& file);
 
 }  // namespace mjr

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/file_io.h"
+
 namespace mjr {
 namespace {
 
@@ -62,7 +64,8 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
 
 YAML::Node YamlReader::Load(const std::string& what) const {
   std::ifstream in(file_, std::ios::binary);
-  if (!in) FailAt(YAML::Mark::null_mark(), "cannot read " + what);
+  if (!in) FailAt(YAML::Mark::null_mark(),
+                "cannot read " + what + " (" + UnreadableReason(file_) + ")");
   std::stringstream ss;
   ss << in.rdbuf();
   return Parse(ss.str());

@@ -164,6 +164,7 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw OutputError(out_dir.string() + ": cannot create folder: " + ec.message());
+  RemoveStaleTemporaries(out_dir, /*recursive=*/true);  // what a killed run left
   RunLog log(out_dir / "log.jsonl");
 
   // Header: everything that defines the run (no wall-clock values).
@@ -309,6 +310,7 @@ RunOutcome ScenarioRun::Run(const std::filesystem::path& out_dir, const std::ato
   if (!pages.range_png.empty()) files.AddText("report_range.png", pages.range_png);
   files.AddText("report_timing.png", pages.timing_png);
   files.AddText("summary.json", outcome.summary.dump(2) + "\n");
+  log.Finish();
   files.Commit();
   return outcome;
 }

@@ -483,6 +483,13 @@ void WriteJobResult(const fs::path& job_dir, const Sweep& sweep, const GridJob& 
   WriteFileAtomic(job_dir / "result.json", j.dump(1) + "\n");
 }
 
+bool JobFinished(const fs::path& job_dir) {
+  std::error_code ec;
+  if (!fs::exists(job_dir / "result.json", ec)) return false;
+  const Json j = Json::parse(ReadFileBytes(job_dir / "result.json"), nullptr, false);
+  return j.is_object() && j.contains("status") && j["status"] != kJobError;
+}
+
 int RunSweepJob(const Sweep& sweep, const std::vector<GridJob>& jobs, size_t index,
                 const fs::path& dir, const std::atomic<bool>* stop) {
   if (index >= jobs.size()) {
@@ -492,7 +499,7 @@ int RunSweepJob(const Sweep& sweep, const std::vector<GridJob>& jobs, size_t ind
   }
   const GridJob& job = jobs[index];
   const fs::path job_dir = JobDir(dir, sweep, job);
-  if (fs::exists(job_dir / "result.json")) return kSweepOk;  // finished before
+  if (JobFinished(job_dir)) return kSweepOk;  // finished before
   fs::create_directories(job_dir);
   // sweep.json for `collect`, when this is the first task of a cluster array to get here:
   // staged in the job's own folder, since tasks on other machines may share process ids.

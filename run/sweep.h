@@ -149,8 +149,13 @@ void WriteJobResult(const std::filesystem::path& job_dir, const Sweep& sweep, co
                     const std::string& status, const std::string& message,
                     const nlohmann::ordered_json& metrics, const nlohmann::ordered_json& timing);
 
+/// Whether a job folder holds a finished job: a result.json whose status is not "error".
+/// A job that ended in an error (a full disk, a file missing then) runs again on the next
+/// invocation.
+bool JobFinished(const std::filesystem::path& job_dir);
+
 /// Runs one job in this process (what each worker does, and a Slurm or Kubernetes task):
-/// returns at once when its result.json exists; otherwise writes DIR/sweep.json when
+/// returns at once when it is finished (JobFinished); otherwise writes DIR/sweep.json when
 /// missing, empties the job folder but for job.log, writes scenario.yaml, runs it
 /// (run::RunScenarioFile into the job folder) and writes result.json last. Returns
 /// kSweepOk, or kSweepInterrupted (no result.json) when *stop was set. A run that throws

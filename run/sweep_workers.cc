@@ -143,14 +143,16 @@ LocalSweepOutcome RunSweepLocally(const Sweep& sweep, const std::vector<GridJob>
   fs::create_directories(o.dir / "jobs", ec);
   if (ec) throw OutputError((o.dir / "jobs").string() + ": cannot create folder: " + ec.message());
   const FolderLock lock(o.dir);
+  RemoveStaleTemporaries(o.dir, /*recursive=*/false);  // what a kill -9 left (job folders go below)
   WriteSweepJson(o.dir, SweepJsonText(sweep, jobs));
 
-  // Finished jobs are kept (when they are the jobs this sweep makes); unfinished ones go.
+  // Finished jobs are kept (when they are the jobs this sweep makes); unfinished ones and
+  // those that ended in an error go.
   LocalSweepOutcome outcome;
   std::deque<Worker> queue;
   for (const GridJob& job : jobs) {
     const fs::path job_dir = JobDir(o.dir, sweep, job);
-    if (fs::exists(job_dir / "result.json")) {
+    if (JobFinished(job_dir)) {
       const fs::path scenario = job_dir / "scenario.yaml";
       if (fs::exists(scenario) && ReadFileBytes(scenario) != JobScenarioYaml(sweep, job)) {
         throw SweepError(scenario.string() +

@@ -208,7 +208,7 @@ VisibilityPoint ReadVisibilityPoint(const fs::path& run_dir, double visibility_m
   auto read = [&](const char* name) {
     const fs::path f = run_dir / name;
     std::ifstream in(f);
-    if (!in) throw std::runtime_error(f.string() + ": cannot read it");
+    if (!in) throw std::runtime_error(f.string() + ": cannot read it: " + UnreadableReason(f));
     try {
       return nlohmann::json::parse(in);
     } catch (const nlohmann::json::exception& e) {

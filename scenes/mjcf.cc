@@ -36,13 +36,19 @@ std::string Esc(const std::string& s) {
 template <typename V>
 std::string Vec(const V& v) {
   std::string o;
-  for (int i = 0; i < v.size(); ++i) o += (i ? " " : "") + Num(v[i]);
+  for (int i = 0; i < v.size(); ++i) {
+    if (i) o += ' ';  // not " " + Num(): GCC 12 warns falsely (-Wrestrict) on that
+    o += Num(v[i]);
+  }
   return o;
 }
 
 std::string Nums(const std::vector<double>& v) {
   std::string o;
-  for (size_t i = 0; i < v.size(); ++i) o += (i ? " " : "") + Num(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) o += ' ';
+    o += Num(v[i]);
+  }
   return o;
 }
 
@@ -302,6 +308,7 @@ MjModelPtr LoadDocument(const MjcfDocument& doc, const std::string& name) {
 
 void MjcfDocument::Write(const std::filesystem::path& dir, const std::string& xml_name) const {
   const std::string xml = ToXml();
+  RemoveStaleTemporaries(dir, /*recursive=*/true);  // what a killed export left
   AtomicFileSet out(dir);
   for (const auto& [path, bytes] : files_) {
     const auto parent = std::filesystem::path(path).parent_path();

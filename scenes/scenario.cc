@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/file_io.h"
 #include "scenes/asset_factory.h"
 #include "scenes/false_alarm.h"
 #include "scenes/worlds_internal.h"
@@ -186,7 +187,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
 
 Scenario LoadScenario(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string() + ": cannot read scenario file");
+  if (!in) throw ScenarioError(file.string() + ": cannot read scenario file (" + UnreadableReason(file) + ")");
   std::stringstream ss;
   ss << in.rdbuf();
   return ParseScenario(ss.str(), file.string());

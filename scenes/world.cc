@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/file_io.h"
 #include "scenes/false_alarm.h"
 #include "scenes/scenario.h"
 #include "scenes/surface_textures.h"
@@ -22,7 +23,7 @@ namespace internal {
 
 WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw WorldError(file.string() + ": cannot read world template");
+  if (!in) throw WorldError(file.string() + ": cannot read world template (" + UnreadableReason(file) + ")");
   std::stringstream ss;
   ss << in.rdbuf();
   const YamlReader r = YamlReader::Throwing<WorldError>(file.string());

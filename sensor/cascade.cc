@@ -3,13 +3,21 @@
 #include <opencv2/core.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <sstream>
 #include <utility>
 
 #include "common/file_io.h"
 
 namespace mjr::sensor {
 namespace {
+
+std::string Print(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 // Reads cv::FileNodes of one file, naming the element in every message.
 class NodeReader {
@@ -28,6 +36,23 @@ class NodeReader {
   double Real(const cv::FileNode& n, const std::string& path) const {
     if (!n.isReal() && !n.isInt()) Fail(path, "expected a number");
     return static_cast<double>(n);
+  }
+  // An element of a number list that must be a 32-bit integer (casting any other double
+  // is undefined behaviour; found by tests/fuzz/cascade_fuzz).
+  int Integer(const std::vector<double>& v, size_t i, const std::string& path) const {
+    if (!(v[i] >= -2147483648.0 && v[i] <= 2147483647.0) || v[i] != std::floor(v[i])) {
+      Fail(path + "[" + std::to_string(i) + "]",
+           "expected a 32-bit integer, got " + Print(v[i]));
+    }
+    return static_cast<int>(v[i]);
+  }
+  // One that must fit a float.
+  float Float(const std::vector<double>& v, size_t i, const std::string& path) const {
+    if (!(std::fabs(v[i]) <= 3.0e38)) {
+      Fail(path + "[" + std::to_string(i) + "]",
+           "expected a number of float range, got " + Print(v[i]));
+    }
+    return static_cast<float>(v[i]);
   }
   int Int(const cv::FileNode& n, const std::string& path) const {
     if (!n.isInt()) Fail(path, "expected an integer");
@@ -68,24 +93,37 @@ std::string XmlError(const std::string& name, const cv::Exception& e) {
   return name + ": malformed XML (OpenCV " + e.err + (f.empty() ? "" : ", " + f) + ")";
 }
 
-// OpenCV 4.6's XML parser reads past the end of its buffer when an attribute's '=' is
-// followed by nothing but white space and the end of the text, and it takes a NUL byte for
-// that end (found by tests/fuzz/cascade_fuzz; `<?xml n=` is enough). A well-formed XML
-// document has no NUL and ends with '>', so such text is refused here, before OpenCV sees it.
-void RefuseTextOpenCvMisreads(const std::string& xml, const std::string& name) {
+// OpenCV 4.6's XML parser misreads some text that is not XML, reading past its buffer or
+// through a null pointer (found by tests/fuzz/cascade_fuzz): an attribute's '=' followed by
+// white space and the end of the text (`<?xml n=`), a NUL byte (which it takes for that
+// end), and a carriage return after '=' (`<?xml n=\r>`). So the text goes to OpenCV only
+// after XML's own end-of-line handling (CR LF and lone CR become LF, as every XML processor
+// must do: the lines stay the same), and only when it has no NUL and ends with '>', as every
+// well-formed XML document does.
+std::string TextOpenCvReadsSafely(const std::string& xml, const std::string& name) {
   const size_t nul = xml.find('\0');
   if (nul != std::string::npos) {
     const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(nul), '\n');
     throw CascadeError(name + ":" + std::to_string(line) +
                        ": malformed XML: a NUL byte (XML text has none)");
   }
-  const size_t last = xml.find_last_not_of(" \t\r\n");
+  std::string text;
+  text.reserve(xml.size());
+  for (size_t i = 0; i < xml.size(); ++i) {
+    if (xml[i] != '\r') {
+      text.push_back(xml[i]);
+    } else if (i + 1 == xml.size() || xml[i + 1] != '\n') {
+      text.push_back('\n');
+    }
+  }
+  const size_t last = text.find_last_not_of(" \t\n");
   if (last == std::string::npos) throw CascadeError(name + ": empty file");
-  if (xml[last] != '>') {
-    const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(last), '\n');
+  if (text[last] != '>') {
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(last), '\n');
     throw CascadeError(name + ":" + std::to_string(line) +
                        ": malformed XML: the text ends inside a tag or before the closing tag");
   }
+  return text;
 }
 
 std::string Item(const std::string& path, size_t i) {
@@ -104,11 +142,12 @@ CascadeTree ReadTree(const NodeReader& r, const cv::FileNode& n, const std::stri
   CascadeTree t;
   for (size_t k = 0; k < nodes.size(); k += per) {
     CascadeNode node;
-    node.left = static_cast<int>(nodes[k]);
-    node.right = static_cast<int>(nodes[k + 1]);
-    node.feature = static_cast<int>(nodes[k + 2]);
+    const std::string np = path + "/internalNodes";
+    node.left = r.Integer(nodes, k, np);
+    node.right = r.Integer(nodes, k + 1, np);
+    node.feature = r.Integer(nodes, k + 2, np);
     if (lbp) {
-      for (int s = 0; s < 8; ++s) node.subset[s] = static_cast<int>(nodes[k + 3 + s]);
+      for (int s = 0; s < 8; ++s) node.subset[s] = r.Integer(nodes, k + 3 + s, np);
     } else {
       node.threshold = nodes[k + 3];
     }
@@ -126,8 +165,8 @@ HaarFeature ReadHaarFeature(const NodeReader& r, const cv::FileNode& n, const st
     const std::vector<double> v = r.Numbers(rects[static_cast<int>(i)], rp);
     if (v.size() != 5)
       r.Fail(rp, "expected x y w h weight, got " + std::to_string(v.size()) + " numbers");
-    f.rects.push_back({static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]),
-                       static_cast<int>(v[3]), static_cast<float>(v[4])});
+    f.rects.push_back({r.Integer(v, 0, rp), r.Integer(v, 1, rp), r.Integer(v, 2, rp),
+                       r.Integer(v, 3, rp), r.Float(v, 4, rp)});
   }
   const cv::FileNode tilted = n["tilted"];
   if (!tilted.empty() && !tilted.isNone()) f.tilted = r.Int(tilted, path + "/tilted") != 0;
@@ -138,8 +177,8 @@ LbpFeature ReadLbpFeature(const NodeReader& r, const cv::FileNode& n, const std:
   const std::vector<double> v = r.Numbers(r.Need(n, "rect", path), path + "/rect");
   if (v.size() != 4)
     r.Fail(path + "/rect", "expected x y w h, got " + std::to_string(v.size()) + " numbers");
-  return {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]),
-          static_cast<int>(v[3])};
+  const std::string rp = path + "/rect";
+  return {r.Integer(v, 0, rp), r.Integer(v, 1, rp), r.Integer(v, 2, rp), r.Integer(v, 3, rp)};
 }
 
 const char* FeatureTypeName(CascadeFeatureType t) {
@@ -218,10 +257,10 @@ void CascadeModel::Validate(const std::string& name) const {
 
 CascadeModel ParseCascade(const std::string& xml, const std::string& name) {
   const NodeReader r(name);
-  RefuseTextOpenCvMisreads(xml, name);
+  const std::string text = TextOpenCvReadsSafely(xml, name);
   cv::FileStorage fs;
   try {
-    fs.open(xml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_XML);
+    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_XML);
   } catch (const cv::Exception& e) {
     throw CascadeError(XmlError(name, e));
   }

@@ -12,21 +12,35 @@
 
 namespace mjr {
 
-RunLog::RunLog(const std::filesystem::path& file) : path_(file) {
-  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+RunLog::RunLog(const std::filesystem::path& file)
+    : path_(file), partial_(file.string() + ".partial") {
+  fd_ = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw OutputError(file.string() + ": cannot create run log: " + std::strerror(errno));
+    throw OutputError(partial_.string() + ": cannot create run log: " + std::strerror(errno));
   }
 }
 
 RunLog::~RunLog() {
   if (fd_ < 0) return;
-  if (lines_ > 0) {
-    // The last line's newline (one byte: it cannot be torn). Nothing to report it to.
-    const ssize_t n = ::write(fd_, "\n", 1);
-    (void)n;
-  }
   ::close(fd_);
+  std::error_code ec;
+  std::filesystem::remove(partial_, ec);  // an error ended the run: nothing half-written stays
+}
+
+void RunLog::Finish() {
+  MJR_CHECK(fd_ >= 0);
+  // The last line's newline (one byte: it cannot be torn).
+  const bool ended = lines_ == 0 || ::write(fd_, "\n", 1) == 1;
+  const std::string why = ended ? "" : std::strerror(errno);
+  if (::close(fd_) != 0 && ended) {
+    fd_ = -1;
+    throw OutputError(partial_.string() + ": cannot close run log: " + std::strerror(errno));
+  }
+  fd_ = -1;
+  if (!ended) throw OutputError(partial_.string() + ": cannot write run log: " + why);
+  std::error_code ec;
+  std::filesystem::rename(partial_, path_, ec);
+  if (ec) throw OutputError(path_.string() + ": cannot move the run log into place: " + ec.message());
 }
 
 void RunLog::Write(const nlohmann::ordered_json& record) {

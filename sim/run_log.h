@@ -8,8 +8,13 @@
 // line followed by the new line, and when that does not fit in the rest of the page, the
 // previous line is first padded with spaces (valid JSON whitespace) up to the page end.
 // A kill can then only stop the file after whole lines, the last one possibly without its
-// newline (which JSON lines allows). The destructor writes the final newline. Lines of
-// 4 KiB or more cannot fit a page; they are written whole but could be torn.
+// newline (which JSON lines allows). Lines of 4 KiB or more cannot fit a page; they are
+// written whole but could be torn.
+//
+// The lines go to "<file>.partial" while the run goes; Finish() writes the final newline and
+// renames it to <file>, so a file under the final name is always a whole run's log. After a
+// kill the .partial file stays, readable as above, for a post-mortem (the next run into the
+// same folder overwrites it); a log destroyed unfinished (an error) is removed.
 
 #include <nlohmann/json.hpp>
 
@@ -19,11 +24,12 @@
 
 namespace mjr {
 
-/// Append-only JSON-lines file. Non-copyable; closes the file on destruction.
+/// Append-only JSON-lines file. Non-copyable.
 class RunLog {
  public:
-  /// Creates (or truncates) `file`. Throws OutputError naming the path.
+  /// Creates (or truncates) `file`.partial. Throws OutputError naming the path.
   explicit RunLog(const std::filesystem::path& file);
+  /// Without Finish(): closes and removes the .partial file.
   ~RunLog();
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
@@ -33,13 +39,18 @@ class RunLog {
   /// Writes a line that is already formatted JSON (no newline inside).
   void WriteLine(std::string line);
 
+  /// Ends the last line and moves the log to its final name. Throws OutputError.
+  void Finish();
+
   size_t lines() const { return lines_; }
   size_t bytes() const { return bytes_; }  ///< written so far, padding included
   static constexpr size_t kPageBytes = 4096;
-  const std::filesystem::path& path() const { return path_; }
+  const std::filesystem::path& path() const { return path_; }  ///< the final name
+  const std::filesystem::path& partial_path() const { return partial_; }
 
  private:
   std::filesystem::path path_;
+  std::filesystem::path partial_;
   int fd_ = -1;
   size_t lines_ = 0;
   size_t bytes_ = 0;

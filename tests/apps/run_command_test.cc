@@ -101,9 +101,11 @@ TEST(RunCommandTest, InterruptStopsCleanlyWithAValidLog) {
                                    " --no-render --quiet > /dev/null & p=$!; "
                                    "while [ ! -s " +
                                    out +
-                                   "/log.jsonl ]; do sleep 0.1; done; sleep 1; "
+                                   "/log.jsonl.partial ]; do sleep 0.1; done; sleep 1; "
                                    "kill -INT $p; wait $p; echo rc=$?");
   EXPECT_NE(r.output.find("rc=130"), std::string::npos) << r.output;
+  // An interrupted run's log is whole, under its final name.
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "log.jsonl.partial"));
   const auto lines = Lines(dir / "out" / "log.jsonl");  // every line parses
   ASSERT_GE(lines.size(), 2u);
   EXPECT_EQ(lines.back()["type"], "end");

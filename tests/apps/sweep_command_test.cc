@@ -218,7 +218,7 @@ TEST_F(SweepCommandTest, AWorkerOutOfRetriesLeavesItsJobUnfinished) {
   ExpectReference(out);
 }
 
-TEST_F(SweepCommandTest, ExitsOneAndThreeAreRecordedAndNotRetried) {
+TEST_F(SweepCommandTest, ExitsOneAndThreeAreRecordedAndNotRetriedAndAnErrorRunsAgainNextTime) {
   testing::TempDir dir;
   const fs::path out = dir / "e";
   const auto r = SweepTiny(out, "--quiet", "MJRESCUE_SWEEP_CRASH_ONCE=2:3,3:1");
@@ -233,14 +233,14 @@ TEST_F(SweepCommandTest, ExitsOneAndThreeAreRecordedAndNotRetried) {
   EXPECT_THAT(testing::ReadFile(out / "jobs" / "0003" / "job.log"), Not(HasSubstr("again")));
   EXPECT_THAT(testing::ReadFile(out / "results.csv"),
               HasSubstr("\n3,0003,2,8,laser+victim_sensor+odometry,error,"));
-  // Finished jobs, failed or not, are kept.
-  const auto kept = SweepTiny(out, "--quiet");
-  EXPECT_EQ(kept.exit_code, 4);
-  EXPECT_THAT(kept.output, HasSubstr("4 jobs kept from before, 0 run now"));
-  // With the failed job's folder removed it runs again; expectations failed alone exit 3.
-  fs::remove_all(out / "jobs" / "0003");
-  const auto three_left = SweepTiny(out, "--quiet");
-  EXPECT_EQ(three_left.exit_code, 3) << three_left.output;
+  // Finished jobs are kept, those whose expectations failed among them; the job that ended
+  // in an error runs again (the hook fires once per folder), and expectations failed alone
+  // exit 3.
+  const auto again = SweepTiny(out, "--quiet");
+  EXPECT_EQ(again.exit_code, 3) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("3 jobs kept from before, 1 run now"));
+  EXPECT_EQ(nlohmann::json::parse(testing::ReadFile(out / "jobs" / "0003" / "result.json"))["status"],
+            "ok");
 }
 
 TEST_F(SweepCommandTest, BadInputFailsWithFileAndLineAndWritesNothing) {

@@ -399,7 +399,7 @@ TEST(CascadeTest, MalformedFilesNameTheFileAndTheElement) {
 }
 
 // OpenCV 4.6's XML parser reads past its buffer on these (tests/fuzz/corpus/cascade/crash-*);
-// ParseCascade refuses them first, naming the line.
+// ParseCascade refuses them first, naming the line, or makes them safe to read.
 TEST(CascadeTest, TextThatOpenCvsParserMisreadsIsRefusedWithItsLine) {
   auto error_of = [](const std::string& text) {
     try {
@@ -416,6 +416,27 @@ TEST(CascadeTest, TextThatOpenCvsParserMisreadsIsRefusedWithItsLine) {
   EXPECT_EQ(error_of(std::string("<?xml version=\"1.0\"?>\n<a n=\0\"1\"></a>", 36)),
             "bad.xml:2: malformed XML: a NUL byte (XML text has none)");
   EXPECT_EQ(error_of(" \n\t"), "bad.xml: empty file");
+  // A carriage return after '=' (OpenCV followed a null pointer): now a plain parse error.
+  const std::string cr = error_of("<?xml n=\r>");
+  EXPECT_EQ(cr.rfind("bad.xml:", 0), 0u) << cr;
+  EXPECT_NE(cr.find("malformed XML"), std::string::npos) << cr;
+  // CR LF line ends are XML's too: a stock cascade written with them loads as it is.
+  const std::string stock = kOpenCvData + "haarcascades/haarcascade_frontalface_alt2.xml";
+  std::string crlf;
+  for (char c : CascadeToXml(LoadCascade(stock))) {
+    if (c == '\n') crlf.push_back('\r');
+    crlf.push_back(c);
+  }
+  EXPECT_EQ(CascadeToXml(ParseCascade(crlf, "crlf.xml")), CascadeToXml(LoadCascade(stock)));
+  // A node index or rectangle that is no 32-bit integer (casting it was undefined).
+  std::string huge = CascadeToXml(LoadCascade(stock));
+  const size_t nodes = huge.find("<internalNodes>");
+  const size_t first = huge.find_first_not_of(" \n", nodes + 15);
+  huge.replace(first, huge.find(' ', first) - first, "2.5e11");
+  EXPECT_NE(error_of(huge).find("bad.xml: cascade/stages/_[0]/weakClassifiers/_[0]/"
+                                "internalNodes[0]: expected a 32-bit integer, got 2.5e+11"),
+            std::string::npos)
+      << error_of(huge);
 }
 
 }  // namespace

@@ -21,21 +21,42 @@ TEST(RunLogTest, WritesOneJsonObjectPerLine) {
     log.Write({{"type", "pose"}, {"x", 1.5}});
     log.Write({{"text", "a\nb"}});  // newlines inside strings are escaped
     EXPECT_EQ(log.lines(), 2u);
+    // Under its final name only when finished.
+    EXPECT_FALSE(std::filesystem::exists(dir / "log.jsonl"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "log.jsonl.partial"));
+    log.Finish();
   }
   EXPECT_EQ(testing::ReadFile(dir / "log.jsonl"),
             "{\"type\":\"pose\",\"x\":1.5}\n{\"text\":\"a\\nb\"}\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "log.jsonl.partial"));
+}
+
+TEST(RunLogTest, ALogDestroyedUnfinishedLeavesNothingAndKeepsAnOlderLog) {
+  testing::TempDir dir;
+  {
+    RunLog first(dir / "log.jsonl");
+    first.Write({{"run", 1}});
+    first.Finish();
+  }
+  {
+    RunLog second(dir / "log.jsonl");  // a run that then fails with an error
+    second.Write({{"run", 2}});
+  }
+  EXPECT_EQ(testing::ReadFile(dir / "log.jsonl"), "{\"run\":1}\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "log.jsonl.partial"));
 }
 
 TEST(RunLogTest, KillNineLeavesOnlyWholeLines) {
   testing::TempDir dir;
-  const auto file = dir / "log.jsonl";
+  const auto file = dir / "log.jsonl.partial";  // a killed run's log keeps this name
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    RunLog log(file);
+    RunLog log(dir / "log.jsonl");
     const std::string pad(3000, 'x');  // lines that often cross a page boundary
     // Bounded (about 60 MB) in case the parent never kills it.
     for (long i = 0; i < 20000; ++i) log.Write({{"i", i}, {"pad", pad}});
+    log.Finish();
     ::_exit(0);
   }
   // Let it write a while, then kill it without warning.
@@ -49,7 +70,8 @@ TEST(RunLogTest, KillNineLeavesOnlyWholeLines) {
   ::waitpid(child, &status, 0);
   const std::string text = testing::ReadFile(file);
   ASSERT_FALSE(text.empty());
-  // Whole lines only; the last may lack its newline (the destructor never ran).
+  EXPECT_FALSE(std::filesystem::exists(dir / "log.jsonl"));
+  // Whole lines only; the last may lack its newline (Finish() never ran).
   std::istringstream in(text);
   std::string line;
   long expected = 0;
@@ -73,6 +95,7 @@ TEST(RunLogTest, NoLineCrossesAPageAndPaddingKeepsLinesValid) {
       writes.emplace_back(begin, log.bytes());
     }
     lines = log.lines();
+    log.Finish();
   }
   const std::string text = testing::ReadFile(file);
   EXPECT_EQ(text.back(), '\n');  // closed normally: the final newline is there
@@ -99,7 +122,8 @@ TEST(RunLogTest, UnwritablePathThrowsNamingIt) {
     RunLog log("/nonexistent_dir_for_test/log.jsonl");
     FAIL();
   } catch (const OutputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_for_test/log.jsonl"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_for_test/log.jsonl.partial"),
+              std::string::npos);
   }
 }
 

@@ -58,6 +58,7 @@ RunRecord RunScene(const std::string& extra, const PathSpec& path, double durati
   {
     RunLog log(dir / "log.jsonl");
     run.result = loop.Run(&log);
+    log.Finish();
   }
   run.log = testing::ReadFile(dir / "log.jsonl");
   return run;

@@ -74,7 +74,10 @@ ordered_json ParamsJson(const TrainRequest& rq) {
 std::vector<cv::Mat> ReadBackgrounds(const fs::path& bg, int width, int height,
                                      bool mirror = false) {
   std::ifstream in(bg);
-  if (!in) throw std::runtime_error(bg.string() + ": cannot read the background list");
+  if (!in) {
+    throw std::runtime_error(bg.string() +
+                             ": cannot read the background list (" + UnreadableReason(bg) + ")");
+  }
   std::vector<cv::Mat> out;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
@@ -444,6 +447,7 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
   // they are), fewer cuts it.
   const ordered_json params = ParamsJson(rq);
   const fs::path params_file = rq.out / "params.json";
+  RemoveStaleTemporaries(rq.out, /*recursive=*/false);  // what a killed run left
   if (fs::exists(params_file)) {
     const nlohmann::json old = nlohmann::json::parse(ReadFileBytes(params_file), nullptr, false);
     if (old.is_discarded()) throw std::runtime_error(params_file.string() + ": not JSON");

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/file_io.h"
 #include "common/yaml_reader.h"
 #include "training/dataset/classes.h"
 
@@ -315,7 +316,8 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
 
 DatasetConfig LoadDatasetConfig(const std::filesystem::path& file) {
   std::ifstream f(file, std::ios::binary);
-  if (!f) throw ConfigError(file.string() + ": cannot read the configuration file");
+  if (!f) throw ConfigError(file.string() + ": cannot read the configuration file (" +
+                              UnreadableReason(file) + ")");
   std::stringstream ss;
   ss << f.rdbuf();
   return ParseDatasetConfig(ss.str(), file.string(), file.parent_path());

@@ -41,7 +41,7 @@ void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume
       throw std::runtime_error(jj.string() +
                                ": was made with another configuration or seed; cannot resume");
     }
-    internal::RemoveTemporaries(dir);
+    RemoveStaleTemporaries(dir, /*recursive=*/true);
     return;
   }
   // job.json first: a folder without it was never started and is not resumable.
@@ -132,9 +132,22 @@ GenerateResult RunJobs(const DatasetConfig& cfg, const GenerateOptions& o, const
 
 void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
   if (parts.empty()) throw std::runtime_error("dataset merge: no parts given");
-  if (!IsEmptyDir(out)) throw std::runtime_error(out.string() + ": output folder is not empty");
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw std::runtime_error(out.string() + ": output folder exists and is not a folder");
+  }
   // Every part must come from the same config and seed.
   const std::string job_json = ReadFileBytes(parts.front() / "job.json");
+  // A merge of these parts that was interrupted (its job.json is written first) is
+  // continued: every file is copied again, each one atomically.
+  const bool resumed = !IsEmptyDir(out) && fs::exists(out / "job.json", ec) &&
+                       ReadFileBytes(out / "job.json") == job_json;
+  if (!IsEmptyDir(out) && !resumed) {
+    throw std::runtime_error(out.string() +
+                             ": output folder is not empty (and not an interrupted merge of "
+                             "these parts)");
+  }
+  if (resumed) RemoveStaleTemporaries(out, /*recursive=*/true);
   for (const auto& p : parts) {
     if (ReadFileBytes(p / "job.json") != job_json) {
       throw std::runtime_error((p / "job.json").string() + ": differs from " +
@@ -162,9 +175,17 @@ void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
                                "); a shard is missing or incomplete");
     }
   }
+  // job.json first, so that an interrupted merge is known as one; a merge that could not
+  // even write it leaves no folder behind.
+  const bool created = !fs::exists(out, ec);
+  try {
+    WriteFileAtomic(out / "job.json", job_json);
+  } catch (const OutputError&) {
+    if (created) fs::remove_all(out, ec);
+    throw;
+  }
   fs::create_directories(out / "images");
   fs::create_directories(out / "records");
-  WriteFileAtomic(out / "job.json", job_json);
   for (const auto& name : ListExternalNegatives(parts.front())) {
     WriteFileAtomic(out / "negatives" / name, ReadFileBytes(parts.front() / "negatives" / name));
   }

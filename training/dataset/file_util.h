@@ -7,8 +7,6 @@
 
 namespace mjr::training::internal {
 
-/// Removes leftover temporaries (".*.tmp.*") under `dir`, recursively.
-void RemoveTemporaries(const std::filesystem::path& dir);
 
 /// Makes `link` name the same file as `target` (hard link; a copy where links fail).
 void LinkOrCopy(const std::filesystem::path& target, const std::filesystem::path& link);

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/file_io.h"
+
 namespace mjr::training {
 namespace {
 
@@ -129,7 +131,7 @@ ImageRecord ImageRecord::FromJson(const nlohmann::json& j, const std::string& so
 
 ImageRecord ReadImageRecord(const std::filesystem::path& file) {
   std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file.string() + ": cannot read");
+  if (!f) throw std::runtime_error(file.string() + ": cannot read: " + UnreadableReason(file));
   std::stringstream ss;
   ss << f.rdbuf();
   nlohmann::json j;
