@@ -364,6 +364,7 @@ struct PreparedRun {
 PreparedRun PrepareRun(const RunRequest& request) {
   const scenes::Scenario scenario = scenes::LoadScenario(request.scenario);
   RunSetup setup = ReadRunSetup(scenario, request);
+  if (!request.scenario_name.empty()) setup.scenario_file = request.scenario_name;
   scenes::BuiltScene scene = scenes::BuildScenario(scenario);
   for (const scenes::RobotConfig& r : setup.robots) {
     if (!scene.floor.IsFree(r.start.x_m, r.start.y_m, 0.3)) {

@@ -118,6 +118,10 @@ struct RunRequest {
   std::optional<bool> camera_labels;  ///< overrides the scenario's sensors.camera.labels
   /// A corruption pipeline file that replaces the scenario's `corruptions:` ("" = keep it).
   std::filesystem::path corruptions;
+  /// The scenario's name in the log header and the summary ("" = `scenario` as given). A
+  /// sweep job names its generated scenario relative to the sweep folder, so that the log's
+  /// bytes do not depend on where the folder lies.
+  std::string scenario_name;
 };
 
 /// The run setup a parsed scenario gives, every section read and checked (robots and their

@@ -520,6 +520,7 @@ int RunSweepJob(const Sweep& sweep, const std::vector<GridJob>& jobs, size_t ind
     WriteFileAtomic(job_dir / "scenario.yaml", JobScenarioYaml(sweep, job));
     RunRequest request;
     request.scenario = job_dir / "scenario.yaml";
+    request.scenario_name = (fs::path("jobs") / job_dir.filename() / "scenario.yaml").string();
     request.out = job_dir;
     request.render = sweep.render;
     outcome = RunScenarioFile(request, stop);

@@ -21,8 +21,8 @@ RunLog::RunLog(const std::filesystem::path& file)
 }
 
 RunLog::~RunLog() {
-  if (fd_ < 0) return;
-  ::close(fd_);
+  if (fd_ >= 0) ::close(fd_);
+  if (finished_) return;
   std::error_code ec;
   std::filesystem::remove(partial_, ec);  // an error ended the run: nothing half-written stays
 }
@@ -41,6 +41,7 @@ void RunLog::Finish() {
   std::error_code ec;
   std::filesystem::rename(partial_, path_, ec);
   if (ec) throw OutputError(path_.string() + ": cannot move the run log into place: " + ec.message());
+  finished_ = true;
 }
 
 void RunLog::Write(const nlohmann::ordered_json& record) {
@@ -58,8 +59,13 @@ void RunLog::WriteLine(std::string line) {
   out += line;
   const ssize_t n = ::write(fd_, out.data(), out.size());
   if (n != static_cast<ssize_t>(out.size())) {
-    const std::string why = n < 0 ? std::strerror(errno) : "short write (disk full?)";
-    throw OutputError(path_.string() + ": cannot write run log: " + why);
+    // A short write: the rest, written now, fails with the reason (a full disk, the file
+    // size limit) or, rarely, goes through.
+    const bool rest = n >= 0 && ::write(fd_, out.data() + n, out.size() - static_cast<size_t>(n)) ==
+                                    static_cast<ssize_t>(out.size() - static_cast<size_t>(n));
+    if (!rest) {
+      throw OutputError(partial_.string() + ": cannot write run log: " + std::strerror(errno));
+    }
   }
   ++lines_;
   bytes_ += out.size();

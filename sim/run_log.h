@@ -52,6 +52,7 @@ class RunLog {
   std::filesystem::path path_;
   std::filesystem::path partial_;
   int fd_ = -1;
+  bool finished_ = false;
   size_t lines_ = 0;
   size_t bytes_ = 0;
 };

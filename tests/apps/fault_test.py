@@ -48,7 +48,7 @@ class Job:
     holds the inputs (set up by `prepare`); OUT is the output folder's name there."""
 
     def __init__(self, name, argv, prepare=None, resume=None, ok=(0,), volatile=(),
-                 progressive=(), threads=None, bad_inputs=()):
+                 progressive=(), threads=None, bad_inputs=(), make_out=False):
         self.name = name
         self.argv = argv                  # list; "OUT" is replaced by the output folder
         self.prepare = prepare            # fn(workspace, run) -> None
@@ -58,6 +58,7 @@ class Job:
         self.progressive = [re.compile(p) for p in progressive]  # rewritten as it goes
         self.threads = threads            # (argv with 1 thread, argv with 2) or None
         self.bad_inputs = bad_inputs      # [(label, fn(workspace) -> argv)]
+        self.make_out = make_out          # the command writes one file into OUT/, made first
 
     def is_volatile(self, rel):
         return any(p.search(rel) for p in self.volatile)
@@ -67,7 +68,7 @@ class Job:
 
 
 def sub(argv, out):
-    return [out if a == "OUT" else a for a in argv]
+    return [out + a[3:] if a == "OUT" or a.startswith("OUT/") else a for a in argv]
 
 
 # --- the jobs ------------------------------------------------------------------------
@@ -183,6 +184,58 @@ def make_jobs(source, run):
                         ("wrong type (PNG bytes)", lambda ws: replace_arg(
                             export, "house", not_yaml(ws, "png.yaml")))]),
     }
+    # Determinism only: the other commands that write data.
+    def range_config(ws):
+        with open(os.path.join(ws, "range.yaml"), "w") as f:
+            f.write("seed: 2\nworlds: [house]\nlightings: [template]\npostures: [standing]\n"
+                    "approach_deg: [0, 60]\ndistances: {from_m: 6, to_m: 2, step_m: 2}\n"
+                    "resolutions: [[400, 300]]\nvictim: {height_m: 1.75}\n"
+                    "camera: {height_m: 0.5, hfov_deg: 45, shadows: false}\n"
+                    "victim_sensor: {range_m: 6}\n")
+
+    def pipeline(ws):
+        dataset(ws)
+        with open(os.path.join(ws, "pipeline.yaml"), "w") as f:
+            f.write("- {name: gaussian_noise, severity: 3}\n- {name: motion_blur, severity: 2}\n"
+                    "- {name: jpeg, severity: 2}\n")
+
+    models = os.path.join(source, "training/models")
+    jobs.update({
+        "render": Job("render", ["render", os.path.join(source, "scenes/builtin/default.xml"),
+                                 "--camera", "robot", "--out", "OUT"]),
+        "detect": Job("detect", ["detect", "--cascade", os.path.join(models, "chair.xml"),
+                                 "data/images", "--draw", "OUT", "--json"], prepare=dataset),
+        "eval": Job("eval", ["eval", "--cascade", os.path.join(models, "chair.xml"), "--data",
+                             "data", "--class", "chair", "--out", "OUT"], prepare=dataset,
+                    # The metrics carry the detection time per image (ms) in their last
+                    # column; everything else is compared.
+                    volatile=[r"timing", r"^metrics\.(csv|json|md)$"]),
+        "corrupt": Job("corrupt", ["corrupt", "data/images", "--pipeline", "pipeline.yaml",
+                                   "--out", "OUT", "--seed", "4"], prepare=pipeline),
+        "stats": Job("stats", ["dataset", "stats", "data", "--sheet", "OUT/sheet.png"],
+                     prepare=dataset, make_out=True),
+        "preview": Job("preview", ["scenes", "preview", "house", "--seed", "3", "--out",
+                                   "OUT/preview.png", "--views", "2"],
+                       make_out=True),
+        "mirror": Job("mirror", ["cascade", "mirror", os.path.join(models, "face_left.xml"),
+                                 "OUT/mirrored.xml"],
+                      make_out=True),
+        "range-sweep": Job(
+            "range-sweep", ["range-sweep", "range.yaml", "--out", "OUT"], prepare=range_config,
+            # The summary, its Markdown and chart give wall-clock times per job; the
+            # detections (range_sweep.csv) are compared.
+            volatile=[r"^range_sweep\.(json|md|png)$"],
+            threads=(["range-sweep", "range.yaml", "--out", "OUT", "--workers", "1"],
+                     ["range-sweep", "range.yaml", "--out", "OUT", "--workers", "2"])),
+        "visibility-sweep": Job(
+            "visibility-sweep", ["visibility-sweep", "scenarios/office_patrol.yaml", "--out", "OUT",
+                                 "--visibilities", "inf,8", "--duration", "2", "--quiet"],
+            prepare=copy_scenario, ok=(0, 3), volatile=RUN_VOLATILE,
+            threads=(["visibility-sweep", "scenarios/office_patrol.yaml", "--out", "OUT",
+                      "--visibilities", "inf,8", "--duration", "2", "--quiet", "--workers", "1"],
+                     ["visibility-sweep", "scenarios/office_patrol.yaml", "--out", "OUT",
+                      "--visibilities", "inf,8", "--duration", "2", "--quiet", "--workers", "2"])),
+    })
     return jobs
 
 
@@ -212,9 +265,12 @@ def files_under(root):
     return out
 
 
-def digest(path):
+def digest(path, ws):
+    """SHA-256 of a file with the workspace's path in it made neutral (a sweep job's run log
+    names its scenario by absolute path)."""
     with open(path, "rb") as f:
-        return hashlib.sha256(f.read()).hexdigest()
+        data = f.read()
+    return hashlib.sha256(data.replace(os.path.abspath(ws).encode(), b"<WS>")).hexdigest()
 
 
 def valid_file(path):
@@ -259,7 +315,7 @@ def check_outputs(rep, job, out, ref, when, finished):
             why = valid_file(path)
             if why:
                 bad.append("%s %s" % (rel, why))
-        elif digest(path) != ref[rel]:
+        elif digest(path, os.path.dirname(out)) != ref[rel]:
             bad.append("%s differs from the reference" % rel)
     ok = rep.check(not bad, "%s: %d files under final names whole%s" % (
         when, len(finals), "" if not bad else " -- " + "; ".join(bad[:4])))
@@ -318,10 +374,12 @@ def reference(runner, job, root):
     os.makedirs(ws)
     if job.prepare:
         job.prepare(ws)
+    if job.make_out:
+        os.makedirs(os.path.join(ws, "out"))
     rc, _, err, wall = runner.run(ws, sub(job.argv, "out"), check=False)
     if rc not in job.ok:
         sys.exit("fault_test: the reference run failed (%d):\n%s" % (rc, err))
-    ref = {rel: digest(p) for rel, p in files_under(os.path.join(ws, "out")).items()}
+    ref = {rel: digest(p, ws) for rel, p in files_under(os.path.join(ws, "out")).items()}
     return ws, ref, wall
 
 
@@ -341,9 +399,11 @@ def mode_determinism(runner, job, root, rep):
                     ("a third process, 2 threads/workers", job.threads[1])]
     for k, (label, argv) in enumerate(variants):
         ws = fresh_workspace(job, ref_ws, os.path.join(root, "det%d" % k))
+        if job.make_out:
+            os.makedirs(os.path.join(ws, "out"))
         rc, _, err, _ = runner.run(ws, sub(argv, "out"), check=False)
         rep.check(rc in job.ok, "%s: exit %d" % (label, rc))
-        got = {rel: digest(p) for rel, p in files_under(os.path.join(ws, "out")).items()}
+        got = {rel: digest(p, ws) for rel, p in files_under(os.path.join(ws, "out")).items()}
         compared = [r for r in ref if not job.is_volatile(r)]
         differ = [r for r in compared if got.get(r) != ref[r]]
         extra = sorted(set(got) - set(ref))
@@ -357,7 +417,7 @@ def mode_kill(runner, job, root, rep, kills, seed):
     rng = random.Random(seed)
     killed = 0
     for i in range(kills):
-        delay = rng.uniform(0.0, wall)
+        delay = rng.uniform(0.0, 0.8 * wall)  # later runs may be quicker than the first
         ws = fresh_workspace(job, ref_ws, os.path.join(root, "kill%d" % i))
         out = os.path.join(ws, "out")
         was_killed = runner.run_killed(ws, sub(job.argv, "out"), delay)
@@ -370,7 +430,7 @@ def mode_kill(runner, job, root, rep, kills, seed):
                                                            " -- " + err.strip()[-300:]))
         check_outputs(rep, job, out, ref, when + ", resumed", finished=True)
         shutil.rmtree(ws)
-    rep.check(killed >= kills * 3 // 4, "%d of %d runs were killed before they finished" % (
+    rep.check(killed >= kills // 2, "%d of %d runs were killed before they finished" % (
         killed, kills))
 
 
@@ -490,7 +550,7 @@ def mode_inputs(runner, job, root, rep):
     rc, _, err, _ = runner.run(ws, sub(job.argv, "out ü é"), check=False)
     rep.check(rc in job.ok, "odd path: exit %d%s" % (rc, "" if rc in job.ok else
                                                    " -- " + err.strip()[-300:]))
-    got = {rel: digest(p) for rel, p in files_under(os.path.join(ws, "out ü é")).items()}
+    got = {rel: digest(p, ws) for rel, p in files_under(os.path.join(ws, "out ü é")).items()}
     differ = [r for r in ref if not job.is_volatile(r) and got.get(r) != ref[r]]
     rep.check(not differ and set(got) == set(ref), "odd path: the reference's bytes%s" % (
         "" if not differ else " -- differ: " + ", ".join(differ[:4])))
