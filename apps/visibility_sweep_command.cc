@@ -24,7 +24,9 @@ const ProgressStyle kRunProgress{"runs", "runs/s", 0, 30};
 
 int RunVisibilitySweepCommand(const VisibilitySweepArgs& a) {
   run::VisibilitySweepRequest rq;
-  rq.scenario = std::filesystem::absolute(a.scenario);
+  // As given: each run (a child in this folder) records it in its log, whose bytes then do
+  // not depend on where the scenario lies.
+  rq.scenario = a.scenario;
   rq.out = a.out;
   rq.visibilities = run::ParseVisibilities(a.visibilities);
   if (a.duration > 0) rq.duration_s = a.duration;

@@ -163,19 +163,31 @@ std::string UnreadableReason(const std::filesystem::path& file) {
   return err != 0 ? std::strerror(err) : "unreadable";
 }
 
-std::string ReadFileBytes(const std::filesystem::path& file) {
+std::optional<std::string> TryReadFile(const std::filesystem::path& file, std::string* why) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) {
-    throw std::runtime_error(file.string() + ": cannot read: is a folder, not a file");
+    *why = "is a folder, not a file";
+    return std::nullopt;
   }
   std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file.string() + ": cannot read: " + UnreadableReason(file));
+  if (!f) {
+    *why = UnreadableReason(file);
+    return std::nullopt;
+  }
   std::stringstream ss;
   ss << f.rdbuf();
   if (f.bad()) {
-    throw std::runtime_error(file.string() + ": cannot read: " + std::strerror(errno));
+    *why = std::strerror(errno);
+    return std::nullopt;
   }
   return ss.str();
+}
+
+std::string ReadFileBytes(const std::filesystem::path& file) {
+  std::string why;
+  std::optional<std::string> bytes = TryReadFile(file, &why);
+  if (!bytes) throw std::runtime_error(file.string() + ": cannot read: " + why);
+  return std::move(*bytes);
 }
 
 }  // namespace mjr

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -62,6 +63,10 @@ int RemoveStaleTemporaries(const std::filesystem::path& dir, bool recursive);
 /// Why `file` could not be opened for reading, just after the open failed: "no such
 /// file", "is a folder, not a file", or the system's reason ("Permission denied").
 std::string UnreadableReason(const std::filesystem::path& file);
+
+/// Reads a whole file; on failure returns nullopt and sets *why ("no such file", "is a
+/// folder, not a file", "Permission denied", ...).
+std::optional<std::string> TryReadFile(const std::filesystem::path& file, std::string* why);
 
 /// Reads a whole file. Throws std::runtime_error naming it and the reason (missing, a
 /// folder, unreadable).

@@ -63,12 +63,10 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
 }
 
 YAML::Node YamlReader::Load(const std::string& what) const {
-  std::ifstream in(file_, std::ios::binary);
-  if (!in) FailAt(YAML::Mark::null_mark(),
-                "cannot read " + what + " (" + UnreadableReason(file_) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return Parse(ss.str());
+  std::string why;
+  const std::optional<std::string> text = TryReadFile(file_, &why);
+  if (!text) FailAt(YAML::Mark::null_mark(), "cannot read " + what + " (" + why + ")");
+  return Parse(*text);
 }
 
 void YamlReader::CheckMap(const YAML::Node& n, const std::set<std::string>& allowed,

@@ -186,11 +186,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
 }
 
 Scenario LoadScenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string() + ": cannot read scenario file (" + UnreadableReason(file) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseScenario(ss.str(), file.string());
+  std::string why;
+  const std::optional<std::string> text = TryReadFile(file, &why);
+  if (!text) throw ScenarioError(file.string() + ": cannot read scenario file (" + why + ")");
+  return ParseScenario(*text, file.string());
 }
 
 BuiltScene BuildScenario(const Scenario& scenario) {

@@ -22,12 +22,11 @@ namespace internal {
 // ---- Templates ------------------------------------------------------------------------
 
 WorldTemplate LoadWorldTemplate(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw WorldError(file.string() + ": cannot read world template (" + UnreadableReason(file) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string why;
+  const std::optional<std::string> text = TryReadFile(file, &why);
+  if (!text) throw WorldError(file.string() + ": cannot read world template (" + why + ")");
   const YamlReader r = YamlReader::Throwing<WorldError>(file.string());
-  const YAML::Node root = r.Parse(ss.str());
+  const YAML::Node root = r.Parse(*text);
   r.CheckMap(
       root,
       {"name", "split", "description", "layout", "variants", "size_m", "lighting", "time_of_day_h",

@@ -93,6 +93,11 @@ def make_jobs(source, run):
     def copy_sweep(ws):
         shutil.copytree(os.path.join(source, "scenes/sweeps"), os.path.join(ws, "sweeps"),
                         dirs_exist_ok=True)
+        # Two jobs of 15 simulated seconds (the shipped tiny sweep has four of 30).
+        with open(os.path.join(ws, "sweeps/two_jobs.yaml"), "w") as f:
+            f.write("scenario: scenarios/office_laser.yaml\nduration_s: 15\nrender: false\n"
+                    "grid:\n  seeds: [1]\n  dust: [0, 8]\n"
+                    "  sensors: [[laser, victim_sensor, odometry]]\n")
 
     def dataset(ws):
         copy_config(ws)
@@ -123,9 +128,9 @@ def make_jobs(source, run):
     train = ["train", "--data", "data", "--class", "chair", "--out", "OUT", "--num-pos", "10",
              "--num-neg", "30", "--num-stages", "5", "--width", "20", "--height", "30",
              "--no-render-negatives"]
-    run_args = ["run", "scenarios/office_patrol.yaml", "--out", "OUT", "--duration", "3",
+    run_args = ["run", "scenarios/office_patrol.yaml", "--out", "OUT", "--duration", "2",
                 "--save-frames", "10", "--quiet"]
-    sweep = ["sweep", "sweeps/tiny_no_render.yaml", "--out", "OUT", "--quiet"]
+    sweep = ["sweep", "sweeps/two_jobs.yaml", "--out", "OUT", "--quiet"]
     merge = ["dataset", "merge", "part1", "part2", "--out", "OUT"]
     export = ["scenes", "export", "house", "--out", "OUT", "--seed", "3"]
 
@@ -168,7 +173,7 @@ def make_jobs(source, run):
             # The combined tables and charts are written with what there is when jobs fail.
             progressive=[r"^results\.(csv|md)$", r"^plots/"],
             threads=(sweep + ["--workers", "1"], sweep + ["--workers", "2"]),
-            bad_inputs=standard_bad(sweep, "sweeps/tiny_no_render.yaml", ".yaml")),
+            bad_inputs=standard_bad(sweep, "sweeps/two_jobs.yaml", ".yaml")),
         "merge": Job(
             "merge", merge, prepare=shards,
             bad_inputs=[("missing", lambda ws: replace_arg(merge, "part2", "no_such_part")),
@@ -230,7 +235,10 @@ def make_jobs(source, run):
         "visibility-sweep": Job(
             "visibility-sweep", ["visibility-sweep", "scenarios/office_patrol.yaml", "--out", "OUT",
                                  "--visibilities", "inf,8", "--duration", "2", "--quiet"],
-            prepare=copy_scenario, ok=(0, 3), volatile=RUN_VOLATILE,
+            prepare=copy_scenario, ok=(0, 3),
+            # Each run's console log and the sweep's JSON and Markdown give real-time
+            # factors; the table of results (visibility.csv) and the runs are compared.
+            volatile=RUN_VOLATILE + [r"^vis_[^/]*\.log$", r"^visibility\.(json|md)$"],
             threads=(["visibility-sweep", "scenarios/office_patrol.yaml", "--out", "OUT",
                       "--visibilities", "inf,8", "--duration", "2", "--quiet", "--workers", "1"],
                      ["visibility-sweep", "scenarios/office_patrol.yaml", "--out", "OUT",
@@ -522,7 +530,7 @@ def mode_inputs(runner, job, root, rep):
     if os.geteuid() == 0 and job.name in ("generate", "run", "sweep"):
         ws = fresh_workspace(job, ref_ws, os.path.join(root, "unreadable"))
         target = {"generate": "configs/chair_test.yaml", "run": "scenarios/office_patrol.yaml",
-                  "sweep": "sweeps/tiny_no_render.yaml"}[job.name]
+                  "sweep": "sweeps/two_jobs.yaml"}[job.name]
         for base, dirs, names in os.walk(os.path.join(root)):
             os.chmod(base, 0o777)
         os.chmod(os.path.join(ws, target), 0)

@@ -214,7 +214,7 @@ TEST(CorruptionPipelineTest, ReadsAScenarioListAndFiles) {
     FAIL();
   } catch (const YamlError& e) {
     EXPECT_EQ(std::string(e.what()),
-              (tmp / "missing.yaml").string() + ": cannot read corruption pipeline");
+              (tmp / "missing.yaml").string() + ": cannot read corruption pipeline (no such file)");
   }
 }
 

@@ -315,12 +315,10 @@ DatasetConfig ParseDatasetConfig(const std::string& yaml, const std::string& nam
 }
 
 DatasetConfig LoadDatasetConfig(const std::filesystem::path& file) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw ConfigError(file.string() + ": cannot read the configuration file (" +
-                              UnreadableReason(file) + ")");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ParseDatasetConfig(ss.str(), file.string(), file.parent_path());
+  std::string why;
+  const std::optional<std::string> text = TryReadFile(file, &why);
+  if (!text) throw ConfigError(file.string() + ": cannot read the configuration file (" + why + ")");
+  return ParseDatasetConfig(*text, file.string(), file.parent_path());
 }
 
 }  // namespace mjr::training

@@ -28,6 +28,10 @@ bool IsEmptyDir(const fs::path& dir) {
 // Checks that `dir` holds a run of exactly this config and seed (or starts one).
 void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume) {
   const fs::path jj = dir / "job.json";
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw std::runtime_error(dir.string() + ": output folder exists and is not a folder");
+  }
   if (!IsEmptyDir(dir)) {
     if (!resume) {
       throw std::runtime_error(dir.string() +

@@ -130,13 +130,10 @@ ImageRecord ImageRecord::FromJson(const nlohmann::json& j, const std::string& so
 }
 
 ImageRecord ReadImageRecord(const std::filesystem::path& file) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file.string() + ": cannot read: " + UnreadableReason(file));
-  std::stringstream ss;
-  ss << f.rdbuf();
+  const std::string text = ReadFileBytes(file);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ss.str());
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
   }

@@ -81,11 +81,7 @@ std::vector<cv::Mat> DecodeVec(const std::string& bytes, int w, int h, const std
 }
 
 std::vector<cv::Mat> ReadVecFile(const std::filesystem::path& file, int w, int h) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file.string() + ": cannot read: " + UnreadableReason(file));
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return DecodeVec(ss.str(), w, h, file.string());
+  return DecodeVec(ReadFileBytes(file), w, h, file.string());
 }
 
 }  // namespace mjr::training
