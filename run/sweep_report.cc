@@ -310,6 +310,12 @@ SweepCollection CollectSweep(const fs::path& dir) {
     for (const Json& j : sweep.at("jobs")) {
       JobRow r;
       r.job = j.at("job").get<std::string>();
+      // A job folder's name (JobName: digits), never a path that leads elsewhere.
+      if (r.job.empty() || r.job.size() > 12 ||
+          r.job.find_first_not_of("0123456789") != std::string::npos) {
+        throw SweepError(sweep_file.string() + ": job name '" + r.job +
+                         "' is not a job folder's (digits only)");
+      }
       for (const AxisInfo& a : axes) {
         const Json& value = j.at("axes").at(a.name);
         const auto at = std::find(a.values.begin(), a.values.end(), value);

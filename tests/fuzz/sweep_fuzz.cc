@@ -16,14 +16,22 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace mjr;
   namespace fs = std::filesystem;
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("mjrescue_fuzz_sweep_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    std::error_code ec;
-    fs::create_directory_symlink(fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "sweeps" / "scenarios",
-                                 d / "scenarios", ec);
-    return d;
-  }();
+  // The scratch folder, removed when the process ends.
+  struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("mjrescue_fuzz_sweep_" + std::to_string(::getpid()));
+    Scratch() {
+      fs::create_directories(dir);
+      std::error_code ec;
+      fs::create_directory_symlink(
+          fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "sweeps" / "scenarios", dir / "scenarios", ec);
+    }
+    ~Scratch() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static const Scratch scratch;
+  const fs::path& dir = scratch.dir;
   const fs::path file = dir / "fuzz.yaml";
   {
     std::ofstream out(file, std::ios::binary);
