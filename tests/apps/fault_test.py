@@ -534,13 +534,20 @@ def mode_inputs(runner, job, root, rep):
         for base, dirs, names in os.walk(os.path.join(root)):
             os.chmod(base, 0o777)
         os.chmod(os.path.join(ws, target), 0)
-        p = subprocess.run([runner.binary] + sub(job.argv, "out"), cwd=ws, env=runner.env,
-                           preexec_fn=as_nobody, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        err = p.stderr.decode(errors="replace")
-        rep.check(p.returncode == 1 and target in err and "ermission" in err,
-                  "unreadable %s (as nobody): exit %d: %s" % (target, p.returncode,
-                                                              err.strip()[:200]))
-        rep.check(not os.path.exists(os.path.join(ws, "out")), "unreadable: nothing written")
+        try:
+            p = subprocess.run([runner.binary] + sub(job.argv, "out"), cwd=ws, env=runner.env,
+                               preexec_fn=as_nobody, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE)
+        except OSError as e:  # the binary's folder is closed to nobody
+            p = None
+            print("skip %s: unreadable input: cannot run mjrescue as nobody (%s)" % (
+                rep.label, e))
+        if p is not None:
+            err = p.stderr.decode(errors="replace")
+            rep.check(p.returncode == 1 and target in err and "ermission" in err,
+                      "unreadable %s (as nobody): exit %d: %s" % (target, p.returncode,
+                                                                  err.strip()[:200]))
+            rep.check(not os.path.exists(os.path.join(ws, "out")), "unreadable: nothing written")
     # The output folder is a file.
     ws = fresh_workspace(job, ref_ws, os.path.join(root, "outfile"))
     with open(os.path.join(ws, "out"), "w") as f:
