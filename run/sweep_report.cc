@@ -306,6 +306,14 @@ SweepCollection CollectSweep(const fs::path& dir) {
     for (const Json& a : sweep.at("axes")) {
       axes.push_back({a.at("name").get<std::string>(), a.at("values"),
                       a.at("labels").get<std::vector<std::string>>()});
+      // One label per value: the tables print a job's value by its label (an axis with
+      // fewer labels read past their end; found by tests/fuzz/sweep_results_fuzz).
+      const AxisInfo& axis = axes.back();
+      if (!axis.values.is_array() || axis.values.size() != axis.labels.size()) {
+        throw SweepError(sweep_file.string() + ": axis " + axis.name + ": " +
+                         std::to_string(axis.values.is_array() ? axis.values.size() : 0) +
+                         " values but " + std::to_string(axis.labels.size()) + " labels");
+      }
     }
     for (const Json& j : sweep.at("jobs")) {
       JobRow r;
