@@ -67,6 +67,8 @@ int Report(const fs::path& dir, const run::SweepCollection& c) {
   if (!c.missing.empty())
     std::fprintf(stderr, "mjrescue: sweep: jobs never started (no folder): %s\n",
                  Names(c.missing).c_str());
+  for (const std::string& f : c.failed)  // run again by the next invocation
+    std::fprintf(stderr, "mjrescue: sweep: job %s\n", f.c_str());
   return c.exit_code();
 }
 
@@ -159,16 +161,6 @@ int RunSweepCommand(const SweepArgs& a) {
   if (bar) bar->Finish();
   for (const std::string& p : outcome.problems)
     std::fprintf(stderr, "mjrescue: sweep: %s\n", p.c_str());
-  // Jobs that ended in an error, with their message (the next invocation runs them again).
-  for (const run::GridJob& job : jobs) {
-    const fs::path result = run::JobDir(out, sweep, job) / "result.json";
-    std::error_code ec;
-    if (!fs::exists(result, ec)) continue;
-    const nlohmann::json r = nlohmann::json::parse(ReadFileBytes(result), nullptr, false);
-    if (!r.is_object() || r.value("status", "") != run::kJobError) continue;
-    std::fprintf(stderr, "mjrescue: sweep: %s: error: %s\n", run::JobLabel(sweep, job).c_str(),
-                 r.value("message", "").c_str());
-  }
   if (outcome.interrupted) {
     std::printf(
         "interrupted: %zu of %zu jobs finished (%zu kept, %zu run now); the same "

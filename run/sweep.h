@@ -206,6 +206,8 @@ struct SweepCollection {
   size_t ok = 0, errors = 0, expectations_failed = 0;
   std::vector<std::string> unfinished;  ///< job names with a folder but no result.json
   std::vector<std::string> missing;     ///< job names with no folder
+  /// "NNNN: error: message" of each job whose status is "error" (the next invocation reruns it).
+  std::vector<std::string> failed;
   /// kSweepOk, kSweepExpectationsFailed or kSweepIncomplete.
   int exit_code() const;
 };

@@ -351,6 +351,7 @@ SweepCollection CollectSweep(const fs::path& dir) {
       if (result.contains("timing")) r.timing = result["timing"];
       c.ok += r.status == kJobOk;
       c.errors += r.status == kJobError;
+      if (r.status == kJobError) c.failed.push_back(r.job + ": error: " + r.message);
       c.expectations_failed += r.status == kJobExpectationsFailed;
       rows.push_back(std::move(r));
     }

@@ -8,7 +8,6 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -207,10 +206,9 @@ std::string VisibilityName(double v) { return std::isinf(v) ? "inf" : Fmt("%g", 
 VisibilityPoint ReadVisibilityPoint(const fs::path& run_dir, double visibility_m) {
   auto read = [&](const char* name) {
     const fs::path f = run_dir / name;
-    std::ifstream in(f);
-    if (!in) throw std::runtime_error(f.string() + ": cannot read it: " + UnreadableReason(f));
+    const std::string text = ReadFileBytes(f);
     try {
-      return nlohmann::json::parse(in);
+      return nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(f.string() + ": not JSON (" + e.what() + ")");
     }

@@ -31,13 +31,15 @@ void RunLog::Finish() {
   MJR_CHECK(fd_ >= 0);
   // The last line's newline (one byte: it cannot be torn).
   const bool ended = lines_ == 0 || ::write(fd_, "\n", 1) == 1;
-  const std::string why = ended ? "" : std::strerror(errno);
-  if (::close(fd_) != 0 && ended) {
-    fd_ = -1;
+  const int write_errno = errno;
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!ended) {
+    throw OutputError(partial_.string() + ": cannot write run log: " + std::strerror(write_errno));
+  }
+  if (!closed) {
     throw OutputError(partial_.string() + ": cannot close run log: " + std::strerror(errno));
   }
-  fd_ = -1;
-  if (!ended) throw OutputError(partial_.string() + ": cannot write run log: " + why);
   std::error_code ec;
   std::filesystem::rename(partial_, path_, ec);
   if (ec) throw OutputError(path_.string() + ": cannot move the run log into place: " + ec.message());

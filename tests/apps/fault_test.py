@@ -421,25 +421,29 @@ def mode_determinism(runner, job, root, rep):
 
 
 def mode_kill(runner, job, root, rep, kills, seed):
+    """Kills until `kills` runs were killed before they finished (a run that ends before its
+    drawn instant still has its outputs and resume checked), at most 3 x `kills` tries."""
     ref_ws, ref, wall = reference(runner, job, root)
     rng = random.Random(seed)
     killed = 0
-    for i in range(kills):
+    tries = 0
+    while killed < kills and tries < 3 * kills:
         delay = rng.uniform(0.0, 0.8 * wall)  # later runs may be quicker than the first
-        ws = fresh_workspace(job, ref_ws, os.path.join(root, "kill%d" % i))
+        ws = fresh_workspace(job, ref_ws, os.path.join(root, "kill%d" % tries))
         out = os.path.join(ws, "out")
         was_killed = runner.run_killed(ws, sub(job.argv, "out"), delay)
         killed += was_killed
-        when = "kill %d at %.2f s of %.2f%s" % (i, delay, wall, "" if was_killed else
+        when = "kill %d at %.2f s of %.2f%s" % (tries, delay, wall, "" if was_killed else
                                                  " (finished first)")
+        tries += 1
         check_outputs(rep, job, out, ref, when, finished=False)
         rc, _, err, _ = runner.run(ws, sub(job.resume, "out"), check=False)
         rep.check(rc in job.ok, "%s: resume exits %d%s" % (when, rc, "" if rc in job.ok else
                                                            " -- " + err.strip()[-300:]))
         check_outputs(rep, job, out, ref, when + ", resumed", finished=True)
         shutil.rmtree(ws)
-    rep.check(killed >= kills // 2, "%d of %d runs were killed before they finished" % (
-        killed, kills))
+    rep.check(killed == kills, "%d runs killed before they finished, in %d tries" % (
+        killed, tries))
 
 
 def one_error_line(err):

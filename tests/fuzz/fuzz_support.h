@@ -3,11 +3,14 @@
 // with the project's own errors, which carry a file:line message (docs/hardening.md). Any
 // other exception escapes LLVMFuzzerTestOneInput, and libFuzzer reports it as a crash.
 
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 namespace mjr::fuzz {
@@ -25,6 +28,23 @@ inline void RequireNamed(const std::exception& e, const std::string& name) {
     std::abort();
   }
 }
+
+/// A scratch folder for a target that reads files (temp/mjrescue_fuzz_<tag>_<pid>), made
+/// at once and removed when the process ends.
+struct ScratchDir {
+  explicit ScratchDir(const std::string& tag)
+      : dir(std::filesystem::temp_directory_path() /
+            ("mjrescue_fuzz_" + tag + "_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(dir);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path dir;
+};
 
 /// Runs `parse`; an exception of one of `Errors` is a clean error when it names `name`
 /// (RequireNamed), and any other exception escapes.

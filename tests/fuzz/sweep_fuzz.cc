@@ -2,8 +2,6 @@
 // input is written beside a link to the shipped sweeps' scenarios/ folder, so that the
 // seeds' `scenario: scenarios/...` resolve.
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
@@ -16,22 +14,15 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace mjr;
   namespace fs = std::filesystem;
-  // The scratch folder, removed when the process ends.
-  struct Scratch {
-    fs::path dir = fs::temp_directory_path() / ("mjrescue_fuzz_sweep_" + std::to_string(::getpid()));
-    Scratch() {
-      fs::create_directories(dir);
-      std::error_code ec;
-      fs::create_directory_symlink(
-          fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "sweeps" / "scenarios", dir / "scenarios", ec);
-    }
-    ~Scratch() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  };
-  static const Scratch scratch;
+  static const fuzz::ScratchDir scratch("sweep");
   const fs::path& dir = scratch.dir;
+  static const bool linked = [&] {
+    std::error_code ec;
+    fs::create_directory_symlink(fs::path(MJRESCUE_SOURCE_DIR) / "scenes" / "sweeps" / "scenarios",
+                                 dir / "scenarios", ec);
+    return true;
+  }();
+  (void)linked;
   const fs::path file = dir / "fuzz.yaml";
   {
     std::ofstream out(file, std::ios::binary);

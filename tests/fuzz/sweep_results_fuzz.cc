@@ -3,8 +3,6 @@
 // second after the first line that reads "--- result.json"; the folder's tables and charts
 // are then written from them.
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
@@ -16,17 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The scratch folder, removed when the process ends.
-struct Scratch {
-  fs::path dir = fs::temp_directory_path() /
-                 ("mjrescue_fuzz_sweep_results_" + std::to_string(::getpid()));
-  Scratch() { fs::create_directories(dir / "jobs" / "0000"); }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
-
 void Write(const fs::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -36,7 +23,9 @@ void Write(const fs::path& file, const std::string& text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace mjr;
-  static const Scratch scratch;
+  static const fuzz::ScratchDir scratch("sweep_results");
+  static const bool made = fs::create_directories(scratch.dir / "jobs" / "0000");
+  (void)made;
   const std::string text = fuzz::Text(data, size);
   const std::string mark = "\n--- result.json\n";
   const size_t at = text.find(mark);

@@ -82,7 +82,7 @@ TEST(VisibilitySweepTest, TablesHoldWhatTheRunsFound) {
     ReadVisibilityPoint(tmp / "vis_4", 4);
     ADD_FAILURE() << "no throw";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("vis_4/comparison.json: cannot read it"));
+    EXPECT_THAT(e.what(), HasSubstr("vis_4/comparison.json: cannot read: no such file"));
   }
 }
 

@@ -25,13 +25,18 @@ bool IsEmptyDir(const fs::path& dir) {
   return !fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec));
 }
 
-// Checks that `dir` holds a run of exactly this config and seed (or starts one).
-void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume) {
-  const fs::path jj = dir / "job.json";
+// An output folder may be missing, or a folder; anything else (a file) is refused.
+void RequireFolderOrNothing(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
     throw std::runtime_error(dir.string() + ": output folder exists and is not a folder");
   }
+}
+
+// Checks that `dir` holds a run of exactly this config and seed (or starts one).
+void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume) {
+  const fs::path jj = dir / "job.json";
+  RequireFolderOrNothing(dir);
   if (!IsEmptyDir(dir)) {
     if (!resume) {
       throw std::runtime_error(dir.string() +
@@ -136,17 +141,16 @@ GenerateResult RunJobs(const DatasetConfig& cfg, const GenerateOptions& o, const
 
 void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
   if (parts.empty()) throw std::runtime_error("dataset merge: no parts given");
+  RequireFolderOrNothing(out);
   std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
-    throw std::runtime_error(out.string() + ": output folder exists and is not a folder");
-  }
   // Every part must come from the same config and seed.
   const std::string job_json = ReadFileBytes(parts.front() / "job.json");
   // A merge of these parts that was interrupted (its job.json is written first) is
   // continued: every file is copied again, each one atomically.
-  const bool resumed = !IsEmptyDir(out) && fs::exists(out / "job.json", ec) &&
-                       ReadFileBytes(out / "job.json") == job_json;
-  if (!IsEmptyDir(out) && !resumed) {
+  const bool empty = IsEmptyDir(out);
+  const bool resumed =
+      !empty && fs::exists(out / "job.json", ec) && ReadFileBytes(out / "job.json") == job_json;
+  if (!empty && !resumed) {
     throw std::runtime_error(out.string() +
                              ": output folder is not empty (and not an interrupted merge of "
                              "these parts)");
