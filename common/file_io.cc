@@ -1,11 +1,13 @@
 #include "common/file_io.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "common/png.h"
@@ -13,16 +15,40 @@
 namespace mjr {
 namespace {
 
-// Writes bytes to `file`; returns "" or the reason it failed (the file is then removed).
+// Writes bytes to `file` and flushes them to the device (fsync), so that the rename that
+// follows never puts an empty or short file under a final name, even after a power loss;
+// returns "" or the reason it failed (the file is then removed).
 std::string WriteBytes(const std::filesystem::path& file, std::string_view bytes) {
-  std::ofstream f(file, std::ios::binary | std::ios::trunc);
-  if (f) f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (f) f.flush();
-  if (f) return "";
-  const std::string why = std::strerror(errno);
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return std::strerror(errno);
+  const char* at = bytes.data();
+  size_t left = bytes.size();
+  int failed = 0;
+  while (left > 0 && failed == 0) {
+    const ssize_t n = ::write(fd, at, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      failed = n < 0 ? errno : ENOSPC;
+      break;
+    }
+    at += n;
+    left -= static_cast<size_t>(n);
+  }
+  if (failed == 0 && ::fsync(fd) != 0) failed = errno;
+  if (::close(fd) != 0 && failed == 0) failed = errno;
+  if (failed == 0) return "";
   std::error_code ec;
   std::filesystem::remove(file, ec);
-  return why;
+  return std::strerror(failed);
+}
+
+// Flushes a folder's entries (the renames into it) to the device. A file system that
+// cannot sync folders (EINVAL) is left as it is: the files themselves were synced.
+void SyncFolder(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
 }
 
 }  // namespace
@@ -94,6 +120,9 @@ void AtomicFileSet::Commit() {
       throw OutputError(final_path.string() + ": cannot move into place (" + ec.message() + ")");
     }
   }
+  std::set<std::filesystem::path> folders;
+  for (const auto& staged : staged_) folders.insert(staged.second.parent_path());
+  for (const std::filesystem::path& folder : folders) SyncFolder(folder);
   staged_.clear();
   committed_ = true;
 }
@@ -109,6 +138,7 @@ void WriteFileAtomic(const std::filesystem::path& file, std::string_view bytes) 
     std::filesystem::remove(tmp, ec);
     throw OutputError(file.string() + ": cannot move into place (" + ec.message() + ")");
   }
+  SyncFolder(file.parent_path());
 }
 
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
 // Writing outputs all or nothing: single files and sets of files written to temporary
-// names and renamed into place, so that a failure or a kill never leaves a partial file.
+// names, flushed to the device (fsync) and renamed into place, so that a failure, a kill or
+// a power loss never leaves a partial file under a final name.
 
 #include <opencv2/core.hpp>
 

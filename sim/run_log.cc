@@ -30,7 +30,8 @@ RunLog::~RunLog() {
 void RunLog::Finish() {
   MJR_CHECK(fd_ >= 0);
   // The last line's newline (one byte: it cannot be torn).
-  const bool ended = lines_ == 0 || ::write(fd_, "\n", 1) == 1;
+  // Then the whole log to the device before its rename (see WriteFileAtomic).
+  const bool ended = (lines_ == 0 || ::write(fd_, "\n", 1) == 1) && ::fsync(fd_) == 0;
   const int write_errno = errno;
   const bool closed = ::close(fd_) == 0;
   fd_ = -1;

@@ -41,6 +41,7 @@ target_compile_definitions(mjrescue_test_support PRIVATE
   MJRESCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MJRESCUE_BIN="$<TARGET_FILE:mjrescue>")
 
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(mapping)
 add_subdirectory(apps)

@@ -1,0 +1,1 @@
+mjrescue_test(common file_io_test LIBS mjrescue_common)
