@@ -70,36 +70,6 @@ ordered_json ParamsJson(const TrainRequest& rq) {
   return j;
 }
 
-// The images bg.txt lists, grey (flipped left to right with `mirror`).
-std::vector<cv::Mat> ReadBackgrounds(const fs::path& bg, int width, int height,
-                                     bool mirror = false) {
-  std::ifstream in(bg);
-  if (!in) {
-    throw std::runtime_error(bg.string() +
-                             ": cannot read the background list (" + UnreadableReason(bg) + ")");
-  }
-  std::vector<cv::Mat> out;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    if (line.empty()) continue;
-    const fs::path p = fs::path(line).is_absolute() ? fs::path(line) : bg.parent_path() / line;
-    cv::Mat img = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
-    const std::string where = bg.string() + ":" + std::to_string(n) + ": ";
-    if (img.empty()) throw std::runtime_error(where + "cannot read image (value '" + line + "')");
-    if (img.cols < width || img.rows < height) {
-      throw std::runtime_error(where + "image " + std::to_string(img.cols) + "x" +
-                               std::to_string(img.rows) + " is smaller than the " +
-                               std::to_string(width) + "x" + std::to_string(height) +
-                               " window (value '" + line + "')");
-    }
-    if (mirror) cv::flip(img, img, 1);
-    out.push_back(std::move(img));
-  }
-  if (out.empty()) throw std::runtime_error(bg.string() + ": no background images listed");
-  return out;
-}
-
 fs::path StageFile(const fs::path& out, size_t i) {
   return out / ("stage" + std::to_string(i) + ".json");
 }
@@ -191,6 +161,37 @@ class LazyRenderer {
 };
 
 }  // namespace
+
+std::vector<cv::Mat> ReadBackgroundList(const fs::path& bg, int width, int height, bool mirror) {
+  const std::string text = ReadFileBytes(bg);
+  std::vector<cv::Mat> out;
+  size_t start = 0;
+  for (int n = 1; start < text.size(); ++n) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = bg.string() + ":" + std::to_string(n) + ": ";
+    if (line.find('\0') != std::string::npos) {
+      throw std::runtime_error(where + "a NUL byte in an image path");
+    }
+    const fs::path p = fs::path(line).is_absolute() ? fs::path(line) : bg.parent_path() / line;
+    cv::Mat img = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
+    if (img.empty()) throw std::runtime_error(where + "cannot read image (value '" + line + "')");
+    if (img.cols < width || img.rows < height) {
+      throw std::runtime_error(where + "image " + std::to_string(img.cols) + "x" +
+                               std::to_string(img.rows) + " is smaller than the " +
+                               std::to_string(width) + "x" + std::to_string(height) +
+                               " window (value '" + line + "')");
+    }
+    if (mirror) cv::flip(img, img, 1);
+    out.push_back(std::move(img));
+  }
+  if (out.empty()) throw std::runtime_error(bg.string() + ": no background images listed");
+  return out;
+}
 
 void PositiveImageNegatives(const fs::path& dataset, const std::string& cls,
                             std::vector<cv::Mat>* images,
@@ -393,9 +394,9 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
           ? AugmentedPositives(rq.render.dataset, rq.render.cls, rq.augment, o.width, o.height,
                                rq.mirrored)
           : ReadVecFile(rq.vec, o.width, o.height);
-  std::vector<cv::Mat> backgrounds = ReadBackgrounds(rq.bg, o.width, o.height);
+  std::vector<cv::Mat> backgrounds = ReadBackgroundList(rq.bg, o.width, o.height);
   if (mirrored) {
-    std::vector<cv::Mat> more = ReadBackgrounds(mirrored_bg, o.width, o.height, true);
+    std::vector<cv::Mat> more = ReadBackgroundList(mirrored_bg, o.width, o.height, true);
     for (cv::Mat& m : more) backgrounds.push_back(std::move(m));
   }
   std::vector<std::vector<NegativeSource::Excluded>> exclusions;

@@ -131,6 +131,13 @@ std::vector<cv::Mat> AugmentedPositives(const std::filesystem::path& dataset,
 /// Throws std::runtime_error naming what is missing.
 void UseDataset(const std::filesystem::path& dir, const std::string& cls, TrainRequest* request);
 
+/// The images a bg.txt lists (one path per line, relative to the list's folder unless
+/// absolute; blank lines and trailing spaces and carriage returns skipped), grey, each
+/// flipped left to right with `mirror`. Throws std::runtime_error naming the list and line:
+/// an unreadable list or image, an image smaller than width × height, no image at all.
+std::vector<cv::Mat> ReadBackgroundList(const std::filesystem::path& bg, int width, int height,
+                                        bool mirror = false);
+
 /// Trains (resuming from `out`), printing one line per stage to `progress` (may be null).
 /// Throws std::runtime_error (bad inputs, a run folder of other options), OutputError.
 CascadeTrainResult RunTraining(const TrainRequest& request, std::FILE* progress);

@@ -206,6 +206,48 @@ TEST(TrainRunTest, BadInputsAreNamedAndLeaveNoRunFolder) {
       << few.output;
 }
 
+// bg.txt's lines: relative to the list or absolute, blank lines, trailing spaces and CRs
+// skipped, mirrored on request; each bad line named by its number.
+TEST(TrainRunTest, TheBackgroundListIsReadLineByLine) {
+  testing::TempDir in;
+  cv::Mat wide(16, 20, CV_8UC1, cv::Scalar(0));
+  wide.col(0).setTo(200);  // a bright left edge, to see the mirroring
+  cv::imwrite((in / "a.png").string(), wide);
+  cv::imwrite((in / "small.png").string(), cv::Mat(8, 30, CV_8UC1, cv::Scalar(9)));
+  WriteFileAtomic(in / "bg.txt", "a.png \r\n\n" + (in / "a.png").string() + "\n");
+  const std::vector<cv::Mat> two = ReadBackgroundList(in / "bg.txt", 12, 12);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].size(), cv::Size(20, 16));
+  EXPECT_EQ(two[0].at<uint8_t>(3, 0), 200);
+  const std::vector<cv::Mat> mirrored = ReadBackgroundList(in / "bg.txt", 12, 12, true);
+  EXPECT_EQ(mirrored[0].at<uint8_t>(3, 19), 200);
+  EXPECT_EQ(mirrored[0].at<uint8_t>(3, 0), 0);
+
+  const auto message = [&](const std::string& text) {
+    WriteFileAtomic(in / "bad.txt", text);
+    try {
+      ReadBackgroundList(in / "bad.txt", 12, 12);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string list = (in / "bad.txt").string();
+  EXPECT_EQ(message("a.png\nsmall.png\n"),
+            list + ":2: image 30x8 is smaller than the 12x12 window (value 'small.png')");
+  EXPECT_EQ(message("\n\nnone.png"), list + ":3: cannot read image (value 'none.png')");
+  EXPECT_EQ(message(std::string("a.png\0x", 7)), list + ":1: a NUL byte in an image path");
+  EXPECT_EQ(message(" \r\n"), list + ": no background images listed");
+  EXPECT_NE(message("").find(": no background images listed"), std::string::npos);
+  std::filesystem::create_directory(in / "folder.txt");
+  try {
+    ReadBackgroundList(in / "folder.txt", 12, 12);
+    ADD_FAILURE() << "a folder was read as a list";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("folder"), std::string::npos) << e.what();
+  }
+}
+
 // Two face_frontal positives and one negative rendered in the test room, in `tmp`/data.
 void GenerateTwoFaces(const testing::TempDir& tmp) {
   std::ofstream(tmp / "room.xml") << testing::kTrainingSceneXml;
