@@ -116,8 +116,11 @@ void AtomicFileSet::Commit() {
     std::error_code ec;
     std::filesystem::rename(tmp, final_path, ec);
     if (ec) {
+      // The message first: Abort() clears staged_, which final_path refers into.
+      const std::string message =
+          final_path.string() + ": cannot move into place (" + ec.message() + ")";
       Abort();
-      throw OutputError(final_path.string() + ": cannot move into place (" + ec.message() + ")");
+      throw OutputError(message);
     }
   }
   std::set<std::filesystem::path> folders;

@@ -309,6 +309,16 @@ SweepCollection CollectSweep(const fs::path& dir) {
       // One label per value: the tables print a job's value by its label (an axis with
       // fewer labels read past their end; found by tests/fuzz/sweep_results_fuzz).
       const AxisInfo& axis = axes.back();
+      // A known axis, once: its name is part of a chart's file name (an axis listed twice
+      // staged one chart twice; a name with a slash would have led out of the folder).
+      const std::vector<std::string>& known = SweepAxisNames();
+      if (std::find(known.begin(), known.end(), axis.name) == known.end()) {
+        throw SweepError(sweep_file.string() + ": unknown axis '" + axis.name + "'");
+      }
+      if (std::count_if(axes.begin(), axes.end(),
+                        [&](const AxisInfo& o) { return o.name == axis.name; }) > 1) {
+        throw SweepError(sweep_file.string() + ": axis " + axis.name + " listed twice");
+      }
       if (!axis.values.is_array() || axis.values.size() != axis.labels.size()) {
         throw SweepError(sweep_file.string() + ": axis " + axis.name + ": " +
                          std::to_string(axis.values.is_array() ? axis.values.size() : 0) +

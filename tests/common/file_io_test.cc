@@ -97,6 +97,23 @@ TEST(FileIoTest, AFileSetIsAllOrNothing) {
                          ": cannot write (No such file or directory)");
   EXPECT_FALSE(fs::exists(tmp / "other"));
 
+  // A rename that fails (the final name is a folder that is not empty) names the file and
+  // moves nothing; the earlier files of the set stay staged no more. (Found by
+  // sweep_results_fuzz: the message was built from an entry Abort() had freed.)
+  fs::create_directories(tmp / "set" / "busy" / "inside");
+  const std::string busy = OutputErrorOf([&] {
+    AtomicFileSet set(tmp / "set");
+    set.AddText("c.txt", "C");
+    set.AddText("busy", "B");
+    set.Commit();
+  });
+  EXPECT_EQ(busy.rfind((tmp / "set" / "busy").string() + ": cannot move into place (", 0), 0u)
+      << busy;
+  EXPECT_TRUE(fs::is_directory(tmp / "set" / "busy" / "inside"));
+  fs::remove_all(tmp / "set" / "busy");
+  EXPECT_EQ(testing::ReadFile(tmp / "set" / "c.txt"), "C");  // moved before the failure
+  fs::remove(tmp / "set" / "c.txt");
+
   // A set never committed leaves nothing.
   { AtomicFileSet(tmp / "set").AddText("c.txt", "C"); }
   EXPECT_EQ(Names(tmp / "set"), (std::vector<std::string>{"a.txt", "sub"}));

@@ -6,10 +6,12 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
 
+#include "common/file_io.h"
 #include "scenes/robots_config.h"
 #include "scenes/scenario.h"
 #include "sensor/sensor_registry.h"
@@ -312,6 +314,38 @@ TEST(SweepTest, CollectWritesOneRowPerJobInIndexOrder) {
   const Sweep other = LoadSweep(PatrolSweep(dir, "  seeds: [1, 3]\n", "other.yaml"));
   EXPECT_THROW(WriteSweepJson(out, SweepJsonText(other, ExpandSweep(other))), SweepError);
   EXPECT_THROW(CollectSweep(dir / "nowhere"), SweepError);
+}
+
+// What sweep collect reads from a shared folder may have been edited: an axis listed twice
+// (its charts were staged twice, found by sweep_results_fuzz) or a name that is not an
+// axis (a slash in it would name a chart outside the folder) is refused by name.
+TEST(SweepTest, CollectRefusesAxesThatAreNotTheSweepsOwn) {
+  testing::TempDir dir;
+  const Sweep s = LoadSweep(PatrolSweep(dir, "  seeds: [1, 2]\n  dust: [0, 8]\n"));
+  const fs::path out = dir / "out";
+  const std::string text = SweepJsonText(s, ExpandSweep(s));
+  const auto refusal = [&](const std::string& from, const std::string& to) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+    for (auto& axis : j["axes"]) {
+      if (axis["name"] == from) axis["name"] = to;
+    }
+    for (auto& job : j["jobs"]) {
+      job["axes"][to] = job["axes"][from];
+    }
+    fs::remove_all(out);
+    WriteFileAtomic(out / "sweep.json", j.dump(1));
+    try {
+      CollectSweep(out);
+    } catch (const SweepError& e) {
+      EXPECT_FALSE(fs::exists(out / "results.csv"));
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string file = (out / "sweep.json").string();
+  EXPECT_EQ(refusal("dust", "seeds"), file + ": axis seeds listed twice");
+  EXPECT_EQ(refusal("dust", "../../dust"), file + ": unknown axis '../../dust'");
+  EXPECT_FALSE(fs::exists(dir / "plots"));
 }
 
 TEST(SweepTest, SlurmScriptRunsOneJobPerArrayTask) {

@@ -461,7 +461,8 @@ CascadeTrainResult RunTraining(const TrainRequest& rq, std::FILE* progress) {
             nlohmann::json(value).dump() + "); use another --out or the same options");
       }
     }
-    if (!old.contains("num_stages") || old.at("num_stages") != params.at("num_stages")) {
+    if (!old.contains("num_stages") ||
+        old.at("num_stages") != nlohmann::json(params.at("num_stages"))) {
       if (progress)
         std::fprintf(progress, "%s: number of stages changed to %d\n", params_file.c_str(),
                      o.num_stages);

@@ -37,6 +37,9 @@ void RequireFolderOrNothing(const fs::path& dir) {
 void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume) {
   const fs::path jj = dir / "job.json";
   RequireFolderOrNothing(dir);
+  // What a killed run left between a write and its rename goes first: a run killed while
+  // job.json was staged left nothing else, and is then started again.
+  if (resume) RemoveStaleTemporaries(dir, /*recursive=*/true);
   if (!IsEmptyDir(dir)) {
     if (!resume) {
       throw std::runtime_error(dir.string() +
@@ -50,7 +53,6 @@ void PrepareOutput(const fs::path& dir, const std::string& job_json, bool resume
       throw std::runtime_error(jj.string() +
                                ": was made with another configuration or seed; cannot resume");
     }
-    RemoveStaleTemporaries(dir, /*recursive=*/true);
     return;
   }
   // job.json first: a folder without it was never started and is not resumable.
@@ -146,7 +148,9 @@ void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
   // Every part must come from the same config and seed.
   const std::string job_json = ReadFileBytes(parts.front() / "job.json");
   // A merge of these parts that was interrupted (its job.json is written first) is
-  // continued: every file is copied again, each one atomically.
+  // continued: every file is copied again, each one atomically. What a killed merge left
+  // staged goes first (one killed while job.json was staged left nothing else).
+  RemoveStaleTemporaries(out, /*recursive=*/true);
   const bool empty = IsEmptyDir(out);
   const bool resumed =
       !empty && fs::exists(out / "job.json", ec) && ReadFileBytes(out / "job.json") == job_json;
@@ -155,7 +159,6 @@ void MergeDatasets(const std::vector<fs::path>& parts, const fs::path& out) {
                              ": output folder is not empty (and not an interrupted merge of "
                              "these parts)");
   }
-  if (resumed) RemoveStaleTemporaries(out, /*recursive=*/true);
   for (const auto& p : parts) {
     if (ReadFileBytes(p / "job.json") != job_json) {
       throw std::runtime_error((p / "job.json").string() + ": differs from " +

@@ -285,6 +285,9 @@ TEST_F(GenerateTest, ShardsMergeIntoTheUnshardedBytes) {
       EXPECT_FALSE(p2.count(k)) << k << " in both shards";
     }
   }
+  // The output as a merge killed while staging its job.json left it: only that temporary.
+  fs::create_directories(Dir("merged"));
+  std::ofstream(Dir("merged") / ".job.json.tmp.999999999") << "{";
   const auto m = RunMjrescue("dataset merge '" + Dir("part1").string() + "' '" +
                              Dir("part2").string() + "' --out '" + Dir("merged").string() + "'");
   ASSERT_EQ(m.exit_code, 0) << m.output;
@@ -318,6 +321,17 @@ TEST_F(GenerateTest, KilledRunsResumeToTheSameBytes) {
   const auto r = RunMjrescue(Gen("killed", "--resume"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto resumed = Tree(Dir("killed"));
+  EXPECT_TRUE(resumed == base_) << Diff(base_, resumed);
+}
+
+// A run killed while its first file, job.json, was staged left only that temporary (a dead
+// process's: no pid is 999999999); --resume starts it again (found by faults/generate).
+TEST_F(GenerateTest, AFolderWithOnlyADeadRunsTemporaryResumesFromTheStart) {
+  fs::create_directories(Dir("staged"));
+  std::ofstream(Dir("staged") / ".job.json.tmp.999999999") << "{";
+  const auto r = RunMjrescue(Gen("staged", "--resume"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto resumed = Tree(Dir("staged"));
   EXPECT_TRUE(resumed == base_) << Diff(base_, resumed);
 }
 
