@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -158,6 +159,46 @@ long TemporaryPid(const std::string& name) {
   return std::stol(digits);
 }
 
+// When process `pid` started, in seconds since the epoch (from /proc: the boot time plus
+// the start in clock ticks), or -1 when it cannot be read (the process is gone).
+double ProcessStartTime(long pid) {
+  static const double boot = [] {
+    std::ifstream stat("/proc/stat");
+    std::string key;
+    double value = -1;
+    while (stat >> key) {
+      if (key == "btime") {
+        stat >> value;
+        break;
+      }
+    }
+    return value;
+  }();
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (boot < 0 || !std::getline(in, line)) return -1;
+  const size_t paren = line.rfind(')');  // the command name may hold spaces and parentheses
+  if (paren == std::string::npos) return -1;
+  std::istringstream fields(line.substr(paren + 1));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i) {
+    if (i == 22) return boot + std::stod(field) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  }
+  return -1;
+}
+
+// Whether the process that wrote `file` (named `pid` in it) is still running. Process ids
+// are reused (at most 32768 of them by default), so a live process that started after the
+// file was last written is another one, and the file's writer is gone.
+bool WriterRunning(const std::filesystem::path& file, long pid) {
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
+  struct stat st {};
+  const double started = ProcessStartTime(pid);
+  if (started < 0 || ::stat(file.c_str(), &st) != 0) return true;  // not known: keep it
+  // Two seconds of slack: the boot time is given in whole seconds.
+  return started <= static_cast<double>(st.st_mtim.tv_sec) + 2.0;
+}
+
 }  // namespace
 
 int RemoveStaleTemporaries(const std::filesystem::path& dir, bool recursive) {
@@ -168,7 +209,7 @@ int RemoveStaleTemporaries(const std::filesystem::path& dir, bool recursive) {
     if (!e.is_regular_file(ec)) return;
     const long pid = TemporaryPid(e.path().filename().string());
     if (pid <= 0 || pid == ::getpid()) return;
-    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) return;  // still running
+    if (WriterRunning(e.path(), pid)) return;
     if (fs::remove(e.path(), ec)) ++removed;
   };
   std::error_code ec;

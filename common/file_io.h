@@ -57,7 +57,9 @@ void WriteFileAtomic(const std::filesystem::path& file, std::string_view bytes);
 
 /// Removes the temporaries (TemporaryNameFor) that processes no longer running left in
 /// `dir` (and its subfolders when `recursive`): what a kill -9 left between a write and its
-/// rename. A temporary of a live process on this machine is kept. Errors are ignored.
+/// rename. A temporary of a live process on this machine is kept; one whose pid now
+/// belongs to a process that started after the temporary was last written (pids are
+/// reused) is not. Errors are ignored.
 /// Returns the number removed.
 int RemoveStaleTemporaries(const std::filesystem::path& dir, bool recursive);
 

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -133,7 +135,13 @@ TEST(FileIoTest, OnlyTheTemporariesOfDeadProcessesAreRemoved) {
   const std::string parent = ".g.txt.tmp." + std::to_string(::getppid());
   WriteFileAtomic(tmp / mine, "t");
   WriteFileAtomic(tmp / parent, "t");
-  EXPECT_EQ(RemoveStaleTemporaries(tmp.path(), false), 1);
+  // The parent's pid on a file last written in 2001, before the parent started: that
+  // writer was another process whose pid the parent now has (pids are reused).
+  const std::string reused = ".h.txt.tmp." + std::to_string(::getppid());
+  WriteFileAtomic(tmp / reused, "t");
+  const timespec times[2] = {{1000000000, 0}, {1000000000, 0}};
+  ASSERT_EQ(::utimensat(AT_FDCWD, (tmp / reused).c_str(), times, 0), 0);
+  EXPECT_EQ(RemoveStaleTemporaries(tmp.path(), false), 2);
   EXPECT_TRUE(fs::exists(tmp / "sub/.b.json.tmp.999999999"));
   EXPECT_EQ(RemoveStaleTemporaries(tmp.path(), true), 1);
   EXPECT_EQ(Names(tmp.path()), (std::vector<std::string>{".c.tmp.12x", ".e.tmp.", mine, parent,

@@ -312,7 +312,11 @@ TEST_F(GenerateTest, KilledRunsResumeToTheSameBytes) {
   for (int round = 0; round < 8 && !fs::exists(Dir("killed") / "manifest.json"); ++round) {
     const double t = rng.Uniform(0.3, 0.95) * whole_s;
     char cmd[64];
-    std::snprintf(cmd, sizeof cmd, "timeout -s KILL %.2f ", t);
+    // --foreground: timeout kills mjrescue alone and waits until it is gone. Without it,
+    // timeout also kills its own process group, itself included, and so returns while
+    // mjrescue may still be finishing an fsync (a SIGKILL waits for the call to return);
+    // the resume below then ran beside it, and the temporary it left stayed.
+    std::snprintf(cmd, sizeof cmd, "timeout --foreground -s KILL %.2f ", t);
     const auto r =
         RunShell(std::string(cmd) + "'" + MJRESCUE_BIN + "' " + Gen("killed", "--resume"));
     if (r.exit_code != 0) ++kills;
