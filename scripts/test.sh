@@ -3,18 +3,21 @@
 #   scripts/test.sh                              the Release build, in build/
 #   scripts/test.sh --sanitize address,undefined the same suite under ASan + UBSan, in build-asan/
 #   scripts/test.sh --sanitize thread            the same suite under ThreadSanitizer, in build-tsan/
+#   --exclude REGEX                              leaves out the tests whose names match
 # A sanitizer build leaves out bench/ (nothing there is a test); any sanitizer report fails
 # the test that ran into it (docs/hardening.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitize=""
-if [[ $# -ge 1 ]]; then
-  if [[ $# -ne 2 || "$1" != "--sanitize" ]]; then
-    echo "usage: scripts/test.sh [--sanitize address,undefined|thread]" >&2
-    exit 2
-  fi
-  sanitize="$2"
-fi
+exclude=""
+usage="usage: scripts/test.sh [--sanitize address,undefined|thread] [--exclude REGEX]"
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --sanitize) [[ $# -ge 2 ]] || { echo "$usage" >&2; exit 2; }; sanitize="$2"; shift 2 ;;
+    --exclude) [[ $# -ge 2 ]] || { echo "$usage" >&2; exit 2; }; exclude="$2"; shift 2 ;;
+    *) echo "$usage" >&2; exit 2 ;;
+  esac
+done
 ./scripts/setup.sh
 case "$sanitize" in
   "")
@@ -31,4 +34,4 @@ case "$sanitize" in
     exit 2 ;;
 esac
 cmake --build "$dir" -j"$(nproc)"
-ctest --test-dir "$dir" --output-on-failure -j1
+ctest --test-dir "$dir" --output-on-failure -j1 ${exclude:+-E "$exclude"}
