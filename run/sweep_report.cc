@@ -306,8 +306,6 @@ SweepCollection CollectSweep(const fs::path& dir) {
     for (const Json& a : sweep.at("axes")) {
       axes.push_back({a.at("name").get<std::string>(), a.at("values"),
                       a.at("labels").get<std::vector<std::string>>()});
-      // One label per value: the tables print a job's value by its label (an axis with
-      // fewer labels read past their end; found by tests/fuzz/sweep_results_fuzz).
       const AxisInfo& axis = axes.back();
       // A known axis, once: its name is part of a chart's file name (an axis listed twice
       // staged one chart twice; a name with a slash would have led out of the folder).
@@ -319,6 +317,8 @@ SweepCollection CollectSweep(const fs::path& dir) {
                         [&](const AxisInfo& o) { return o.name == axis.name; }) > 1) {
         throw SweepError(sweep_file.string() + ": axis " + axis.name + " listed twice");
       }
+      // One label per value: the tables print a job's value by its label (an axis with
+      // fewer labels read past their end; found by tests/fuzz/sweep_results_fuzz).
       if (!axis.values.is_array() || axis.values.size() != axis.labels.size()) {
         throw SweepError(sweep_file.string() + ": axis " + axis.name + ": " +
                          std::to_string(axis.values.is_array() ? axis.values.size() : 0) +
